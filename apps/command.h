@@ -1,0 +1,37 @@
+// The `boresight` command's subcommands. Each lives in apps/cmd_<name>.cc with its
+// flags (gflags only in apps/), and registers itself with a static Registrar so main.cc
+// needs no list. Exit codes: 0 ok, 1 bad data or failed run, 2 bad usage.
+#ifndef BORESIGHT_APPS_COMMAND_H_
+#define BORESIGHT_APPS_COMMAND_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace boresight::app {
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadData = 1;
+constexpr int kExitUsage = 2;
+
+struct Command {
+  std::string name;
+  std::string summary;  // one line for `boresight --help`
+  std::string usage;    // e.g. "boresight validate --dataset=DIR"
+  // Files whose flags belong to this command (matched against gflags' filename).
+  std::vector<std::string> flag_files;
+  std::function<int()> run;  // runs after flags are parsed and checked
+};
+
+std::vector<Command>& Commands();
+
+struct Registrar {
+  explicit Registrar(Command command);
+};
+
+// Prints "boresight <cmd>: <message>" on stderr and returns kExitUsage.
+int UsageError(const std::string& command, const std::string& message);
+
+}  // namespace boresight::app
+
+#endif  // BORESIGHT_APPS_COMMAND_H_

@@ -1,0 +1,133 @@
+// `boresight <command> [--flags]`: dispatches to a registered subcommand. Flags are
+// checked before gflags sees them so that an unknown flag, or a flag that belongs to
+// another command, is a usage error (exit 2) naming the flag, not gflags' exit 1.
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "apps/command.h"
+
+namespace boresight::app {
+
+std::vector<Command>& Commands() {
+  static std::vector<Command> commands;
+  return commands;
+}
+
+Registrar::Registrar(Command command) { Commands().push_back(std::move(command)); }
+
+int UsageError(const std::string& command, const std::string& message) {
+  std::cerr << "boresight " << command << ": " << message << "\n";
+  return kExitUsage;
+}
+
+namespace {
+
+void PrintCommands(std::ostream& out) {
+  auto commands = Commands();
+  std::sort(commands.begin(), commands.end(),
+            [](const Command& a, const Command& b) { return a.name < b.name; });
+  out << "usage: boresight <command> [--flags]   (boresight <command> --help for its "
+         "flags)\n\ncommands:\n";
+  for (const Command& c : commands) {
+    out << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ')
+        << c.summary << "\n";
+  }
+}
+
+bool BelongsTo(const Command& command, const std::string& filename) {
+  for (const std::string& f : command.flag_files)
+    if (filename.size() >= f.size() &&
+        filename.compare(filename.size() - f.size(), f.size(), f) == 0)
+      return true;
+  return false;
+}
+
+// Flags any command accepts: gflags' own (flagfile, help...) and glog's (v, logtostderr).
+bool IsCommonFlag(const gflags::CommandLineFlagInfo& info) {
+  return info.filename.find("apps/") == std::string::npos;
+}
+
+void PrintCommandHelp(const Command& command) {
+  std::cout << "usage: " << command.usage << "\n" << command.summary << "\n\nflags:\n";
+  std::vector<gflags::CommandLineFlagInfo> flags;
+  gflags::GetAllFlags(&flags);
+  for (const auto& f : flags) {
+    if (!BelongsTo(command, f.filename)) continue;
+    std::cout << "  --" << f.name << " (" << f.description << ")\n      type: " << f.type
+              << "  default: " << (f.default_value.empty() ? "\"\"" : f.default_value)
+              << "\n";
+  }
+}
+
+// Checks every --name[=value] of argv (not flagfile contents: gflags checks those).
+int CheckFlags(const Command& command, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.rfind("-", 0) != 0) {
+      return UsageError(command.name, "expected a flag --name=value, found '" + arg + "'");
+    }
+    arg = arg.substr(arg.rfind("--", 0) == 0 ? 2 : 1);
+    std::string name = arg.substr(0, arg.find('='));
+    gflags::CommandLineFlagInfo info;
+    if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info) && name.rfind("no", 0) == 0)
+      name = name.substr(2);
+    if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) {
+      return UsageError(command.name, "unknown flag --" + name + " (see boresight " +
+                                          command.name + " --help)");
+    }
+    if (!IsCommonFlag(info) && !BelongsTo(command, info.filename)) {
+      return UsageError(command.name, "flag --" + name + " does not apply to '" +
+                                          command.name + "' (see boresight " +
+                                          command.name + " --help)");
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace boresight::app
+
+int main(int argc, char** argv) {
+  using namespace boresight::app;
+  FLAGS_logtostderr = true;
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
+      std::strcmp(argv[1], "help") == 0) {
+    PrintCommands(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? kExitUsage : kExitOk;
+  }
+  const std::string name = argv[1];
+  const Command* command = nullptr;
+  for (const Command& c : Commands())
+    if (c.name == name) command = &c;
+  if (command == nullptr) {
+    std::cerr << "boresight: unknown command '" << name << "'\n";
+    PrintCommands(std::cerr);
+    return kExitUsage;
+  }
+  // argv without the command name, for gflags.
+  std::vector<char*> args(argv, argv + argc);
+  args.erase(args.begin() + 1);
+  int n = static_cast<int>(args.size());
+  for (int i = 1; i < n; ++i) {
+    if (std::strcmp(args[i], "--help") == 0 || std::strcmp(args[i], "--helpfull") == 0 ||
+        std::strcmp(args[i], "-h") == 0) {
+      PrintCommandHelp(*command);
+      return kExitOk;
+    }
+  }
+  if (int rc = CheckFlags(*command, n, args.data()); rc != kExitOk) return rc;
+  gflags::SetUsageMessage(command->usage);
+  char** data = args.data();
+  gflags::ParseCommandLineFlags(&n, &data, /*remove_flags=*/true);
+  if (n > 1) return UsageError(name, std::string("unexpected argument '") + data[1] + "'");
+  google::InitGoogleLogging(argv[0]);
+  return command->run();
+}

@@ -1,0 +1,117 @@
+// The in-memory image set: exactly what the files of DATASET.md say (cameras, images,
+// points, observations, optional EOP table, optional simulator truth), in the files'
+// units with the unit in each name so that a read/write round trip is exact. Solvers
+// use the SI accessors (rad, m). Ids are resolved to indices once, by the reader.
+#ifndef BORESIGHT_BA_MODEL_IMAGE_SET_H_
+#define BORESIGHT_BA_MODEL_IMAGE_SET_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "ba/geometry/earth_orientation.h"
+#include "ba/geometry/utc_time.h"
+#include "ba/geometry/wgs84.h"
+#include "ba/model/units.h"
+
+namespace boresight {
+
+// camera.csv: one pinhole frame camera (DATASET.md "Camera frame K and the image").
+struct Camera {
+  std::string id;
+  double focal_m = 0.0;          // model focal length, > 0
+  double pixel_m = 0.0;          // square pixel pitch, > 0
+  int cols = 0, rows = 0;        // sensor size, pixels
+  double cx_px = 0.0, cy_px = 0.0;  // principal point (column, row)
+  Eigen::Quaterniond q_ek = Eigen::Quaterniond::Identity();  // model C_EK*, unit
+  double sigma_focal_rel = 0.0;  // prior relative sigma of the focal length; 0 = exact
+
+  Eigen::Matrix3d CekModel() const { return q_ek.toRotationMatrix(); }
+};
+
+// Which attitude a row of images.csv carries.
+enum class AttitudeFrame { kInertial, kEarthFixed };  // C_IE (GCRS) or C_JE (ITRS)
+
+// images.csv: one exposure.
+struct Image {
+  std::string id;
+  std::string camera_id;
+  int camera = -1;               // index into ImageSet::cameras
+  std::string t_utc;             // as written (ISO 8601, `Z`)
+  UtcTime time;                  // parsed t_utc
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // GPS position of O, ITRS
+  double sigma_pos_m = 0.0;      // per axis
+  AttitudeFrame attitude_frame = AttitudeFrame::kInertial;
+  Eigen::Quaterniond q_attitude = Eigen::Quaterniond::Identity();  // C_IE or C_JE
+  Eigen::Vector3d sigma_st_arcsec = Eigen::Vector3d::Zero();  // about E axes 1, 2, 3
+
+  Eigen::Vector3d SigmaStRad() const { return sigma_st_arcsec * kArcsecToRad; }
+};
+
+enum class PointRole { kControl, kCheck, kObject };
+const char* PointRoleName(PointRole role);  // "control", "check", "object"
+
+// points.csv: a marker, a check point or an object to locate.
+struct Point {
+  std::string id;
+  PointRole role = PointRole::kControl;
+  // Geodetic position; for objects an optional initial approximation.
+  bool has_position = false;
+  double lat_deg = 0.0, lon_deg = 0.0, h_m = 0.0;
+  // Prior sigmas in local east/north/up. Controls and checks have all three; objects at
+  // most sigma_u_m (a height prior).
+  std::optional<double> sigma_e_m, sigma_n_m, sigma_u_m;
+
+  Geodetic GeodeticRad() const { return {lat_deg * kDegToRad, lon_deg * kDegToRad, h_m}; }
+  Eigen::Vector3d EcefM() const { return EcefFromGeodetic(GeodeticRad()); }
+};
+
+// observations.csv: one measured image position of a point.
+struct Observation {
+  std::string image_id, point_id;
+  int image = -1, point = -1;    // indices into ImageSet::images / points
+  double col_px = 0.0, row_px = 0.0;
+  double sigma_px = 0.0;
+};
+
+// truth/ written by the simulator; never read by an adjustment.
+struct Truth {
+  struct CameraTruth {
+    std::string camera_id;
+    double t1_arcsec = 0.0, t2_arcsec = 0.0, t3_arcsec = 0.0;
+    double focal_m = 0.0;
+  };
+  struct PointTruth {
+    std::string point_id;
+    double lat_deg = 0.0, lon_deg = 0.0, h_m = 0.0;
+  };
+  struct ImageTruth {
+    std::string image_id;
+    Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond q_je = Eigen::Quaterniond::Identity();
+  };
+  std::vector<CameraTruth> cameras;
+  std::vector<PointTruth> points;
+  std::vector<ImageTruth> images;
+};
+
+struct ImageSet {
+  std::vector<Camera> cameras;
+  std::vector<Image> images;
+  std::vector<Point> points;
+  std::vector<Observation> observations;
+  EopTable eop;                  // empty: UT1-UTC and polar motion taken as zero
+  std::optional<Truth> truth;
+
+  // Index lookups by id; -1 when absent.
+  int CameraIndex(const std::string& id) const;
+  int ImageIndex(const std::string& id) const;
+  int PointIndex(const std::string& id) const;
+};
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_MODEL_IMAGE_SET_H_

@@ -1,0 +1,87 @@
+// Rotation vectors: exp/log round trip on the edge-case set, Phi(a) b = a x b, the left
+// Jacobian against numerical differences, the boresight convention.
+#include "ba/geometry/rotation.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <vector>
+
+namespace boresight {
+namespace {
+
+constexpr double kArcmin = M_PI / (180.0 * 60.0);
+
+std::vector<double> EdgeAngles() {
+  return {0.0, 1e-9, 1e-6, 10 * kArcmin, M_PI / 180.0, 1e-4, 0.5, M_PI - 1e-6};
+}
+
+std::vector<Eigen::Vector3d> Axes() {
+  return {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
+          Eigen::Vector3d(1, -2, 0.5).normalized(), Eigen::Vector3d(-0.3, 0.1, 0.9).normalized()};
+}
+
+TEST(RotationTest, PhiIsTheCrossProduct) {
+  const Eigen::Vector3d a(0.3, -1.2, 2.5), b(-0.7, 0.4, 1.1);
+  EXPECT_LT((Phi(a) * b - a.cross(b)).norm(), 1e-15);
+  EXPECT_LT((Phi(a) + Phi(a).transpose()).norm(), 1e-300);
+}
+
+TEST(RotationTest, ExpIsOrthonormalAndMatchesAngleAxis) {
+  for (double angle : EdgeAngles()) {
+    for (const Eigen::Vector3d& axis : Axes()) {
+      const Eigen::Matrix3d r = ExpRotation(angle * axis);
+      EXPECT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).norm(), 4e-15);
+      EXPECT_NEAR(r.determinant(), 1.0, 4e-15);
+      const Eigen::Matrix3d reference = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+      EXPECT_LT((r - reference).norm(), 1e-15) << "angle " << angle;
+    }
+  }
+}
+
+TEST(RotationTest, LogInvertsExpOnEdgeCases) {
+  for (double angle : EdgeAngles()) {
+    for (const Eigen::Vector3d& axis : Axes()) {
+      const Eigen::Vector3d phi = angle * axis;
+      const Eigen::Vector3d back = LogRotation(ExpRotation(phi));
+      // Relative precision for small angles (the series branches keep it); near pi the
+      // matrix fixes the angle only to ~1e-16 absolute, so allow 1e-12 there.
+      const double tol = angle < 3.0 ? std::max(4e-16 * angle, 1e-30) : 1e-12;
+      EXPECT_LT((back - phi).norm(), tol) << "angle " << angle;
+    }
+  }
+}
+
+TEST(RotationTest, LeftJacobianMatchesNumericalDifferences) {
+  for (double angle : {0.0, 1e-6, 10 * kArcmin, 1.0, 2.5}) {
+    const Eigen::Vector3d phi = angle * Eigen::Vector3d(1, -2, 0.5).normalized();
+    const Eigen::Matrix3d jl = LeftJacobian(phi);
+    const Eigen::Matrix3d r0 = ExpRotation(phi);
+    for (int k = 0; k < 3; ++k) {
+      const double h = 1e-7;
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();
+      d[k] = h;
+      // Exp(phi + d) Exp(phi)^T = Exp(J_l d) to first order: central difference of log.
+      const Eigen::Vector3d plus = LogRotation(ExpRotation(phi + d) * r0.transpose());
+      const Eigen::Vector3d minus = LogRotation(ExpRotation(phi - d) * r0.transpose());
+      const Eigen::Vector3d numeric = (plus - minus) / (2 * h);
+      EXPECT_LT((numeric - jl.col(k)).norm(), 1e-8) << "angle " << angle << " col " << k;
+    }
+  }
+}
+
+TEST(RotationTest, CorrectedCekIsFirstOrderPaperFormula) {
+  // C_EK = exp(-Phi(theta)) C_EK* ~ (E3 - Phi(theta)) C_EK*: difference is O(theta^2).
+  const Eigen::Matrix3d model = ExpRotation(Eigen::Vector3d(0.1, 0.2, -0.3));
+  const Eigen::Vector3d theta = 10 * kArcmin * Eigen::Vector3d(1, 0.5, -1).normalized();
+  const Eigen::Matrix3d exact = CorrectedCek(theta, model);
+  const Eigen::Matrix3d first = (Eigen::Matrix3d::Identity() - Phi(theta)) * model;
+  EXPECT_LT((exact - first).norm(), theta.squaredNorm());
+  EXPECT_GT((exact - first).norm(), 0.1 * theta.squaredNorm());
+  EXPECT_NEAR(RotationDistance(exact, model), theta.norm(), 1e-15);
+}
+
+}  // namespace
+}  // namespace boresight
