@@ -1,0 +1,25 @@
+// Reader and writer of an image-set directory (DATASET.md): camera.csv, images.csv,
+// points.csv, observations.csv, the optional eop.csv and the optional truth/ folder.
+// The reader is strict: every rejection is one line "path:line: expected ..., found
+// ..." (with the column where one is at fault). The writer prints 17 significant
+// digits so read(write(set)) reproduces every number exactly.
+#ifndef BORESIGHT_IO_IMAGE_SET_IO_H_
+#define BORESIGHT_IO_IMAGE_SET_IO_H_
+
+#include <string>
+
+#include "ba/model/image_set.h"
+
+namespace boresight::io {
+
+// Reads the image set in `dir`, resolving ids to indices. Returns false and sets
+// *error on the first problem found; *set is then unspecified.
+bool ReadImageSet(const std::string& dir, ImageSet* set, std::string* error);
+
+// Writes every file of `set` (eop.csv if the table is non-empty, truth/ if present)
+// into the existing directory `dir`.
+bool WriteImageSet(const ImageSet& set, const std::string& dir, std::string* error);
+
+}  // namespace boresight::io
+
+#endif  // BORESIGHT_IO_IMAGE_SET_IO_H_

@@ -1,0 +1,37 @@
+// Output directories that appear whole or not at all: files are written into a
+// temporary sibling (DIR.tmp-<pid>) that is renamed to DIR by Commit(); destroying an
+// uncommitted OutputDir removes the temporary. A DIR that already exists is refused.
+#ifndef BORESIGHT_IO_OUTPUT_DIR_H_
+#define BORESIGHT_IO_OUTPUT_DIR_H_
+
+#include <string>
+
+namespace boresight::io {
+
+class OutputDir {
+ public:
+  OutputDir() = default;
+  ~OutputDir();
+  OutputDir(const OutputDir&) = delete;
+  OutputDir& operator=(const OutputDir&) = delete;
+
+  // Creates the temporary directory for `final_dir`. Fails (with *error) when
+  // final_dir exists or its parent cannot be written.
+  bool Open(const std::string& final_dir, std::string* error);
+
+  // Where to write now (the temporary directory).
+  const std::string& path() const { return temp_dir_; }
+  const std::string& final_path() const { return final_dir_; }
+
+  // Renames the temporary directory to the final one.
+  bool Commit(std::string* error);
+
+ private:
+  std::string final_dir_;
+  std::string temp_dir_;
+  bool committed_ = false;
+};
+
+}  // namespace boresight::io
+
+#endif  // BORESIGHT_IO_OUTPUT_DIR_H_
