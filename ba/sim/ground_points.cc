@@ -1,0 +1,57 @@
+// Scene layout. Offsets are taken in the tangent plane at the target and dropped onto
+// the ellipsoid (a 1.4 km offset falls 0.15 m below it); distances along the ground thus
+// differ from the nominal ones by ~1e-7 relative, far below every error source.
+#include "ba/sim/ground_points.h"
+
+#include <Eigen/Geometry>
+
+namespace boresight {
+
+Eigen::Vector3d TrackFrame::PointAt(const TrackOffset& offset) const {
+  const Eigen::Vector3d tangent = origin_j + offset.along_m * along_j + offset.cross_m * cross_j;
+  Geodetic g = GeodeticFromEcef(tangent);
+  g.h_m = offset.h_m;
+  return EcefFromGeodetic(g);
+}
+
+TrackFrame MakeTrackFrame(const Geodetic& target, const Eigen::Vector3d& velocity_j) {
+  TrackFrame f;
+  f.target = Geodetic{target.lat_rad, target.lon_rad, 0.0};
+  f.origin_j = EcefFromGeodetic(f.target);
+  const Eigen::Vector3d up = EcefFromEnu(target.lat_rad, target.lon_rad).col(2);
+  f.along_j = (velocity_j - velocity_j.dot(up) * up).normalized();
+  f.cross_j = f.along_j.cross(up);  // forward x up = right
+  return f;
+}
+
+std::vector<ScenePoint> LayOutScene(const ScenarioOptions& o, const TrackFrame& frame) {
+  std::vector<ScenePoint> points;
+  if (o.marker_list.empty()) {
+    for (int i = 0; i < o.n_markers; ++i) {
+      const double along = (i - 0.5 * (o.n_markers - 1)) * o.marker_separation_m;
+      points.push_back({"M" + std::to_string(i + 1), PointRole::kControl,
+                        frame.PointAt({along, 0.0, o.marker_h_m})});
+    }
+  } else {
+    for (size_t i = 0; i < o.marker_list.size(); ++i)
+      points.push_back({"M" + std::to_string(i + 1), PointRole::kControl,
+                        EcefFromGeodetic(o.marker_list[i])});
+  }
+  const int n = o.object_grid_n;
+  const double step = n > 1 ? o.object_grid_side_m / (n - 1) : 0.0;
+  const double half = n > 1 ? 0.5 * o.object_grid_side_m : 0.0;
+  for (int c = 0; c < n; ++c) {
+    for (int r = 0; r < n; ++r) {  // Fortran order: the row index runs fastest
+      const TrackOffset offset{o.object_offset_along_m - half + c * step,
+                               o.object_offset_cross_m - half + r * step, o.object_h_m};
+      points.push_back({"O" + std::to_string(c * n + r + 1), PointRole::kObject,
+                        frame.PointAt(offset)});
+    }
+  }
+  for (size_t i = 0; i < o.check_points.size(); ++i)
+    points.push_back({"C" + std::to_string(i + 1), PointRole::kCheck,
+                      frame.PointAt(o.check_points[i])});
+  return points;
+}
+
+}  // namespace boresight

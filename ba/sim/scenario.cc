@@ -1,0 +1,179 @@
+// Validation and description of ScenarioOptions. Messages name the field and give
+// values in the units a user types (deg, arcsec) since they end up on the command line.
+#include "ba/sim/scenario.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "ba/geometry/utc_time.h"
+
+namespace boresight {
+namespace {
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.10g", v);
+  return buf;
+}
+
+bool Fail(std::string* why, const std::string& field, const std::string& expected,
+          double found) {
+  if (why != nullptr) *why = field + ": expected " + expected + ", found " + Num(found);
+  return false;
+}
+
+}  // namespace
+
+bool StarTrackerPreset(const std::string& name, Eigen::Vector3d* sigma_rad) {
+  if (name == "cmos") {
+    *sigma_rad = Eigen::Vector3d(0.4, 0.4, 4.0) * kArcsecToRad;
+  } else if (name == "bokz") {
+    *sigma_rad = Eigen::Vector3d(2.0, 2.0, 30.0) * kArcsecToRad;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool ScenarioOptions::IsValid(std::string* why) const {
+  UtcTime t;
+  std::string e;
+  if (!ParseIsoUtc(epoch_utc, &t, &e)) {
+    if (why != nullptr) *why = "epoch_utc: " + e;
+    return false;
+  }
+  if (!(altitude_m >= 150e3 && altitude_m <= 5000e3))
+    return Fail(why, "altitude_m", "150 km to 5000 km (low orbit)", altitude_m);
+  if (!(inclination_rad > 0.0 && inclination_rad < kPi))
+    return Fail(why, "inclination_deg", "in (0, 180)", inclination_rad * kRadToDeg);
+  const double reach = std::asin(std::sin(inclination_rad)) - 0.5 * kDegToRad;
+  if (!(std::abs(target.lat_rad) < reach))
+    return Fail(why, "target_lat_deg",
+                "|lat| < " + Num(reach * kRadToDeg) + " (what the inclination reaches)",
+                target.lat_rad * kRadToDeg);
+  if (!(std::abs(target.lon_rad) <= kPi))
+    return Fail(why, "target_lon_deg", "in [-180, 180]", target.lon_rad * kRadToDeg);
+  if (pitches_rad.empty())
+    return Fail(why, "pitches_deg", "at least one pitch", 0);
+  for (double p : pitches_rad)
+    if (!(std::abs(p) <= 55.0 * kDegToRad))
+      return Fail(why, "pitches_deg", "|pitch| <= 55 deg (well above the horizon)",
+                  p * kRadToDeg);
+  if (!(spacing_s >= 0.0 && spacing_s <= 60.0))
+    return Fail(why, "spacing_s", "0 (solve from pitch) or up to 60 s", spacing_s);
+  if (spacing_s > 0.0 && pitches_rad.size() < 2)
+    return Fail(why, "spacing_s", "at least two images when a spacing is given",
+                static_cast<double>(pitches_rad.size()));
+  if (!(pointing_error_m >= 0.0 && pointing_error_m <= 20e3))
+    return Fail(why, "pointing_error_m", "0 to 20000 m", pointing_error_m);
+  if (!(ground_resolution_m > 0.0 && ground_resolution_m <= 1000.0))
+    return Fail(why, "resolution_m", "in (0, 1000] m", ground_resolution_m);
+  if (!(pixel_m > 0.0 && pixel_m <= 1e-3))
+    return Fail(why, "pixel_m", "in (0, 1e-3] m", pixel_m);
+  if (sensor_cols < 0 || sensor_rows < 0 || (sensor_cols == 0) != (sensor_rows == 0))
+    return Fail(why, "sensor_cols/sensor_rows", "both 0 (automatic) or both > 0",
+                sensor_cols == 0 ? sensor_rows : sensor_cols);
+  if (!(sensor_margin_px >= 0.0))
+    return Fail(why, "sensor_margin_px", ">= 0", sensor_margin_px);
+  if (!(model_mount_rad.allFinite() && model_mount_rad.norm() < kPi))
+    return Fail(why, "model_mount_deg", "a finite rotation vector under 180 deg",
+                model_mount_rad.norm() * kRadToDeg);
+  if (!(sigma_boresight_rad >= 0.0 && sigma_boresight_rad <= 5.0 * kDegToRad))
+    return Fail(why, "sigma_boresight_arcmin", "0 to 300 arcmin",
+                sigma_boresight_rad / kArcminToRad);
+  if (!(sigma_focal_rel >= 0.0 && sigma_focal_rel <= 0.1))
+    return Fail(why, "sigma_focal_rel", "0 to 0.1", sigma_focal_rel);
+  if (n_markers < 0 || n_markers > 1000)
+    return Fail(why, "n_markers", "0 to 1000", n_markers);
+  if (!(marker_separation_m > 0.0 && marker_separation_m <= 200e3))
+    return Fail(why, "marker_separation_m", "in (0, 200 km]", marker_separation_m);
+  if (!(std::abs(marker_h_m) <= 10e3)) return Fail(why, "marker_h_m", "|h| <= 10 km", marker_h_m);
+  if (object_grid_n < 0 || object_grid_n > 100)
+    return Fail(why, "object_grid", "0 to 100 objects per side", object_grid_n);
+  if (object_grid_n > 1 && !(object_grid_side_m > 0.0 && object_grid_side_m <= 200e3))
+    return Fail(why, "object_grid_side_m", "in (0, 200 km]", object_grid_side_m);
+  if (!(std::abs(object_h_m) <= 10e3)) return Fail(why, "object_h_m", "|h| <= 10 km", object_h_m);
+  if (!(object_sigma_u_m >= 0.0)) return Fail(why, "object_sigma_u_m", ">= 0", object_sigma_u_m);
+  const int n_markers_total = marker_list.empty() ? n_markers : static_cast<int>(marker_list.size());
+  const int n_objects = object_grid_n * object_grid_n;
+  if (n_markers_total + n_objects + static_cast<int>(check_points.size()) == 0)
+    return Fail(why, "n_markers/object_grid/check_points", "at least one point", 0);
+  if (aim == AimMode::kMarkers && n_markers_total == 0)
+    return Fail(why, "aim", "markers to aim at (aim=markers needs n_markers > 0)", 0);
+  if (aim == AimMode::kObject && (aim_object < 1 || aim_object > n_objects))
+    return Fail(why, "aim", "object:K with K in 1.." + std::to_string(n_objects),
+                aim_object);
+  for (double s : {sigma_st_rad.x(), sigma_st_rad.y(), sigma_st_rad.z()})
+    if (!(s > 0.0 && s <= 1.0 * kDegToRad))
+      return Fail(why, "sigma_st_arcsec", "each in (0, 3600] arcsec", s * kRadToArcsec);
+  if (!(sigma_gps_m > 0.0 && sigma_gps_m <= 1e4))
+    return Fail(why, "sigma_gps_m", "in (0, 10000] m", sigma_gps_m);
+  if (!(sigma_marker_m > 0.0 && sigma_marker_m <= 1e4))
+    return Fail(why, "sigma_marker_m", "in (0, 10000] m", sigma_marker_m);
+  if (!(centroid_sigma_px >= 0.0 && centroid_sigma_px <= 100.0))
+    return Fail(why, "centroid_sigma_px", "0 to 100 px", centroid_sigma_px);
+  if (!(sigma_px_floor > 0.0)) return Fail(why, "sigma_px_floor", "> 0", sigma_px_floor);
+  if (!(outlier_fraction >= 0.0 && outlier_fraction <= 0.5))
+    return Fail(why, "outlier_fraction", "0 to 0.5", outlier_fraction);
+  if (!(outlier_px > 0.0)) return Fail(why, "outlier_px", "> 0", outlier_px);
+  return true;
+}
+
+std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
+  std::vector<std::string> lines;
+  auto add = [&lines](const std::string& s) { lines.push_back(s); };
+  add("orbit: circular, " + Num(o.altitude_m / 1e3) + " km above the target at " +
+      o.epoch_utc + ", inclination " + Num(o.inclination_rad * kRadToDeg) + " deg, " +
+      (o.ascending ? "ascending" : "descending") + " pass over " +
+      Num(o.target.lat_rad * kRadToDeg) + " N " + Num(o.target.lon_rad * kRadToDeg) +
+      " E; EOP " + (o.eop.empty() ? "zero (no table)" : "from a table"));
+  std::ostringstream p;
+  for (size_t i = 0; i < o.pitches_rad.size(); ++i)
+    p << (i ? ", " : "") << Num(o.pitches_rad[i] * kRadToDeg);
+  add("exposures: " + std::to_string(o.pitches_rad.size()) + " at pitch " + p.str() +
+      " deg (positive = forward)" +
+      (o.spacing_s > 0.0 ? ", fixed spacing " + Num(o.spacing_s) + " s" : "") +
+      "; aim " +
+      (o.aim == AimMode::kMarkers ? std::string("markers' midpoint")
+       : o.aim == AimMode::kObject ? "object O" + std::to_string(o.aim_object)
+                                   : std::string("target")) +
+      ", pointing error uniform +-" + Num(o.pointing_error_m) + " m per axis");
+  add("camera: " + Num(o.ground_resolution_m) + " m/px at nadir, pixel " +
+      Num(o.pixel_m * 1e6) + " um, focal " + Num(o.ModelFocalM()) + " m, sensor " +
+      (o.sensor_cols > 0 ? std::to_string(o.sensor_cols) + "x" + std::to_string(o.sensor_rows)
+                         : std::string("sized to hold every point")) +
+      "; theta_true " +
+      (o.boresight_error ? "N(0, " + Num(o.sigma_boresight_rad / kArcminToRad) + "')"
+                         : std::string("zero")) +
+      " per axis; focal error " +
+      (o.focal_error ? Num(o.sigma_focal_rel * 100) + " %" : std::string("off")));
+  add("points: " +
+      (o.marker_list.empty()
+           ? std::to_string(o.n_markers) + " markers " + Num(o.marker_separation_m) +
+                 " m apart on the ground track"
+           : std::to_string(o.marker_list.size()) + " listed markers") +
+      (o.object_grid_n > 0 ? ", " + std::to_string(o.object_grid_n) + "x" +
+                                 std::to_string(o.object_grid_n) + " objects in " +
+                                 Num(o.object_grid_side_m) + " m at h " +
+                                 Num(o.object_h_m) + " m"
+                           : std::string()) +
+      (o.check_points.empty() ? std::string()
+                              : ", " + std::to_string(o.check_points.size()) + " check points"));
+  add("errors: star tracker " +
+      (o.star_tracker_error ? Num(o.sigma_st_rad.x() * kRadToArcsec) + "\", " +
+                                  Num(o.sigma_st_rad.y() * kRadToArcsec) + "\", " +
+                                  Num(o.sigma_st_rad.z() * kRadToArcsec) + "\""
+                            : std::string("off")) +
+      "; GPS " + (o.gps_error ? Num(o.sigma_gps_m) + " m" : std::string("off")) +
+      "; markers " + (o.marker_error ? Num(o.sigma_marker_m) + " m" : std::string("off")) +
+      "; image " + (o.rounding ? "rounded to pixels" : "not rounded") +
+      (o.centroid_sigma_px > 0.0 ? " + centroid noise " + Num(o.centroid_sigma_px) + " px"
+                                 : std::string()) +
+      (o.outlier_fraction > 0.0 ? "; outliers " + Num(o.outlier_fraction * 100) + " % of " +
+                                      Num(o.outlier_px) + " px"
+                                : std::string()));
+  return lines;
+}
+
+}  // namespace boresight

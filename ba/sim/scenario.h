@@ -1,0 +1,129 @@
+// The simulated campaign: every assumption of the paper's scenario (MODEL.md sections 4
+// and 5) as a field whose default is the paper's value or, where the paper is silent,
+// our stated choice. SI units inside (rad, m, s, px); each field names its unit.
+// Pitch convention: see ba/sim/pointing.h (positive = looking forward).
+#ifndef BORESIGHT_BA_SIM_SCENARIO_H_
+#define BORESIGHT_BA_SIM_SCENARIO_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ba/geometry/earth_orientation.h"
+#include "ba/geometry/wgs84.h"
+#include "ba/model/image_set.h"
+#include "ba/model/units.h"
+
+namespace boresight {
+
+// Where each exposure is aimed (before the pointing error).
+enum class AimMode {
+  kMarkers,  // the midpoint (centroid) of the markers: calibration shots
+  kObject,   // one object of the grid (ScenarioOptions::aim_object): geo-referencing
+  kTarget,   // the target point itself (the sub-satellite point at the epoch)
+};
+
+// Star-tracker sigmas about E axes 1, 2, 3 (rad) of a named class: "cmos" (0.4", 0.4",
+// 4") or "bokz" (BOKZ-M: 2", 2", 30"). False for any other name.
+bool StarTrackerPreset(const std::string& name, Eigen::Vector3d* sigma_rad);
+
+// A point given by its offset from the target in the ground-track frame: along track
+// (forward), across track (to the right of the flight direction), height above the
+// ellipsoid. Metres.
+struct TrackOffset {
+  double along_m = 0.0;
+  double cross_m = 0.0;
+  double h_m = 0.0;
+};
+
+struct ScenarioOptions {
+  // --- Orbit and time -----------------------------------------------------------------
+  // Epoch t0 (ISO 8601 UTC): the spacecraft is straight above the target at t0.
+  std::string epoch_utc = "2026-06-21T10:00:00Z";
+  double altitude_m = 670e3;                     // geodetic height above the target at t0
+  double inclination_rad = 97.9 * kDegToRad;     // sun-synchronous for 670 km
+  Geodetic target{50.0 * kDegToRad, 30.0 * kDegToRad, 0.0};  // target area (h ignored)
+  bool ascending = false;  // pass direction over the target; false = descending (south)
+  EopTable eop;            // empty: UT1-UTC and polar motion zero (copied into the set)
+
+  // --- Exposures ----------------------------------------------------------------------
+  // Requested pitch of each image toward the aim point (rad), in exposure order.
+  std::vector<double> pitches_rad = {2.5 * kDegToRad, -2.5 * kDegToRad};
+  // 0: each exposure time is solved from its pitch. > 0: times are spaced by this many
+  // seconds, centred on the time of the mean of the first and last pitch; the pitches
+  // are then what that spacing gives (reported), not the requested ones.
+  double spacing_s = 0.0;
+  AimMode aim = AimMode::kMarkers;
+  int aim_object = 7;              // 1-based object number for AimMode::kObject
+  // Uniform pointing error on the ground, +-pointing_error_m per east/north axis of the
+  // aim point (m; 0 = exact aiming). It stands for all aiming errors of the platform.
+  double pointing_error_m = 1200.0;
+  AttitudeFrame attitude_frame = AttitudeFrame::kInertial;  // C_IE (GCRS) or C_JE
+
+  // --- Camera -------------------------------------------------------------------------
+  double ground_resolution_m = 3.0;  // one pixel on the ground at nadir from altitude_m
+  double pixel_m = 7e-6;             // pixel pitch; focal = pixel * altitude / resolution
+  // Sensor size (px); 0 = computed so every point is on the sensor at every exposure,
+  // with the pointing error, 5 sigma of focal error and sensor_margin_px to spare.
+  int sensor_cols = 0;
+  int sensor_rows = 0;
+  double sensor_margin_px = 16.0;
+  Eigen::Vector3d model_mount_rad = Eigen::Vector3d::Zero();  // C_EK* = Exp(this)
+  bool boresight_error = true;                  // draw theta_true (else zero)
+  double sigma_boresight_rad = 10.0 * kArcminToRad;  // per axis, initial theta_E
+  bool focal_error = true;                      // true focal = model (1 + N(0, sigma))
+  double sigma_focal_rel = 0.0025;              // relative; camera.csv writes 0 when off
+
+  // --- Points -------------------------------------------------------------------------
+  // Markers (role control), ids M1..: n_markers on the ground track, centred on the
+  // target, marker_separation_m apart, at marker_h_m; or marker_list when non-empty.
+  int n_markers = 2;
+  double marker_separation_m = 2800.0;
+  double marker_h_m = 0.0;
+  std::vector<Geodetic> marker_list;
+  // Objects (role object), ids O1..: an object_grid_n x object_grid_n grid whose corners
+  // are the corners of a square of side object_grid_side_m centred object_offset_* from
+  // the target. Grid columns step along track (forward), rows across track (to the
+  // right), numbered column by column (Fortran order): O7 of 4x4 = column 2, row 3.
+  int object_grid_n = 0;
+  double object_grid_side_m = 2000.0;
+  double object_h_m = 0.0;                  // true height above the ellipsoid
+  double object_offset_along_m = 0.0;
+  double object_offset_cross_m = 0.0;
+  double object_sigma_u_m = 0.0;            // > 0: write it as a height prior
+  // Check points (role check), ids C1..: known coordinates with catalogue errors like
+  // the markers, not used by the adjustment.
+  std::vector<TrackOffset> check_points;
+
+  // --- Error sources (each: a switch and its sigma; sigmas are written even when the
+  // --- source is off, so the adjustment weights do not change between error budgets)
+  bool star_tracker_error = true;
+  Eigen::Vector3d sigma_st_rad{0.4 * kArcsecToRad, 0.4 * kArcsecToRad,
+                               4.0 * kArcsecToRad};  // about E axes 1, 2, 3
+  bool gps_error = true;
+  double sigma_gps_m = 2.0;                 // per ITRS axis, > 0
+  bool marker_error = true;
+  double sigma_marker_m = 1.0;              // per ENU axis, markers and check points, > 0
+  bool rounding = true;                     // round image coordinates to pixel centres
+  double centroid_sigma_px = 0.0;           // Gaussian centroid noise before rounding
+  // sigma_px written: sqrt(rounding/12 + centroid^2), or this floor when both are off
+  // (the format requires sigma_px > 0).
+  double sigma_px_floor = 1e-3;
+  double outlier_fraction = 0.0;            // share of observations made gross outliers
+  double outlier_px = 20.0;                 // their displacement (random direction), px
+
+  // True if the options describe a scenario the simulator can build; otherwise false
+  // with *why naming the field, what was expected and what was found.
+  bool IsValid(std::string* why) const;
+
+  // Model focal length (m) implied by the resolution.
+  double ModelFocalM() const { return pixel_m * altitude_m / ground_resolution_m; }
+};
+
+// The assumptions in human terms, one line each, for logs and reports.
+std::vector<std::string> DescribeScenario(const ScenarioOptions& options);
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_SIM_SCENARIO_H_

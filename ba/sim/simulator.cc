@@ -1,0 +1,388 @@
+// The simulation pipeline: orbit -> scene -> exposure times (pitch solve, rounded to the
+// microsecond the files keep) -> camera (sensor sized from the geometry) -> random draws
+// in a fixed order per stream -> measurements. Every draw is made whether or not its
+// source is switched on, so switching a source off never shifts another's numbers.
+#include "ba/sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "ba/geometry/rotation.h"
+#include "ba/model/camera_model.h"
+#include "ba/sim/pointing.h"
+#include "ba/sim/random.h"
+
+namespace boresight {
+namespace {
+
+// Window of the pitch solve around t0: 300 s of flight covers |pitch| up to ~60 deg
+// from 670 km while staying on this side of the horizon.
+constexpr double kPitchWindowS = 300.0;
+
+Eigen::Quaterniond CanonicalQuaternion(const Eigen::Matrix3d& m) {
+  Eigen::Quaterniond q(m);
+  q.normalize();
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  return q;
+}
+
+// Geodetic in the files' degrees, and the ECEF position a reader rebuilds from them, so
+// that the in-memory truth equals the truth read back.
+struct FilePosition {
+  double lat_deg, lon_deg, h_m;
+  Eigen::Vector3d ecef;
+};
+FilePosition ToFilePosition(const Eigen::Vector3d& ecef) {
+  const Geodetic g = GeodeticFromEcef(ecef);
+  FilePosition f{g.lat_rad * kRadToDeg, g.lon_rad * kRadToDeg, g.h_m, {}};
+  f.ecef = EcefFromGeodetic({f.lat_deg * kDegToRad, f.lon_deg * kDegToRad, f.h_m});
+  return f;
+}
+
+// Sigmas written in arcsec: round away the last-bit noise of the rad -> arcsec trip so
+// the file says 0.4, not 0.40000000000000002.
+double CleanArcsec(double rad) { return std::round(rad * kRadToArcsec * 1e9) / 1e9; }
+
+class Simulation {
+ public:
+  Simulation(const ScenarioOptions& o, uint64_t seed, int run, ImageSet* out,
+             SimulationReport* report)
+      : o_(o), seed_(seed), run_(static_cast<uint64_t>(run)), out_(out), r_(report) {}
+
+  bool Run(std::string* error) {
+    return Setup(error) && PlanExposures(error) && MakeCamera(error) && MakeImages(error) &&
+           MakePoints() && MakeObservations();
+  }
+
+ private:
+  bool EopAt(const UtcTime& t, EarthOrientation* eop, std::string* error) const {
+    return o_.eop.At(t, eop, error);
+  }
+
+  bool Setup(std::string* error) {
+    if (!o_.IsValid(error)) return false;
+    ParseIsoUtc(o_.epoch_utc, &t0_, error);
+    EarthOrientation eop0;
+    if (!EopAt(t0_, &eop0, error)) return false;
+    if (!PlaceOrbitOverTarget(t0_, eop0, o_.target, o_.altitude_m, o_.inclination_rad,
+                              o_.ascending, &r_->orbit, error))
+      return false;
+    r_->track = MakeTrackFrame(o_.target, StateAt(r_->orbit, t0_, eop0).v_j);
+    scene_ = LayOutScene(o_, r_->track);
+    // Truth positions as the files will give them back.
+    for (ScenePoint& p : scene_) p.position_j = ToFilePosition(p.position_j).ecef;
+    return ChooseAimPoint(error);
+  }
+
+  bool ChooseAimPoint(std::string* error) {
+    if (o_.aim == AimMode::kTarget) {
+      r_->aim_point_j = r_->track.origin_j;
+    } else if (o_.aim == AimMode::kObject) {
+      const std::string id = "O" + std::to_string(o_.aim_object);
+      auto it = std::find_if(scene_.begin(), scene_.end(),
+                             [&id](const ScenePoint& p) { return p.id == id; });
+      if (it == scene_.end()) {
+        *error = "aim: expected an existing object, found " + id;
+        return false;
+      }
+      r_->aim_point_j = it->position_j;
+    } else {
+      // The markers' centroid lifted back to their mean height (a chord midpoint of
+      // markers 2.8 km apart lies 0.15 m below the ground).
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      double h = 0.0;
+      int n = 0;
+      for (const ScenePoint& p : scene_) {
+        if (p.role != PointRole::kControl) continue;
+        sum += p.position_j;
+        h += GeodeticFromEcef(p.position_j).h_m;
+        ++n;
+      }
+      Geodetic g = GeodeticFromEcef(sum / n);
+      g.h_m = h / n;
+      r_->aim_point_j = EcefFromGeodetic(g);
+    }
+    return true;
+  }
+
+  // State at t0 + dt for the pitch solve; an EOP miss is remembered and reported after.
+  EarthFixedState StateAtOffset(double dt, bool* eop_ok) const {
+    const UtcTime t = AddSeconds(t0_, dt);
+    EarthOrientation eop;
+    std::string ignored;
+    if (!EopAt(t, &eop, &ignored)) *eop_ok = false;
+    return StateAt(r_->orbit, t, eop);
+  }
+
+  bool PlanExposures(std::string* error) {
+    bool eop_ok = true;
+    auto state_at = [this, &eop_ok](double dt) { return StateAtOffset(dt, &eop_ok); };
+    const int n = static_cast<int>(o_.pitches_rad.size());
+    for (double pitch : o_.pitches_rad) {
+      double dt;
+      if (!SolveTimeForPitch(state_at, r_->aim_point_j, pitch, kPitchWindowS, &dt, error))
+        return false;
+      r_->pitch_solved_offset_s.push_back(dt);
+    }
+    std::vector<double> offsets = r_->pitch_solved_offset_s;
+    if (o_.spacing_s > 0.0) {
+      double centre;
+      const double mid = 0.5 * (o_.pitches_rad.front() + o_.pitches_rad.back());
+      if (!SolveTimeForPitch(state_at, r_->aim_point_j, mid, kPitchWindowS, &centre, error))
+        return false;
+      // The sign follows the requested order: forward-to-backward pitches run forward
+      // in time.
+      const double dir = o_.pitches_rad.front() >= o_.pitches_rad.back() ? 1.0 : -1.0;
+      for (int k = 0; k < n; ++k) offsets[k] = centre + dir * (k - 0.5 * (n - 1)) * o_.spacing_s;
+    }
+    if (!eop_ok) {
+      *error = "eop: expected a table covering the pass (epoch +-" +
+               std::to_string(static_cast<int>(kPitchWindowS)) + " s), found " +
+               o_.eop.rows().front().date + " to " + o_.eop.rows().back().date;
+      return false;
+    }
+    for (int k = 0; k < n; ++k) {
+      // Round to the microsecond the file keeps and compute everything from the time a
+      // reader parses, so the written set is exactly self-consistent.
+      Image image;
+      char id[16];
+      std::snprintf(id, sizeof(id), n < 100 ? "I%02d" : "I%04d", k + 1);
+      image.id = id;
+      image.t_utc = FormatIsoUtc(AddSeconds(t0_, offsets[k]), 6);
+      if (!ParseIsoUtc(image.t_utc, &image.time, error)) return false;
+      EarthOrientation eop;
+      if (!EopAt(image.time, &eop, error)) return false;
+      states_.push_back(StateAt(r_->orbit, image.time, eop));
+      r_->time_offset_s.push_back(SecondsBetween(t0_, image.time));
+      r_->pitch_rad.push_back(PitchTo(states_.back(), r_->aim_point_j));
+      out_->images.push_back(image);
+    }
+    return true;
+  }
+
+  // Half extent (px) of the scene around the aim point over all exposures, for the
+  // model camera aimed exactly.
+  Eigen::Vector2d SceneHalfExtentPx(const Camera& camera) const {
+    Eigen::Vector2d half = Eigen::Vector2d::Zero();
+    for (const EarthFixedState& s : states_) {
+      const Eigen::Matrix3d c_jk = CameraAimedAt(s, r_->aim_point_j);
+      for (const ScenePoint& p : scene_) {
+        Eigen::Vector2d px;
+        if (!ProjectToPixel(camera, camera.focal_m, c_jk.transpose() * (p.position_j - s.r_j),
+                            &px))
+          continue;
+        half = half.cwiseMax((px - Eigen::Vector2d(camera.cx_px, camera.cy_px)).cwiseAbs());
+      }
+    }
+    return half;
+  }
+
+  bool MakeCamera(std::string*) {
+    Camera camera;
+    camera.id = "CAM1";
+    camera.focal_m = o_.ModelFocalM();
+    camera.pixel_m = o_.pixel_m;
+    camera.q_ek = CanonicalQuaternion(ExpRotation(o_.model_mount_rad));
+    camera.sigma_focal_rel = o_.focal_error ? o_.sigma_focal_rel : 0.0;
+    if (o_.sensor_cols > 0) {
+      camera.cols = o_.sensor_cols;
+      camera.rows = o_.sensor_rows;
+    } else {
+      r_->sensor_auto = true;
+      // The pointing error moves the scene by at most sqrt(2) E on the ground, which is
+      // at most that many nadir pixels (oblique pixels are larger on the ground); a
+      // focal error of 5 sigma scales the extent.
+      const Eigen::Vector2d half = SceneHalfExtentPx(camera);
+      const double shift = std::sqrt(2.0) * o_.pointing_error_m / o_.ground_resolution_m;
+      const double scale = 1.0 + (o_.focal_error ? 5.0 * o_.sigma_focal_rel : 0.0);
+      camera.cols = 2 * static_cast<int>(std::ceil(half.x() * scale + shift + o_.sensor_margin_px)) + 1;
+      camera.rows = 2 * static_cast<int>(std::ceil(half.y() * scale + shift + o_.sensor_margin_px)) + 1;
+    }
+    // Principal point at the sensor centre (pixel centres are integers).
+    camera.cx_px = 0.5 * (camera.cols - 1);
+    camera.cy_px = 0.5 * (camera.rows - 1);
+
+    RandomStream rng(seed_, run_, StreamPurpose::kCamera);
+    Eigen::Vector3d theta;
+    for (int i = 0; i < 3; ++i) theta[i] = rng.Gaussian() * o_.sigma_boresight_rad;
+    const double focal_draw = rng.Gaussian() * o_.sigma_focal_rel;
+    if (!o_.boresight_error) theta.setZero();
+    Truth::CameraTruth ct;
+    ct.camera_id = camera.id;
+    ct.t1_arcsec = theta.x() * kRadToArcsec;
+    ct.t2_arcsec = theta.y() * kRadToArcsec;
+    ct.t3_arcsec = theta.z() * kRadToArcsec;
+    ct.focal_m = camera.focal_m * (1.0 + (o_.focal_error ? focal_draw : 0.0));
+    SimTruth& t = r_->truth;
+    t.theta_rad = Eigen::Vector3d(ct.t1_arcsec, ct.t2_arcsec, ct.t3_arcsec) * kArcsecToRad;
+    t.focal_m = ct.focal_m;
+    t.c_ek = CorrectedCek(t.theta_rad, camera.CekModel());
+    out_->cameras.push_back(camera);
+    truth_.cameras.push_back(ct);
+    return true;
+  }
+
+  bool MakeImages(std::string*) {
+    RandomStream rng(seed_, run_, StreamPurpose::kImages);
+    const Geodetic aim = GeodeticFromEcef(r_->aim_point_j);
+    const Eigen::Matrix3d enu = EcefFromEnu(aim.lat_rad, aim.lon_rad);
+    SimTruth& t = r_->truth;
+    for (size_t k = 0; k < out_->images.size(); ++k) {
+      Image& image = out_->images[k];
+      const EarthFixedState& s = states_[k];
+      const double ue = rng.Uniform(-1.0, 1.0), un = rng.Uniform(-1.0, 1.0);
+      Eigen::Vector3d delta, gps;
+      for (int i = 0; i < 3; ++i) delta[i] = rng.Gaussian() * o_.sigma_st_rad[i];
+      for (int i = 0; i < 3; ++i) gps[i] = rng.Gaussian() * o_.sigma_gps_m;
+      if (!o_.star_tracker_error) delta.setZero();
+      if (!o_.gps_error) gps.setZero();
+      const Eigen::Vector2d pointing = o_.pointing_error_m * Eigen::Vector2d(ue, un);
+
+      const Eigen::Vector3d aim_j =
+          r_->aim_point_j + pointing.x() * enu.col(0) + pointing.y() * enu.col(1);
+      const Eigen::Matrix3d c_jk = CameraAimedAt(s, aim_j);
+      // The truth is what the written quaternion gives back.
+      const Eigen::Quaterniond q_je = CanonicalQuaternion(c_jk * t.c_ek.transpose());
+      const Eigen::Matrix3d c_je = q_je.toRotationMatrix();
+      const Eigen::Matrix3d measured_error = ExpRotation(-delta);
+      image.camera_id = out_->cameras[0].id;
+      image.camera = 0;
+      image.position_m = s.r_j + gps;
+      image.sigma_pos_m = o_.sigma_gps_m;
+      image.attitude_frame = o_.attitude_frame;
+      image.q_attitude = CanonicalQuaternion(
+          o_.attitude_frame == AttitudeFrame::kInertial
+              ? Eigen::Matrix3d(s.c_ji.transpose() * c_je * measured_error)
+              : Eigen::Matrix3d(c_je * measured_error));
+      image.sigma_st_arcsec = Eigen::Vector3d(CleanArcsec(o_.sigma_st_rad.x()),
+                                              CleanArcsec(o_.sigma_st_rad.y()),
+                                              CleanArcsec(o_.sigma_st_rad.z()));
+      truth_.images.push_back({image.id, s.r_j, q_je});
+      t.image_position_j.push_back(s.r_j);
+      t.image_c_je.push_back(c_je);
+      t.image_c_ji.push_back(s.c_ji);
+      t.star_tracker_error_rad.push_back(delta);
+      t.gps_error_m.push_back(gps);
+      t.pointing_error_en_m.push_back(pointing);
+    }
+    return true;
+  }
+
+  bool MakePoints() {
+    RandomStream rng(seed_, run_, StreamPurpose::kPoints);
+    SimTruth& t = r_->truth;
+    for (const ScenePoint& sp : scene_) {
+      Eigen::Vector3d err;
+      for (int i = 0; i < 3; ++i) err[i] = rng.Gaussian() * o_.sigma_marker_m;
+      const bool known = sp.role != PointRole::kObject;
+      if (!known || !o_.marker_error) err.setZero();
+      const FilePosition truth = ToFilePosition(sp.position_j);
+      Point p;
+      p.id = sp.id;
+      p.role = sp.role;
+      if (known) {
+        const Eigen::Matrix3d enu = EcefFromEnu(truth.lat_deg * kDegToRad, truth.lon_deg * kDegToRad);
+        const FilePosition cat = ToFilePosition(sp.position_j + enu * err);
+        p.has_position = true;
+        p.lat_deg = cat.lat_deg;
+        p.lon_deg = cat.lon_deg;
+        p.h_m = cat.h_m;
+        p.sigma_e_m = p.sigma_n_m = p.sigma_u_m = o_.sigma_marker_m;
+      } else if (o_.object_sigma_u_m > 0.0) {
+        p.sigma_u_m = o_.object_sigma_u_m;
+      }
+      out_->points.push_back(p);
+      truth_.points.push_back({sp.id, truth.lat_deg, truth.lon_deg, truth.h_m});
+      t.point_position_j.push_back(sp.position_j);
+      t.catalogue_error_enu_m.push_back(err);
+    }
+    return true;
+  }
+
+  bool MakeObservations() {
+    RandomStream rng(seed_, run_, StreamPurpose::kObservations);
+    const Camera& camera = out_->cameras[0];
+    const SimTruth& t = r_->truth;
+    const double c = o_.centroid_sigma_px;
+    const double sigma_px = o_.rounding ? std::sqrt(1.0 / 12.0 + c * c)
+                            : c > 0.0   ? c
+                                        : o_.sigma_px_floor;
+    for (size_t k = 0; k < out_->images.size(); ++k) {
+      const Eigen::Matrix3d c_jk = t.image_c_je[k] * t.c_ek;
+      for (size_t j = 0; j < scene_.size(); ++j) {
+        // Four draws per (image, point) pair, used or not.
+        const double n1 = rng.Gaussian(), n2 = rng.Gaussian();
+        const double u_outlier = rng.Uniform(), u_angle = rng.Uniform();
+        ++r_->n_pairs;
+        Eigen::Vector2d px;
+        if (!ProjectToPixel(camera, t.focal_m,
+                            c_jk.transpose() * (t.point_position_j[j] - t.image_position_j[k]),
+                            &px)) {
+          ++r_->n_behind;
+          continue;
+        }
+        if (!OnSensor(camera, px)) {
+          ++r_->n_off_sensor;
+          continue;
+        }
+        px += c * Eigen::Vector2d(n1, n2);
+        if (o_.rounding) px = px.array().round();
+        const bool outlier = u_outlier < o_.outlier_fraction;
+        if (outlier) {
+          const double a = 2.0 * kPi * u_angle;
+          px += o_.outlier_px * Eigen::Vector2d(std::cos(a), std::sin(a));
+        }
+        if (!OnSensor(camera, px)) {
+          ++r_->n_off_sensor;
+          continue;
+        }
+        if (outlier) {
+          ++r_->n_outliers;
+          r_->truth.outlier_observations.push_back(static_cast<int>(out_->observations.size()));
+        }
+        Observation obs;
+        obs.image_id = out_->images[k].id;
+        obs.point_id = scene_[j].id;
+        obs.image = static_cast<int>(k);
+        obs.point = static_cast<int>(j);
+        obs.col_px = px.x();
+        obs.row_px = px.y();
+        obs.sigma_px = sigma_px;
+        out_->observations.push_back(obs);
+        ++r_->n_observed;
+      }
+    }
+    out_->eop = o_.eop;
+    out_->truth = truth_;
+    return true;
+  }
+
+  const ScenarioOptions& o_;
+  const uint64_t seed_;
+  const uint64_t run_;
+  ImageSet* out_;
+  SimulationReport* r_;
+  UtcTime t0_;
+  std::vector<ScenePoint> scene_;
+  std::vector<EarthFixedState> states_;  // per image, at the rounded time
+  Truth truth_;
+};
+
+}  // namespace
+
+bool Simulate(const ScenarioOptions& options, uint64_t seed, int run, ImageSet* out,
+              std::string* error, SimulationReport* report) {
+  SimulationReport local;
+  SimulationReport* r = report != nullptr ? report : &local;
+  *r = SimulationReport{};
+  *out = ImageSet{};
+  if (run < 0) {
+    *error = "run: expected a run number >= 0, found " + std::to_string(run);
+    return false;
+  }
+  Simulation simulation(options, seed, run, out, r);
+  return simulation.Run(error);
+}
+
+}  // namespace boresight
