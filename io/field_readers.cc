@@ -1,0 +1,51 @@
+#include "io/field_readers.h"
+
+#include <cmath>
+#include <limits>
+
+#include "io/number_format.h"
+
+namespace boresight::io {
+
+bool ReadUnitQuaternion(const CsvRow& row, const std::array<std::string, 4>& columns,
+                        Eigen::Quaterniond* q, std::string* error) {
+  double c[4];
+  for (int i = 0; i < 4; ++i)
+    if (!row.Number(columns[i], NumberRule::kAny, &c[i], error)) return false;
+  const double norm = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3]);
+  if (!(std::abs(norm - 1.0) <= kQuaternionNormTolerance)) {
+    *error = row.RowError("a unit quaternion " + columns[0] + ", " + columns[1] + ", " +
+                              columns[2] + ", " + columns[3] + " (|norm - 1| <= 1e-6)",
+                          "norm " + FormatNumber(norm));
+    return false;
+  }
+  // Dividing by a norm that is 1 to rounding would change the last bit of a value that
+  // was written from a unit quaternion: leave those alone.
+  const double scale =
+      std::abs(norm - 1.0) <= 4 * std::numeric_limits<double>::epsilon() ? 1.0 : norm;
+  *q = Eigen::Quaterniond(c[0] / scale, c[1] / scale, c[2] / scale, c[3] / scale);
+  return true;
+}
+
+bool ReadLatitudeDeg(const CsvRow& row, const std::string& column, double* lat_deg,
+                     std::string* error) {
+  if (!row.Number(column, NumberRule::kAny, lat_deg, error)) return false;
+  if (*lat_deg < -90.0 || *lat_deg > 90.0) {
+    *error = row.ColumnError(column, "a latitude in [-90, 90] deg", Quote(row.Text(column)));
+    return false;
+  }
+  return true;
+}
+
+bool ReadLongitudeDeg(const CsvRow& row, const std::string& column, double* lon_deg,
+                      std::string* error) {
+  if (!row.Number(column, NumberRule::kAny, lon_deg, error)) return false;
+  if (*lon_deg < -180.0 || *lon_deg > 180.0) {
+    *error =
+        row.ColumnError(column, "a longitude in [-180, 180] deg", Quote(row.Text(column)));
+    return false;
+  }
+  return true;
+}
+
+}  // namespace boresight::io

@@ -1,0 +1,319 @@
+// ReadImageSet: the files of DATASET.md in dependency order (camera, eop, images,
+// points, observations, truth), each checked row by row so that the first problem is
+// reported as one line "path:line: [column c: ]expected ..., found ...". The CSV layer
+// (and why it is our own rather than libfccp's) is io/csv_table.cc.
+#include <array>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include "ba/geometry/utc_time.h"
+#include "io/csv_table.h"
+#include "io/eop_io.h"
+#include "io/field_readers.h"
+#include "io/image_set_io.h"
+#include "io/truth_io.h"
+
+namespace boresight::io {
+namespace {
+
+// id -> (index, line where it was defined), for duplicate and reference checks.
+using IdIndex = std::unordered_map<std::string, std::pair<int, int>>;
+
+bool AddUniqueId(const CsvRow& row, const std::string& column, const std::string& id,
+                 int index, IdIndex* ids, std::string* error) {
+  const auto [it, inserted] = ids->emplace(id, std::make_pair(index, row.line()));
+  if (!inserted) {
+    *error = row.ColumnError(column, "a unique id", Quote(id) + " again (first on line " +
+                                                        std::to_string(it->second.second) +
+                                                        ")");
+    return false;
+  }
+  return true;
+}
+
+bool Resolve(const CsvRow& row, const std::string& column, const std::string& id,
+             const IdIndex& ids, const std::string& what, int* index, std::string* error) {
+  const auto it = ids.find(id);
+  if (it == ids.end()) {
+    *error = row.ColumnError(column, "a " + what, Quote(id));
+    return false;
+  }
+  *index = it->second.first;
+  return true;
+}
+
+bool ReadCameras(const std::string& path, ImageSet* set, IdIndex* ids,
+                 std::string* error) {
+  const CsvSchema schema{"camera.csv",
+                         {"camera_id", "focal_m", "pixel_m", "cols", "rows", "cx_px",
+                          "cy_px", "qw_ek", "qx_ek", "qy_ek", "qz_ek", "sigma_focal_rel"},
+                         {}};
+  CsvTable csv;
+  if (!csv.Read(path, schema, error)) return false;
+  for (const CsvRow& row : csv.rows()) {
+    Camera c;
+    if (!row.Id("camera_id", &c.id, error) ||
+        !AddUniqueId(row, "camera_id", c.id, static_cast<int>(set->cameras.size()), ids,
+                     error) ||
+        !row.Number("focal_m", NumberRule::kPositive, &c.focal_m, error) ||
+        !row.Number("pixel_m", NumberRule::kPositive, &c.pixel_m, error) ||
+        !row.PositiveInt("cols", &c.cols, error) || !row.PositiveInt("rows", &c.rows, error) ||
+        !row.Number("cx_px", NumberRule::kAny, &c.cx_px, error) ||
+        !row.Number("cy_px", NumberRule::kAny, &c.cy_px, error) ||
+        !ReadUnitQuaternion(row, {"qw_ek", "qx_ek", "qy_ek", "qz_ek"}, &c.q_ek, error) ||
+        !row.Number("sigma_focal_rel", NumberRule::kNonNegative, &c.sigma_focal_rel, error))
+      return false;
+    set->cameras.push_back(std::move(c));
+  }
+  if (set->cameras.empty()) {
+    *error = path + ": expected at least one camera row, found only the header";
+    return false;
+  }
+  return true;
+}
+
+bool ReadImages(const std::string& path, const IdIndex& camera_ids, ImageSet* set,
+                IdIndex* ids, std::string* error) {
+  const std::array<std::string, 4> ie = {"qw_ie", "qx_ie", "qy_ie", "qz_ie"};
+  const std::array<std::string, 4> je = {"qw_je", "qx_je", "qy_je", "qz_je"};
+  CsvSchema schema{"images.csv",
+                   {"image_id", "camera_id", "t_utc", "x_m", "y_m", "z_m", "sigma_pos_m",
+                    "sigma_st1_arcsec", "sigma_st2_arcsec", "sigma_st3_arcsec"},
+                   {}};
+  schema.optional.insert(schema.optional.end(), ie.begin(), ie.end());
+  schema.optional.insert(schema.optional.end(), je.begin(), je.end());
+  CsvTable csv;
+  if (!csv.Read(path, schema, error)) return false;
+
+  bool any_ie = false, any_je = false;
+  for (int i = 0; i < 4; ++i) {
+    any_ie = any_ie || csv.Has(ie[i]);
+    any_je = any_je || csv.Has(je[i]);
+  }
+  if (any_ie == any_je) {
+    *error = csv.HeaderError(
+        "either the inertial attitude columns qw_ie, qx_ie, qy_ie, qz_ie or the "
+        "Earth-fixed qw_je, qx_je, qy_je, qz_je",
+        any_ie ? "columns of both" : "neither");
+    return false;
+  }
+  const auto& q_columns = any_ie ? ie : je;
+  for (const std::string& c : q_columns) {
+    if (!csv.Has(c)) {
+      *error = csv.HeaderError("column " + c + " (with the other " +
+                                   (any_ie ? "_ie" : "_je") + " columns)",
+                               "no such column");
+      return false;
+    }
+  }
+  const AttitudeFrame frame = any_ie ? AttitudeFrame::kInertial : AttitudeFrame::kEarthFixed;
+
+  for (const CsvRow& row : csv.rows()) {
+    Image im;
+    im.attitude_frame = frame;
+    std::string why;
+    if (!row.Id("image_id", &im.id, error) ||
+        !AddUniqueId(row, "image_id", im.id, static_cast<int>(set->images.size()), ids,
+                     error) ||
+        !row.Id("camera_id", &im.camera_id, error) ||
+        !Resolve(row, "camera_id", im.camera_id, camera_ids, "camera of camera.csv",
+                 &im.camera, error))
+      return false;
+    im.t_utc = std::string(row.Text("t_utc"));
+    if (!ParseIsoUtc(im.t_utc, &im.time, &why)) {
+      *error = row.ColumnMessage("t_utc", why);  // why: "expected ..., found ..."
+      return false;
+    }
+    // An inertial attitude needs C_JI(t): with a table, t must lie inside it (no
+    // extrapolation, see EopTable::At), so the problem surfaces here, with its line.
+    if (frame == AttitudeFrame::kInertial && !set->eop.empty()) {
+      const double mjd = ModifiedJulianDate(im.time);
+      const auto& eop = set->eop.rows();
+      if (mjd < eop.front().mjd || mjd > eop.back().mjd) {
+        *error = row.ColumnError("t_utc",
+                                 "a time within eop.csv (" + eop.front().date + " to " +
+                                     eop.back().date + ")",
+                                 Quote(im.t_utc));
+        return false;
+      }
+    }
+    if (!row.Number("x_m", NumberRule::kAny, &im.position_m.x(), error) ||
+        !row.Number("y_m", NumberRule::kAny, &im.position_m.y(), error) ||
+        !row.Number("z_m", NumberRule::kAny, &im.position_m.z(), error) ||
+        !row.Number("sigma_pos_m", NumberRule::kPositive, &im.sigma_pos_m, error) ||
+        !ReadUnitQuaternion(row, q_columns, &im.q_attitude, error) ||
+        !row.Number("sigma_st1_arcsec", NumberRule::kPositive, &im.sigma_st_arcsec[0],
+                    error) ||
+        !row.Number("sigma_st2_arcsec", NumberRule::kPositive, &im.sigma_st_arcsec[1],
+                    error) ||
+        !row.Number("sigma_st3_arcsec", NumberRule::kPositive, &im.sigma_st_arcsec[2],
+                    error))
+      return false;
+    set->images.push_back(std::move(im));
+  }
+  if (set->images.empty()) {
+    *error = path + ": expected at least one image row, found only the header";
+    return false;
+  }
+  return true;
+}
+
+bool ReadRole(const CsvRow& row, PointRole* role, std::string* error) {
+  const std::string_view text = row.Text("role");
+  for (PointRole r : {PointRole::kControl, PointRole::kCheck, PointRole::kObject}) {
+    if (text == PointRoleName(r)) {
+      *role = r;
+      return true;
+    }
+  }
+  *error = row.ColumnError("role", "control, check or object",
+                           text.empty() ? "an empty field" : Quote(text));
+  return false;
+}
+
+bool ReadPoint(const CsvRow& row, Point* p, std::string* error) {
+  if (!ReadRole(row, &p->role, error)) return false;
+  const char* role = PointRoleName(p->role);
+  if (p->role == PointRole::kObject) {
+    // An object's position is only an initial approximation: all three or none.
+    const int given = !row.Text("lat_deg").empty() + !row.Text("lon_deg").empty() +
+                      !row.Text("h_m").empty();
+    if (given != 0 && given != 3) {
+      for (const char* c : {"lat_deg", "lon_deg", "h_m"}) {
+        if (row.Text(c).empty()) {
+          *error = row.ColumnError(c, "lat_deg, lon_deg and h_m all given or all empty "
+                                      "for an object", "an empty field");
+          return false;
+        }
+      }
+    }
+    p->has_position = given == 3;
+    for (const char* c : {"sigma_e_m", "sigma_n_m"}) {
+      if (!row.Text(c).empty()) {
+        *error = row.ColumnError(c, "an empty field (an object takes only a height prior "
+                                    "sigma_u_m)", Quote(row.Text(c)));
+        return false;
+      }
+    }
+    if (!row.OptionalNumber("sigma_u_m", NumberRule::kPositive, &p->sigma_u_m, error))
+      return false;
+  } else {
+    p->has_position = true;
+    const std::string need = std::string(" (a ") + role + " point needs it)";
+    for (const char* c : {"lat_deg", "lon_deg", "h_m", "sigma_e_m", "sigma_n_m",
+                          "sigma_u_m"}) {
+      if (row.Text(c).empty()) {
+        *error = row.ColumnError(
+            c, std::string(c).rfind("sigma", 0) == 0 ? "a number > 0" + need : "a number" + need,
+            "an empty field");
+        return false;
+      }
+    }
+    double e = 0, n = 0, u = 0;
+    if (!row.Number("sigma_e_m", NumberRule::kPositive, &e, error) ||
+        !row.Number("sigma_n_m", NumberRule::kPositive, &n, error) ||
+        !row.Number("sigma_u_m", NumberRule::kPositive, &u, error))
+      return false;
+    p->sigma_e_m = e;
+    p->sigma_n_m = n;
+    p->sigma_u_m = u;
+  }
+  if (p->has_position) {
+    if (!ReadLatitudeDeg(row, "lat_deg", &p->lat_deg, error) ||
+        !ReadLongitudeDeg(row, "lon_deg", &p->lon_deg, error) ||
+        !row.Number("h_m", NumberRule::kAny, &p->h_m, error))
+      return false;
+  }
+  return true;
+}
+
+bool ReadPoints(const std::string& path, ImageSet* set, IdIndex* ids, std::string* error) {
+  const CsvSchema schema{"points.csv",
+                         {"point_id", "role", "lat_deg", "lon_deg", "h_m", "sigma_e_m",
+                          "sigma_n_m", "sigma_u_m"},
+                         {}};
+  CsvTable csv;
+  if (!csv.Read(path, schema, error)) return false;
+  for (const CsvRow& row : csv.rows()) {
+    Point p;
+    if (!row.Id("point_id", &p.id, error) ||
+        !AddUniqueId(row, "point_id", p.id, static_cast<int>(set->points.size()), ids,
+                     error) ||
+        !ReadPoint(row, &p, error))
+      return false;
+    set->points.push_back(std::move(p));
+  }
+  return true;
+}
+
+bool ReadObservations(const std::string& path, const IdIndex& image_ids,
+                      const IdIndex& point_ids, ImageSet* set, std::string* error) {
+  const CsvSchema schema{"observations.csv",
+                         {"image_id", "point_id", "col_px", "row_px", "sigma_px"}, {}};
+  CsvTable csv;
+  if (!csv.Read(path, schema, error)) return false;
+  std::map<std::pair<int, int>, int> seen;  // (image, point) -> line
+  for (const CsvRow& row : csv.rows()) {
+    Observation o;
+    if (!row.Id("image_id", &o.image_id, error) ||
+        !Resolve(row, "image_id", o.image_id, image_ids, "image of images.csv", &o.image,
+                 error) ||
+        !row.Id("point_id", &o.point_id, error) ||
+        !Resolve(row, "point_id", o.point_id, point_ids, "point of points.csv", &o.point,
+                 error))
+      return false;
+    const auto [it, inserted] = seen.emplace(std::make_pair(o.image, o.point), row.line());
+    if (!inserted) {
+      *error = row.RowError("one observation of point " + Quote(o.point_id) +
+                                " in image " + Quote(o.image_id),
+                            "a second one (first on line " + std::to_string(it->second) +
+                                ")");
+      return false;
+    }
+    if (!row.Number("col_px", NumberRule::kAny, &o.col_px, error) ||
+        !row.Number("row_px", NumberRule::kAny, &o.row_px, error) ||
+        !row.Number("sigma_px", NumberRule::kPositive, &o.sigma_px, error))
+      return false;
+    set->observations.push_back(std::move(o));
+  }
+  return true;
+}
+
+}  // namespace
+
+bool ReadImageSet(const std::string& dir, ImageSet* set, std::string* error) {
+  namespace fs = std::filesystem;
+  *set = ImageSet{};
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    *error = dir + ": expected an image-set directory, found " +
+             (fs::exists(dir, ec) ? "a file" : "nothing");
+    return false;
+  }
+  IdIndex camera_ids, image_ids, point_ids;
+  if (!ReadCameras(JoinPath(dir, "camera.csv"), set, &camera_ids, error)) return false;
+  const std::string eop_path = JoinPath(dir, "eop.csv");
+  if (fs::exists(eop_path, ec) && !ReadEopCsv(eop_path, &set->eop, error)) return false;
+  if (!ReadImages(JoinPath(dir, "images.csv"), camera_ids, set, &image_ids, error) ||
+      !ReadPoints(JoinPath(dir, "points.csv"), set, &point_ids, error) ||
+      !ReadObservations(JoinPath(dir, "observations.csv"), image_ids, point_ids, set,
+                        error))
+    return false;
+  const std::string truth_dir = JoinPath(dir, "truth");
+  if (fs::exists(truth_dir, ec)) {
+    if (!fs::is_directory(truth_dir, ec)) {
+      *error = truth_dir + ": expected a directory of simulator truth, found a file";
+      return false;
+    }
+    Truth truth;
+    if (!ReadTruth(truth_dir, *set, &truth, error)) return false;
+    set->truth = std::move(truth);
+  }
+  return true;
+}
+
+}  // namespace boresight::io

@@ -1,0 +1,143 @@
+// WriteImageSet: every file with DATASET.md's column names in its order, numbers as the
+// shortest round-trip decimal (io/number_format.h), text exactly as held in memory, so
+// read(write(S)) == S and write(read(write(S))) is byte-identical. Columns the reader
+// ignored (extra_*) are not kept, hence not written.
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
+#include <string>
+
+#include "ba/geometry/utc_time.h"
+#include "io/csv_table.h"
+#include "io/csv_writer.h"
+#include "io/eop_io.h"
+#include "io/image_set_io.h"
+#include "io/text_file.h"
+#include "io/truth_io.h"
+
+namespace boresight::io {
+namespace {
+
+bool Finish(const CsvWriter& out, const std::string& path, std::string* error) {
+  if (!out.ok()) {
+    *error = out.error();
+    return false;
+  }
+  return WriteTextFile(path, out.content(), error);
+}
+
+void Quaternion(const Eigen::Quaterniond& q, CsvWriter* out) {
+  out->Number(q.w());
+  out->Number(q.x());
+  out->Number(q.y());
+  out->Number(q.z());
+}
+
+bool WriteCameras(const ImageSet& set, const std::string& path, std::string* error) {
+  CsvWriter out(path, {"camera_id", "focal_m", "pixel_m", "cols", "rows", "cx_px", "cy_px",
+                       "qw_ek", "qx_ek", "qy_ek", "qz_ek", "sigma_focal_rel"});
+  for (const Camera& c : set.cameras) {
+    out.Id(c.id);
+    out.Number(c.focal_m);
+    out.Number(c.pixel_m);
+    out.Integer(c.cols);
+    out.Integer(c.rows);
+    out.Number(c.cx_px);
+    out.Number(c.cy_px);
+    Quaternion(c.q_ek, &out);
+    out.Number(c.sigma_focal_rel);
+    out.EndRow();
+  }
+  return Finish(out, path, error);
+}
+
+bool WriteImages(const ImageSet& set, const std::string& path, std::string* error) {
+  // One file carries one attitude kind; a mixed set cannot be written faithfully.
+  const AttitudeFrame frame =
+      set.images.empty() ? AttitudeFrame::kInertial : set.images.front().attitude_frame;
+  for (const Image& im : set.images) {
+    if (im.attitude_frame != frame) {
+      *error = path + ": image " + Quote(im.id) + ": expected every image with the "
+               "attitude frame of the first (one images.csv has _ie or _je columns), "
+               "found a mixed set";
+      return false;
+    }
+  }
+  const std::string q = frame == AttitudeFrame::kInertial ? "_ie" : "_je";
+  CsvWriter out(path, {"image_id", "camera_id", "t_utc", "x_m", "y_m", "z_m", "sigma_pos_m",
+                       "qw" + q, "qx" + q, "qy" + q, "qz" + q, "sigma_st1_arcsec",
+                       "sigma_st2_arcsec", "sigma_st3_arcsec"});
+  for (const Image& im : set.images) {
+    out.Id(im.id);
+    out.Id(im.camera_id);
+    // An image built in memory may carry only the parsed time: 9 decimals (1 ns) then.
+    out.Text(im.t_utc.empty() ? FormatIsoUtc(im.time, 9) : im.t_utc);
+    for (int i = 0; i < 3; ++i) out.Number(im.position_m[i]);
+    out.Number(im.sigma_pos_m);
+    Quaternion(im.q_attitude, &out);
+    for (int i = 0; i < 3; ++i) out.Number(im.sigma_st_arcsec[i]);
+    out.EndRow();
+  }
+  return Finish(out, path, error);
+}
+
+bool WritePoints(const ImageSet& set, const std::string& path, std::string* error) {
+  CsvWriter out(path, {"point_id", "role", "lat_deg", "lon_deg", "h_m", "sigma_e_m",
+                       "sigma_n_m", "sigma_u_m"});
+  for (const Point& p : set.points) {
+    out.Id(p.id);
+    out.Text(PointRoleName(p.role));
+    if (p.has_position) {
+      out.Number(p.lat_deg);
+      out.Number(p.lon_deg);
+      out.Number(p.h_m);
+    } else {
+      out.Empty();
+      out.Empty();
+      out.Empty();
+    }
+    out.OptionalNumber(p.sigma_e_m);
+    out.OptionalNumber(p.sigma_n_m);
+    out.OptionalNumber(p.sigma_u_m);
+    out.EndRow();
+  }
+  return Finish(out, path, error);
+}
+
+bool WriteObservations(const ImageSet& set, const std::string& path, std::string* error) {
+  CsvWriter out(path, {"image_id", "point_id", "col_px", "row_px", "sigma_px"});
+  for (const Observation& o : set.observations) {
+    out.Id(o.image_id);
+    out.Id(o.point_id);
+    out.Number(o.col_px);
+    out.Number(o.row_px);
+    out.Number(o.sigma_px);
+    out.EndRow();
+  }
+  return Finish(out, path, error);
+}
+
+}  // namespace
+
+bool WriteImageSet(const ImageSet& set, const std::string& dir, std::string* error) {
+  if (!WriteCameras(set, JoinPath(dir, "camera.csv"), error) ||
+      !WriteImages(set, JoinPath(dir, "images.csv"), error) ||
+      !WritePoints(set, JoinPath(dir, "points.csv"), error) ||
+      !WriteObservations(set, JoinPath(dir, "observations.csv"), error))
+    return false;
+  if (!set.eop.empty() && !WriteEopCsv(set.eop, JoinPath(dir, "eop.csv"), error))
+    return false;
+  if (set.truth.has_value()) {
+    const std::string truth_dir = JoinPath(dir, "truth");
+    if (::mkdir(truth_dir.c_str(), 0777) != 0 && errno != EEXIST) {
+      *error = truth_dir + ": expected a directory I can create, found " +
+               std::strerror(errno);
+      return false;
+    }
+    if (!WriteTruth(*set.truth, truth_dir, error)) return false;
+  }
+  return true;
+}
+
+}  // namespace boresight::io

@@ -1,0 +1,92 @@
+// The temporary sibling lives in the same parent so Commit() is one rename(2) on one
+// file system: readers of DIR see nothing or everything. renameat2(RENAME_NOREPLACE)
+// keeps a DIR created meanwhile by someone else (plain rename would replace an empty one).
+#include "io/output_dir.h"
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+namespace boresight::io {
+namespace fs = std::filesystem;
+
+OutputDir::~OutputDir() {
+  if (!committed_ && !temp_dir_.empty()) {
+    std::error_code ec;
+    fs::remove_all(temp_dir_, ec);  // best effort: nothing to report to from here
+  }
+}
+
+bool OutputDir::Open(const std::string& final_dir, std::string* error) {
+  if (!temp_dir_.empty()) {
+    *error = final_dir + ": expected an unused OutputDir, found one already open for " +
+             final_dir_;
+    return false;
+  }
+  std::string clean = final_dir;
+  while (clean.size() > 1 && clean.back() == '/') clean.pop_back();
+  if (clean.empty()) {
+    *error = "expected an output directory path, found an empty one";
+    return false;
+  }
+  std::error_code ec;
+  if (fs::symlink_status(clean, ec).type() != fs::file_type::not_found) {
+    *error = clean + ": expected a directory that does not exist yet, found one "
+             "(refusing to overwrite it)";
+    return false;
+  }
+  fs::path parent = fs::path(clean).parent_path();
+  if (parent.empty()) parent = ".";
+  if (!fs::is_directory(parent, ec)) {
+    *error = clean + ": expected an existing parent directory " + parent.string() +
+             ", found none";
+    return false;
+  }
+  const std::string temp = clean + ".tmp-" + std::to_string(::getpid());
+  // A temporary with our pid can only be left over from a crashed run (pids repeat, e.g.
+  // in containers): it is ours to remove.
+  fs::remove_all(temp, ec);
+  if (::mkdir(temp.c_str(), 0777) != 0) {
+    *error = clean + ": expected a writable parent directory " + parent.string() +
+             ", found " + std::strerror(errno);
+    return false;
+  }
+  final_dir_ = clean;
+  temp_dir_ = temp;
+  committed_ = false;
+  return true;
+}
+
+bool OutputDir::Commit(std::string* error) {
+  if (temp_dir_.empty() || committed_) {
+    *error = final_dir_ + ": expected an open, uncommitted output directory, found " +
+             (committed_ ? "it committed already" : "none open");
+    return false;
+  }
+  int rc = ::renameat2(AT_FDCWD, temp_dir_.c_str(), AT_FDCWD, final_dir_.c_str(),
+                       RENAME_NOREPLACE);
+  if (rc != 0 && (errno == EINVAL || errno == ENOSYS)) {
+    // File systems without RENAME_NOREPLACE: check, then rename (a small race remains).
+    std::error_code ec;
+    if (fs::exists(final_dir_, ec)) {
+      errno = EEXIST;
+    } else {
+      rc = ::rename(temp_dir_.c_str(), final_dir_.c_str());
+    }
+  }
+  if (rc != 0) {
+    *error = final_dir_ + ": expected to rename " + temp_dir_ + " to it, found " +
+             std::strerror(errno);
+    return false;
+  }
+  committed_ = true;
+  return true;
+}
+
+}  // namespace boresight::io

@@ -1,0 +1,152 @@
+// Truth rows reference the set by id; an unknown or repeated id is an error like any
+// dangling reference, because evaluation code would otherwise compare the wrong things.
+#include "io/truth_io.h"
+
+#include <map>
+
+#include "io/csv_table.h"
+#include "io/csv_writer.h"
+#include "io/field_readers.h"
+#include "io/text_file.h"
+
+namespace boresight::io {
+namespace {
+
+// Checks that the id in `column` is known (index >= 0) and not seen before in this file.
+bool CheckReference(const CsvRow& row, const std::string& column, const std::string& id,
+                    int index, const std::string& what, std::map<std::string, int>* seen,
+                    std::string* error) {
+  if (index < 0) {
+    *error = row.ColumnError(column, "a " + what, Quote(id));
+    return false;
+  }
+  const auto [it, inserted] = seen->emplace(id, row.line());
+  if (!inserted) {
+    *error = row.ColumnError(column, "a unique id", Quote(id) + " again (first on line " +
+                                                        std::to_string(it->second) + ")");
+    return false;
+  }
+  return true;
+}
+
+bool ReadCameras(const std::string& path, const ImageSet& set, Truth* truth,
+                 std::string* error) {
+  const CsvSchema schema{
+      "truth/cameras.csv",
+      {"camera_id", "t1_arcsec", "t2_arcsec", "t3_arcsec", "focal_m"}, {}};
+  CsvTable csv;
+  if (!csv.Read(path, schema, error)) return false;
+  std::map<std::string, int> seen;
+  for (const CsvRow& row : csv.rows()) {
+    Truth::CameraTruth c;
+    if (!row.Id("camera_id", &c.camera_id, error) ||
+        !CheckReference(row, "camera_id", c.camera_id, set.CameraIndex(c.camera_id),
+                        "camera of camera.csv", &seen, error) ||
+        !row.Number("t1_arcsec", NumberRule::kAny, &c.t1_arcsec, error) ||
+        !row.Number("t2_arcsec", NumberRule::kAny, &c.t2_arcsec, error) ||
+        !row.Number("t3_arcsec", NumberRule::kAny, &c.t3_arcsec, error) ||
+        !row.Number("focal_m", NumberRule::kPositive, &c.focal_m, error))
+      return false;
+    truth->cameras.push_back(c);
+  }
+  return true;
+}
+
+bool ReadPoints(const std::string& path, const ImageSet& set, Truth* truth,
+                std::string* error) {
+  const CsvSchema schema{"truth/points.csv", {"point_id", "lat_deg", "lon_deg", "h_m"}, {}};
+  CsvTable csv;
+  if (!csv.Read(path, schema, error)) return false;
+  std::map<std::string, int> seen;
+  for (const CsvRow& row : csv.rows()) {
+    Truth::PointTruth p;
+    if (!row.Id("point_id", &p.point_id, error) ||
+        !CheckReference(row, "point_id", p.point_id, set.PointIndex(p.point_id),
+                        "point of points.csv", &seen, error) ||
+        !ReadLatitudeDeg(row, "lat_deg", &p.lat_deg, error) ||
+        !ReadLongitudeDeg(row, "lon_deg", &p.lon_deg, error) ||
+        !row.Number("h_m", NumberRule::kAny, &p.h_m, error))
+      return false;
+    truth->points.push_back(p);
+  }
+  return true;
+}
+
+bool ReadImages(const std::string& path, const ImageSet& set, Truth* truth,
+                std::string* error) {
+  const CsvSchema schema{
+      "truth/images.csv",
+      {"image_id", "x_m", "y_m", "z_m", "qw_je", "qx_je", "qy_je", "qz_je"}, {}};
+  CsvTable csv;
+  if (!csv.Read(path, schema, error)) return false;
+  std::map<std::string, int> seen;
+  for (const CsvRow& row : csv.rows()) {
+    Truth::ImageTruth t;
+    if (!row.Id("image_id", &t.image_id, error) ||
+        !CheckReference(row, "image_id", t.image_id, set.ImageIndex(t.image_id),
+                        "image of images.csv", &seen, error) ||
+        !row.Number("x_m", NumberRule::kAny, &t.position_m.x(), error) ||
+        !row.Number("y_m", NumberRule::kAny, &t.position_m.y(), error) ||
+        !row.Number("z_m", NumberRule::kAny, &t.position_m.z(), error) ||
+        !ReadUnitQuaternion(row, {"qw_je", "qx_je", "qy_je", "qz_je"}, &t.q_je, error))
+      return false;
+    truth->images.push_back(t);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool ReadTruth(const std::string& truth_dir, const ImageSet& set, Truth* truth,
+               std::string* error) {
+  *truth = Truth{};
+  return ReadCameras(JoinPath(truth_dir, "cameras.csv"), set, truth, error) &&
+         ReadPoints(JoinPath(truth_dir, "points.csv"), set, truth, error) &&
+         ReadImages(JoinPath(truth_dir, "images.csv"), set, truth, error);
+}
+
+bool WriteTruth(const Truth& truth, const std::string& truth_dir, std::string* error) {
+  const std::string cameras_path = JoinPath(truth_dir, "cameras.csv");
+  const std::string points_path = JoinPath(truth_dir, "points.csv");
+  const std::string images_path = JoinPath(truth_dir, "images.csv");
+  CsvWriter cameras(cameras_path,
+                    {"camera_id", "t1_arcsec", "t2_arcsec", "t3_arcsec", "focal_m"});
+  for (const Truth::CameraTruth& c : truth.cameras) {
+    cameras.Id(c.camera_id);
+    cameras.Number(c.t1_arcsec);
+    cameras.Number(c.t2_arcsec);
+    cameras.Number(c.t3_arcsec);
+    cameras.Number(c.focal_m);
+    cameras.EndRow();
+  }
+  CsvWriter points(points_path, {"point_id", "lat_deg", "lon_deg", "h_m"});
+  for (const Truth::PointTruth& p : truth.points) {
+    points.Id(p.point_id);
+    points.Number(p.lat_deg);
+    points.Number(p.lon_deg);
+    points.Number(p.h_m);
+    points.EndRow();
+  }
+  CsvWriter images(images_path,
+                   {"image_id", "x_m", "y_m", "z_m", "qw_je", "qx_je", "qy_je", "qz_je"});
+  for (const Truth::ImageTruth& t : truth.images) {
+    images.Id(t.image_id);
+    for (int i = 0; i < 3; ++i) images.Number(t.position_m[i]);
+    images.Number(t.q_je.w());
+    images.Number(t.q_je.x());
+    images.Number(t.q_je.y());
+    images.Number(t.q_je.z());
+    images.EndRow();
+  }
+  for (const CsvWriter* w : {&cameras, &points, &images}) {
+    if (!w->ok()) {
+      *error = w->error();
+      return false;
+    }
+  }
+  return WriteTextFile(cameras_path, cameras.content(), error) &&
+         WriteTextFile(points_path, points.content(), error) &&
+         WriteTextFile(images_path, images.content(), error);
+}
+
+}  // namespace boresight::io
