@@ -1,0 +1,9 @@
+# residuals: Ceres cost functions with analytic Jacobians (collinearity, direction,
+# priors, geodetic height). No I/O and no image-set types: constants come in as plain
+# numbers (residuals/observation.h). Autodiff twins live in tests/residuals only.
+add_library(residuals
+  collinearity_residual.cc
+  direction_residual.cc
+  prior_residuals.cc
+  height_residual.cc)
+target_link_libraries(residuals PUBLIC ba_geometry Ceres::ceres Eigen3::Eigen)

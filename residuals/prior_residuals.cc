@@ -1,0 +1,75 @@
+// Prior residuals: linear in their block, so Evaluate is a copy of a constant matrix.
+#include "residuals/prior_residuals.h"
+
+#include <glog/logging.h>
+
+#include "ba/geometry/wgs84.h"
+
+namespace boresight {
+
+PointPriorResidual::PointPriorResidual(const Eigen::Vector3d& point0_m,
+                                       const Eigen::Matrix3d& ecef_from_enu,
+                                       const Eigen::Vector3d& sigma_enu_m)
+    : point0_m_(point0_m) {
+  CHECK_GT(sigma_enu_m.minCoeff(), 0.0);
+  sqrt_information_ = sigma_enu_m.cwiseInverse().asDiagonal() * ecef_from_enu.transpose();
+}
+
+PointPriorResidual::PointPriorResidual(const Eigen::Vector3d& point0_m, double lat_rad,
+                                       double lon_rad, const Eigen::Vector3d& sigma_enu_m)
+    : PointPriorResidual(point0_m, EcefFromEnu(lat_rad, lon_rad), sigma_enu_m) {}
+
+bool PointPriorResidual::Evaluate(double const* const* parameters, double* residuals,
+                                  double** jacobians) const {
+  const Eigen::Map<const Eigen::Vector3d> point(parameters[0]);
+  Eigen::Map<Eigen::Vector3d>{residuals} = sqrt_information_ * (point - point0_m_);
+  if (jacobians == nullptr || jacobians[0] == nullptr) return true;
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{jacobians[0]} =
+      sqrt_information_;
+  return true;
+}
+
+AttitudePriorResidual::AttitudePriorResidual(const Eigen::Vector3d& sigma_rad) {
+  CHECK_GT(sigma_rad.minCoeff(), 0.0);
+  inv_sigma_ = sigma_rad.cwiseInverse();
+}
+
+bool AttitudePriorResidual::Evaluate(double const* const* parameters, double* residuals,
+                                     double** jacobians) const {
+  const Eigen::Map<const Eigen::Vector3d> delta(parameters[0]);
+  Eigen::Map<Eigen::Vector3d>{residuals} = inv_sigma_.cwiseProduct(delta);
+  if (jacobians == nullptr || jacobians[0] == nullptr) return true;
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{jacobians[0]} =
+      inv_sigma_.asDiagonal();
+  return true;
+}
+
+PositionPriorResidual::PositionPriorResidual(double sigma_m) {
+  CHECK_GT(sigma_m, 0.0);
+  inv_sigma_ = 1.0 / sigma_m;
+}
+
+bool PositionPriorResidual::Evaluate(double const* const* parameters, double* residuals,
+                                     double** jacobians) const {
+  const Eigen::Map<const Eigen::Vector3d> position_correction(parameters[0]);
+  Eigen::Map<Eigen::Vector3d>{residuals} = inv_sigma_ * position_correction;
+  if (jacobians == nullptr || jacobians[0] == nullptr) return true;
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{jacobians[0]} =
+      inv_sigma_ * Eigen::Matrix3d::Identity();
+  return true;
+}
+
+FocalPriorResidual::FocalPriorResidual(double sigma_rel) {
+  CHECK_GT(sigma_rel, 0.0);
+  inv_sigma_ = 1.0 / sigma_rel;
+}
+
+bool FocalPriorResidual::Evaluate(double const* const* parameters, double* residuals,
+                                  double** jacobians) const {
+  residuals[0] = inv_sigma_ * parameters[0][0];
+  if (jacobians == nullptr || jacobians[0] == nullptr) return true;
+  jacobians[0][0] = inv_sigma_;
+  return true;
+}
+
+}  // namespace boresight

@@ -1,0 +1,74 @@
+// Gaussian priors as whitened residuals: a point's catalogue position with east/north/up
+// sigmas, and the per-image star-tracker (delta, rad about E axes), GPS (dR, m) and the
+// camera's relative focal-length (df) corrections, each with prior mean zero. The
+// Jacobians are constant, precomputed at construction.
+#ifndef BORESIGHT_RESIDUALS_PRIOR_RESIDUALS_H_
+#define BORESIGHT_RESIDUALS_PRIOR_RESIDUALS_H_
+
+#include <ceres/sized_cost_function.h>
+
+#include <Eigen/Core>
+
+namespace boresight {
+
+// W (P - P0), W = diag(1/sigma_e, 1/sigma_n, 1/sigma_u) EcefFromEnu(lat, lon)^T: the
+// point's error in the local east/north/up frame, whitened. One block: P (3, m ECEF).
+class PointPriorResidual final : public ceres::SizedCostFunction<3, 3> {
+ public:
+  // point0_m: prior position, ECEF m; ecef_from_enu: columns east, north, up at the
+  // point (ba/geometry/wgs84.h EcefFromEnu); sigma_enu_m: each > 0 (checked).
+  PointPriorResidual(const Eigen::Vector3d& point0_m, const Eigen::Matrix3d& ecef_from_enu,
+                     const Eigen::Vector3d& sigma_enu_m);
+  // The same with the frame at geodetic latitude and longitude (rad).
+  PointPriorResidual(const Eigen::Vector3d& point0_m, double lat_rad, double lon_rad,
+                     const Eigen::Vector3d& sigma_enu_m);
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  Eigen::Vector3d point0_m_;
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> sqrt_information_;  // W
+};
+
+// delta / sigma per E axis: the star-tracker error of one image. One block: delta (3, rad).
+class AttitudePriorResidual final : public ceres::SizedCostFunction<3, 3> {
+ public:
+  // sigma_rad: about E axes 1, 2, 3, each > 0 (checked).
+  explicit AttitudePriorResidual(const Eigen::Vector3d& sigma_rad);
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  Eigen::Vector3d inv_sigma_;
+};
+
+// dR / sigma: the GPS error of one image, the same sigma per axis. One block: dR (3, m).
+class PositionPriorResidual final : public ceres::SizedCostFunction<3, 3> {
+ public:
+  explicit PositionPriorResidual(double sigma_m);  // > 0 (checked)
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  double inv_sigma_;
+};
+
+// df / sigma_rel: the camera's relative focal-length error. One block: df (1). A focal
+// length "known exactly" (sigma 0) gets no prior: hold the block constant instead.
+class FocalPriorResidual final : public ceres::SizedCostFunction<1, 1> {
+ public:
+  explicit FocalPriorResidual(double sigma_rel);  // > 0 (checked)
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  double inv_sigma_;
+};
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_RESIDUALS_PRIOR_RESIDUALS_H_
