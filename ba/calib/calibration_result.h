@@ -1,0 +1,50 @@
+// What a calibration solver returns: per camera the boresight angles theta (rad, the
+// DATASET.md convention C_EK = exp(-Phi(theta)) C_EK*), their covariance when the
+// solver gives one, the focal length, and the solver's run statistics.
+#ifndef BORESIGHT_BA_CALIB_CALIBRATION_RESULT_H_
+#define BORESIGHT_BA_CALIB_CALIBRATION_RESULT_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace boresight {
+
+struct CameraCalibration {
+  int camera = -1;
+  Eigen::Vector3d theta_rad = Eigen::Vector3d::Zero();
+  // Angles held at their initial value because the data cannot determine them.
+  Eigen::Vector3i held = Eigen::Vector3i::Zero();
+  std::optional<Eigen::Matrix3d> covariance_rad2;  // of theta (rows of held angles zero)
+  double focal_m = 0.0;                            // model or estimated
+  std::optional<double> sd_focal_m;
+};
+
+// One line of a solver's per-pass trace (fuzzy observer, iterated least squares).
+struct PassTrace {
+  int pass = 0;
+  int camera = 0;
+  Eigen::Vector3d theta_rad = Eigen::Vector3d::Zero();
+};
+
+struct CalibrationResult {
+  std::string solver;  // "ceres", "iterated", "linear", "fuzzy"
+  std::vector<CameraCalibration> cameras;
+  int iterations = 0;
+  double final_cost = 0.0;  // 1/2 sum of squared whitened residuals of the solver's model
+  bool converged = false;
+  std::string termination;  // solver's own words
+  // A-posteriori standard deviation of unit weight and its chi-square test (ceres).
+  std::optional<double> sigma0;
+  int degrees_of_freedom = 0;
+  std::optional<double> chi2_p_value;
+  std::vector<PassTrace> trace;
+  std::vector<std::string> warnings;
+  double seconds = 0.0;  // wall time of the solve
+};
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_CALIB_CALIBRATION_RESULT_H_

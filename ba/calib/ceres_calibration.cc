@@ -1,0 +1,260 @@
+// Assembles and solves the Ceres problem of a calibration (see ceres_calibration.h).
+// Blocks that are not estimated stay in the problem as constants, so every residual has
+// the same five blocks; held angles use a SubsetManifold. Covariance of theta and focal
+// comes from ceres::Covariance at the solution (rank deficiency is reported, not hidden).
+#include "ba/calib/ceres_calibration.h"
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include <ceres/ceres.h>
+#include <Eigen/Dense>
+
+#include "ba/calib/problem_terms.h"
+#include "ba/calib/direction_equations.h"
+#include "ba/stats/chi_square.h"
+#include "residuals/prior_residuals.h"
+
+namespace boresight {
+
+bool CeresCalibrationOptions::IsValid(std::string* why) const {
+  if (!(robust_scale_px > 0.0)) {
+    *why = "robust_scale_px must be > 0";
+    return false;
+  }
+  if (max_iterations < 1) {
+    *why = "max_iterations must be >= 1";
+    return false;
+  }
+  if (num_threads < 1) {
+    *why = "num_threads must be >= 1";
+    return false;
+  }
+  if (held.sum() == 3) {
+    *why = "all three angles are held: nothing to estimate";
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+using Block3 = std::array<double, 3>;
+
+struct Parameters {
+  std::vector<Block3> theta;     // per camera
+  std::vector<double> focal;     // per camera, df
+  std::vector<Block3> attitude;  // per image
+  std::vector<Block3> position;  // per image
+  std::vector<Block3> point;     // per point (control points used)
+};
+
+ceres::LossFunction* MakeLoss(const CeresCalibrationOptions& options, double sigma_px) {
+  // Residuals are whitened (px / sigma_px): the scale in pixels becomes scale / sigma.
+  const double scale = options.robust_scale_px / sigma_px;
+  switch (options.robust) {
+    case RobustLoss::kNone: return nullptr;
+    case RobustLoss::kHuber: return new ceres::HuberLoss(scale);
+    case RobustLoss::kCauchy: return new ceres::CauchyLoss(scale);
+  }
+  return nullptr;
+}
+
+class TraceCallback : public ceres::IterationCallback {
+ public:
+  TraceCallback(const Parameters* p, CalibrationResult* r) : params_(p), result_(r) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    for (size_t c = 0; c < params_->theta.size(); ++c) {
+      const Block3& t = params_->theta[c];
+      result_->trace.push_back({s.iteration, static_cast<int>(c),
+                                Eigen::Vector3d(t[0], t[1], t[2])});
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const Parameters* params_;
+  CalibrationResult* result_;
+};
+
+}  // namespace
+
+bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& options,
+                CalibrationResult* result, std::string* error) {
+  if (!options.IsValid(error)) return false;
+  const auto start = std::chrono::steady_clock::now();
+  const ImageSet& set = *data.set;
+  *result = CalibrationResult{};
+  result->solver = "ceres";
+
+  Parameters p;
+  p.theta.assign(set.cameras.size(), Block3{0, 0, 0});
+  p.focal.assign(set.cameras.size(), 0.0);
+  p.attitude.assign(set.images.size(), Block3{0, 0, 0});
+  p.position.assign(set.images.size(), Block3{0, 0, 0});
+  p.point.resize(set.points.size());
+  for (size_t i = 0; i < set.points.size(); ++i) {
+    const Eigen::Vector3d& x = data.points_m[i];
+    p.point[i] = {x.x(), x.y(), x.z()};
+  }
+
+  ceres::Problem problem;
+  std::vector<bool> camera_used(set.cameras.size()), image_used(set.images.size()),
+      point_used(set.points.size());
+  int residual_count = 0;
+  for (const Sighting& s : data.sightings) {
+    ceres::CostFunction* cost =
+        options.model == CalibrationModel::kCollinearity
+            ? MakeCollinearityCost(data, s).release()
+            : MakeDirectionCost(data, s, DirectionSigma(set, s)).release();
+    problem.AddResidualBlock(cost, MakeLoss(options, s.sigma_px), p.theta[s.camera].data(),
+                             &p.focal[s.camera], p.attitude[s.image].data(),
+                             p.position[s.image].data(), p.point[s.point].data());
+    residual_count += cost->num_residuals();
+    camera_used[s.camera] = image_used[s.image] = point_used[s.point] = true;
+  }
+
+  int free_parameters = 0;
+  for (size_t c = 0; c < set.cameras.size(); ++c) {
+    if (!camera_used[c]) continue;
+    free_parameters += 3 - options.held.sum();
+    if (options.held.sum() > 0) {
+      std::vector<int> constant;
+      for (int i = 0; i < 3; ++i)
+        if (options.held[i]) constant.push_back(i);
+      problem.SetManifold(p.theta[c].data(), new ceres::SubsetManifold(3, constant));
+    }
+    const double sigma_rel = set.cameras[c].sigma_focal_rel;
+    if (options.estimate_focal && sigma_rel > 0.0) {
+      problem.AddResidualBlock(new FocalPriorResidual(sigma_rel), nullptr, &p.focal[c]);
+      residual_count += 1;
+      free_parameters += 1;
+    } else {
+      problem.SetParameterBlockConstant(&p.focal[c]);
+    }
+  }
+  for (size_t i = 0; i < set.images.size(); ++i) {
+    if (!image_used[i]) continue;
+    const Image& image = set.images[i];
+    if (options.estimate_attitudes) {
+      problem.AddResidualBlock(new AttitudePriorResidual(image.SigmaStRad()), nullptr,
+                               p.attitude[i].data());
+      residual_count += 3;
+      free_parameters += 3;
+    } else {
+      problem.SetParameterBlockConstant(p.attitude[i].data());
+    }
+    if (options.estimate_positions) {
+      problem.AddResidualBlock(new PositionPriorResidual(image.sigma_pos_m), nullptr,
+                               p.position[i].data());
+      residual_count += 3;
+      free_parameters += 3;
+    } else {
+      problem.SetParameterBlockConstant(p.position[i].data());
+    }
+  }
+  for (size_t k = 0; k < set.points.size(); ++k) {
+    if (!point_used[k]) continue;
+    const Point& point = set.points[k];
+    if (options.estimate_points && point.sigma_e_m && point.sigma_n_m && point.sigma_u_m) {
+      const Geodetic g = point.GeodeticRad();
+      problem.AddResidualBlock(
+          new PointPriorResidual(data.points_m[k], EcefFromEnu(g.lat_rad, g.lon_rad),
+                                 Eigen::Vector3d(*point.sigma_e_m, *point.sigma_n_m,
+                                                 *point.sigma_u_m)),
+          nullptr, p.point[k].data());
+      residual_count += 3;
+      free_parameters += 3;
+    } else {
+      problem.SetParameterBlockConstant(p.point[k].data());
+    }
+  }
+
+  ceres::Solver::Options solver_options;
+  solver_options.minimizer_type = ceres::TRUST_REGION;
+  solver_options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  const int blocks = problem.NumParameterBlocks();
+  solver_options.linear_solver_type =
+      blocks > options.sparse_threshold_blocks ? ceres::SPARSE_SCHUR : ceres::DENSE_SCHUR;
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.function_tolerance = options.function_tolerance;
+  solver_options.parameter_tolerance = options.parameter_tolerance;
+  solver_options.gradient_tolerance = options.gradient_tolerance;
+  solver_options.num_threads = options.num_threads;
+  solver_options.logging_type = ceres::SILENT;
+  TraceCallback trace(&p, result);
+  if (options.trace) {
+    solver_options.callbacks.push_back(&trace);
+    solver_options.update_state_every_iteration = true;
+  }
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+
+  result->iterations = static_cast<int>(summary.iterations.size()) - 1;
+  result->final_cost = summary.final_cost;
+  result->converged = summary.termination_type == ceres::CONVERGENCE;
+  result->termination = ceres::TerminationTypeToString(summary.termination_type) +
+                        std::string(": ") + summary.message;
+  if (summary.termination_type == ceres::FAILURE) {
+    *error = "ceres failed: " + summary.message;
+    return false;
+  }
+  result->degrees_of_freedom = residual_count - free_parameters;
+  if (result->degrees_of_freedom > 0) {
+    const double chi2 = 2.0 * summary.final_cost;
+    result->sigma0 = std::sqrt(chi2 / result->degrees_of_freedom);
+    // Two-sided p-value of the variance test: small means the sigmas do not fit.
+    const double cdf = ChiSquareCdf(chi2, result->degrees_of_freedom);
+    result->chi2_p_value = 2.0 * std::min(cdf, 1.0 - cdf);
+  }
+
+  std::vector<std::pair<const double*, const double*>> blocks_wanted;
+  for (size_t c = 0; c < set.cameras.size(); ++c) {
+    if (!camera_used[c]) continue;
+    blocks_wanted.push_back({p.theta[c].data(), p.theta[c].data()});
+    if (!problem.IsParameterBlockConstant(&p.focal[c]))
+      blocks_wanted.push_back({&p.focal[c], &p.focal[c]});
+  }
+  bool have_covariance = false;
+  ceres::Covariance::Options cov_options;
+  // Small problems: SVD tells a rank deficiency precisely; large: sparse QR.
+  cov_options.algorithm_type =
+      blocks > options.sparse_threshold_blocks ? ceres::SPARSE_QR : ceres::DENSE_SVD;
+  cov_options.null_space_rank = 0;
+  cov_options.num_threads = options.num_threads;
+  ceres::Covariance covariance(cov_options);
+  if (options.compute_covariance) {
+    have_covariance = covariance.Compute(blocks_wanted, &problem);
+    if (!have_covariance)
+      result->warnings.push_back(
+          "covariance could not be computed: the problem is rank-deficient at the "
+          "solution (an angle or a nuisance quantity is not determined by the data)");
+  }
+
+  for (size_t c = 0; c < set.cameras.size(); ++c) {
+    if (!camera_used[c]) continue;
+    CameraCalibration cal;
+    cal.camera = static_cast<int>(c);
+    cal.theta_rad = Eigen::Vector3d(p.theta[c][0], p.theta[c][1], p.theta[c][2]);
+    cal.held = options.held;
+    cal.focal_m = set.cameras[c].focal_m * (1.0 + p.focal[c]);
+    if (have_covariance) {
+      Eigen::Matrix<double, 3, 3, Eigen::RowMajor> cov;
+      covariance.GetCovarianceBlock(p.theta[c].data(), p.theta[c].data(), cov.data());
+      cal.covariance_rad2 = cov;
+      if (!problem.IsParameterBlockConstant(&p.focal[c])) {
+        double var;
+        covariance.GetCovarianceBlock(&p.focal[c], &p.focal[c], &var);
+        cal.sd_focal_m = set.cameras[c].focal_m * std::sqrt(var);
+      }
+    }
+    result->cameras.push_back(cal);
+  }
+  result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+                        .count();
+  return true;
+}
+
+}  // namespace boresight

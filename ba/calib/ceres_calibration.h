@@ -1,0 +1,53 @@
+// Full nonlinear least squares for the boresight angles with Ceres: collinearity
+// residuals (pixels) over theta per camera and, by default, every nuisance quantity the
+// image set gives a sigma for (marker coordinates, per-image star-tracker attitude and
+// GPS position, focal length when sigma_focal_rel > 0), each with its prior, so that the
+// covariance of theta accounts for them. Levenberg-Marquardt, Schur solvers.
+#ifndef BORESIGHT_BA_CALIB_CERES_CALIBRATION_H_
+#define BORESIGHT_BA_CALIB_CERES_CALIBRATION_H_
+
+#include <string>
+#include <vector>
+
+#include "ba/calib/calibration_result.h"
+#include "ba/calib/sightings.h"
+
+namespace boresight {
+
+enum class RobustLoss { kNone, kHuber, kCauchy };
+enum class CalibrationModel {
+  kCollinearity,  // image residuals in pixels (the production model)
+  kDirection,     // the paper's e_J* - e_J (for comparison with the reference solvers)
+};
+
+struct CeresCalibrationOptions {
+  CalibrationModel model = CalibrationModel::kCollinearity;
+  // Nuisance blocks, each estimated with its prior when on (and the set gives a sigma).
+  bool estimate_points = true;     // marker coordinates (ENU sigmas of points.csv)
+  bool estimate_attitudes = true;  // per-image star-tracker error (sigma_st*)
+  bool estimate_positions = true;  // per-image GPS error (sigma_pos_m)
+  bool estimate_focal = true;      // per camera, only when sigma_focal_rel > 0
+  RobustLoss robust = RobustLoss::kNone;
+  double robust_scale_px = 3.0;    // Huber/Cauchy scale in pixels (> 0)
+  // Angles (t1, t2, t3) held at 0 for every camera (set by the observability check or
+  // by the user).
+  Eigen::Vector3i held = Eigen::Vector3i::Zero();
+  int max_iterations = 100;
+  double function_tolerance = 1e-14;
+  double parameter_tolerance = 1e-14;
+  double gradient_tolerance = 1e-16;
+  // Above this many parameter blocks SPARSE_SCHUR (SuiteSparse), else DENSE_SCHUR.
+  int sparse_threshold_blocks = 400;
+  int num_threads = 1;
+  bool compute_covariance = true;
+  bool trace = false;  // theta after every Levenberg-Marquardt iteration
+
+  bool IsValid(std::string* why) const;
+};
+
+bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& options,
+                CalibrationResult* result, std::string* error);
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_CALIB_CERES_CALIBRATION_H_

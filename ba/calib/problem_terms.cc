@@ -1,0 +1,60 @@
+#include "ba/calib/problem_terms.h"
+
+#include "residuals/collinearity_residual.h"
+#include "residuals/direction_residual.h"
+
+namespace boresight {
+namespace {
+
+PinholeCamera ToPinhole(const Camera& camera) {
+  PinholeCamera p;
+  p.c_ek_model = camera.CekModel();
+  p.focal_m = camera.focal_m;
+  p.pixel_m = camera.pixel_m;
+  p.cx_px = camera.cx_px;
+  p.cy_px = camera.cy_px;
+  return p;
+}
+
+MeasuredPose ToPose(const Sighting& s) {
+  MeasuredPose pose;
+  pose.c_je_measured = s.c_je;
+  pose.position_m = s.position_m;
+  return pose;
+}
+
+}  // namespace
+
+std::unique_ptr<ceres::CostFunction> MakeCollinearityCost(const CalibrationData& data,
+                                                          const Sighting& s) {
+  return std::make_unique<CollinearityResidual>(
+      ToPinhole(data.set->cameras[s.camera]), ToPose(s),
+      PixelObservation{s.col_px, s.row_px, s.sigma_px});
+}
+
+std::unique_ptr<ceres::CostFunction> MakeDirectionCost(const CalibrationData& data,
+                                                       const Sighting& s, double sigma_rad) {
+  return std::make_unique<DirectionResidual>(ToPinhole(data.set->cameras[s.camera]),
+                                             ToPose(s), s.col_px, s.row_px, sigma_rad);
+}
+
+bool CollinearityJacobianTheta(const CalibrationData& data, const Sighting& s,
+                               const Eigen::Vector3d& theta_rad,
+                               Eigen::Matrix<double, 2, 3>* jacobian) {
+  const auto cost = MakeCollinearityCost(data, s);
+  const double focal = 0.0;
+  const double zero3[3] = {0.0, 0.0, 0.0};
+  const double point[3] = {s.point_m.x(), s.point_m.y(), s.point_m.z()};
+  const double* parameters[5] = {theta_rad.data(), &focal, zero3, zero3, point};
+  double residuals[2];
+  Eigen::Matrix<double, 2, 3, Eigen::RowMajor> j_theta;
+  double* jacobians[5] = {j_theta.data(), nullptr, nullptr, nullptr, nullptr};
+  if (!cost->Evaluate(parameters, residuals, jacobians)) return false;
+  *jacobian = j_theta;
+  return true;
+}
+
+PinholeCamera PinholeOf(const Camera& camera) { return ToPinhole(camera); }
+MeasuredPose PoseOf(const Sighting& sighting) { return ToPose(sighting); }
+
+}  // namespace boresight

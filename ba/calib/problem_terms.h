@@ -1,0 +1,40 @@
+// The bridge from calibration data to the residuals of residuals/: builds each cost
+// function with the constants of its sighting (camera model, measured attitude and
+// position, pixel and sigma), so solvers, the observability check and the covariance
+// all evaluate the same model.
+#ifndef BORESIGHT_BA_CALIB_PROBLEM_TERMS_H_
+#define BORESIGHT_BA_CALIB_PROBLEM_TERMS_H_
+
+#include <memory>
+
+#include <ceres/cost_function.h>
+#include <Eigen/Core>
+
+#include "ba/calib/sightings.h"
+#include "residuals/observation.h"
+
+namespace boresight {
+
+// Parameter blocks of both measurement residuals, in this order:
+// theta (3, rad), focal correction df (1, f = f0 (1 + df)), attitude correction delta
+// (3, rad, true C_JE = C_JE* exp(Phi(delta))), position correction dR (3, m), point (3,
+// ECEF m).
+std::unique_ptr<ceres::CostFunction> MakeCollinearityCost(const CalibrationData& data,
+                                                          const Sighting& sighting);
+std::unique_ptr<ceres::CostFunction> MakeDirectionCost(const CalibrationData& data,
+                                                       const Sighting& sighting,
+                                                       double sigma_rad);
+
+// d(whitened pixel residual)/d theta at theta, nuisance at their measured values.
+// False when the marker is not in front of the camera.
+bool CollinearityJacobianTheta(const CalibrationData& data, const Sighting& sighting,
+                               const Eigen::Vector3d& theta_rad,
+                               Eigen::Matrix<double, 2, 3>* jacobian);
+
+// The residuals' view of a camera and of a sighting's measured pose.
+PinholeCamera PinholeOf(const Camera& camera);
+MeasuredPose PoseOf(const Sighting& sighting);
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_CALIB_PROBLEM_TERMS_H_
