@@ -70,9 +70,9 @@ bool CollinearityResidual::Evaluate(double const* const* parameters, double* res
   const Eigen::Matrix3d exp_theta = ExpRotation(theta);
   const Eigen::Matrix3d exp_delta = ExpRotation(delta);
   const Eigen::Vector3d w_j = point - position_m_ - position_correction;
-  const Eigen::Vector3d a = c_ej_measured_ * w_j;        // in E as measured
-  const Eigen::Vector3d b = exp_delta.transpose() * a;   // in the true E
-  const Eigen::Vector3d c = exp_theta * b;               // in E of the model mounting
+  const Eigen::Vector3d a = c_ej_measured_ * w_j;       // in E as measured
+  const Eigen::Vector3d b = exp_delta.transpose() * a;  // in the true E
+  const Eigen::Vector3d c = exp_theta * b;              // in E of the model mounting
   const Eigen::Vector3d d_k = c_ke_model_ * c;
   // Reject before writing anything: a point on or behind the camera plane has no pixel.
   if (!IsInFront(d_k)) return false;

@@ -14,8 +14,9 @@ namespace {
 using RowMajor33 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 }  // namespace
 
-DirectionResidual::DirectionResidual(const PinholeCamera& camera, const MeasuredPose& pose,
-                                     double col_px, double row_px, double sigma_rad)
+DirectionResidual::DirectionResidual(const PinholeCamera& camera,
+                                     const MeasuredPose& pose, double col_px,
+                                     double row_px, double sigma_rad)
     : c_ek_model_(camera.c_ek_model),
       c_je_measured_(pose.c_je_measured),
       position_m_(pose.position_m),
@@ -46,10 +47,10 @@ bool DirectionResidual::Evaluate(double const* const* parameters, double* residu
   const Eigen::Vector3d e_k = -q_k / q_norm;
   const Eigen::Matrix3d exp_theta = ExpRotation(theta);
   const Eigen::Matrix3d exp_delta = ExpRotation(delta);
-  const Eigen::Vector3d g = c_ek_model_ * e_k;             // e in E as modelled
-  const Eigen::Vector3d h = exp_theta.transpose() * g;     // e in the true E
-  const Eigen::Vector3d m = exp_delta * h;                 // e in E as measured
-  const Eigen::Vector3d e_j_model = c_je_measured_ * m;    // e_J*
+  const Eigen::Vector3d g = c_ek_model_ * e_k;           // e in E as modelled
+  const Eigen::Vector3d h = exp_theta.transpose() * g;   // e in the true E
+  const Eigen::Vector3d m = exp_delta * h;               // e in E as measured
+  const Eigen::Vector3d e_j_model = c_je_measured_ * m;  // e_J*
   Eigen::Map<Eigen::Vector3d>{residuals} = (e_j_model - e_j) * inv_sigma_;
   if (jacobians == nullptr) return true;
 

@@ -1,7 +1,7 @@
 // Direction residual of one observation, the paper's eq. (1) whitened by sigma (rad):
 // z = e_J* - e_J, e_J* = C_JE* Exp(delta) Exp(-theta) C_EK* e_K with e_K the unit vector
-// point -> O in K of the measured pixel at focal f0 (1 + df), e_K = -normalize([u, -v, -f]);
-// e_J = (O - P) / |O - P|, O = R* + dR. Same parameters as CollinearityResidual.
+// point -> O in K of the measured pixel at focal f0 (1 + df), e_K = -normalize([u, -v,
+// -f]); e_J = (O - P) / |O - P|, O = R* + dR. Same parameters as CollinearityResidual.
 #ifndef BORESIGHT_RESIDUALS_DIRECTION_RESIDUAL_H_
 #define BORESIGHT_RESIDUALS_DIRECTION_RESIDUAL_H_
 
@@ -48,8 +48,8 @@ struct DirectionLinearization {
   Eigen::Matrix3d g = Eigen::Matrix3d::Zero();
 };
 
-// z and G of one observation, computed by DirectionResidual::Evaluate (the same code Ceres
-// uses). Returns false, leaving *equation untouched, when P coincides with O.
+// z and G of one observation, computed by DirectionResidual::Evaluate (the same code
+// Ceres uses). Returns false, leaving *equation untouched, when P coincides with O.
 bool EvaluateDirectionEquation(const PinholeCamera& camera, const MeasuredPose& pose,
                                double col_px, double row_px,
                                const Eigen::Vector3d& theta_rad, double focal_rel,

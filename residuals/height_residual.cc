@@ -3,9 +3,8 @@
 
 #include <glog/logging.h>
 
-#include <cmath>
-
 #include <Eigen/Core>
+#include <cmath>
 
 #include "ba/geometry/wgs84.h"
 

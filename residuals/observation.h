@@ -18,7 +18,8 @@ struct PinholeCamera {
   double cy_px = 0.0;    // principal point, row (px)
 };
 
-// An image's measured exterior orientation: the values the corrections delta, dR apply to.
+// An image's measured exterior orientation: the values the corrections delta, dR apply
+// to.
 struct MeasuredPose {
   Eigen::Matrix3d c_je_measured = Eigen::Matrix3d::Identity();  // C_JE*: E -> J
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();         // R*: O in ECEF, m

@@ -17,7 +17,8 @@ class PointPriorResidual final : public ceres::SizedCostFunction<3, 3> {
  public:
   // point0_m: prior position, ECEF m; ecef_from_enu: columns east, north, up at the
   // point (ba/geometry/wgs84.h EcefFromEnu); sigma_enu_m: each > 0 (checked).
-  PointPriorResidual(const Eigen::Vector3d& point0_m, const Eigen::Matrix3d& ecef_from_enu,
+  PointPriorResidual(const Eigen::Vector3d& point0_m,
+                     const Eigen::Matrix3d& ecef_from_enu,
                      const Eigen::Vector3d& sigma_enu_m);
   // The same with the frame at geodetic latitude and longitude (rad).
   PointPriorResidual(const Eigen::Vector3d& point0_m, double lat_rad, double lon_rad,
@@ -31,7 +32,8 @@ class PointPriorResidual final : public ceres::SizedCostFunction<3, 3> {
   Eigen::Matrix<double, 3, 3, Eigen::RowMajor> sqrt_information_;  // W
 };
 
-// delta / sigma per E axis: the star-tracker error of one image. One block: delta (3, rad).
+// delta / sigma per E axis: the star-tracker error of one image. One block: delta (3,
+// rad).
 class AttitudePriorResidual final : public ceres::SizedCostFunction<3, 3> {
  public:
   // sigma_rad: about E axes 1, 2, 3, each > 0 (checked).

@@ -2,8 +2,6 @@
 // call into the analytic code), against ceres::GradientChecker, on the edge-case set:
 // image centre and corners, theta 0 / 1e-6 / 10' / 1 deg, delta 0 / a few arcsec, a point
 // at 670 km, near-zero depth, and points on or behind the camera plane.
-#include "residuals/collinearity_residual.h"
-
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/rotation.h>
 #include <gtest/gtest.h>
@@ -11,6 +9,7 @@
 #include <cmath>
 #include <memory>
 
+#include "residuals/collinearity_residual.h"
 #include "tests/residuals/residual_test_util.h"
 
 namespace boresight {
@@ -44,10 +43,10 @@ struct CollinearityTwin {
     const T f = camera.focal_m * (1.0 + focal_rel[0]);
     const T u = -f * d[0] / d[2];
     const T v = f * d[1] / d[2];
-    residual[0] = (camera.cx_px + u / camera.pixel_m - observation.col_px) /
-                  observation.sigma_px;
-    residual[1] = (camera.cy_px + v / camera.pixel_m - observation.row_px) /
-                  observation.sigma_px;
+    residual[0] =
+        (camera.cx_px + u / camera.pixel_m - observation.col_px) / observation.sigma_px;
+    residual[1] =
+        (camera.cy_px + v / camera.pixel_m - observation.row_px) / observation.sigma_px;
     return true;
   }
 };
@@ -55,15 +54,19 @@ struct CollinearityTwin {
 std::unique_ptr<ceres::CostFunction> MakeTwin(const PinholeCamera& camera,
                                               const MeasuredPose& pose,
                                               const PixelObservation& observation) {
-  return std::make_unique<ceres::AutoDiffCostFunction<CollinearityTwin, 2, 3, 1, 3, 3, 3>>(
+  return std::make_unique<
+      ceres::AutoDiffCostFunction<CollinearityTwin, 2, 3, 1, 3, 3, 3>>(
       new CollinearityTwin{camera, pose, observation});
 }
 
 // Parameters of the scene's truth, in block order.
 struct Parameters {
   explicit Parameters(const Scene& s, const Eigen::Vector3d& p)
-      : theta(s.theta), focal_rel(s.focal_rel), delta(s.delta),
-        position_correction(s.position_correction), point(p) {}
+      : theta(s.theta),
+        focal_rel(s.focal_rel),
+        delta(s.delta),
+        position_correction(s.position_correction),
+        point(p) {}
   std::vector<const double*> Blocks() const {
     return {theta.data(), &focal_rel, delta.data(), position_correction.data(),
             point.data()};
@@ -102,9 +105,9 @@ TEST(CollinearityResidualTest, MatchesTwinAndGradientCheckerOnEdgeCases) {
       for (double focal_rel : {0.0, 2.5e-3}) {
         const Scene scene = MakeScene(theta, focal_rel, delta, kPositionCorrection);
         for (const Eigen::Vector2d& pixel : EdgePixels()) {
-          SCOPED_TRACE("theta " + Describe(theta) + " delta " + Describe(delta) +
-                       " df " + std::to_string(focal_rel) + " pixel " +
-                       std::to_string(pixel.x()) + "," + std::to_string(pixel.y()));
+          SCOPED_TRACE("theta " + Describe(theta) + " delta " + Describe(delta) + " df " +
+                       std::to_string(focal_rel) + " pixel " + std::to_string(pixel.x()) +
+                       "," + std::to_string(pixel.y()));
           const Parameters p(scene, scene.PointAtPixel(pixel, kRangeM));
           const PixelObservation obs{pixel.x() + kMeasurementOffset.x(),
                                      pixel.y() + kMeasurementOffset.y(), kSigmaPx};
@@ -178,10 +181,10 @@ TEST(CollinearityResidualTest, PointOnOrBehindCameraIsRejectedWithoutNan) {
                                 Eigen::Vector3d::Zero(), kPositionCorrection);
   const Eigen::Vector3d centre(0, 0, -1);
   const Eigen::Vector3d point_cases[] = {
-      scene.PointInDirection(-centre, kRangeM),                      // behind
-      scene.PointInDirection(Eigen::Vector3d(1, 0, 0), kRangeM),     // in the plane
+      scene.PointInDirection(-centre, kRangeM),                        // behind
+      scene.PointInDirection(Eigen::Vector3d(1, 0, 0), kRangeM),       // in the plane
       scene.PointInDirection(Eigen::Vector3d(1, 0, -1e-14), kRangeM),  // below 1e-12
-      scene.o_true,                                                  // at O
+      scene.o_true,                                                    // at O
   };
   const PixelObservation obs{kCentrePx, kCentrePx, kSigmaPx};
   const CollinearityResidual residual(scene.camera, scene.pose, obs);
@@ -208,7 +211,8 @@ TEST(CollinearityResidualTest, PartialJacobianRequestsMatchFullOnes) {
   const Scene scene = MakeScene(Eigen::Vector3d(1, 2, 3) * kArcmin, 1e-3,
                                 Eigen::Vector3d(2, -3, 5) * kArcsec, kPositionCorrection);
   const Parameters p(scene, scene.PointAtPixel(Eigen::Vector2d(10, 11000), kRangeM));
-  const CollinearityResidual residual(scene.camera, scene.pose, {12.0, 10990.0, kSigmaPx});
+  const CollinearityResidual residual(scene.camera, scene.pose,
+                                      {12.0, 10990.0, kSigmaPx});
   const Evaluation full = EvaluateAll(residual, p.Blocks());
   for (int k = 0; k < 5; ++k) {
     RowMajorMatrix j = RowMajorMatrix::Zero(2, k == 1 ? 1 : 3);

@@ -2,8 +2,6 @@
 // ceres/rotation.h, against ceres::GradientChecker, on the edge-case set; and the
 // reference solvers' z, G (EvaluateDirectionEquation) against the Jacobian block of theta
 // and the paper's G = -C_JE Phi(e_E).
-#include "residuals/direction_residual.h"
-
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/rotation.h>
 #include <gtest/gtest.h>
@@ -12,6 +10,7 @@
 #include <memory>
 
 #include "ba/geometry/rotation.h"
+#include "residuals/direction_residual.h"
 #include "tests/residuals/residual_test_util.h"
 
 namespace boresight {
@@ -62,8 +61,11 @@ std::unique_ptr<ceres::CostFunction> MakeTwin(const PinholeCamera& camera,
 
 struct Parameters {
   Parameters(const Scene& s, const Eigen::Vector3d& p)
-      : theta(s.theta), focal_rel(s.focal_rel), delta(s.delta),
-        position_correction(s.position_correction), point(p) {}
+      : theta(s.theta),
+        focal_rel(s.focal_rel),
+        delta(s.delta),
+        position_correction(s.position_correction),
+        point(p) {}
   std::vector<const double*> Blocks() const {
     return {theta.data(), &focal_rel, delta.data(), position_correction.data(),
             point.data()};
@@ -87,9 +89,9 @@ TEST(DirectionResidualTest, MatchesTwinAndGradientCheckerOnEdgeCases) {
       for (double focal_rel : {0.0, 2.5e-3}) {
         const Scene scene = MakeScene(theta, focal_rel, delta, kPositionCorrection);
         for (const Eigen::Vector2d& pixel : EdgePixels()) {
-          SCOPED_TRACE("theta " + Describe(theta) + " delta " + Describe(delta) +
-                       " df " + std::to_string(focal_rel) + " pixel " +
-                       std::to_string(pixel.x()) + "," + std::to_string(pixel.y()));
+          SCOPED_TRACE("theta " + Describe(theta) + " delta " + Describe(delta) + " df " +
+                       std::to_string(focal_rel) + " pixel " + std::to_string(pixel.x()) +
+                       "," + std::to_string(pixel.y()));
           const Parameters p(scene, scene.PointAtPixel(pixel, kRangeM));
           const Eigen::Vector2d measured = pixel + kMeasurementOffset;
           const DirectionResidual residual(scene.camera, scene.pose, measured.x(),
@@ -119,7 +121,8 @@ TEST(DirectionResidualTest, ZeroAtTruthAndNearZeroDepth) {
     EXPECT_LT(kSigmaRad * r.norm(), 1e-14);  // rad; truth has no error
   }
   const double angle = 89.9 * kDeg;
-  const Eigen::Vector3d dir_k(0.6 * std::sin(angle), 0.8 * std::sin(angle), -std::cos(angle));
+  const Eigen::Vector3d dir_k(0.6 * std::sin(angle), 0.8 * std::sin(angle),
+                              -std::cos(angle));
   const Parameters p(scene, scene.PointInDirection(dir_k, kRangeM));
   const DirectionResidual residual(scene.camera, scene.pose, 1.0, 2.0, kSigmaRad);
   const auto twin = MakeTwin(scene.camera, scene.pose, 1.0, 2.0, kSigmaRad);
@@ -149,15 +152,16 @@ TEST(DirectionResidualTest, PaperGMatchesThetaJacobian) {
   // The reference solvers' G is -dz/dtheta; at theta = 0, delta = 0 it is the paper's
   // -C_JE Phi(e_E) with e_E = C_EK* e_K and C_JE = C_JE*.
   const Eigen::Vector3d theta_true = Eigen::Vector3d(10, -10, 10) * kArcmin;
-  const Scene scene = MakeScene(theta_true, 0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const Scene scene =
+      MakeScene(theta_true, 0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   for (const Eigen::Vector2d& pixel : EdgePixels()) {
     const Eigen::Vector3d point = scene.PointAtPixel(pixel, kRangeM);
     for (const Eigen::Vector3d& theta : {Eigen::Vector3d::Zero().eval(), theta_true}) {
       Parameters p(scene, point);
       p.theta = theta;
       DirectionLinearization eq;
-      ASSERT_TRUE(EvaluateDirectionEquation(scene.camera, scene.pose, pixel.x(), pixel.y(),
-                                            p.theta, p.focal_rel, p.delta,
+      ASSERT_TRUE(EvaluateDirectionEquation(scene.camera, scene.pose, pixel.x(),
+                                            pixel.y(), p.theta, p.focal_rel, p.delta,
                                             p.position_correction, p.point, &eq));
       const DirectionResidual residual(scene.camera, scene.pose, pixel.x(), pixel.y(),
                                        kSigmaRad);

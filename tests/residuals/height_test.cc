@@ -1,14 +1,13 @@
 // HeightResidual against an autodiff twin that finds the geodetic latitude by the classic
 // fixed-point iteration (independent of GeographicLib), and ceres::GradientChecker, from
 // the equator to 89.9 deg, from below the ellipsoid to orbit height.
-#include "residuals/height_residual.h"
-
 #include <ceres/autodiff_cost_function.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "ba/geometry/wgs84.h"
+#include "residuals/height_residual.h"
 #include "tests/residuals/residual_test_util.h"
 
 namespace boresight {

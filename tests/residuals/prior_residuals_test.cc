@@ -1,14 +1,14 @@
-// The prior residuals against autodiff twins written here (the point prior's east/north/up
-// frame built from cross products, not from wgs84.h) and ceres::GradientChecker.
+// The prior residuals against autodiff twins written here (the point prior's
+// east/north/up frame built from cross products, not from wgs84.h) and
+// ceres::GradientChecker.
 #include "residuals/prior_residuals.h"
 
 #include <ceres/autodiff_cost_function.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
-
-#include <Eigen/Geometry>
 
 #include "ba/geometry/wgs84.h"
 #include "tests/residuals/residual_test_util.h"
@@ -26,8 +26,8 @@ struct PointPriorTwin {
     for (int i = 0; i < 3; ++i) d[i] = point[i] - point0[i];
     const Eigen::Vector3d* axes[3] = {&east, &north, &up};
     for (int k = 0; k < 3; ++k) {
-      residual[k] = ((*axes[k])[0] * d[0] + (*axes[k])[1] * d[1] + (*axes[k])[2] * d[2]) /
-                    sigma[k];
+      residual[k] =
+          ((*axes[k])[0] * d[0] + (*axes[k])[1] * d[1] + (*axes[k])[2] * d[2]) / sigma[k];
     }
     return true;
   }

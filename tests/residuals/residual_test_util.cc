@@ -46,7 +46,8 @@ std::vector<Eigen::Vector3d> EdgeDeltas() {
   return {Eigen::Vector3d::Zero(), Eigen::Vector3d(2, -3, 5) * kArcsec};
 }
 
-Scene MakeScene(const Eigen::Vector3d& theta, double focal_rel, const Eigen::Vector3d& delta,
+Scene MakeScene(const Eigen::Vector3d& theta, double focal_rel,
+                const Eigen::Vector3d& delta,
                 const Eigen::Vector3d& position_correction) {
   Scene s;
   s.camera = OurCamera();
@@ -65,7 +66,8 @@ Scene MakeScene(const Eigen::Vector3d& theta, double focal_rel, const Eigen::Vec
   return s;
 }
 
-Eigen::Vector3d Scene::PointInDirection(const Eigen::Vector3d& dir_k, double range_m) const {
+Eigen::Vector3d Scene::PointInDirection(const Eigen::Vector3d& dir_k,
+                                        double range_m) const {
   return o_true + range_m * (c_jk_true * dir_k.normalized());
 }
 
@@ -102,7 +104,8 @@ double NormRelativeError(const RowMajorMatrix& a, const RowMajorMatrix& b, doubl
   return diff == 0.0 ? 0.0 : diff / std::max(b.norm(), floor);
 }
 
-void ExpectMatchesTwin(const ceres::CostFunction& analytic, const ceres::CostFunction& twin,
+void ExpectMatchesTwin(const ceres::CostFunction& analytic,
+                       const ceres::CostFunction& twin,
                        const std::vector<const double*>& parameters, double value_tol,
                        double jacobian_tol, double jacobian_floor) {
   const Evaluation a = EvaluateAll(analytic, parameters);
@@ -110,18 +113,21 @@ void ExpectMatchesTwin(const ceres::CostFunction& analytic, const ceres::CostFun
   ASSERT_TRUE(t.ok) << "twin rejected the parameters";
   ASSERT_TRUE(a.ok) << "analytic rejected the parameters";
   EXPECT_LE((a.residuals - t.residuals).cwiseAbs().maxCoeff(), value_tol)
-      << "analytic " << a.residuals.transpose() << "\ntwin     " << t.residuals.transpose();
+      << "analytic " << a.residuals.transpose() << "\ntwin     "
+      << t.residuals.transpose();
   for (size_t k = 0; k < a.jacobians.size(); ++k) {
-    EXPECT_LE(NormRelativeError(a.jacobians[k], t.jacobians[k], jacobian_floor), jacobian_tol)
-        << "block " << k << "\nanalytic\n" << a.jacobians[k] << "\ntwin\n" << t.jacobians[k];
+    EXPECT_LE(NormRelativeError(a.jacobians[k], t.jacobians[k], jacobian_floor),
+              jacobian_tol)
+        << "block " << k << "\nanalytic\n"
+        << a.jacobians[k] << "\ntwin\n"
+        << t.jacobians[k];
   }
 }
 
 void ExpectGradientCheckerPasses(const ceres::CostFunction& cost,
                                  const std::vector<const double*>& parameters,
                                  double relative_precision,
-                                 const ceres::NumericDiffOptions& options,
-                                 double floor) {
+                                 const ceres::NumericDiffOptions& options, double floor) {
   // Both constructors take a pointer: name the manifold one to resolve nullptr.
   const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
   const ceres::GradientChecker checker(&cost, no_manifolds, options);
@@ -131,9 +137,11 @@ void ExpectGradientCheckerPasses(const ceres::CostFunction& cost,
   ASSERT_NE(results.error_log.find("bad Jacobian component"), std::string::npos)
       << results.error_log;
   for (size_t k = 0; k < results.jacobians.size(); ++k) {
-    EXPECT_LE(NormRelativeError(results.jacobians[k], results.numeric_jacobians[k], floor),
-              relative_precision)
-        << "block " << k << "\n" << results.error_log;
+    EXPECT_LE(
+        NormRelativeError(results.jacobians[k], results.numeric_jacobians[k], floor),
+        relative_precision)
+        << "block " << k << "\n"
+        << results.error_log;
   }
 }
 

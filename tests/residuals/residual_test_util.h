@@ -9,7 +9,6 @@
 #include <ceres/numeric_diff_options.h>
 
 #include <Eigen/Core>
-
 #include <string>
 #include <vector>
 
@@ -38,8 +37,8 @@ std::vector<Eigen::Vector3d> EdgeThetas();
 std::vector<Eigen::Vector3d> EdgeDeltas();
 
 // One exposure with known true corrections: the measured pose is built so that the true
-// camera (C_EK = Exp(-theta) C_EK*, C_JE = C_JE* Exp(delta), O = R* + dR, f = f0 (1 + df))
-// looks at nadir from 670 km at 50 N, pitched by 2.5 deg.
+// camera (C_EK = Exp(-theta) C_EK*, C_JE = C_JE* Exp(delta), O = R* + dR, f = f0 (1 +
+// df)) looks at nadir from 670 km at 50 N, pitched by 2.5 deg.
 struct Scene {
   PinholeCamera camera;
   MeasuredPose pose;
@@ -58,10 +57,11 @@ struct Scene {
   Eigen::Vector2d PixelOfDirection(const Eigen::Vector3d& dir_k) const;
 };
 
-Scene MakeScene(const Eigen::Vector3d& theta, double focal_rel, const Eigen::Vector3d& delta,
-                const Eigen::Vector3d& position_correction);
+Scene MakeScene(const Eigen::Vector3d& theta, double focal_rel,
+                const Eigen::Vector3d& delta, const Eigen::Vector3d& position_correction);
 
-using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using RowMajorMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct Evaluation {
   bool ok = false;
@@ -82,7 +82,8 @@ double NormRelativeError(const RowMajorMatrix& a, const RowMajorMatrix& b,
 
 // Values within value_tol (absolute, whitened units); every Jacobian block within
 // jacobian_tol by NormRelativeError against the twin's.
-void ExpectMatchesTwin(const ceres::CostFunction& analytic, const ceres::CostFunction& twin,
+void ExpectMatchesTwin(const ceres::CostFunction& analytic,
+                       const ceres::CostFunction& twin,
                        const std::vector<const double*>& parameters, double value_tol,
                        double jacobian_tol, double jacobian_floor = 0.0);
 
