@@ -3,15 +3,25 @@
 // differ from the nominal ones by ~1e-7 relative, far below every error source.
 #include "ba/sim/ground_points.h"
 
+#include <cstdio>
+
 #include <Eigen/Geometry>
 
 namespace boresight {
 
-Eigen::Vector3d TrackFrame::PointAt(const TrackOffset& offset) const {
+std::string PointId(char prefix, int number) {
+  // snprintf rather than "M" + std::to_string(n): GCC 12 warns falsely (-Wrestrict) on
+  // the latter.
+  char id[16];
+  std::snprintf(id, sizeof(id), "%c%d", prefix, number);
+  return id;
+}
+
+Geodetic TrackFrame::PointAt(const TrackOffset& offset) const {
   const Eigen::Vector3d tangent = origin_j + offset.along_m * along_j + offset.cross_m * cross_j;
   Geodetic g = GeodeticFromEcef(tangent);
   g.h_m = offset.h_m;
-  return EcefFromGeodetic(g);
+  return g;
 }
 
 TrackFrame MakeTrackFrame(const Geodetic& target, const Eigen::Vector3d& velocity_j) {
@@ -29,13 +39,13 @@ std::vector<ScenePoint> LayOutScene(const ScenarioOptions& o, const TrackFrame& 
   if (o.marker_list.empty()) {
     for (int i = 0; i < o.n_markers; ++i) {
       const double along = (i - 0.5 * (o.n_markers - 1)) * o.marker_separation_m;
-      points.push_back({"M" + std::to_string(i + 1), PointRole::kControl,
+      points.push_back({PointId('M', static_cast<int>(i) + 1), PointRole::kControl,
                         frame.PointAt({along, 0.0, o.marker_h_m})});
     }
   } else {
     for (size_t i = 0; i < o.marker_list.size(); ++i)
-      points.push_back({"M" + std::to_string(i + 1), PointRole::kControl,
-                        EcefFromGeodetic(o.marker_list[i])});
+      points.push_back({PointId('M', static_cast<int>(i) + 1), PointRole::kControl,
+                        o.marker_list[i]});
   }
   const int n = o.object_grid_n;
   const double step = n > 1 ? o.object_grid_side_m / (n - 1) : 0.0;
@@ -44,12 +54,12 @@ std::vector<ScenePoint> LayOutScene(const ScenarioOptions& o, const TrackFrame& 
     for (int r = 0; r < n; ++r) {  // Fortran order: the row index runs fastest
       const TrackOffset offset{o.object_offset_along_m - half + c * step,
                                o.object_offset_cross_m - half + r * step, o.object_h_m};
-      points.push_back({"O" + std::to_string(c * n + r + 1), PointRole::kObject,
+      points.push_back({PointId('O', c * n + r + 1), PointRole::kObject,
                         frame.PointAt(offset)});
     }
   }
   for (size_t i = 0; i < o.check_points.size(); ++i)
-    points.push_back({"C" + std::to_string(i + 1), PointRole::kCheck,
+    points.push_back({PointId('C', static_cast<int>(i) + 1), PointRole::kCheck,
                       frame.PointAt(o.check_points[i])});
   return points;
 }

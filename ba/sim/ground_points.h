@@ -23,7 +23,7 @@ struct TrackFrame {
 
   // The point at `offset` (tangent-plane offset, then put at height h_m above the
   // ellipsoid below it).
-  Eigen::Vector3d PointAt(const TrackOffset& offset) const;
+  Geodetic PointAt(const TrackOffset& offset) const;
 };
 
 // The frame at `target` whose along axis is `velocity_j` (Earth-relative) made
@@ -33,8 +33,11 @@ TrackFrame MakeTrackFrame(const Geodetic& target, const Eigen::Vector3d& velocit
 struct ScenePoint {
   std::string id;
   PointRole role = PointRole::kControl;
-  Eigen::Vector3d position_j = Eigen::Vector3d::Zero();  // true ECEF
+  Geodetic geodetic;  // true position; the height is exactly the stated one
 };
+
+// "M3", "O7", "C1": a point id of `prefix` and a 1-based number.
+std::string PointId(char prefix, int number);
 
 // Markers M1.., objects O1.. (Fortran order), check points C1.., in that order.
 std::vector<ScenePoint> LayOutScene(const ScenarioOptions& options, const TrackFrame& frame);

@@ -33,8 +33,7 @@ struct FilePosition {
   double lat_deg, lon_deg, h_m;
   Eigen::Vector3d ecef;
 };
-FilePosition ToFilePosition(const Eigen::Vector3d& ecef) {
-  const Geodetic g = GeodeticFromEcef(ecef);
+FilePosition ToFilePosition(const Geodetic& g) {
   FilePosition f{g.lat_rad * kRadToDeg, g.lon_rad * kRadToDeg, g.h_m, {}};
   f.ecef = EcefFromGeodetic({f.lat_deg * kDegToRad, f.lon_deg * kDegToRad, f.h_m});
   return f;
@@ -69,9 +68,11 @@ class Simulation {
                               o_.ascending, &r_->orbit, error))
       return false;
     r_->track = MakeTrackFrame(o_.target, StateAt(r_->orbit, t0_, eop0).v_j);
-    scene_ = LayOutScene(o_, r_->track);
     // Truth positions as the files will give them back.
-    for (ScenePoint& p : scene_) p.position_j = ToFilePosition(p.position_j).ecef;
+    for (const ScenePoint& p : LayOutScene(o_, r_->track)) {
+      scene_.push_back(p);
+      file_truth_.push_back(ToFilePosition(p.geodetic));
+    }
     return ChooseAimPoint(error);
   }
 
@@ -79,24 +80,24 @@ class Simulation {
     if (o_.aim == AimMode::kTarget) {
       r_->aim_point_j = r_->track.origin_j;
     } else if (o_.aim == AimMode::kObject) {
-      const std::string id = "O" + std::to_string(o_.aim_object);
+      const std::string id = PointId('O', o_.aim_object);
       auto it = std::find_if(scene_.begin(), scene_.end(),
                              [&id](const ScenePoint& p) { return p.id == id; });
       if (it == scene_.end()) {
         *error = "aim: expected an existing object, found " + id;
         return false;
       }
-      r_->aim_point_j = it->position_j;
+      r_->aim_point_j = file_truth_[it - scene_.begin()].ecef;
     } else {
       // The markers' centroid lifted back to their mean height (a chord midpoint of
       // markers 2.8 km apart lies 0.15 m below the ground).
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       double h = 0.0;
       int n = 0;
-      for (const ScenePoint& p : scene_) {
-        if (p.role != PointRole::kControl) continue;
-        sum += p.position_j;
-        h += GeodeticFromEcef(p.position_j).h_m;
+      for (size_t j = 0; j < scene_.size(); ++j) {
+        if (scene_[j].role != PointRole::kControl) continue;
+        sum += file_truth_[j].ecef;
+        h += file_truth_[j].h_m;
         ++n;
       }
       Geodetic g = GeodeticFromEcef(sum / n);
@@ -167,10 +168,9 @@ class Simulation {
     Eigen::Vector2d half = Eigen::Vector2d::Zero();
     for (const EarthFixedState& s : states_) {
       const Eigen::Matrix3d c_jk = CameraAimedAt(s, r_->aim_point_j);
-      for (const ScenePoint& p : scene_) {
+      for (const FilePosition& p : file_truth_) {
         Eigen::Vector2d px;
-        if (!ProjectToPixel(camera, camera.focal_m, c_jk.transpose() * (p.position_j - s.r_j),
-                            &px))
+        if (!ProjectToPixel(camera, camera.focal_m, c_jk.transpose() * (p.ecef - s.r_j), &px))
           continue;
         half = half.cwiseMax((px - Eigen::Vector2d(camera.cx_px, camera.cy_px)).cwiseAbs());
       }
@@ -272,18 +272,19 @@ class Simulation {
   bool MakePoints() {
     RandomStream rng(seed_, run_, StreamPurpose::kPoints);
     SimTruth& t = r_->truth;
-    for (const ScenePoint& sp : scene_) {
+    for (size_t j = 0; j < scene_.size(); ++j) {
+      const ScenePoint& sp = scene_[j];
+      const FilePosition& truth = file_truth_[j];
       Eigen::Vector3d err;
       for (int i = 0; i < 3; ++i) err[i] = rng.Gaussian() * o_.sigma_marker_m;
       const bool known = sp.role != PointRole::kObject;
       if (!known || !o_.marker_error) err.setZero();
-      const FilePosition truth = ToFilePosition(sp.position_j);
       Point p;
       p.id = sp.id;
       p.role = sp.role;
       if (known) {
         const Eigen::Matrix3d enu = EcefFromEnu(truth.lat_deg * kDegToRad, truth.lon_deg * kDegToRad);
-        const FilePosition cat = ToFilePosition(sp.position_j + enu * err);
+        const FilePosition cat = ToFilePosition(GeodeticFromEcef(truth.ecef + enu * err));
         p.has_position = true;
         p.lat_deg = cat.lat_deg;
         p.lon_deg = cat.lon_deg;
@@ -294,7 +295,7 @@ class Simulation {
       }
       out_->points.push_back(p);
       truth_.points.push_back({sp.id, truth.lat_deg, truth.lon_deg, truth.h_m});
-      t.point_position_j.push_back(sp.position_j);
+      t.point_position_j.push_back(truth.ecef);
       t.catalogue_error_enu_m.push_back(err);
     }
     return true;
@@ -365,6 +366,7 @@ class Simulation {
   SimulationReport* r_;
   UtcTime t0_;
   std::vector<ScenePoint> scene_;
+  std::vector<FilePosition> file_truth_;  // per scene point, as truth/points.csv gives it
   std::vector<EarthFixedState> states_;  // per image, at the rounded time
   Truth truth_;
 };

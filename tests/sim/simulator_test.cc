@@ -5,6 +5,7 @@
 #include "ba/sim/simulator.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -306,7 +307,10 @@ TEST(SimulatorTest, GridNumberingIsColumnByColumn) {
   for (int c = 0; c < 4; ++c) {
     for (int row = 0; row < 4; ++row) {
       const int index = c * 4 + row;  // O(index + 1)
-      EXPECT_EQ(r.set.points[index].id, "O" + std::to_string(index + 1));
+      // (snprintf, not "O" + to_string: GCC 12 gives a false -Wrestrict on the latter)
+      char id[8];
+      std::snprintf(id, sizeof(id), "O%d", index + 1);
+      EXPECT_EQ(r.set.points[index].id, id);
       EXPECT_EQ(r.set.points[index].role, PointRole::kObject);
       EXPECT_FALSE(r.set.points[index].has_position);
       const Eigen::Vector3d d = r.report.truth.point_position_j[index] - f.origin_j;
