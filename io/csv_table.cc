@@ -372,8 +372,10 @@ bool CsvTable::Read(const std::string& path, const CsvSchema& schema, std::strin
     rows_.push_back(std::move(row));
   }
   if (header_line_ == 0) {
-    *error = path + ":" + std::to_string(line_number) + ": expected a header row, found " +
-             (line_number == 0 ? "an empty file" : "only comments and blank lines");
+    *error = line_number == 0
+                 ? path + ": expected a header row, found an empty file"
+                 : path + ":" + std::to_string(line_number) +
+                       ": expected a header row, found only comments and blank lines";
     return false;
   }
   return true;

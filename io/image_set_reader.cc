@@ -39,7 +39,7 @@ bool Resolve(const CsvRow& row, const std::string& column, const std::string& id
              const IdIndex& ids, const std::string& what, int* index, std::string* error) {
   const auto it = ids.find(id);
   if (it == ids.end()) {
-    *error = row.ColumnError(column, "a " + what, Quote(id));
+    *error = row.ColumnError(column, what, Quote(id));
     return false;
   }
   *index = it->second.first;
@@ -120,7 +120,7 @@ bool ReadImages(const std::string& path, const IdIndex& camera_ids, ImageSet* se
         !AddUniqueId(row, "image_id", im.id, static_cast<int>(set->images.size()), ids,
                      error) ||
         !row.Id("camera_id", &im.camera_id, error) ||
-        !Resolve(row, "camera_id", im.camera_id, camera_ids, "camera of camera.csv",
+        !Resolve(row, "camera_id", im.camera_id, camera_ids, "a camera of camera.csv",
                  &im.camera, error))
       return false;
     im.t_utc = std::string(row.Text("t_utc"));
@@ -260,10 +260,10 @@ bool ReadObservations(const std::string& path, const IdIndex& image_ids,
   for (const CsvRow& row : csv.rows()) {
     Observation o;
     if (!row.Id("image_id", &o.image_id, error) ||
-        !Resolve(row, "image_id", o.image_id, image_ids, "image of images.csv", &o.image,
+        !Resolve(row, "image_id", o.image_id, image_ids, "an image of images.csv", &o.image,
                  error) ||
         !row.Id("point_id", &o.point_id, error) ||
-        !Resolve(row, "point_id", o.point_id, point_ids, "point of points.csv", &o.point,
+        !Resolve(row, "point_id", o.point_id, point_ids, "a point of points.csv", &o.point,
                  error))
       return false;
     const auto [it, inserted] = seen.emplace(std::make_pair(o.image, o.point), row.line());

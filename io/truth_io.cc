@@ -17,7 +17,7 @@ bool CheckReference(const CsvRow& row, const std::string& column, const std::str
                     int index, const std::string& what, std::map<std::string, int>* seen,
                     std::string* error) {
   if (index < 0) {
-    *error = row.ColumnError(column, "a " + what, Quote(id));
+    *error = row.ColumnError(column, what, Quote(id));
     return false;
   }
   const auto [it, inserted] = seen->emplace(id, row.line());
@@ -41,7 +41,7 @@ bool ReadCameras(const std::string& path, const ImageSet& set, Truth* truth,
     Truth::CameraTruth c;
     if (!row.Id("camera_id", &c.camera_id, error) ||
         !CheckReference(row, "camera_id", c.camera_id, set.CameraIndex(c.camera_id),
-                        "camera of camera.csv", &seen, error) ||
+                        "a camera of camera.csv", &seen, error) ||
         !row.Number("t1_arcsec", NumberRule::kAny, &c.t1_arcsec, error) ||
         !row.Number("t2_arcsec", NumberRule::kAny, &c.t2_arcsec, error) ||
         !row.Number("t3_arcsec", NumberRule::kAny, &c.t3_arcsec, error) ||
@@ -62,7 +62,7 @@ bool ReadPoints(const std::string& path, const ImageSet& set, Truth* truth,
     Truth::PointTruth p;
     if (!row.Id("point_id", &p.point_id, error) ||
         !CheckReference(row, "point_id", p.point_id, set.PointIndex(p.point_id),
-                        "point of points.csv", &seen, error) ||
+                        "a point of points.csv", &seen, error) ||
         !ReadLatitudeDeg(row, "lat_deg", &p.lat_deg, error) ||
         !ReadLongitudeDeg(row, "lon_deg", &p.lon_deg, error) ||
         !row.Number("h_m", NumberRule::kAny, &p.h_m, error))
@@ -84,7 +84,7 @@ bool ReadImages(const std::string& path, const ImageSet& set, Truth* truth,
     Truth::ImageTruth t;
     if (!row.Id("image_id", &t.image_id, error) ||
         !CheckReference(row, "image_id", t.image_id, set.ImageIndex(t.image_id),
-                        "image of images.csv", &seen, error) ||
+                        "an image of images.csv", &seen, error) ||
         !row.Number("x_m", NumberRule::kAny, &t.position_m.x(), error) ||
         !row.Number("y_m", NumberRule::kAny, &t.position_m.y(), error) ||
         !row.Number("z_m", NumberRule::kAny, &t.position_m.z(), error) ||
