@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -310,6 +311,10 @@ bool WriteOutliers(const ImageSet& set, const SimulationReport& r, const std::st
 
 int RunSimulate() {
   if (FLAGS_out.empty()) return UsageError(kName, "--out=DIR is required");
+  std::error_code ec;
+  if (std::filesystem::exists(FLAGS_out, ec))
+    return UsageError(kName, "--out: expected a directory that does not exist yet, found " +
+                                 FLAGS_out);
   if (FLAGS_run < 0) return UsageError(kName, "--run: expected >= 0, found " + std::to_string(FLAGS_run));
   ScenarioOptions options;
   std::string why;

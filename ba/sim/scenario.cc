@@ -101,6 +101,8 @@ bool ScenarioOptions::IsValid(std::string* why) const {
     return Fail(why, "n_markers/object_grid/check_points", "at least one point", 0);
   if (aim == AimMode::kMarkers && n_markers_total == 0)
     return Fail(why, "aim", "markers to aim at (aim=markers needs n_markers > 0)", 0);
+  if (aim == AimMode::kObject && n_objects == 0)
+    return Fail(why, "aim", "an object grid (object_grid > 0) to aim at with object:K", 0);
   if (aim == AimMode::kObject && (aim_object < 1 || aim_object > n_objects))
     return Fail(why, "aim", "object:K with K in 1.." + std::to_string(n_objects),
                 aim_object);
@@ -149,10 +151,11 @@ std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
       " per axis; focal error " +
       (o.focal_error ? Num(o.sigma_focal_rel * 100) + " %" : std::string("off")));
   add("points: " +
-      (o.marker_list.empty()
-           ? std::to_string(o.n_markers) + " markers " + Num(o.marker_separation_m) +
-                 " m apart on the ground track"
-           : std::to_string(o.marker_list.size()) + " listed markers") +
+      (!o.marker_list.empty() ? std::to_string(o.marker_list.size()) + " listed markers"
+       : o.n_markers == 0     ? std::string("no markers")
+       : o.n_markers == 1     ? std::string("1 marker at the target")
+                              : std::to_string(o.n_markers) + " markers " +
+                                Num(o.marker_separation_m) + " m apart on the ground track") +
       (o.object_grid_n > 0 ? ", " + std::to_string(o.object_grid_n) + "x" +
                                  std::to_string(o.object_grid_n) + " objects in " +
                                  Num(o.object_grid_side_m) + " m at h " +
