@@ -30,66 +30,89 @@ DEFINE_int32(run, 0, "run number k >= 0 within the seed's series: stream (seed, 
 // Orbit and time.
 DEFINE_string(epoch_utc, "2026-06-21T10:00:00Z",
               "t0, ISO 8601 UTC: the spacecraft is straight above the target at t0");
-DEFINE_double(altitude_m, 670000.0, "geodetic height above the target at t0, m (circular orbit)");
+DEFINE_double(altitude_m, 670000.0,
+              "geodetic height above the target at t0, m (circular orbit)");
 DEFINE_double(inclination_deg, 97.9, "orbit inclination, deg in (0, 180)");
 DEFINE_double(target_lat_deg, 50.0, "target latitude, deg (WGS 84 geodetic)");
 DEFINE_double(target_lon_deg, 30.0, "target longitude, deg");
 DEFINE_string(pass, "descending", "pass direction over the target: ascending|descending");
-DEFINE_string(eop, "", "eop.csv to use for C_JI and to copy into the set; empty = EOP zero");
+DEFINE_string(eop, "",
+              "eop.csv to use for C_JI and to copy into the set; empty = EOP zero");
 // Exposures.
-DEFINE_string(pitches_deg, "2.5,-2.5",
-              "pitch of each image toward the aim point, deg, comma-separated, in exposure "
-              "order; positive = looking forward (along the ground track)");
+DEFINE_string(
+    pitches_deg, "2.5,-2.5",
+    "pitch of each image toward the aim point, deg, comma-separated, in exposure "
+    "order; positive = looking forward (along the ground track)");
 DEFINE_int32(n_images, 0,
              "> 0: N pitches evenly from --pitch_from_deg to --pitch_to_deg (replaces "
              "--pitches_deg)");
 DEFINE_double(pitch_from_deg, 25.0, "first pitch with --n_images, deg");
 DEFINE_double(pitch_to_deg, -25.0, "last pitch with --n_images, deg");
-DEFINE_double(spacing_s, 0.0,
-              "0: solve each exposure time from its pitch; > 0: fixed spacing, s, centred "
-              "on the time of the mean of the first and last pitch (pitches then follow)");
-DEFINE_string(aim, "markers", "aim point: markers (their midpoint)|target|object:K (K 1-based)");
-DEFINE_double(pointing_error_m, 1200.0,
-              "uniform pointing error on the ground, +-m per east/north axis (0 = exact)");
+DEFINE_double(
+    spacing_s, 0.0,
+    "0: solve each exposure time from its pitch; > 0: fixed spacing, s, centred "
+    "on the time of the mean of the first and last pitch (pitches then follow)");
+DEFINE_string(aim, "markers",
+              "aim point: markers (their midpoint)|target|object:K (K 1-based)");
+DEFINE_double(
+    pointing_error_m, 1200.0,
+    "uniform pointing error on the ground, +-m per east/north axis (0 = exact)");
 DEFINE_string(attitude_frame, "inertial",
               "attitude written: inertial (C_IE, GCRS)|earth_fixed (C_JE, ITRS)");
 // Camera.
-DEFINE_double(resolution_m, 3.0, "ground resolution at nadir, m per pixel (sets the focal length)");
+DEFINE_double(resolution_m, 3.0,
+              "ground resolution at nadir, m per pixel (sets the focal length)");
 DEFINE_double(pixel_m, 7e-6, "pixel pitch, m; focal = pixel * altitude / resolution");
-DEFINE_int32(sensor_cols, 0, "sensor columns, px; 0 (with --sensor_rows=0) = sized to the scene");
-DEFINE_int32(sensor_rows, 0, "sensor rows, px; 0 (with --sensor_cols=0) = sized to the scene");
+DEFINE_int32(sensor_cols, 0,
+             "sensor columns, px; 0 (with --sensor_rows=0) = sized to the scene");
+DEFINE_int32(sensor_rows, 0,
+             "sensor rows, px; 0 (with --sensor_cols=0) = sized to the scene");
 DEFINE_double(sensor_margin_px, 16.0, "spare pixels on each side of an automatic sensor");
 DEFINE_string(model_mount_deg, "0,0,0",
               "model mount C_EK* = Exp(v) for the rotation vector v, deg, 'v1,v2,v3'");
 DEFINE_bool(boresight_error, true, "draw the true boresight angles theta ~ N(0, sigma)");
-DEFINE_double(sigma_boresight_arcmin, 10.0, "sigma of the true boresight angles, arcmin per axis");
+DEFINE_double(sigma_boresight_arcmin, 10.0,
+              "sigma of the true boresight angles, arcmin per axis");
 DEFINE_bool(focal_error, true, "true focal = model * (1 + N(0, sigma_focal_rel))");
-DEFINE_double(sigma_focal_rel, 0.0025, "relative sigma of the focal length (0.0025 = 0.25 %)");
+DEFINE_double(sigma_focal_rel, 0.0025,
+              "relative sigma of the focal length (0.0025 = 0.25 %)");
 // Points.
-DEFINE_int32(n_markers, 2, "markers (control points) on the ground track, centred on the target");
+DEFINE_int32(n_markers, 2,
+             "markers (control points) on the ground track, centred on the target");
 DEFINE_double(marker_separation_m, 2800.0, "distance between neighbouring markers, m");
 DEFINE_double(marker_h_m, 0.0, "marker height above the ellipsoid, m");
 DEFINE_string(markers_llh, "",
               "explicit markers 'lat_deg,lon_deg,h_m;...' (replaces --n_markers)");
-DEFINE_int32(object_grid, 0, "N: an N x N grid of objects O1..O(N*N), Fortran order; 0 = none");
+DEFINE_int32(object_grid, 0,
+             "N: an N x N grid of objects O1..O(N*N), Fortran order; 0 = none");
 DEFINE_double(object_grid_side_m, 2000.0, "side of the square the grid fills, m");
 DEFINE_double(object_h_m, 0.0, "true object height above the ellipsoid, m");
-DEFINE_double(object_offset_along_m, 0.0, "grid centre ahead of the target along track, m");
+DEFINE_double(object_offset_along_m, 0.0,
+              "grid centre ahead of the target along track, m");
 DEFINE_double(object_offset_cross_m, 0.0, "grid centre right of the ground track, m");
-DEFINE_double(object_sigma_u_m, 0.0, "> 0: write it as the objects' height prior sigma_u_m, m");
-DEFINE_string(check_points, "",
-              "check points 'along_m,cross_m,h_m;...' from the target in the track frame");
+DEFINE_double(object_sigma_u_m, 0.0,
+              "> 0: write it as the objects' height prior sigma_u_m, m");
+DEFINE_string(
+    check_points, "",
+    "check points 'along_m,cross_m,h_m;...' from the target in the track frame");
 // Error sources.
-DEFINE_string(star_tracker, "cmos", "star-tracker class: cmos (0.4\",0.4\",4\")|bokz (2\",2\",30\")");
-DEFINE_string(sigma_st_arcsec, "", "'s1,s2,s3' star-tracker sigmas, arcsec (overrides --star_tracker)");
-DEFINE_bool(star_tracker_error, true, "apply the star-tracker error (sigmas are written either way)");
+DEFINE_string(star_tracker, "cmos",
+              "star-tracker class: cmos (0.4\",0.4\",4\")|bokz (2\",2\",30\")");
+DEFINE_string(sigma_st_arcsec, "",
+              "'s1,s2,s3' star-tracker sigmas, arcsec (overrides --star_tracker)");
+DEFINE_bool(star_tracker_error, true,
+            "apply the star-tracker error (sigmas are written either way)");
 DEFINE_bool(gps_error, true, "apply the GPS error (sigma is written either way)");
 DEFINE_double(sigma_gps_m, 2.0, "GPS sigma per axis, m (> 0)");
 DEFINE_bool(marker_error, true, "apply the marker (and check-point) catalogue error");
-DEFINE_double(sigma_marker_m, 1.0, "marker catalogue sigma per east/north/up axis, m (> 0)");
-DEFINE_bool(rounding, true, "round image coordinates to pixel centres (the resolution error)");
-DEFINE_double(centroid_sigma_px, 0.0, "Gaussian centroid noise before rounding, px (0 = none)");
-DEFINE_double(sigma_px_floor, 1e-3, "sigma_px written when there is no rounding and no noise, px");
+DEFINE_double(sigma_marker_m, 1.0,
+              "marker catalogue sigma per east/north/up axis, m (> 0)");
+DEFINE_bool(rounding, true,
+            "round image coordinates to pixel centres (the resolution error)");
+DEFINE_double(centroid_sigma_px, 0.0,
+              "Gaussian centroid noise before rounding, px (0 = none)");
+DEFINE_double(sigma_px_floor, 1e-3,
+              "sigma_px written when there is no rounding and no noise, px");
 DEFINE_double(outlier_fraction, 0.0, "share of observations made gross outliers, 0..0.5");
 DEFINE_double(outlier_px, 20.0, "outlier displacement, px (random direction)");
 
@@ -128,7 +151,8 @@ bool ParseList(const std::string& flag, const std::string& text, int count,
   if ((count < 0 && values->empty()) ||
       (count >= 0 && static_cast<int>(values->size()) != count)) {
     *why = "--" + flag + ": expected " +
-           (count < 0 ? std::string("at least one number") : std::to_string(count) + " numbers") +
+           (count < 0 ? std::string("at least one number")
+                      : std::to_string(count) + " numbers") +
            ", found '" + text + "'";
     return false;
   }
@@ -152,7 +176,8 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
   o->epoch_utc = FLAGS_epoch_utc;
   o->altitude_m = FLAGS_altitude_m;
   o->inclination_rad = FLAGS_inclination_deg * kDegToRad;
-  o->target = Geodetic{FLAGS_target_lat_deg * kDegToRad, FLAGS_target_lon_deg * kDegToRad, 0.0};
+  o->target =
+      Geodetic{FLAGS_target_lat_deg * kDegToRad, FLAGS_target_lon_deg * kDegToRad, 0.0};
   if (FLAGS_pass != "ascending" && FLAGS_pass != "descending") {
     *why = "--pass: expected ascending|descending, found '" + FLAGS_pass + "'";
     return false;
@@ -163,9 +188,11 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
   o->pitches_rad.clear();
   if (FLAGS_n_images > 0) {
     for (int k = 0; k < FLAGS_n_images; ++k) {
-      const double f = FLAGS_n_images > 1 ? static_cast<double>(k) / (FLAGS_n_images - 1) : 0.0;
+      const double f =
+          FLAGS_n_images > 1 ? static_cast<double>(k) / (FLAGS_n_images - 1) : 0.0;
       o->pitches_rad.push_back(
-          (FLAGS_pitch_from_deg + f * (FLAGS_pitch_to_deg - FLAGS_pitch_from_deg)) * kDegToRad);
+          (FLAGS_pitch_from_deg + f * (FLAGS_pitch_to_deg - FLAGS_pitch_from_deg)) *
+          kDegToRad);
     }
   } else if (FLAGS_n_images < 0) {
     *why = "--n_images: expected 0 (use --pitches_deg) or a positive count, found " +
@@ -198,7 +225,8 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
   } else if (FLAGS_attitude_frame == "earth_fixed") {
     o->attitude_frame = AttitudeFrame::kEarthFixed;
   } else {
-    *why = "--attitude_frame: expected inertial|earth_fixed, found '" + FLAGS_attitude_frame + "'";
+    *why = "--attitude_frame: expected inertial|earth_fixed, found '" +
+           FLAGS_attitude_frame + "'";
     return false;
   }
 
@@ -259,8 +287,8 @@ std::string Num(double value, const char* format = "%.10g") {
   return buf;
 }
 
-void PrintSummary(const ScenarioOptions& o, const ImageSet& set, const SimulationReport& r,
-                  const std::string& dir) {
+void PrintSummary(const ScenarioOptions& o, const ImageSet& set,
+                  const SimulationReport& r, const std::string& dir) {
   std::ostream& out = std::cout;
   out << "simulated " << dir << " (seed " << FLAGS_seed << ", run " << FLAGS_run << ")\n";
   for (const std::string& line : DescribeScenario(o)) out << "  " << line << "\n";
@@ -313,9 +341,10 @@ int RunSimulate() {
   if (FLAGS_out.empty()) return UsageError(kName, "--out=DIR is required");
   std::error_code ec;
   if (std::filesystem::exists(FLAGS_out, ec))
-    return UsageError(kName, "--out: expected a directory that does not exist yet, found " +
-                                 FLAGS_out);
-  if (FLAGS_run < 0) return UsageError(kName, "--run: expected >= 0, found " + std::to_string(FLAGS_run));
+    return UsageError(
+        kName, "--out: expected a directory that does not exist yet, found " + FLAGS_out);
+  if (FLAGS_run < 0)
+    return UsageError(kName, "--run: expected >= 0, found " + std::to_string(FLAGS_run));
   ScenarioOptions options;
   std::string why;
   if (!OptionsFromFlags(&options, &why)) return UsageError(kName, why);
@@ -331,8 +360,9 @@ int RunSimulate() {
   if (!Simulate(options, FLAGS_seed, FLAGS_run, &set, &why, &report))
     return UsageError(kName, why);
   if (report.n_off_sensor + report.n_behind > 0)
-    LOG(WARNING) << "skipped " << report.n_off_sensor << " observations off the sensor and "
-                 << report.n_behind << " behind the camera";
+    LOG(WARNING) << "skipped " << report.n_off_sensor
+                 << " observations off the sensor and " << report.n_behind
+                 << " behind the camera";
   if (report.n_outliers > 0) LOG(INFO) << report.n_outliers << " gross outliers added";
   io::OutputDir dir;
   std::string error;
@@ -347,7 +377,8 @@ int RunSimulate() {
 
 const Registrar kRegistrar({
     .name = kName,
-    .summary = "simulate an image set with truth (the paper's scenario, every assumption a flag)",
+    .summary = "simulate an image set with truth (the paper's scenario, every assumption "
+               "a flag)",
     .usage = "boresight simulate --flagfile=F --out=DIR --seed=N [--run=K]",
     .flag_files = {"apps/cmd_simulate.cc"},
     .run = RunSimulate,

@@ -3,9 +3,8 @@
 // differ from the nominal ones by ~1e-7 relative, far below every error source.
 #include "ba/sim/ground_points.h"
 
-#include <cstdio>
-
 #include <Eigen/Geometry>
+#include <cstdio>
 
 namespace boresight {
 
@@ -18,7 +17,8 @@ std::string PointId(char prefix, int number) {
 }
 
 Geodetic TrackFrame::PointAt(const TrackOffset& offset) const {
-  const Eigen::Vector3d tangent = origin_j + offset.along_m * along_j + offset.cross_m * cross_j;
+  const Eigen::Vector3d tangent =
+      origin_j + offset.along_m * along_j + offset.cross_m * cross_j;
   Geodetic g = GeodeticFromEcef(tangent);
   g.h_m = offset.h_m;
   return g;
@@ -44,8 +44,8 @@ std::vector<ScenePoint> LayOutScene(const ScenarioOptions& o, const TrackFrame& 
     }
   } else {
     for (size_t i = 0; i < o.marker_list.size(); ++i)
-      points.push_back({PointId('M', static_cast<int>(i) + 1), PointRole::kControl,
-                        o.marker_list[i]});
+      points.push_back(
+          {PointId('M', static_cast<int>(i) + 1), PointRole::kControl, o.marker_list[i]});
   }
   const int n = o.object_grid_n;
   const double step = n > 1 ? o.object_grid_side_m / (n - 1) : 0.0;
@@ -54,8 +54,8 @@ std::vector<ScenePoint> LayOutScene(const ScenarioOptions& o, const TrackFrame& 
     for (int r = 0; r < n; ++r) {  // Fortran order: the row index runs fastest
       const TrackOffset offset{o.object_offset_along_m - half + c * step,
                                o.object_offset_cross_m - half + r * step, o.object_h_m};
-      points.push_back({PointId('O', c * n + r + 1), PointRole::kObject,
-                        frame.PointAt(offset)});
+      points.push_back(
+          {PointId('O', c * n + r + 1), PointRole::kObject, frame.PointAt(offset)});
     }
   }
   for (size_t i = 0; i < o.check_points.size(); ++i)

@@ -5,10 +5,9 @@
 #ifndef BORESIGHT_BA_SIM_GROUND_POINTS_H_
 #define BORESIGHT_BA_SIM_GROUND_POINTS_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/model/image_set.h"
 #include "ba/sim/scenario.h"
@@ -16,7 +15,7 @@
 namespace boresight {
 
 struct TrackFrame {
-  Geodetic target;                       // h = 0
+  Geodetic target;                                     // h = 0
   Eigen::Vector3d origin_j = Eigen::Vector3d::Zero();  // target on the ellipsoid, ECEF
   Eigen::Vector3d along_j = Eigen::Vector3d::UnitX();  // unit, horizontal, forward
   Eigen::Vector3d cross_j = Eigen::Vector3d::UnitY();  // unit, horizontal, to the right
@@ -40,7 +39,8 @@ struct ScenePoint {
 std::string PointId(char prefix, int number);
 
 // Markers M1.., objects O1.. (Fortran order), check points C1.., in that order.
-std::vector<ScenePoint> LayOutScene(const ScenarioOptions& options, const TrackFrame& frame);
+std::vector<ScenePoint> LayOutScene(const ScenarioOptions& options,
+                                    const TrackFrame& frame);
 
 }  // namespace boresight
 

@@ -2,9 +2,8 @@
 // target direction in I at t0.
 #include "ba/sim/orbit.h"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace boresight {
 
@@ -33,9 +32,10 @@ bool PlaceOrbitOverTarget(const UtcTime& epoch, const EarthOrientation& eop,
   const double si = std::sin(inclination_rad);
   // z = sin(u) sin(i): the orbit reaches the target's declination only if |z| <= sin i.
   if (std::abs(d.z()) > std::abs(si) * (1.0 - 1e-12)) {
-    *error = "expected a target the orbit can pass over (|declination| < inclination), "
-             "found declination " + std::to_string(std::asin(d.z()) * 180.0 / M_PI) +
-             " deg";
+    *error =
+        "expected a target the orbit can pass over (|declination| < inclination), "
+        "found declination " +
+        std::to_string(std::asin(d.z()) * 180.0 / M_PI) + " deg";
     return false;
   }
   const double u_rise = std::asin(d.z() / si);

@@ -6,9 +6,8 @@
 #ifndef BORESIGHT_BA_SIM_ORBIT_H_
 #define BORESIGHT_BA_SIM_ORBIT_H_
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "ba/geometry/earth_orientation.h"
 #include "ba/geometry/utc_time.h"
@@ -19,12 +18,12 @@ namespace boresight {
 constexpr double kEarthGm = 3.986004418e14;  // WGS 84 GM, m^3/s^2
 
 struct CircularOrbit {
-  UtcTime epoch;                  // t0
-  double radius_m = 0.0;          // geocentric radius
+  UtcTime epoch;          // t0
+  double radius_m = 0.0;  // geocentric radius
   double inclination_rad = 0.0;
-  double raan_rad = 0.0;          // right ascension of the ascending node (GCRS)
-  double arg_latitude0_rad = 0.0; // argument of latitude at t0
-  double mean_motion_rad_s = 0.0; // sqrt(GM / r^3)
+  double raan_rad = 0.0;           // right ascension of the ascending node (GCRS)
+  double arg_latitude0_rad = 0.0;  // argument of latitude at t0
+  double mean_motion_rad_s = 0.0;  // sqrt(GM / r^3)
 
   // Position and velocity in I at t0 + dt_s.
   void InertialState(double dt_s, Eigen::Vector3d* r_i, Eigen::Vector3d* v_i) const;

@@ -2,9 +2,8 @@
 // evaluation costs one ERFA C_JI and 60 of them are cheap next to the reliability.
 #include "ba/sim/pointing.h"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "ba/geometry/wgs84.h"
 
@@ -20,13 +19,13 @@ Eigen::Vector3d GeodeticNadir(const Eigen::Vector3d& r_j) {
 
 double PitchTo(const EarthFixedState& state, const Eigen::Vector3d& target_j) {
   const Eigen::Vector3d nadir = GeodeticNadir(state.r_j);
-  const Eigen::Vector3d forward =
-      (state.v_j - state.v_j.dot(nadir) * nadir).normalized();
+  const Eigen::Vector3d forward = (state.v_j - state.v_j.dot(nadir) * nadir).normalized();
   const Eigen::Vector3d los = (target_j - state.r_j).normalized();
   return std::atan2(los.dot(forward), los.dot(nadir));
 }
 
-Eigen::Matrix3d CameraAimedAt(const EarthFixedState& state, const Eigen::Vector3d& aim_j) {
+Eigen::Matrix3d CameraAimedAt(const EarthFixedState& state,
+                              const Eigen::Vector3d& aim_j) {
   const Eigen::Vector3d k3 = (state.r_j - aim_j).normalized();
   const Eigen::Vector3d k1 = (state.v_j - state.v_j.dot(k3) * k3).normalized();
   const Eigen::Vector3d k2 = k3.cross(k1);
@@ -38,8 +37,8 @@ Eigen::Matrix3d CameraAimedAt(const EarthFixedState& state, const Eigen::Vector3
 }
 
 bool SolveTimeForPitch(const std::function<EarthFixedState(double)>& state_at,
-                       const Eigen::Vector3d& target_j, double pitch_rad,
-                       double window_s, double* dt_s, std::string* error) {
+                       const Eigen::Vector3d& target_j, double pitch_rad, double window_s,
+                       double* dt_s, std::string* error) {
   double lo = -window_s, hi = window_s;  // pitch(lo) > pitch_rad > pitch(hi)
   const double p_lo = PitchTo(state_at(lo), target_j);
   const double p_hi = PitchTo(state_at(hi), target_j);

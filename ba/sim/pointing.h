@@ -8,10 +8,9 @@
 #ifndef BORESIGHT_BA_SIM_POINTING_H_
 #define BORESIGHT_BA_SIM_POINTING_H_
 
+#include <Eigen/Core>
 #include <functional>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "ba/sim/orbit.h"
 
@@ -28,8 +27,8 @@ Eigen::Matrix3d CameraAimedAt(const EarthFixedState& state, const Eigen::Vector3
 // bisection over [-window_s, window_s] (pitch is monotone there for |pitch| well below
 // the horizon angle, ~65 deg from 670 km). `state_at(dt)` gives the state at t0 + dt.
 bool SolveTimeForPitch(const std::function<EarthFixedState(double)>& state_at,
-                       const Eigen::Vector3d& target_j, double pitch_rad,
-                       double window_s, double* dt_s, std::string* error);
+                       const Eigen::Vector3d& target_j, double pitch_rad, double window_s,
+                       double* dt_s, std::string* error);
 
 }  // namespace boresight
 

@@ -54,8 +54,7 @@ bool ScenarioOptions::IsValid(std::string* why) const {
                 target.lat_rad * kRadToDeg);
   if (!(std::abs(target.lon_rad) <= kPi))
     return Fail(why, "target_lon_deg", "in [-180, 180]", target.lon_rad * kRadToDeg);
-  if (pitches_rad.empty())
-    return Fail(why, "pitches_deg", "at least one pitch", 0);
+  if (pitches_rad.empty()) return Fail(why, "pitches_deg", "at least one pitch", 0);
   for (double p : pitches_rad)
     if (!(std::abs(p) <= 55.0 * kDegToRad))
       return Fail(why, "pitches_deg", "|pitch| <= 55 deg (well above the horizon)",
@@ -88,21 +87,26 @@ bool ScenarioOptions::IsValid(std::string* why) const {
     return Fail(why, "n_markers", "0 to 1000", n_markers);
   if (!(marker_separation_m > 0.0 && marker_separation_m <= 200e3))
     return Fail(why, "marker_separation_m", "in (0, 200 km]", marker_separation_m);
-  if (!(std::abs(marker_h_m) <= 10e3)) return Fail(why, "marker_h_m", "|h| <= 10 km", marker_h_m);
+  if (!(std::abs(marker_h_m) <= 10e3))
+    return Fail(why, "marker_h_m", "|h| <= 10 km", marker_h_m);
   if (object_grid_n < 0 || object_grid_n > 100)
     return Fail(why, "object_grid", "0 to 100 objects per side", object_grid_n);
   if (object_grid_n > 1 && !(object_grid_side_m > 0.0 && object_grid_side_m <= 200e3))
     return Fail(why, "object_grid_side_m", "in (0, 200 km]", object_grid_side_m);
-  if (!(std::abs(object_h_m) <= 10e3)) return Fail(why, "object_h_m", "|h| <= 10 km", object_h_m);
-  if (!(object_sigma_u_m >= 0.0)) return Fail(why, "object_sigma_u_m", ">= 0", object_sigma_u_m);
-  const int n_markers_total = marker_list.empty() ? n_markers : static_cast<int>(marker_list.size());
+  if (!(std::abs(object_h_m) <= 10e3))
+    return Fail(why, "object_h_m", "|h| <= 10 km", object_h_m);
+  if (!(object_sigma_u_m >= 0.0))
+    return Fail(why, "object_sigma_u_m", ">= 0", object_sigma_u_m);
+  const int n_markers_total =
+      marker_list.empty() ? n_markers : static_cast<int>(marker_list.size());
   const int n_objects = object_grid_n * object_grid_n;
   if (n_markers_total + n_objects + static_cast<int>(check_points.size()) == 0)
     return Fail(why, "n_markers/object_grid/check_points", "at least one point", 0);
   if (aim == AimMode::kMarkers && n_markers_total == 0)
     return Fail(why, "aim", "markers to aim at (aim=markers needs n_markers > 0)", 0);
   if (aim == AimMode::kObject && n_objects == 0)
-    return Fail(why, "aim", "an object grid (object_grid > 0) to aim at with object:K", 0);
+    return Fail(why, "aim", "an object grid (object_grid > 0) to aim at with object:K",
+                0);
   if (aim == AimMode::kObject && (aim_object < 1 || aim_object > n_objects))
     return Fail(why, "aim", "object:K with K in 1.." + std::to_string(n_objects),
                 aim_object);
@@ -135,16 +139,16 @@ std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
     p << (i ? ", " : "") << Num(o.pitches_rad[i] * kRadToDeg);
   add("exposures: " + std::to_string(o.pitches_rad.size()) + " at pitch " + p.str() +
       " deg (positive = forward)" +
-      (o.spacing_s > 0.0 ? ", fixed spacing " + Num(o.spacing_s) + " s" : "") +
-      "; aim " +
-      (o.aim == AimMode::kMarkers ? std::string("markers' midpoint")
+      (o.spacing_s > 0.0 ? ", fixed spacing " + Num(o.spacing_s) + " s" : "") + "; aim " +
+      (o.aim == AimMode::kMarkers  ? std::string("markers' midpoint")
        : o.aim == AimMode::kObject ? "object O" + std::to_string(o.aim_object)
                                    : std::string("target")) +
       ", pointing error uniform +-" + Num(o.pointing_error_m) + " m per axis");
   add("camera: " + Num(o.ground_resolution_m) + " m/px at nadir, pixel " +
       Num(o.pixel_m * 1e6) + " um, focal " + Num(o.ModelFocalM()) + " m, sensor " +
-      (o.sensor_cols > 0 ? std::to_string(o.sensor_cols) + "x" + std::to_string(o.sensor_rows)
-                         : std::string("sized to hold every point")) +
+      (o.sensor_cols > 0
+           ? std::to_string(o.sensor_cols) + "x" + std::to_string(o.sensor_rows)
+           : std::string("sized to hold every point")) +
       "; theta_true " +
       (o.boresight_error ? "N(0, " + Num(o.sigma_boresight_rad / kArcminToRad) + "')"
                          : std::string("zero")) +
@@ -153,28 +157,31 @@ std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
   add("points: " +
       (!o.marker_list.empty() ? std::to_string(o.marker_list.size()) + " listed markers"
        : o.n_markers == 0     ? std::string("no markers")
-       : o.n_markers == 1     ? std::string("1 marker at the target")
-                              : std::to_string(o.n_markers) + " markers " +
-                                Num(o.marker_separation_m) + " m apart on the ground track") +
-      (o.object_grid_n > 0 ? ", " + std::to_string(o.object_grid_n) + "x" +
-                                 std::to_string(o.object_grid_n) + " objects in " +
-                                 Num(o.object_grid_side_m) + " m at h " +
-                                 Num(o.object_h_m) + " m"
-                           : std::string()) +
-      (o.check_points.empty() ? std::string()
-                              : ", " + std::to_string(o.check_points.size()) + " check points"));
+       : o.n_markers == 1
+           ? std::string("1 marker at the target")
+           : std::to_string(o.n_markers) + " markers " + Num(o.marker_separation_m) +
+                 " m apart on the ground track") +
+      (o.object_grid_n > 0
+           ? ", " + std::to_string(o.object_grid_n) + "x" +
+                 std::to_string(o.object_grid_n) + " objects in " +
+                 Num(o.object_grid_side_m) + " m at h " + Num(o.object_h_m) + " m"
+           : std::string()) +
+      (o.check_points.empty()
+           ? std::string()
+           : ", " + std::to_string(o.check_points.size()) + " check points"));
   add("errors: star tracker " +
       (o.star_tracker_error ? Num(o.sigma_st_rad.x() * kRadToArcsec) + "\", " +
                                   Num(o.sigma_st_rad.y() * kRadToArcsec) + "\", " +
                                   Num(o.sigma_st_rad.z() * kRadToArcsec) + "\""
                             : std::string("off")) +
       "; GPS " + (o.gps_error ? Num(o.sigma_gps_m) + " m" : std::string("off")) +
-      "; markers " + (o.marker_error ? Num(o.sigma_marker_m) + " m" : std::string("off")) +
-      "; image " + (o.rounding ? "rounded to pixels" : "not rounded") +
+      "; markers " +
+      (o.marker_error ? Num(o.sigma_marker_m) + " m" : std::string("off")) + "; image " +
+      (o.rounding ? "rounded to pixels" : "not rounded") +
       (o.centroid_sigma_px > 0.0 ? " + centroid noise " + Num(o.centroid_sigma_px) + " px"
                                  : std::string()) +
-      (o.outlier_fraction > 0.0 ? "; outliers " + Num(o.outlier_fraction * 100) + " % of " +
-                                      Num(o.outlier_px) + " px"
+      (o.outlier_fraction > 0.0 ? "; outliers " + Num(o.outlier_fraction * 100) +
+                                      " % of " + Num(o.outlier_px) + " px"
                                 : std::string()));
   return lines;
 }

@@ -5,10 +5,9 @@
 #ifndef BORESIGHT_BA_SIM_SCENARIO_H_
 #define BORESIGHT_BA_SIM_SCENARIO_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/geometry/earth_orientation.h"
 #include "ba/geometry/wgs84.h"
@@ -41,8 +40,8 @@ struct ScenarioOptions {
   // --- Orbit and time -----------------------------------------------------------------
   // Epoch t0 (ISO 8601 UTC): the spacecraft is straight above the target at t0.
   std::string epoch_utc = "2026-06-21T10:00:00Z";
-  double altitude_m = 670e3;                     // geodetic height above the target at t0
-  double inclination_rad = 97.9 * kDegToRad;     // sun-synchronous for 670 km
+  double altitude_m = 670e3;                  // geodetic height above the target at t0
+  double inclination_rad = 97.9 * kDegToRad;  // sun-synchronous for 670 km
   Geodetic target{50.0 * kDegToRad, 30.0 * kDegToRad, 0.0};  // target area (h ignored)
   bool ascending = false;  // pass direction over the target; false = descending (south)
   EopTable eop;            // empty: UT1-UTC and polar motion zero (copied into the set)
@@ -55,7 +54,7 @@ struct ScenarioOptions {
   // are then what that spacing gives (reported), not the requested ones.
   double spacing_s = 0.0;
   AimMode aim = AimMode::kMarkers;
-  int aim_object = 7;              // 1-based object number for AimMode::kObject
+  int aim_object = 7;  // 1-based object number for AimMode::kObject
   // Uniform pointing error on the ground, +-pointing_error_m per east/north axis of the
   // aim point (m; 0 = exact aiming). It stands for all aiming errors of the platform.
   double pointing_error_m = 1200.0;
@@ -70,10 +69,10 @@ struct ScenarioOptions {
   int sensor_rows = 0;
   double sensor_margin_px = 16.0;
   Eigen::Vector3d model_mount_rad = Eigen::Vector3d::Zero();  // C_EK* = Exp(this)
-  bool boresight_error = true;                  // draw theta_true (else zero)
+  bool boresight_error = true;                       // draw theta_true (else zero)
   double sigma_boresight_rad = 10.0 * kArcminToRad;  // per axis, initial theta_E
-  bool focal_error = true;                      // true focal = model (1 + N(0, sigma))
-  double sigma_focal_rel = 0.0025;              // relative; camera.csv writes 0 when off
+  bool focal_error = true;          // true focal = model (1 + N(0, sigma))
+  double sigma_focal_rel = 0.0025;  // relative; camera.csv writes 0 when off
 
   // --- Points -------------------------------------------------------------------------
   // Markers (role control), ids M1..: n_markers on the ground track, centred on the
@@ -88,10 +87,10 @@ struct ScenarioOptions {
   // right), numbered column by column (Fortran order): O7 of 4x4 = column 2, row 3.
   int object_grid_n = 0;
   double object_grid_side_m = 2000.0;
-  double object_h_m = 0.0;                  // true height above the ellipsoid
+  double object_h_m = 0.0;  // true height above the ellipsoid
   double object_offset_along_m = 0.0;
   double object_offset_cross_m = 0.0;
-  double object_sigma_u_m = 0.0;            // > 0: write it as a height prior
+  double object_sigma_u_m = 0.0;  // > 0: write it as a height prior
   // Check points (role check), ids C1..: known coordinates with catalogue errors like
   // the markers, not used by the adjustment.
   std::vector<TrackOffset> check_points;
@@ -102,16 +101,16 @@ struct ScenarioOptions {
   Eigen::Vector3d sigma_st_rad{0.4 * kArcsecToRad, 0.4 * kArcsecToRad,
                                4.0 * kArcsecToRad};  // about E axes 1, 2, 3
   bool gps_error = true;
-  double sigma_gps_m = 2.0;                 // per ITRS axis, > 0
+  double sigma_gps_m = 2.0;  // per ITRS axis, > 0
   bool marker_error = true;
-  double sigma_marker_m = 1.0;              // per ENU axis, markers and check points, > 0
-  bool rounding = true;                     // round image coordinates to pixel centres
-  double centroid_sigma_px = 0.0;           // Gaussian centroid noise before rounding
+  double sigma_marker_m = 1.0;     // per ENU axis, markers and check points, > 0
+  bool rounding = true;            // round image coordinates to pixel centres
+  double centroid_sigma_px = 0.0;  // Gaussian centroid noise before rounding
   // sigma_px written: sqrt(rounding/12 + centroid^2), or this floor when both are off
   // (the format requires sigma_px > 0).
   double sigma_px_floor = 1e-3;
-  double outlier_fraction = 0.0;            // share of observations made gross outliers
-  double outlier_px = 20.0;                 // their displacement (random direction), px
+  double outlier_fraction = 0.0;  // share of observations made gross outliers
+  double outlier_px = 20.0;       // their displacement (random direction), px
 
   // True if the options describe a scenario the simulator can build; otherwise false
   // with *why naming the field, what was expected and what was found.

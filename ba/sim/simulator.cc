@@ -50,8 +50,8 @@ class Simulation {
       : o_(o), seed_(seed), run_(static_cast<uint64_t>(run)), out_(out), r_(report) {}
 
   bool Run(std::string* error) {
-    return Setup(error) && PlanExposures(error) && MakeCamera(error) && MakeImages(error) &&
-           MakePoints() && MakeObservations();
+    return Setup(error) && PlanExposures(error) && MakeCamera(error) &&
+           MakeImages(error) && MakePoints() && MakeObservations();
   }
 
  private:
@@ -130,12 +130,14 @@ class Simulation {
     if (o_.spacing_s > 0.0) {
       double centre;
       const double mid = 0.5 * (o_.pitches_rad.front() + o_.pitches_rad.back());
-      if (!SolveTimeForPitch(state_at, r_->aim_point_j, mid, kPitchWindowS, &centre, error))
+      if (!SolveTimeForPitch(state_at, r_->aim_point_j, mid, kPitchWindowS, &centre,
+                             error))
         return false;
       // The sign follows the requested order: forward-to-backward pitches run forward
       // in time.
       const double dir = o_.pitches_rad.front() >= o_.pitches_rad.back() ? 1.0 : -1.0;
-      for (int k = 0; k < n; ++k) offsets[k] = centre + dir * (k - 0.5 * (n - 1)) * o_.spacing_s;
+      for (int k = 0; k < n; ++k)
+        offsets[k] = centre + dir * (k - 0.5 * (n - 1)) * o_.spacing_s;
     }
     if (!eop_ok) {
       *error = "eop: expected a table covering the pass (epoch +-" +
@@ -170,9 +172,11 @@ class Simulation {
       const Eigen::Matrix3d c_jk = CameraAimedAt(s, r_->aim_point_j);
       for (const FilePosition& p : file_truth_) {
         Eigen::Vector2d px;
-        if (!ProjectToPixel(camera, camera.focal_m, c_jk.transpose() * (p.ecef - s.r_j), &px))
+        if (!ProjectToPixel(camera, camera.focal_m, c_jk.transpose() * (p.ecef - s.r_j),
+                            &px))
           continue;
-        half = half.cwiseMax((px - Eigen::Vector2d(camera.cx_px, camera.cy_px)).cwiseAbs());
+        half =
+            half.cwiseMax((px - Eigen::Vector2d(camera.cx_px, camera.cy_px)).cwiseAbs());
       }
     }
     return half;
@@ -196,8 +200,12 @@ class Simulation {
       const Eigen::Vector2d half = SceneHalfExtentPx(camera);
       const double shift = std::sqrt(2.0) * o_.pointing_error_m / o_.ground_resolution_m;
       const double scale = 1.0 + (o_.focal_error ? 5.0 * o_.sigma_focal_rel : 0.0);
-      camera.cols = 2 * static_cast<int>(std::ceil(half.x() * scale + shift + o_.sensor_margin_px)) + 1;
-      camera.rows = 2 * static_cast<int>(std::ceil(half.y() * scale + shift + o_.sensor_margin_px)) + 1;
+      camera.cols = 2 * static_cast<int>(
+                            std::ceil(half.x() * scale + shift + o_.sensor_margin_px)) +
+                    1;
+      camera.rows = 2 * static_cast<int>(
+                            std::ceil(half.y() * scale + shift + o_.sensor_margin_px)) +
+                    1;
     }
     // Principal point at the sensor centre (pixel centres are integers).
     camera.cx_px = 0.5 * (camera.cols - 1);
@@ -215,7 +223,8 @@ class Simulation {
     ct.t3_arcsec = theta.z() * kRadToArcsec;
     ct.focal_m = camera.focal_m * (1.0 + (o_.focal_error ? focal_draw : 0.0));
     SimTruth& t = r_->truth;
-    t.theta_rad = Eigen::Vector3d(ct.t1_arcsec, ct.t2_arcsec, ct.t3_arcsec) * kArcsecToRad;
+    t.theta_rad =
+        Eigen::Vector3d(ct.t1_arcsec, ct.t2_arcsec, ct.t3_arcsec) * kArcsecToRad;
     t.focal_m = ct.focal_m;
     t.c_ek = CorrectedCek(t.theta_rad, camera.CekModel());
     out_->cameras.push_back(camera);
@@ -283,7 +292,8 @@ class Simulation {
       p.id = sp.id;
       p.role = sp.role;
       if (known) {
-        const Eigen::Matrix3d enu = EcefFromEnu(truth.lat_deg * kDegToRad, truth.lon_deg * kDegToRad);
+        const Eigen::Matrix3d enu =
+            EcefFromEnu(truth.lat_deg * kDegToRad, truth.lon_deg * kDegToRad);
         const FilePosition cat = ToFilePosition(GeodeticFromEcef(truth.ecef + enu * err));
         p.has_position = true;
         p.lat_deg = cat.lat_deg;
@@ -317,9 +327,10 @@ class Simulation {
         const double u_outlier = rng.Uniform(), u_angle = rng.Uniform();
         ++r_->n_pairs;
         Eigen::Vector2d px;
-        if (!ProjectToPixel(camera, t.focal_m,
-                            c_jk.transpose() * (t.point_position_j[j] - t.image_position_j[k]),
-                            &px)) {
+        if (!ProjectToPixel(
+                camera, t.focal_m,
+                c_jk.transpose() * (t.point_position_j[j] - t.image_position_j[k]),
+                &px)) {
           ++r_->n_behind;
           continue;
         }
@@ -340,7 +351,8 @@ class Simulation {
         }
         if (outlier) {
           ++r_->n_outliers;
-          r_->truth.outlier_observations.push_back(static_cast<int>(out_->observations.size()));
+          r_->truth.outlier_observations.push_back(
+              static_cast<int>(out_->observations.size()));
         }
         Observation obs;
         obs.image_id = out_->images[k].id;
@@ -367,7 +379,7 @@ class Simulation {
   UtcTime t0_;
   std::vector<ScenePoint> scene_;
   std::vector<FilePosition> file_truth_;  // per scene point, as truth/points.csv gives it
-  std::vector<EarthFixedState> states_;  // per image, at the rounded time
+  std::vector<EarthFixedState> states_;   // per image, at the rounded time
   Truth truth_;
 };
 

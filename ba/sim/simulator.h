@@ -7,11 +7,10 @@
 #ifndef BORESIGHT_BA_SIM_SIMULATOR_H_
 #define BORESIGHT_BA_SIM_SIMULATOR_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/model/image_set.h"
 #include "ba/sim/ground_points.h"
@@ -25,17 +24,17 @@ namespace boresight {
 // (positions from the written degrees, rotations from the written quaternions).
 struct SimTruth {
   Eigen::Vector3d theta_rad = Eigen::Vector3d::Zero();  // true boresight angles
-  double focal_m = 0.0;                                  // true focal length
-  Eigen::Matrix3d c_ek = Eigen::Matrix3d::Identity();    // true C_EK = Exp(-theta) C_EK*
-  std::vector<Eigen::Vector3d> point_position_j;         // per ImageSet::points, ECEF m
-  std::vector<Eigen::Vector3d> image_position_j;         // per image, true O in J, m
-  std::vector<Eigen::Matrix3d> image_c_je;               // per image, true C_JE
-  std::vector<Eigen::Matrix3d> image_c_ji;               // per image, C_JI(t)
-  std::vector<Eigen::Vector3d> star_tracker_error_rad;   // delta per image (E axes)
-  std::vector<Eigen::Vector3d> gps_error_m;              // measured - true, ITRS
-  std::vector<Eigen::Vector2d> pointing_error_en_m;      // aim offset east, north
-  std::vector<Eigen::Vector3d> catalogue_error_enu_m;    // per point (0 for objects)
-  std::vector<int> outlier_observations;                 // indices into observations
+  double focal_m = 0.0;                                 // true focal length
+  Eigen::Matrix3d c_ek = Eigen::Matrix3d::Identity();   // true C_EK = Exp(-theta) C_EK*
+  std::vector<Eigen::Vector3d> point_position_j;        // per ImageSet::points, ECEF m
+  std::vector<Eigen::Vector3d> image_position_j;        // per image, true O in J, m
+  std::vector<Eigen::Matrix3d> image_c_je;              // per image, true C_JE
+  std::vector<Eigen::Matrix3d> image_c_ji;              // per image, C_JI(t)
+  std::vector<Eigen::Vector3d> star_tracker_error_rad;  // delta per image (E axes)
+  std::vector<Eigen::Vector3d> gps_error_m;             // measured - true, ITRS
+  std::vector<Eigen::Vector2d> pointing_error_en_m;     // aim offset east, north
+  std::vector<Eigen::Vector3d> catalogue_error_enu_m;   // per point (0 for objects)
+  std::vector<int> outlier_observations;                // indices into observations
 };
 
 struct SimulationReport {

@@ -2,10 +2,10 @@
 // inclination, and the pitch solve hitting its pitch.
 #include "ba/sim/orbit.h"
 
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
+#include <cmath>
 
 #include "ba/model/units.h"
 #include "ba/sim/pointing.h"
@@ -27,8 +27,8 @@ TEST_P(OrbitTest, OverTheTargetAtTheEpoch) {
   const Geodetic target{50.0 * kDegToRad, 30.0 * kDegToRad, 0.0};
   CircularOrbit orbit;
   std::string error;
-  ASSERT_TRUE(PlaceOrbitOverTarget(Epoch(), {}, target, 670e3, 97.9 * kDegToRad, ascending,
-                                   &orbit, &error))
+  ASSERT_TRUE(PlaceOrbitOverTarget(Epoch(), {}, target, 670e3, 97.9 * kDegToRad,
+                                   ascending, &orbit, &error))
       << error;
   const EarthFixedState s = StateAt(orbit, Epoch(), {});
   const Geodetic g = GeodeticFromEcef(s.r_j);
@@ -79,8 +79,9 @@ TEST(PointingTest, PitchSolveAndAimedFrame) {
   EXPECT_NEAR(PitchTo(state_at(0.0), aim), 0.0, 1e-9);
   for (double pitch_deg : {25.0, 2.5, -2.5, -25.0}) {
     double dt;
-    ASSERT_TRUE(SolveTimeForPitch(state_at, aim, pitch_deg * kDegToRad, 300.0, &dt, &error));
-    EXPECT_EQ(dt < 0.0, pitch_deg > 0.0) << "forward pitch comes before overflight";
+    ASSERT_TRUE(
+        SolveTimeForPitch(state_at, aim, pitch_deg * kDegToRad, 300.0, &dt, &error));
+    EXPECT_EQ(dt<0.0, pitch_deg> 0.0) << "forward pitch comes before overflight";
     const EarthFixedState s = state_at(dt);
     EXPECT_NEAR(PitchTo(s, aim) * kRadToDeg, pitch_deg, 1e-9);
     const Eigen::Matrix3d c_jk = CameraAimedAt(s, aim);
@@ -88,7 +89,8 @@ TEST(PointingTest, PitchSolveAndAimedFrame) {
     EXPECT_NEAR(c_jk.determinant(), 1.0, 1e-14);
     // The look direction -k3 goes to the aim point; k1 is along the motion.
     EXPECT_NEAR((-c_jk.col(2)).dot((aim - s.r_j).normalized()), 1.0, 1e-14);
-    EXPECT_GT(c_jk.col(0).dot(s.v_j), 0.95 * s.v_j.norm() * std::cos(pitch_deg * kDegToRad));
+    EXPECT_GT(c_jk.col(0).dot(s.v_j),
+              0.95 * s.v_j.norm() * std::cos(pitch_deg * kDegToRad));
   }
   double dt;
   EXPECT_FALSE(SolveTimeForPitch(state_at, aim, 80.0 * kDegToRad, 300.0, &dt, &error));

@@ -2,9 +2,9 @@
 // the moments of their distributions.
 #include "ba/sim/random.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace boresight {
 namespace {
@@ -26,8 +26,8 @@ TEST(RandomStreamTest, RunSeedAndPurposeEachChangeTheStream) {
 }
 
 TEST(RandomStreamTest, HighSeedBitsMatter) {
-  RandomStream a(1, 0, StreamPurpose::kCamera), b(1 + (uint64_t{1} << 40), 0,
-                                                   StreamPurpose::kCamera);
+  RandomStream a(1, 0, StreamPurpose::kCamera),
+      b(1 + (uint64_t{1} << 40), 0, StreamPurpose::kCamera);
   EXPECT_NE(a.Uniform(), b.Uniform());
 }
 

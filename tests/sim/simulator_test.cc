@@ -4,11 +4,11 @@
 // and the same (seed, run) gives the same set bit for bit.
 #include "ba/sim/simulator.h"
 
-#include <cmath>
-#include <cstdio>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
 
 #include "ba/geometry/rotation.h"
 #include "ba/model/camera_model.h"
@@ -22,7 +22,8 @@ ScenarioOptions Table1() { return ScenarioOptions{}; }
 ScenarioOptions Table2() {
   ScenarioOptions o;
   o.pitches_rad.clear();
-  for (int k = 0; k < 12; ++k) o.pitches_rad.push_back((25.0 - 50.0 * k / 11.0) * kDegToRad);
+  for (int k = 0; k < 12; ++k)
+    o.pitches_rad.push_back((25.0 - 50.0 * k / 11.0) * kDegToRad);
   return o;
 }
 
@@ -106,7 +107,8 @@ TEST(SimulatorTest, NoiseFreeObservationsAreExactProjectionsOfTheMeasuredData) {
     std::string error;
     ASSERT_TRUE(ComputeExposures(r.set, &exposures, &error)) << error;
     const Camera& camera = r.set.cameras[0];
-    const Eigen::Matrix3d c_ek = CorrectedCek(r.report.truth.theta_rad, camera.CekModel());
+    const Eigen::Matrix3d c_ek =
+        CorrectedCek(r.report.truth.theta_rad, camera.CekModel());
     ASSERT_EQ(r.set.observations.size(), 12u * 18u);
     for (const Observation& obs : r.set.observations) {
       const Point& point = r.set.points[obs.point];
@@ -164,14 +166,15 @@ TEST(SimulatorTest, PitchesAsRequestedAndAimPointAtTheCentre) {
     for (size_t k = 0; k < o.pitches_rad.size(); ++k) {
       EXPECT_NEAR(r.report.pitch_rad[k] * kRadToDeg, o.pitches_rad[k] * kRadToDeg, 1e-6);
       // The microsecond rounding moves the time by at most 0.5 us.
-      EXPECT_NEAR(r.report.time_offset_s[k], r.report.pitch_solved_offset_s[k], 0.5e-6 + 1e-9);
+      EXPECT_NEAR(r.report.time_offset_s[k], r.report.pitch_solved_offset_s[k],
+                  0.5e-6 + 1e-9);
       const Eigen::Matrix3d c_jk = r.report.truth.image_c_je[k] * r.report.truth.c_ek;
       Eigen::Vector2d px;
       const Camera& cam = r.set.cameras[0];
-      ASSERT_TRUE(ProjectToPixel(cam, r.report.truth.focal_m,
-                                 c_jk.transpose() * (r.report.aim_point_j -
-                                                     r.report.truth.image_position_j[k]),
-                                 &px));
+      ASSERT_TRUE(ProjectToPixel(
+          cam, r.report.truth.focal_m,
+          c_jk.transpose() * (r.report.aim_point_j - r.report.truth.image_position_j[k]),
+          &px));
       EXPECT_NEAR(px.x(), cam.cx_px, 1e-6);
       EXPECT_NEAR(px.y(), cam.cy_px, 1e-6);
     }
@@ -185,10 +188,10 @@ TEST(SimulatorTest, PitchesAsRequestedAndAimPointAtTheCentre) {
     for (size_t k = 0; k < r.set.images.size(); ++k) {
       const Eigen::Matrix3d c_jk = r.report.truth.image_c_je[k] * r.report.truth.c_ek;
       Eigen::Vector2d px;
-      ASSERT_TRUE(ProjectToPixel(cam, r.report.truth.focal_m,
-                                 c_jk.transpose() * (r.report.aim_point_j -
-                                                     r.report.truth.image_position_j[k]),
-                                 &px));
+      ASSERT_TRUE(ProjectToPixel(
+          cam, r.report.truth.focal_m,
+          c_jk.transpose() * (r.report.aim_point_j - r.report.truth.image_position_j[k]),
+          &px));
       EXPECT_LE((px - Eigen::Vector2d(cam.cx_px, cam.cy_px)).norm(),
                 std::sqrt(2.0) * o.pointing_error_m / o.ground_resolution_m);
     }
@@ -276,7 +279,8 @@ TEST(SimulatorTest, Table1Geometry) {
   ASSERT_EQ(r.set.points.size(), 2u);
   EXPECT_EQ(r.set.points[0].id, "M1");
   EXPECT_EQ(r.set.points[1].id, "M2");
-  const Eigen::Vector3d d = r.report.truth.point_position_j[1] - r.report.truth.point_position_j[0];
+  const Eigen::Vector3d d =
+      r.report.truth.point_position_j[1] - r.report.truth.point_position_j[0];
   EXPECT_NEAR(d.norm(), 2800.0, 0.5);
   EXPECT_GT(d.normalized().dot(r.report.track.along_j), std::cos(1e-6));
   EXPECT_EQ(r.set.observations.size(), 4u);  // both markers in both images
@@ -289,7 +293,8 @@ TEST(SimulatorTest, Table1Geometry) {
   EXPECT_NEAR(r.report.time_offset_s[1] - r.report.time_offset_s[0], 8.0, 2.0);
   // The catalogue differs from the truth by the 1 m marker error.
   for (size_t j = 0; j < 2; ++j) {
-    const double e = (r.set.points[j].EcefM() - r.report.truth.point_position_j[j]).norm();
+    const double e =
+        (r.set.points[j].EcefM() - r.report.truth.point_position_j[j]).norm();
     EXPECT_GT(e, 0.0);
     EXPECT_LT(e, 6.0);
     EXPECT_EQ(*r.set.points[j].sigma_e_m, 1.0);
@@ -422,8 +427,8 @@ TEST(SimulatorTest, InvalidOptionsRejectedWithTheField) {
 
 TEST(SimulatorTest, EopTableUsedAndCopied) {
   ScenarioOptions o = AllErrorsOff(Table1());
-  o.eop = EopTable({{61211.0, "2026-06-20", 0.05, 0.1, 0.3},
-                    {61213.0, "2026-06-22", 0.05, 0.1, 0.3}});
+  o.eop = EopTable(
+      {{61211.0, "2026-06-20", 0.05, 0.1, 0.3}, {61213.0, "2026-06-22", 0.05, 0.1, 0.3}});
   const SimRun r = Simulated(o);
   EXPECT_FALSE(r.set.eop.empty());
   std::vector<Exposure> exposures;
@@ -431,8 +436,8 @@ TEST(SimulatorTest, EopTableUsedAndCopied) {
   ASSERT_TRUE(ComputeExposures(r.set, &exposures, &error)) << error;
   for (size_t k = 0; k < exposures.size(); ++k)
     EXPECT_LT(RotationDistance(exposures[k].c_je, r.report.truth.image_c_je[k]), 1e-14);
-  o.eop = EopTable({{61000.0, "2025-11-21", 0.0, 0.0, 0.0},
-                    {61001.0, "2025-11-22", 0.0, 0.0, 0.0}});
+  o.eop = EopTable(
+      {{61000.0, "2025-11-21", 0.0, 0.0, 0.0}, {61001.0, "2025-11-22", 0.0, 0.0, 0.0}});
   ImageSet set;
   EXPECT_FALSE(Simulate(o, 1, 0, &set, &error));
   EXPECT_NE(error.find("eop"), std::string::npos) << error;
