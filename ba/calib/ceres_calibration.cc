@@ -1,19 +1,19 @@
 // Assembles and solves the Ceres problem of a calibration (see ceres_calibration.h).
 // Blocks that are not estimated stay in the problem as constants, so every residual has
 // the same five blocks; held angles use a SubsetManifold. Covariance of theta and focal
-// comes from ceres::Covariance at the solution (rank deficiency is reported, not hidden).
+// comes from MarginalCovariances (covariance.h): rank deficiency is reported, not hidden.
 #include "ba/calib/ceres_calibration.h"
 
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <map>
 
 #include <ceres/ceres.h>
 #include <Eigen/Dense>
 
-#include "ba/calib/problem_terms.h"
+#include "ba/calib/covariance.h"
 #include "ba/calib/direction_equations.h"
+#include "ba/calib/problem_terms.h"
 #include "ba/stats/chi_square.h"
 #include "residuals/prior_residuals.h"
 
@@ -210,27 +210,20 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
     result->chi2_p_value = 2.0 * std::min(cdf, 1.0 - cdf);
   }
 
-  std::vector<std::pair<const double*, const double*>> blocks_wanted;
+  // Covariance of theta and focal of every camera, all other free blocks marginalised.
+  std::vector<const double*> wanted;
   for (size_t c = 0; c < set.cameras.size(); ++c) {
     if (!camera_used[c]) continue;
-    blocks_wanted.push_back({p.theta[c].data(), p.theta[c].data()});
-    if (!problem.IsParameterBlockConstant(&p.focal[c]))
-      blocks_wanted.push_back({&p.focal[c], &p.focal[c]});
+    wanted.push_back(p.theta[c].data());
+    wanted.push_back(&p.focal[c]);
   }
+  std::vector<Eigen::MatrixXd> covariances;
   bool have_covariance = false;
-  ceres::Covariance::Options cov_options;
-  // Small problems: SVD tells a rank deficiency precisely; large: sparse QR.
-  cov_options.algorithm_type =
-      blocks > options.sparse_threshold_blocks ? ceres::SPARSE_QR : ceres::DENSE_SVD;
-  cov_options.null_space_rank = 0;
-  cov_options.num_threads = options.num_threads;
-  ceres::Covariance covariance(cov_options);
   if (options.compute_covariance) {
-    have_covariance = covariance.Compute(blocks_wanted, &problem);
-    if (!have_covariance)
-      result->warnings.push_back(
-          "covariance could not be computed: the problem is rank-deficient at the "
-          "solution (an angle or a nuisance quantity is not determined by the data)");
+    std::string why;
+    have_covariance =
+        MarginalCovariances(&problem, wanted, CovarianceOptions{}, &covariances, &why);
+    if (!have_covariance) result->warnings.push_back(why);
   }
 
   for (size_t c = 0; c < set.cameras.size(); ++c) {
@@ -241,14 +234,10 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
     cal.held = options.held;
     cal.focal_m = set.cameras[c].focal_m * (1.0 + p.focal[c]);
     if (have_covariance) {
-      Eigen::Matrix<double, 3, 3, Eigen::RowMajor> cov;
-      covariance.GetCovarianceBlock(p.theta[c].data(), p.theta[c].data(), cov.data());
-      cal.covariance_rad2 = cov;
-      if (!problem.IsParameterBlockConstant(&p.focal[c])) {
-        double var;
-        covariance.GetCovarianceBlock(&p.focal[c], &p.focal[c], &var);
-        cal.sd_focal_m = set.cameras[c].focal_m * std::sqrt(var);
-      }
+      const size_t slot = 2 * (result->cameras.size());
+      cal.covariance_rad2 = Eigen::Matrix3d(covariances[slot]);
+      if (!problem.IsParameterBlockConstant(&p.focal[c]))
+        cal.sd_focal_m = set.cameras[c].focal_m * std::sqrt(covariances[slot + 1](0, 0));
     }
     result->cameras.push_back(cal);
   }

@@ -1,0 +1,40 @@
+#include "calib_test_util.h"
+
+#include <gtest/gtest.h>
+
+namespace boresight::testing {
+
+ScenarioOptions Table1() { return ScenarioOptions{}; }
+
+ScenarioOptions Table2() {
+  ScenarioOptions o;
+  o.pitches_rad.clear();
+  for (int i = 0; i < 12; ++i) o.pitches_rad.push_back((25.0 - 50.0 * i / 11.0) * kDegToRad);
+  return o;
+}
+
+ScenarioOptions NoiseFree(ScenarioOptions o) {
+  o.star_tracker_error = false;
+  o.gps_error = false;
+  o.marker_error = false;
+  o.rounding = false;
+  o.focal_error = false;
+  o.centroid_sigma_px = 0.0;
+  o.outlier_fraction = 0.0;
+  return o;
+}
+
+std::unique_ptr<SimulatedCase> Simulated(const ScenarioOptions& options, uint64_t seed,
+                                         int run) {
+  auto c = std::make_unique<SimulatedCase>();
+  std::string error;
+  EXPECT_TRUE(Simulate(options, seed, run, &c->set, &error, &c->report)) << error;
+  EXPECT_TRUE(BuildCalibrationData(c->set, &c->data, &error)) << error;
+  return c;
+}
+
+Eigen::Vector3d ErrorArcsec(const CalibrationResult& result, const SimulatedCase& c) {
+  return (result.cameras.at(0).theta_rad - c.report.truth.theta_rad) * kRadToArcsec;
+}
+
+}  // namespace boresight::testing
