@@ -30,10 +30,9 @@ TEST(SameObjectiveTest, CeresDirectionModelEqualsIteratedLeastSquares) {
         (ceres_result.cameras[0].theta_rad - iterated.cameras[0].theta_rad) * kRadToArcsec;
     // The floor of this comparison is double precision, not the solvers: z = e_J* - e_J
     // is a difference of unit vectors (rounding 1e-16) whitened by ~4e-6 rad, so the
-    // cost carries ~1e-11 of rounding noise, and Levenberg-Marquardt, which accepts steps
-    // by cost decrease, cannot tell points apart along t3 (curvature ~1e6 rad^-2) within
-    // ~1e-8 rad of the minimum. Gauss-Newton's fixed point is set by the gradient and is
-    // sharper. Measured: < 1e-8" on 3 of these runs, 0.9e-6" and 1.6e-6" on the others;
+    // cost carries ~1e-11 of rounding noise; Levenberg-Marquardt accepts steps by cost
+    // decrease, so along t3 (the flattest direction) it stops where the decrease drowns
+    // in that noise, while Gauss-Newton's fixed point is set by the gradient. Measured: < 1e-8" on 3 of these runs, 0.9e-6" and 1.6e-6" on the others;
     // the issue's 1e-6" is at this floor, so the bound is 1e-5" (5e-11 rad).
     EXPECT_LT(diff.head<2>().cwiseAbs().maxCoeff(), 1e-6) << diff.transpose();
     EXPECT_LT(std::abs(diff[2]), 1e-5) << diff.transpose();
