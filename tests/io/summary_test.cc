@@ -74,7 +74,8 @@ TEST(SummaryTest, ReportsMissingEopAndTruncatesIdLists) {
   set.eop = EopTable();
   for (int i = 0; i < 15; ++i) {
     Point p;
-    p.id = "X" + std::to_string(i);
+    p.id = "X";
+    p.id += std::to_string(i);  // not "X" + ...: GCC 12 -Wrestrict false positive
     p.role = PointRole::kObject;
     set.points.push_back(p);
   }
