@@ -275,6 +275,10 @@ bool CsvTable::Read(const std::string& path, const CsvSchema& schema, std::strin
     return false;
   }
   std::ifstream in(path, std::ios::binary);
+  if (!in.is_open()) {
+    *error = path + ": expected a readable file, found " + std::strerror(errno);
+    return false;
+  }
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (!in.good() && !in.eof()) {

@@ -1,8 +1,9 @@
 // Reader and writer of an image-set directory (DATASET.md): camera.csv, images.csv,
 // points.csv, observations.csv, the optional eop.csv and the optional truth/ folder.
 // The reader is strict: every rejection is one line "path:line: expected ..., found
-// ..." (with the column where one is at fault). The writer prints 17 significant
-// digits so read(write(set)) reproduces every number exactly.
+// ..." (with the column where one is at fault). The writer prints each number as its
+// shortest round-trip decimal (std::to_chars), so read(write(set)) reproduces every
+// number exactly and write(read(write(set))) is byte-identical.
 #ifndef BORESIGHT_IO_IMAGE_SET_IO_H_
 #define BORESIGHT_IO_IMAGE_SET_IO_H_
 
