@@ -8,13 +8,12 @@
 #include <string>
 
 #include "apps/command.h"
+#include "apps/common_flags.h"
 #include "ba/model/image_set.h"
 #include "ba/model/summary.h"
 #include "ba/model/units.h"
 #include "io/image_set_io.h"
 
-DEFINE_string(dataset, "", "image-set directory to check (camera.csv, images.csv, "
-                           "points.csv, observations.csv, optional eop.csv and truth/)");
 
 namespace boresight::app {
 namespace {
@@ -95,6 +94,7 @@ const Registrar kRegistrar({
     .summary = "check an image set strictly and print a summary of it",
     .usage = "boresight validate --dataset=DIR",
     .flag_files = {"apps/cmd_validate.cc"},
+    .common_flags = {"dataset"},
     .run = RunValidate,
 });
 

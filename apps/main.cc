@@ -41,7 +41,17 @@ void PrintCommands(std::ostream& out) {
   }
 }
 
-bool BelongsTo(const Command& command, const std::string& filename) {
+bool IsSharedFlag(const gflags::CommandLineFlagInfo& info) {
+  return info.filename.find("apps/common_flags.cc") != std::string::npos;
+}
+
+bool BelongsTo(const Command& command, const gflags::CommandLineFlagInfo& info) {
+  if (IsSharedFlag(info)) {
+    for (const std::string& name : command.common_flags)
+      if (name == info.name) return true;
+    return false;
+  }
+  const std::string& filename = info.filename;
   for (const std::string& f : command.flag_files)
     if (filename.size() >= f.size() &&
         filename.compare(filename.size() - f.size(), f.size(), f) == 0)
@@ -59,7 +69,7 @@ void PrintCommandHelp(const Command& command) {
   std::vector<gflags::CommandLineFlagInfo> flags;
   gflags::GetAllFlags(&flags);
   for (const auto& f : flags) {
-    if (!BelongsTo(command, f.filename)) continue;
+    if (!BelongsTo(command, f)) continue;
     std::cout << "  --" << f.name << " (" << f.description << ")\n      type: " << f.type
               << "  default: " << (f.default_value.empty() ? "\"\"" : f.default_value)
               << "\n";
@@ -83,7 +93,7 @@ int CheckFlags(const Command& command, int argc, char** argv) {
       return UsageError(command.name, "unknown flag --" + name + " (see boresight " +
                                           command.name + " --help)");
     }
-    if (!IsCommonFlag(info) && !BelongsTo(command, info.filename)) {
+    if (!IsCommonFlag(info) && !BelongsTo(command, info)) {
       return UsageError(command.name, "flag --" + name + " does not apply to '" +
                                           command.name + "' (see boresight " +
                                           command.name + " --help)");
