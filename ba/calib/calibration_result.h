@@ -29,6 +29,19 @@ struct PassTrace {
   Eigen::Vector3d theta_rad = Eigen::Vector3d::Zero();
 };
 
+// The held mask of `camera` from a per-camera list (empty list: nothing held).
+inline Eigen::Vector3i HeldAngles(const std::vector<Eigen::Vector3i>& held, int camera) {
+  return camera < static_cast<int>(held.size()) ? held[camera] : Eigen::Vector3i::Zero();
+}
+
+// The adjusted residual of one observation, pixels (predicted - measured).
+struct ObservationResidual {
+  int observation = -1;
+  double res_col_px = 0.0, res_row_px = 0.0;
+  double norm_res = 0.0;  // |res| / sigma_px
+  bool outlier = false;
+};
+
 struct CalibrationResult {
   std::string solver;  // "ceres", "iterated", "linear", "fuzzy"
   std::vector<CameraCalibration> cameras;
@@ -41,6 +54,13 @@ struct CalibrationResult {
   int degrees_of_freedom = 0;
   std::optional<double> chi2_p_value;
   std::vector<PassTrace> trace;
+  // Pixel residuals of the control sightings at the solution (nuisance at their
+  // estimates for ceres, at their measured values for the reference solvers).
+  std::vector<ObservationResidual> residuals;
+  // Adjusted marker positions (ECEF, m) with covariance, per point (ceres with
+  // estimate_points); empty otherwise.
+  std::vector<std::optional<Eigen::Vector3d>> points_m;
+  std::vector<std::optional<Eigen::Matrix3d>> point_covariances_m2;
   std::vector<std::string> warnings;
   double seconds = 0.0;  // wall time of the solve
 };

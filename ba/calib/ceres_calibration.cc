@@ -32,9 +32,11 @@ bool CeresCalibrationOptions::IsValid(std::string* why) const {
     *why = "num_threads must be >= 1";
     return false;
   }
-  if (held.sum() == 3) {
-    *why = "all three angles are held: nothing to estimate";
-    return false;
+  for (const Eigen::Vector3i& h : held) {
+    if (h.sum() == 3) {
+      *why = "all three angles of a camera are held: nothing to estimate";
+      return false;
+    }
   }
   return true;
 }
@@ -119,11 +121,12 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
   int free_parameters = 0;
   for (size_t c = 0; c < set.cameras.size(); ++c) {
     if (!camera_used[c]) continue;
-    free_parameters += 3 - options.held.sum();
-    if (options.held.sum() > 0) {
+    const Eigen::Vector3i held = HeldAngles(options.held, static_cast<int>(c));
+    free_parameters += 3 - held.sum();
+    if (held.sum() > 0) {
       std::vector<int> constant;
       for (int i = 0; i < 3; ++i)
-        if (options.held[i]) constant.push_back(i);
+        if (held[i]) constant.push_back(i);
       problem.SetManifold(p.theta[c].data(), new ceres::SubsetManifold(3, constant));
     }
     const double sigma_rel = set.cameras[c].sigma_focal_rel;
@@ -231,7 +234,7 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
     CameraCalibration cal;
     cal.camera = static_cast<int>(c);
     cal.theta_rad = Eigen::Vector3d(p.theta[c][0], p.theta[c][1], p.theta[c][2]);
-    cal.held = options.held;
+    cal.held = HeldAngles(options.held, static_cast<int>(c));
     cal.focal_m = set.cameras[c].focal_m * (1.0 + p.focal[c]);
     if (have_covariance) {
       const size_t slot = 2 * (result->cameras.size());
@@ -240,6 +243,32 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
         cal.sd_focal_m = set.cameras[c].focal_m * std::sqrt(covariances[slot + 1](0, 0));
     }
     result->cameras.push_back(cal);
+  }
+  for (const Sighting& s : data.sightings) {
+    auto v = [](const Block3& b) { return Eigen::Vector3d(b[0], b[1], b[2]); };
+    ObservationResidual r;
+    if (PixelResidual(data, s, v(p.theta[s.camera]), p.focal[s.camera], v(p.attitude[s.image]),
+                      v(p.position[s.image]), v(p.point[s.point]), &r))
+      result->residuals.push_back(r);
+  }
+  if (options.estimate_points) {
+    result->points_m.assign(set.points.size(), std::nullopt);
+    result->point_covariances_m2.assign(set.points.size(), std::nullopt);
+    std::vector<const double*> point_blocks;
+    std::vector<int> point_index;
+    for (size_t k = 0; k < set.points.size(); ++k) {
+      if (!point_used[k] || problem.IsParameterBlockConstant(p.point[k].data())) continue;
+      result->points_m[k] = Eigen::Vector3d(p.point[k][0], p.point[k][1], p.point[k][2]);
+      point_blocks.push_back(p.point[k].data());
+      point_index.push_back(static_cast<int>(k));
+    }
+    std::vector<Eigen::MatrixXd> point_cov;
+    std::string why;
+    if (have_covariance && !point_blocks.empty() &&
+        MarginalCovariances(&problem, point_blocks, CovarianceOptions{}, &point_cov, &why)) {
+      for (size_t i = 0; i < point_index.size(); ++i)
+        result->point_covariances_m2[point_index[i]] = Eigen::Matrix3d(point_cov[i]);
+    }
   }
   result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
                         .count();

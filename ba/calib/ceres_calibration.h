@@ -29,9 +29,9 @@ struct CeresCalibrationOptions {
   bool estimate_focal = true;      // per camera, only when sigma_focal_rel > 0
   RobustLoss robust = RobustLoss::kNone;
   double robust_scale_px = 3.0;    // Huber/Cauchy scale in pixels (> 0)
-  // Angles (t1, t2, t3) held at 0 for every camera (set by the observability check or
-  // by the user).
-  Eigen::Vector3i held = Eigen::Vector3i::Zero();
+  // Per camera (empty = none held): angles (t1, t2, t3) held at 0, set by the
+  // observability check or by the user.
+  std::vector<Eigen::Vector3i> held;
   int max_iterations = 100;
   double function_tolerance = 1e-14;
   double parameter_tolerance = 1e-14;

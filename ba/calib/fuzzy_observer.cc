@@ -41,7 +41,8 @@ struct ObserverState {
 };
 
 void Correct(const CalibrationData& data, const Camera& camera, const Sighting& s,
-             const FuzzyOptions& options, ObserverState* state) {
+             const FuzzyOptions& options, const Eigen::Vector3i& held,
+             ObserverState* state) {
   const DirectionEquation eq = EvaluateDirection(camera, s, state->theta);
   if (options.gain == FuzzyGain::kKalman) {
     const double r = options.r_rad > 0.0 ? options.r_rad : DirectionSigma(*data.set, s);
@@ -56,7 +57,10 @@ void Correct(const CalibrationData& data, const Camera& camera, const Sighting& 
         eq.g * eq.g.transpose() + options.eps * Eigen::Matrix3d::Identity();
     const Eigen::Matrix3d pinv =
         ggt.completeOrthogonalDecomposition().pseudoInverse();
-    state->theta += options.lambda * eq.g.transpose() * pinv * eq.z;
+    Eigen::Vector3d dx = options.lambda * eq.g.transpose() * pinv * eq.z;
+    for (int i = 0; i < 3; ++i)
+      if (held[i]) dx[i] = 0.0;
+    state->theta += dx;
   }
 }
 
@@ -73,10 +77,13 @@ bool SolveFuzzy(const CalibrationData& data, const FuzzyOptions& options,
     if (mine.empty()) continue;
     const Camera& camera = data.set->cameras[c];
     ObserverState state;
-    state.p = options.s0_rad * options.s0_rad * Eigen::Matrix3d::Identity();
+    const Eigen::Vector3i held = HeldAngles(options.held, static_cast<int>(c));
+    // A held angle starts certain (P = 0), so the gain never corrects it.
+    state.p = (options.s0_rad * options.s0_rad * (Eigen::Vector3i::Ones() - held).cast<double>())
+                  .asDiagonal();
     if (options.loop_order == FuzzyLoopOrder::kSweep) {
       for (int pass = 1; pass <= options.passes; ++pass) {
-        for (int index : mine) Correct(data, camera, data.sightings[index], options, &state);
+        for (int index : mine) Correct(data, camera, data.sightings[index], options, held, &state);
         if (options.trace) result->trace.push_back({pass, static_cast<int>(c), state.theta});
       }
     } else {
@@ -95,7 +102,7 @@ bool SolveFuzzy(const CalibrationData& data, const FuzzyOptions& options,
       }
       for (const std::vector<int>& group : by_image) {
         for (int pass = 1; pass <= options.passes; ++pass) {
-          for (int index : group) Correct(data, camera, data.sightings[index], options, &state);
+          for (int index : group) Correct(data, camera, data.sightings[index], options, held, &state);
           if (options.trace)
             result->trace.push_back({pass, static_cast<int>(c), state.theta});
         }
@@ -105,6 +112,7 @@ bool SolveFuzzy(const CalibrationData& data, const FuzzyOptions& options,
     cal.camera = static_cast<int>(c);
     cal.theta_rad = state.theta;
     cal.focal_m = camera.focal_m;
+    cal.held = held;
     result->cameras.push_back(cal);
   }
   result->iterations = options.passes;

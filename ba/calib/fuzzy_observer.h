@@ -8,6 +8,7 @@
 #define BORESIGHT_BA_CALIB_FUZZY_OBSERVER_H_
 
 #include <string>
+#include <vector>
 
 #include "ba/calib/calibration_result.h"
 #include "ba/calib/sightings.h"
@@ -32,6 +33,8 @@ struct FuzzyOptions {
   double lambda = 1.0;
   double eps = 0.0;
   bool trace = false;  // theta after every pass
+  // Per camera (empty = none): angles held at zero (their P and corrections stay zero).
+  std::vector<Eigen::Vector3i> held;
 
   bool IsValid(std::string* why) const;
 };

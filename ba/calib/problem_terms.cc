@@ -1,5 +1,7 @@
 #include "ba/calib/problem_terms.h"
 
+#include <cmath>
+
 #include "residuals/collinearity_residual.h"
 #include "residuals/direction_residual.h"
 
@@ -51,6 +53,22 @@ bool CollinearityJacobianTheta(const CalibrationData& data, const Sighting& s,
   double* jacobians[5] = {j_theta.data(), nullptr, nullptr, nullptr, nullptr};
   if (!cost->Evaluate(parameters, residuals, jacobians)) return false;
   *jacobian = j_theta;
+  return true;
+}
+
+bool PixelResidual(const CalibrationData& data, const Sighting& s,
+                   const Eigen::Vector3d& theta_rad, double focal_rel,
+                   const Eigen::Vector3d& delta_rad, const Eigen::Vector3d& dr_m,
+                   const Eigen::Vector3d& point_m, ObservationResidual* residual) {
+  Eigen::Vector2d pixel;
+  if (!ProjectPoint(ToPinhole(data.set->cameras[s.camera]), ToPose(s), theta_rad, focal_rel,
+                    delta_rad, dr_m, point_m, &pixel))
+    return false;
+  residual->observation = s.observation;
+  residual->res_col_px = pixel.x() - s.col_px;
+  residual->res_row_px = pixel.y() - s.row_px;
+  residual->norm_res = std::hypot(residual->res_col_px, residual->res_row_px) / s.sigma_px;
+  residual->outlier = false;
   return true;
 }
 

@@ -10,6 +10,7 @@
 #include <ceres/cost_function.h>
 #include <Eigen/Core>
 
+#include "ba/calib/calibration_result.h"
 #include "ba/calib/sightings.h"
 #include "residuals/observation.h"
 
@@ -30,6 +31,13 @@ std::unique_ptr<ceres::CostFunction> MakeDirectionCost(const CalibrationData& da
 bool CollinearityJacobianTheta(const CalibrationData& data, const Sighting& sighting,
                                const Eigen::Vector3d& theta_rad,
                                Eigen::Matrix<double, 2, 3>* jacobian);
+
+// Pixel residual (predicted - measured) of a sighting at the given parameter values.
+// False when the marker is not in front of the camera.
+bool PixelResidual(const CalibrationData& data, const Sighting& sighting,
+                   const Eigen::Vector3d& theta_rad, double focal_rel,
+                   const Eigen::Vector3d& delta_rad, const Eigen::Vector3d& dr_m,
+                   const Eigen::Vector3d& point_m, ObservationResidual* residual);
 
 // The residuals' view of a camera and of a sighting's measured pose.
 PinholeCamera PinholeOf(const Camera& camera);

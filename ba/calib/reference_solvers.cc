@@ -16,9 +16,11 @@ bool IteratedOptions::IsValid(std::string* why) const {
     *why = "iterations (N_L) must be >= 1, found " + std::to_string(iterations);
     return false;
   }
-  if (held.sum() == 3) {
-    *why = "all three angles are held: nothing to estimate";
-    return false;
+  for (const Eigen::Vector3i& h : held) {
+    if (h.sum() == 3) {
+      *why = "all three angles of a camera are held: nothing to estimate";
+      return false;
+    }
   }
   return true;
 }
@@ -79,14 +81,14 @@ bool SolveIterated(const CalibrationData& data, const IteratedOptions& options,
     Eigen::Vector3d b;
     for (int it = 0; it < options.iterations; ++it) {
       NormalEquations(data, camera, theta, &n, &b);
-      theta += SolveFree(n, b, options.held);
+      theta += SolveFree(n, b, HeldAngles(options.held, camera));
       if (options.trace) result->trace.push_back({it + 1, camera, theta});
     }
     total_cost += NormalEquations(data, camera, theta, &n, &b);
     CameraCalibration cal;
     cal.camera = camera;
     cal.theta_rad = theta;
-    cal.held = options.held;
+    cal.held = HeldAngles(options.held, camera);
     cal.focal_m = data.set->cameras[c].focal_m;
     result->cameras.push_back(cal);
   }

@@ -6,6 +6,7 @@
 #define BORESIGHT_BA_CALIB_REFERENCE_SOLVERS_H_
 
 #include <string>
+#include <vector>
 
 #include "ba/calib/calibration_result.h"
 #include "ba/calib/sightings.h"
@@ -15,8 +16,9 @@ namespace boresight {
 struct IteratedOptions {
   // Number of linearise-and-solve steps, the paper's N_L (>= 1; 1 = the linear solver).
   int iterations = 12;
-  // Angles (t1, t2, t3) held at zero: set by the observability check, or by the user.
-  Eigen::Vector3i held = Eigen::Vector3i::Zero();
+  // Per camera (empty = none held): angles (t1, t2, t3) held at zero, set by the
+  // observability check or by the user.
+  std::vector<Eigen::Vector3i> held;
   // Record theta after every step.
   bool trace = false;
 

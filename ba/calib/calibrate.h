@@ -1,0 +1,49 @@
+// One calibration run as the `calibrate` command performs it: the observability check
+// (which refuses, or holds, angles the data cannot determine), then each requested
+// solver on the same data, each with its pixel residuals. No I/O.
+#ifndef BORESIGHT_BA_CALIB_CALIBRATE_H_
+#define BORESIGHT_BA_CALIB_CALIBRATE_H_
+
+#include <string>
+#include <vector>
+
+#include "ba/calib/calibration_result.h"
+#include "ba/calib/ceres_calibration.h"
+#include "ba/calib/fuzzy_observer.h"
+#include "ba/calib/observability.h"
+#include "ba/calib/reference_solvers.h"
+#include "ba/calib/sightings.h"
+
+namespace boresight {
+
+enum class SolverKind { kCeres, kIterated, kLinear, kFuzzy };
+const char* SolverName(SolverKind kind);  // "ceres", "iterated", "linear", "fuzzy"
+// "ceres|iterated|linear|fuzzy|all" -> kinds (all: ceres first). False if unknown.
+bool ParseSolvers(const std::string& text, std::vector<SolverKind>* kinds);
+
+struct CalibrateOptions {
+  std::vector<SolverKind> solvers = {SolverKind::kCeres};
+  CeresCalibrationOptions ceres;
+  IteratedOptions iterated;  // its `held` is overwritten by the run's
+  FuzzyOptions fuzzy;
+  ObservabilityOptions observability;
+  // Angles the user holds, per camera (empty: none).
+  std::vector<Eigen::Vector3i> held;
+  // Angles found unobservable: hold them at 0 (true) or refuse to calibrate (false).
+  bool hold_unobservable = false;
+};
+
+struct CalibrationRun {
+  std::vector<CameraObservability> observability;
+  std::vector<Eigen::Vector3i> held;        // per camera, what every solver held
+  std::vector<CalibrationResult> results;   // one per solver, in the requested order
+};
+
+// False with *error when an angle is unobservable and not held (the error names the
+// camera, the angle and the figure), or when a solver fails.
+bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options,
+                    CalibrationRun* run, std::string* error);
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_CALIB_CALIBRATE_H_
