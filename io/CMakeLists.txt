@@ -4,3 +4,6 @@ add_library(boresight_io
   csv_table.cc number_format.cc csv_writer.cc field_readers.cc eop_io.cc truth_io.cc
   image_set_reader.cc image_set_writer.cc output_dir.cc text_file.cc)
 target_link_libraries(boresight_io PUBLIC ba_model PRIVATE PkgConfig::ERFA)
+# Outputs of calibrate: calibration.csv, residuals.csv, points.csv, report.md.
+target_sources(boresight_io PRIVATE calibration_io.cc calibration_report.cc)
+target_link_libraries(boresight_io PUBLIC ba_calib ba_stats)

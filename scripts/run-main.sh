@@ -9,7 +9,5 @@ rm -rf out/table1-sim out/table1-calib
 mkdir -p out
 "$build/boresight" simulate --flagfile=data/experiments/table1.flags --seed=1 --out=out/table1-sim
 "$build/boresight" validate --dataset=out/table1-sim
-if "$build/boresight" help | grep -q '^  calibrate'; then
-  "$build/boresight" calibrate --dataset=out/table1-sim --solver=all --out=out/table1-calib
-  cat out/table1-calib/report.md
-fi
+"$build/boresight" calibrate --dataset=out/table1-sim --solver=all --out=out/table1-calib
+echo "report: out/table1-calib/report.md"

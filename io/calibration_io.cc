@@ -1,0 +1,209 @@
+#include "io/calibration_io.h"
+
+#include <cmath>
+
+#include "ba/geometry/rotation.h"
+#include "ba/stats/accuracy.h"
+#include "io/csv_table.h"
+#include "io/csv_writer.h"
+#include "io/text_file.h"
+
+namespace boresight::io {
+namespace {
+
+bool Finish(const CsvWriter& out, const std::string& path, std::string* error) {
+  if (!out.ok()) {
+    *error = out.error();
+    return false;
+  }
+  return WriteTextFile(path, out.content(), error);
+}
+
+}  // namespace
+
+bool WriteCalibrationCsv(const ImageSet& set, const CalibrationRun& run,
+                         const std::string& path, std::string* error) {
+  CsvWriter out(path, {"camera_id", "solver", "t1_arcsec", "t2_arcsec", "t3_arcsec",
+                       "sd1_arcsec", "sd2_arcsec", "sd3_arcsec", "corr12", "corr13", "corr23",
+                       "focal_m", "sd_focal_m", "qw_ek", "qx_ek", "qy_ek", "qz_ek",
+                       "iterations", "final_cost", "sigma0", "converged"});
+  // Cameras in file order, solvers in run order within each camera.
+  for (size_t c = 0; c < set.cameras.size(); ++c) {
+    for (const CalibrationResult& result : run.results) {
+      for (const CameraCalibration& cal : result.cameras) {
+        if (cal.camera != static_cast<int>(c)) continue;
+        out.Id(set.cameras[c].id);
+        out.Text(result.solver);
+        for (int i = 0; i < 3; ++i) {
+          if (cal.held[i]) out.Empty();
+          else out.Number(cal.theta_rad[i] * kRadToArcsec);
+        }
+        const bool cov = cal.covariance_rad2.has_value();
+        Eigen::Vector3d sd = Eigen::Vector3d::Zero();
+        if (cov) sd = cal.covariance_rad2->diagonal().cwiseMax(0.0).cwiseSqrt();
+        for (int i = 0; i < 3; ++i) {
+          if (!cov || cal.held[i]) out.Empty();
+          else out.Number(sd[i] * kRadToArcsec);
+        }
+        for (auto [i, j] : {std::pair{0, 1}, std::pair{0, 2}, std::pair{1, 2}}) {
+          if (!cov || cal.held[i] || cal.held[j] || sd[i] <= 0.0 || sd[j] <= 0.0) out.Empty();
+          else out.Number((*cal.covariance_rad2)(i, j) / (sd[i] * sd[j]));
+        }
+        out.Number(cal.focal_m);
+        out.OptionalNumber(cal.sd_focal_m);
+        const Eigen::Quaterniond q(CorrectedCek(cal.theta_rad, set.cameras[c].CekModel()));
+        out.Number(q.w());
+        out.Number(q.x());
+        out.Number(q.y());
+        out.Number(q.z());
+        out.Integer(result.iterations);
+        out.Number(result.final_cost);
+        out.OptionalNumber(result.sigma0);
+        out.Integer(result.converged ? 1 : 0);
+        out.EndRow();
+      }
+    }
+  }
+  return Finish(out, path, error);
+}
+
+bool WriteResidualsCsv(const ImageSet& set, const CalibrationResult& result,
+                       const std::string& path, std::string* error) {
+  CsvWriter out(path, {"image_id", "point_id", "res_col_px", "res_row_px", "norm_res",
+                       "outlier"});
+  for (const ObservationResidual& r : result.residuals) {
+    const Observation& o = set.observations[r.observation];
+    out.Id(o.image_id);
+    out.Id(o.point_id);
+    out.Number(r.res_col_px);
+    out.Number(r.res_row_px);
+    out.Number(r.norm_res);
+    out.Integer(r.outlier ? 1 : 0);
+    out.EndRow();
+  }
+  return Finish(out, path, error);
+}
+
+bool WritePointsCsv(const ImageSet& set, const std::vector<PointEstimate>& estimates,
+                    const std::string& path, std::string* error) {
+  CsvWriter out(path, {"point_id", "role", "lat_deg", "lon_deg", "h_m", "sigma_e_m",
+                       "sigma_n_m", "sigma_u_m", "x_m", "y_m", "z_m", "sd_e_m", "sd_n_m",
+                       "sd_u_m", "ce90_m", "le90_m", "n_images", "err_e_m", "err_n_m",
+                       "err_u_m"});
+  for (size_t k = 0; k < set.points.size(); ++k) {
+    const Point& p = set.points[k];
+    const PointEstimate& e = estimates.at(k);
+    out.Id(p.id);
+    out.Text(PointRoleName(p.role));
+    if (p.has_position) {
+      out.Number(p.lat_deg);
+      out.Number(p.lon_deg);
+      out.Number(p.h_m);
+    } else {
+      out.Empty();
+      out.Empty();
+      out.Empty();
+    }
+    out.OptionalNumber(p.sigma_e_m);
+    out.OptionalNumber(p.sigma_n_m);
+    out.OptionalNumber(p.sigma_u_m);
+    if (e.position_m) {
+      out.Number(e.position_m->x());
+      out.Number(e.position_m->y());
+      out.Number(e.position_m->z());
+    } else {
+      out.Empty();
+      out.Empty();
+      out.Empty();
+    }
+    if (e.position_m && e.covariance_m2) {
+      const Geodetic g = GeodeticFromEcef(*e.position_m);
+      const PointAccuracy a = AccuracyFromEcefCovariance(*e.covariance_m2, g.lat_rad, g.lon_rad);
+      out.Number(a.sd_enu_m.x());
+      out.Number(a.sd_enu_m.y());
+      out.Number(a.sd_enu_m.z());
+      out.Number(a.ce90_m);
+      out.Number(a.le90_m);
+    } else {
+      for (int i = 0; i < 5; ++i) out.Empty();
+    }
+    out.Integer(e.n_images);
+    if (p.role == PointRole::kCheck && e.position_m && p.has_position) {
+      const Geodetic g = p.GeodeticRad();
+      const Eigen::Vector3d err =
+          EcefFromEnu(g.lat_rad, g.lon_rad).transpose() * (*e.position_m - p.EcefM());
+      out.Number(err.x());
+      out.Number(err.y());
+      out.Number(err.z());
+    } else {
+      out.Empty();
+      out.Empty();
+      out.Empty();
+    }
+    out.EndRow();
+  }
+  return Finish(out, path, error);
+}
+
+bool ReadCalibrationCsv(const std::string& path,
+                        std::vector<CameraCalibrationRecord>* records, std::string* error) {
+  CsvSchema schema;
+  schema.file_label = "calibration.csv";
+  schema.required = {"camera_id", "solver", "t1_arcsec", "t2_arcsec", "t3_arcsec",
+                     "focal_m"};
+  schema.optional = {"sd1_arcsec", "sd2_arcsec", "sd3_arcsec", "corr12", "corr13", "corr23",
+                     "sd_focal_m", "qw_ek", "qx_ek", "qy_ek", "qz_ek", "iterations",
+                     "final_cost", "sigma0", "converged"};
+  CsvTable table;
+  if (!table.Read(path, schema, error)) return false;
+  records->clear();
+  for (const CsvRow& row : table.rows()) {
+    CameraCalibrationRecord r;
+    if (!row.Id("camera_id", &r.camera_id, error) || !row.Id("solver", &r.solver, error))
+      return false;
+    bool seen = false;
+    for (const auto& existing : *records) seen |= existing.camera_id == r.camera_id;
+    if (seen) continue;  // a later solver's row of a camera already read
+    const char* names[3] = {"t1_arcsec", "t2_arcsec", "t3_arcsec"};
+    const char* sd_names[3] = {"sd1_arcsec", "sd2_arcsec", "sd3_arcsec"};
+    std::optional<double> sd[3];
+    bool all_sd = true;
+    for (int i = 0; i < 3; ++i) {
+      std::optional<double> t;
+      if (!row.OptionalNumber(names[i], NumberRule::kAny, &t, error)) return false;
+      r.held[i] = t.has_value() ? 0 : 1;
+      r.theta_rad[i] = t.value_or(0.0) * kArcsecToRad;
+      if (!row.OptionalNumber(sd_names[i], NumberRule::kNonNegative, &sd[i], error))
+        return false;
+      if (!r.held[i] && !sd[i]) all_sd = false;
+    }
+    if (!row.Number("focal_m", NumberRule::kPositive, &r.focal_m, error)) return false;
+    if (all_sd) {
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (int i = 0; i < 3; ++i)
+        if (!r.held[i]) cov(i, i) = std::pow(*sd[i] * kArcsecToRad, 2);
+      const char* corr_names[3] = {"corr12", "corr13", "corr23"};
+      const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+      for (int k = 0; k < 3; ++k) {
+        std::optional<double> corr;
+        if (!row.OptionalNumber(corr_names[k], NumberRule::kAny, &corr, error)) return false;
+        if (corr && std::fabs(*corr) > 1.0) {
+          *error = row.ColumnError(corr_names[k], "a correlation in [-1, 1]",
+                                   std::to_string(*corr));
+          return false;
+        }
+        const int i = pairs[k][0], j = pairs[k][1];
+        if (corr) cov(i, j) = cov(j, i) = *corr * std::sqrt(cov(i, i) * cov(j, j));
+      }
+      r.covariance_rad2 = cov;
+    }
+    records->push_back(r);
+  }
+  if (records->empty()) {
+    *error = path + ": expected at least one calibration row, found none";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace boresight::io

@@ -1,0 +1,58 @@
+// Files written by `calibrate` (DATASET.md "Written by calibrate / georef"):
+// calibration.csv (one row per camera and solver), residuals.csv (one row per control
+// observation of the primary solver) and points.csv (the input schema plus adjusted
+// coordinates and accuracy). Angles in arcsec; an angle the run held (unobservable) is
+// written empty, never as a number.
+#ifndef BORESIGHT_IO_CALIBRATION_IO_H_
+#define BORESIGHT_IO_CALIBRATION_IO_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ba/calib/calibrate.h"
+#include "ba/model/image_set.h"
+
+namespace boresight::io {
+
+bool WriteCalibrationCsv(const ImageSet& set, const CalibrationRun& run,
+                         const std::string& path, std::string* error);
+
+bool WriteResidualsCsv(const ImageSet& set, const CalibrationResult& result,
+                       const std::string& path, std::string* error);
+
+// One point's estimate for points.csv: ECEF position with covariance, and the number of
+// images it was seen in (std::nullopt position: written with empty estimate columns).
+struct PointEstimate {
+  std::optional<Eigen::Vector3d> position_m;
+  std::optional<Eigen::Matrix3d> covariance_m2;
+  int n_images = 0;
+};
+
+// points.csv: point_id, role, lat_deg, lon_deg, h_m, sigma_e/n/u_m (as read), then
+// x_m, y_m, z_m, sd_e_m, sd_n_m, sd_u_m, ce90_m, le90_m, n_images, err_e/n/u_m (check
+// points with an estimate: estimate minus catalogue, in the catalogue's ENU frame).
+bool WritePointsCsv(const ImageSet& set, const std::vector<PointEstimate>& estimates,
+                    const std::string& path, std::string* error);
+
+// A calibration as read back (for georef): per camera id, theta (rad; held angles 0),
+// its covariance when the file has the sds, and the focal length.
+struct CameraCalibrationRecord {
+  std::string camera_id;
+  std::string solver;
+  Eigen::Vector3d theta_rad = Eigen::Vector3d::Zero();
+  Eigen::Vector3i held = Eigen::Vector3i::Zero();
+  std::optional<Eigen::Matrix3d> covariance_rad2;
+  double focal_m = 0.0;
+};
+
+// Reads calibration.csv; with several solvers per camera, keeps the first row of each
+// camera (the writer puts ceres first). Errors are "path:line: expected ..., found ...".
+bool ReadCalibrationCsv(const std::string& path,
+                        std::vector<CameraCalibrationRecord>* records, std::string* error);
+
+}  // namespace boresight::io
+
+#endif  // BORESIGHT_IO_CALIBRATION_IO_H_

@@ -1,0 +1,209 @@
+// Markdown for people: numbers rounded for reading (the CSV files keep full precision).
+#include "io/calibration_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace boresight::io {
+namespace {
+
+std::string F(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, v);
+  return buf;
+}
+
+std::string OnOff(bool on) { return on ? "estimated with its prior" : "held at the measured value"; }
+
+const char* kAngle[3] = {"t1", "t2", "t3"};
+
+std::string AngleCell(const CameraCalibration& cal, int i) {
+  if (cal.held[i]) return "held (unobservable)";
+  std::string s = F("%+.3f", cal.theta_rad[i] * kRadToArcsec);
+  if (cal.covariance_rad2)
+    s += " ± " + F("%.3f", std::sqrt(std::max(0.0, (*cal.covariance_rad2)(i, i))) * kRadToArcsec);
+  return s;
+}
+
+std::string DescribeSolver(const CalibrationResult& r, const CalibrateOptions& o) {
+  if (r.solver == "ceres") {
+    const CeresCalibrationOptions& c = o.ceres;
+    std::string robust = c.robust == RobustLoss::kNone
+                             ? "none"
+                             : std::string(c.robust == RobustLoss::kHuber ? "huber" : "cauchy") +
+                                   " (scale " + F("%g", c.robust_scale_px) + " px)";
+    return std::string("full nonlinear least squares (Ceres, Levenberg-Marquardt), ") +
+           (c.model == CalibrationModel::kCollinearity ? "collinearity residuals in pixels"
+                                                       : "the paper's direction residual") +
+           "; robust loss " + robust;
+  }
+  if (r.solver == "iterated")
+    return "the paper's least squares of equation (1), re-linearised N_L = " +
+           std::to_string(o.iterated.iterations) + " times";
+  if (r.solver == "linear") return "one least-squares step of equation (1) (the paper's N_L = 1)";
+  const FuzzyOptions& f = o.fuzzy;
+  return std::string("fuzzy observer (a RECONSTRUCTION of the paper's solver, see "
+                     "fuzzy-observer.md): gain ") +
+         (f.gain == FuzzyGain::kKalman ? "kalman" : "projection") + ", loop order " +
+         (f.loop_order == FuzzyLoopOrder::kImage ? "image" : "sweep") + ", N_L = " +
+         std::to_string(f.passes);
+}
+
+struct ResidualStats {
+  int n = 0;
+  double rms_col = 0, rms_row = 0, max_norm = 0;
+};
+
+ResidualStats Stats(const CalibrationResult& r) {
+  ResidualStats s;
+  for (const ObservationResidual& o : r.residuals) {
+    ++s.n;
+    s.rms_col += o.res_col_px * o.res_col_px;
+    s.rms_row += o.res_row_px * o.res_row_px;
+    s.max_norm = std::max(s.max_norm, o.norm_res);
+  }
+  if (s.n > 0) {
+    s.rms_col = std::sqrt(s.rms_col / s.n);
+    s.rms_row = std::sqrt(s.rms_row / s.n);
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string CalibrationReportMarkdown(const std::string& dataset, const CalibrationData& data,
+                                      const CalibrateOptions& options,
+                                      const CalibrationRun& run) {
+  const ImageSet& set = *data.set;
+  std::ostringstream md;
+  md << "# Boresight calibration\n\n";
+  md << "Image set `" << dataset << "`: " << set.cameras.size() << " camera(s), "
+     << set.images.size() << " image(s), " << data.sightings.size()
+     << " observations of control points (markers) used; check and object points do not "
+        "enter the calibration.\n\n";
+  md << "The boresight angles theta = [t1 t2 t3] of a camera are defined by C_EK = "
+        "exp(-Phi(theta)) C_EK* (C_EK* the model matrix of camera.csv), about the K/E axes; "
+        "t3 is the rotation about the optical axis. Angles in arcsec, ± one standard "
+        "deviation.\n\n";
+  md << "## Model and assumptions\n\n";
+  md << "- Earth orientation: IAU 2006/2000A (ERFA); "
+     << (set.eop.empty() ? "**no eop.csv: UT1-UTC and polar motion taken as zero** (real "
+                           "data needs them: 0.9 s of UT1-UTC is 13\" of Earth rotation)"
+                         : "UT1-UTC and polar motion from eop.csv (" +
+                               std::to_string(set.eop.rows().size()) + " rows)")
+     << ".\n";
+  const CeresCalibrationOptions& c = options.ceres;
+  md << "- Nuisance quantities in the Ceres adjustment: marker coordinates "
+     << OnOff(c.estimate_points) << "; star-tracker attitude per image "
+     << OnOff(c.estimate_attitudes) << "; GPS position per image " << OnOff(c.estimate_positions)
+     << "; focal length " << OnOff(c.estimate_focal) << " (only where sigma_focal_rel > 0).\n";
+  md << "- Reference solvers (linear, iterated, fuzzy) treat every equation (1) as "
+        "independent, with markers, attitudes and positions at their measured values; each "
+        "equation is weighted by its expected direction noise.\n\n";
+
+  md << "## Observability\n\n";
+  md << "| camera | markers | images | sd t1 | sd t2 | sd t3 (from the data alone, arcsec) | "
+        "condition number |\n|---|---|---|---|---|---|---|\n";
+  for (const CameraObservability& o : run.observability) {
+    md << "| " << set.cameras[o.camera].id << " | " << o.markers << " | " << o.images;
+    for (int i = 0; i < 3; ++i)
+      md << " | " << (std::isfinite(o.sd_rad[i]) ? F("%.3g", o.sd_rad[i] * kRadToArcsec) : "inf");
+    md << " | " << F("%.3g", o.condition) << " |\n";
+  }
+  md << "\n";
+  for (const CameraObservability& o : run.observability)
+    for (const std::string& d : o.diagnostics) md << "- **" << d << "**\n";
+  for (size_t cam = 0; cam < run.held.size(); ++cam)
+    for (int i = 0; i < 3; ++i)
+      if (run.held[cam][i])
+        md << "- " << set.cameras[cam].id << ": " << kAngle[i]
+           << " held at the model value (0) by every solver; no number is reported for it.\n";
+  md << "\n## Results\n\n";
+  md << "| camera | solver | t1 | t2 | t3 | iterations | final cost | time (ms) |\n"
+        "|---|---|---|---|---|---|---|---|\n";
+  for (size_t cam = 0; cam < set.cameras.size(); ++cam) {
+    for (const CalibrationResult& r : run.results) {
+      for (const CameraCalibration& cal : r.cameras) {
+        if (cal.camera != static_cast<int>(cam)) continue;
+        md << "| " << set.cameras[cam].id << " | " << r.solver;
+        for (int i = 0; i < 3; ++i) md << " | " << AngleCell(cal, i);
+        md << " | " << r.iterations << " | " << F("%.6g", r.final_cost) << " | "
+           << F("%.2f", r.seconds * 1e3) << " |\n";
+      }
+    }
+  }
+  md << "\nSolvers:\n";
+  for (const CalibrationResult& r : run.results)
+    std::string term = r.termination;
+    while (!term.empty() && term.back() == '.') term.pop_back();
+    md << "- `" << r.solver << "`: " << DescribeSolver(r, options) << ". " << term << ".\n";
+  md << "\nOnly `ceres` reports an uncertainty: it is the marginal covariance of the full "
+        "adjustment (all nuisance quantities with their priors). The reference solvers give "
+        "point estimates.\n";
+
+  for (const CalibrationResult& r : run.results) {
+    if (r.solver != "ceres") continue;
+    md << "\n## Ceres adjustment\n\n";
+    for (const CameraCalibration& cal : r.cameras) {
+      md << "- " << set.cameras[cal.camera].id << ": focal length " << F("%.9g", cal.focal_m)
+         << " m";
+      if (cal.sd_focal_m) md << " ± " << F("%.3g", *cal.sd_focal_m) << " m";
+      md << "\n";
+    }
+    if (r.sigma0) {
+      md << "- a-posteriori sigma0 = " << F("%.4f", *r.sigma0) << " with "
+         << r.degrees_of_freedom << " degrees of freedom; chi-square test of 2 x cost: p = "
+         << F("%.3g", *r.chi2_p_value)
+         << (*r.chi2_p_value < 0.01 ? " (**the data do not fit the stated sigmas**)"
+                                    : " (consistent with the stated sigmas)")
+         << ".\n";
+    } else {
+      md << "- no redundancy (degrees of freedom " << r.degrees_of_freedom
+         << "): sigma0 cannot be estimated.\n";
+    }
+  }
+
+  md << "\n## Residuals (pixels, predicted - measured)\n\n| solver | observations | RMS col | "
+        "RMS row | max |res|/sigma |\n|---|---|---|---|---|\n";
+  for (const CalibrationResult& r : run.results) {
+    const ResidualStats s = Stats(r);
+    md << "| " << r.solver << " | " << s.n << " | " << F("%.4f", s.rms_col) << " | "
+       << F("%.4f", s.rms_row) << " | " << F("%.3f", s.max_norm) << " |\n";
+  }
+
+  if (set.truth) {
+    md << "\n## Error against the truth (truth/ of a simulated set)\n\n| camera | solver | "
+          "t1 | t2 | t3 (estimate - truth, arcsec) |\n|---|---|---|---|---|\n";
+    for (const Truth::CameraTruth& t : set.truth->cameras) {
+      const int cam = set.CameraIndex(t.camera_id);
+      const Eigen::Vector3d truth(t.t1_arcsec, t.t2_arcsec, t.t3_arcsec);
+      for (const CalibrationResult& r : run.results)
+        for (const CameraCalibration& cal : r.cameras) {
+          if (cal.camera != cam) continue;
+          md << "| " << t.camera_id << " | " << r.solver;
+          for (int i = 0; i < 3; ++i)
+            md << " | "
+               << (cal.held[i] ? std::string("held")
+                               : F("%+.3f", cal.theta_rad[i] * kRadToArcsec - truth[i]));
+          md << " |\n";
+        }
+      md << "\nTrue angles: " << F("%.3f", truth[0]) << "\", " << F("%.3f", truth[1]) << "\", "
+         << F("%.3f", truth[2]) << "\".\n";
+    }
+  }
+
+  std::vector<std::string> warnings;
+  for (const CalibrationResult& r : run.results) {
+    for (const std::string& w : r.warnings) warnings.push_back(r.solver + ": " + w);
+    if (!r.converged) warnings.push_back(r.solver + ": did not converge (" + r.termination + ")");
+  }
+  if (set.eop.empty()) warnings.push_back("no eop.csv: UT1-UTC and polar motion taken as zero");
+  md << "\n## Warnings\n\n";
+  if (warnings.empty()) md << "None.\n";
+  for (const std::string& w : warnings) md << "- " << w << "\n";
+  return md.str();
+}
+
+}  // namespace boresight::io

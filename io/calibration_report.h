@@ -1,0 +1,21 @@
+// report.md of `calibrate`: what was solved and with which options and assumptions, the
+// observability check, each solver's angles with their uncertainty (arcsec), the
+// Ceres adjustment's statistics (sigma0 and its chi-square test), pixel residuals, the
+// error against the truth when the set has truth/, and every warning.
+#ifndef BORESIGHT_IO_CALIBRATION_REPORT_H_
+#define BORESIGHT_IO_CALIBRATION_REPORT_H_
+
+#include <string>
+
+#include "ba/calib/calibrate.h"
+#include "ba/calib/sightings.h"
+
+namespace boresight::io {
+
+std::string CalibrationReportMarkdown(const std::string& dataset, const CalibrationData& data,
+                                      const CalibrateOptions& options,
+                                      const CalibrationRun& run);
+
+}  // namespace boresight::io
+
+#endif  // BORESIGHT_IO_CALIBRATION_REPORT_H_
