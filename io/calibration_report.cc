@@ -135,10 +135,11 @@ std::string CalibrationReportMarkdown(const std::string& dataset, const Calibrat
     }
   }
   md << "\nSolvers:\n";
-  for (const CalibrationResult& r : run.results)
+  for (const CalibrationResult& r : run.results) {
     std::string term = r.termination;
     while (!term.empty() && term.back() == '.') term.pop_back();
     md << "- `" << r.solver << "`: " << DescribeSolver(r, options) << ". " << term << ".\n";
+  }
   md << "\nOnly `ceres` reports an uncertainty: it is the marginal covariance of the full "
         "adjustment (all nuisance quantities with their priors). The reference solvers give "
         "point estimates.\n";
