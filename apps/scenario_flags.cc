@@ -58,6 +58,8 @@ DEFINE_double(sensor_margin_px, 16.0, "spare pixels on each side of an automatic
 DEFINE_string(model_mount_deg, "0,0,0",
               "model mount C_EK* = Exp(v) for the rotation vector v, deg, 'v1,v2,v3'");
 DEFINE_bool(boresight_error, true, "draw the true boresight angles theta ~ N(0, sigma)");
+DEFINE_string(theta_true_arcsec, "",
+              "true boresight angles t1,t2,t3 in arcsec instead of a random draw (empty: draw)");
 DEFINE_double(sigma_boresight_arcmin, 10.0,
               "sigma of the true boresight angles, arcmin per axis");
 DEFINE_bool(focal_error, true, "true focal = model * (1 + N(0, sigma_focal_rel))");
@@ -224,6 +226,11 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
   o->model_mount_rad = Eigen::Vector3d(v[0], v[1], v[2]) * kDegToRad;
   o->boresight_error = FLAGS_boresight_error;
   o->sigma_boresight_rad = FLAGS_sigma_boresight_arcmin * kArcminToRad;
+  if (!FLAGS_theta_true_arcsec.empty()) {
+    std::vector<double> t;
+    if (!ParseList("theta_true_arcsec", FLAGS_theta_true_arcsec, 3, &t, why)) return false;
+    o->theta_true_rad = Eigen::Vector3d(t[0], t[1], t[2]) * kArcsecToRad;
+  }
   o->focal_error = FLAGS_focal_error;
   o->sigma_focal_rel = FLAGS_sigma_focal_rel;
 

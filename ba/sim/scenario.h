@@ -6,6 +6,7 @@
 #define BORESIGHT_BA_SIM_SCENARIO_H_
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,9 @@ struct ScenarioOptions {
   Eigen::Vector3d model_mount_rad = Eigen::Vector3d::Zero();  // C_EK* = Exp(this)
   bool boresight_error = true;                       // draw theta_true (else zero)
   double sigma_boresight_rad = 10.0 * kArcminToRad;  // per axis, initial theta_E
+  // When set, the true boresight angles (rad) instead of a draw (the draw is still made,
+  // so the other streams do not change).
+  std::optional<Eigen::Vector3d> theta_true_rad;
   bool focal_error = true;          // true focal = model (1 + N(0, sigma))
   double sigma_focal_rel = 0.0025;  // relative; camera.csv writes 0 when off
 

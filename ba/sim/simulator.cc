@@ -216,6 +216,7 @@ class Simulation {
     for (int i = 0; i < 3; ++i) theta[i] = rng.Gaussian() * o_.sigma_boresight_rad;
     const double focal_draw = rng.Gaussian() * o_.sigma_focal_rel;
     if (!o_.boresight_error) theta.setZero();
+    if (o_.theta_true_rad) theta = *o_.theta_true_rad;
     Truth::CameraTruth ct;
     ct.camera_id = camera.id;
     ct.t1_arcsec = theta.x() * kRadToArcsec;
