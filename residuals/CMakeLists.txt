@@ -7,3 +7,5 @@ add_library(residuals
   prior_residuals.cc
   height_residual.cc)
 target_link_libraries(residuals PUBLIC ba_geometry Ceres::ceres Eigen3::Eigen)
+# Gaussian prior on a 3-vector (calibrated theta with its covariance, for georef).
+target_sources(residuals PRIVATE gaussian_prior_residual.cc)

@@ -1,0 +1,49 @@
+// Gaussian prior: linear in its block; W from the Cholesky factor of the information of
+// the free components (the covariance is inverted on the free subspace only, so held
+// angles with zero variance do not make it singular).
+#include "residuals/gaussian_prior_residual.h"
+
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+
+namespace boresight {
+
+bool SqrtInformationOf(const Eigen::Matrix3d& covariance, const Eigen::Vector3i& held,
+                       Eigen::Matrix3d* sqrt_information) {
+  std::vector<int> free;
+  for (int i = 0; i < 3; ++i)
+    if (held[i] == 0) free.push_back(i);
+  const int n = static_cast<int>(free.size());
+  Eigen::MatrixXd sub(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) sub(i, j) = covariance(free[i], free[j]);
+  if (!sub.allFinite() || (sub - sub.transpose()).norm() > 1e-9 * sub.norm()) return false;
+  Eigen::LLT<Eigen::MatrixXd> cov_llt(sub);
+  if (n > 0 && cov_llt.info() != Eigen::Success) return false;
+  // information = sub^-1 = U^T U with U upper triangular: the Cholesky of the inverse.
+  const Eigen::MatrixXd information = cov_llt.solve(Eigen::MatrixXd::Identity(n, n));
+  Eigen::LLT<Eigen::MatrixXd> info_llt(information);
+  if (n > 0 && info_llt.info() != Eigen::Success) return false;
+  const Eigen::MatrixXd upper = info_llt.matrixU();
+  sqrt_information->setZero();
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) (*sqrt_information)(free[i], free[j]) = upper(i, j);
+  return true;
+}
+
+GaussianPriorResidual::GaussianPriorResidual(const Eigen::Vector3d& mean,
+                                             const Eigen::Matrix3d& sqrt_information)
+    : mean_(mean), sqrt_information_(sqrt_information) {}
+
+bool GaussianPriorResidual::Evaluate(double const* const* parameters, double* residuals,
+                                     double** jacobians) const {
+  const Eigen::Map<const Eigen::Vector3d> x(parameters[0]);
+  Eigen::Map<Eigen::Vector3d>{residuals} = sqrt_information_ * (x - mean_);
+  if (jacobians == nullptr || jacobians[0] == nullptr) return true;
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{jacobians[0]} = sqrt_information_;
+  return true;
+}
+
+}  // namespace boresight
