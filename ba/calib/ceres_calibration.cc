@@ -1,7 +1,8 @@
-// Assembles and solves the Ceres problem of a calibration (see ceres_calibration.h).
-// Blocks that are not estimated stay in the problem as constants, so every residual has
-// the same five blocks; held angles use a SubsetManifold. Covariance of theta and focal
-// comes from MarginalCovariances (covariance.h): rank deficiency is reported, not hidden.
+// Solves the Ceres problem of a calibration (see ceres_calibration.h), assembled by
+// calibration_problem.h: blocks that are not estimated stay in the problem as constants,
+// so every residual has the same five blocks; held angles use a SubsetManifold.
+// Covariance of theta and focal comes from MarginalCovariances (covariance.h): rank
+// deficiency is reported, not hidden.
 #include "ba/calib/ceres_calibration.h"
 
 #include <array>
@@ -11,11 +12,10 @@
 #include <ceres/ceres.h>
 #include <Eigen/Dense>
 
+#include "ba/calib/calibration_problem.h"
 #include "ba/calib/covariance.h"
-#include "ba/calib/direction_equations.h"
 #include "ba/calib/problem_terms.h"
 #include "ba/stats/chi_square.h"
-#include "residuals/prior_residuals.h"
 
 namespace boresight {
 
@@ -43,26 +43,7 @@ bool CeresCalibrationOptions::IsValid(std::string* why) const {
 
 namespace {
 
-using Block3 = std::array<double, 3>;
-
-struct Parameters {
-  std::vector<Block3> theta;     // per camera
-  std::vector<double> focal;     // per camera, df
-  std::vector<Block3> attitude;  // per image
-  std::vector<Block3> position;  // per image
-  std::vector<Block3> point;     // per point (control points used)
-};
-
-ceres::LossFunction* MakeLoss(const CeresCalibrationOptions& options, double sigma_px) {
-  // Residuals are whitened (px / sigma_px): the scale in pixels becomes scale / sigma.
-  const double scale = options.robust_scale_px / sigma_px;
-  switch (options.robust) {
-    case RobustLoss::kNone: return nullptr;
-    case RobustLoss::kHuber: return new ceres::HuberLoss(scale);
-    case RobustLoss::kCauchy: return new ceres::CauchyLoss(scale);
-  }
-  return nullptr;
-}
+using Parameters = CalibrationParameters;
 
 class TraceCallback : public ceres::IterationCallback {
  public:
@@ -91,89 +72,14 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
   *result = CalibrationResult{};
   result->solver = "ceres";
 
-  Parameters p;
-  p.theta.assign(set.cameras.size(), Block3{0, 0, 0});
-  p.focal.assign(set.cameras.size(), 0.0);
-  p.attitude.assign(set.images.size(), Block3{0, 0, 0});
-  p.position.assign(set.images.size(), Block3{0, 0, 0});
-  p.point.resize(set.points.size());
-  for (size_t i = 0; i < set.points.size(); ++i) {
-    const Eigen::Vector3d& x = data.points_m[i];
-    p.point[i] = {x.x(), x.y(), x.z()};
-  }
-
-  ceres::Problem problem;
-  std::vector<bool> camera_used(set.cameras.size()), image_used(set.images.size()),
-      point_used(set.points.size());
-  int residual_count = 0;
-  for (const Sighting& s : data.sightings) {
-    ceres::CostFunction* cost =
-        options.model == CalibrationModel::kCollinearity
-            ? MakeCollinearityCost(data, s).release()
-            : MakeDirectionCost(data, s, DirectionSigma(set, s)).release();
-    problem.AddResidualBlock(cost, MakeLoss(options, s.sigma_px), p.theta[s.camera].data(),
-                             &p.focal[s.camera], p.attitude[s.image].data(),
-                             p.position[s.image].data(), p.point[s.point].data());
-    residual_count += cost->num_residuals();
-    camera_used[s.camera] = image_used[s.image] = point_used[s.point] = true;
-  }
-
-  int free_parameters = 0;
-  for (size_t c = 0; c < set.cameras.size(); ++c) {
-    if (!camera_used[c]) continue;
-    const Eigen::Vector3i held = HeldAngles(options.held, static_cast<int>(c));
-    free_parameters += 3 - held.sum();
-    if (held.sum() > 0) {
-      std::vector<int> constant;
-      for (int i = 0; i < 3; ++i)
-        if (held[i]) constant.push_back(i);
-      problem.SetManifold(p.theta[c].data(), new ceres::SubsetManifold(3, constant));
-    }
-    const double sigma_rel = set.cameras[c].sigma_focal_rel;
-    if (options.estimate_focal && sigma_rel > 0.0) {
-      problem.AddResidualBlock(new FocalPriorResidual(sigma_rel), nullptr, &p.focal[c]);
-      residual_count += 1;
-      free_parameters += 1;
-    } else {
-      problem.SetParameterBlockConstant(&p.focal[c]);
-    }
-  }
-  for (size_t i = 0; i < set.images.size(); ++i) {
-    if (!image_used[i]) continue;
-    const Image& image = set.images[i];
-    if (options.estimate_attitudes) {
-      problem.AddResidualBlock(new AttitudePriorResidual(image.SigmaStRad()), nullptr,
-                               p.attitude[i].data());
-      residual_count += 3;
-      free_parameters += 3;
-    } else {
-      problem.SetParameterBlockConstant(p.attitude[i].data());
-    }
-    if (options.estimate_positions) {
-      problem.AddResidualBlock(new PositionPriorResidual(image.sigma_pos_m), nullptr,
-                               p.position[i].data());
-      residual_count += 3;
-      free_parameters += 3;
-    } else {
-      problem.SetParameterBlockConstant(p.position[i].data());
-    }
-  }
-  for (size_t k = 0; k < set.points.size(); ++k) {
-    if (!point_used[k]) continue;
-    const Point& point = set.points[k];
-    if (options.estimate_points && point.sigma_e_m && point.sigma_n_m && point.sigma_u_m) {
-      const Geodetic g = point.GeodeticRad();
-      problem.AddResidualBlock(
-          new PointPriorResidual(data.points_m[k], EcefFromEnu(g.lat_rad, g.lon_rad),
-                                 Eigen::Vector3d(*point.sigma_e_m, *point.sigma_n_m,
-                                                 *point.sigma_u_m)),
-          nullptr, p.point[k].data());
-      residual_count += 3;
-      free_parameters += 3;
-    } else {
-      problem.SetParameterBlockConstant(p.point[k].data());
-    }
-  }
+  CalibrationProblem built;
+  if (!BuildCalibrationProblem(data, options, &built, error)) return false;
+  Parameters& p = built.params;
+  ceres::Problem& problem = *built.problem;
+  const std::vector<bool>& camera_used = built.camera_used;
+  const std::vector<bool>& point_used = built.point_used;
+  const int residual_count = built.residual_count;
+  const int free_parameters = built.free_parameters;
 
   ceres::Solver::Options solver_options;
   solver_options.minimizer_type = ceres::TRUST_REGION;

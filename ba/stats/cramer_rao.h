@@ -1,0 +1,42 @@
+// The Cramer-Rao bound of the boresight angles: the inverse Fisher information of the
+// calibration problem's own residuals and priors (ba/calib/calibration_problem.h),
+// evaluated with every parameter block at its TRUE value, theta's block marginalised
+// over all nuisance blocks. Measurement model it assumes: every whitened residual is
+// N(0, 1); pixel rounding enters as a Gaussian of variance p^2/12 (sigma_px of the set).
+#ifndef BORESIGHT_BA_STATS_CRAMER_RAO_H_
+#define BORESIGHT_BA_STATS_CRAMER_RAO_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ba/calib/ceres_calibration.h"
+#include "ba/calib/sightings.h"
+#include "ba/sim/simulator.h"
+
+namespace boresight {
+
+// True values in the problem's parameterisation (corrections to the measured values).
+struct CalibrationTruth {
+  std::vector<Eigen::Vector3d> theta_rad;     // per camera
+  std::vector<double> focal_rel;              // per camera, df = f_true / f_model - 1
+  std::vector<Eigen::Vector3d> attitude_rad;  // per image, delta: C_JE = C_JE* Exp(delta)
+  std::vector<Eigen::Vector3d> position_m;    // per image, dR = O_true - R*
+  std::vector<Eigen::Vector3d> point_m;       // per point, true ECEF
+};
+
+// The truth of a simulated set in the problem's terms (the set holds one camera).
+CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& truth);
+
+// Per camera that has control sightings, in camera order: the bound on the covariance
+// of theta (rad^2), for the nuisance switches of `model` (estimate_* on: the nuisance is
+// unknown with its prior; off: known exactly). Robust loss is ignored (the bound is for
+// the Gaussian model). False with *error when the information is singular.
+bool CramerRaoTheta(const CalibrationData& data, const CeresCalibrationOptions& model,
+                    const CalibrationTruth& truth, std::vector<Eigen::Matrix3d>* covariance,
+                    std::string* error);
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_STATS_CRAMER_RAO_H_

@@ -1,0 +1,336 @@
+// Monte-Carlo series (see series.h). Work is split into tasks (scenario group, run);
+// workers take tasks from an atomic counter and write each task's records into its own
+// slot, so the result is the same for any number of threads. Reductions run over the
+// records sorted by (row, run).
+#include "ba/stats/series.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <thread>
+
+#include <Eigen/Dense>
+
+#include "ba/calib/sightings.h"
+#include "ba/geometry/rotation.h"
+#include "ba/sim/simulator.h"
+#include "ba/stats/chi_square.h"
+#include "ba/stats/cramer_rao.h"
+
+namespace boresight {
+
+namespace {
+
+const std::vector<std::pair<ErrorSource, std::string>>& SourceNames() {
+  static const std::vector<std::pair<ErrorSource, std::string>> names = {
+      {ErrorSource::kAll, "all"},
+      {ErrorSource::kStar, "only:star"},
+      {ErrorSource::kGps, "only:gps"},
+      {ErrorSource::kResolution, "only:resolution"},
+      {ErrorSource::kMarkers, "only:markers"},
+      {ErrorSource::kFocal, "only:focal"},
+      {ErrorSource::kLinearisation, "only:linearisation"},
+  };
+  return names;
+}
+
+}  // namespace
+
+bool ParseErrorSource(const std::string& text, ErrorSource* source) {
+  for (const auto& [s, name] : SourceNames())
+    if (name == text) {
+      *source = s;
+      return true;
+    }
+  return false;
+}
+
+std::string ErrorSourceName(ErrorSource source) {
+  for (const auto& [s, name] : SourceNames())
+    if (s == source) return name;
+  return "?";
+}
+
+void ApplyErrorSource(ErrorSource source, ScenarioOptions* o) {
+  if (source == ErrorSource::kAll) return;
+  const double sigma_px =
+      std::sqrt((o->rounding ? 1.0 / 12.0 : 0.0) + o->centroid_sigma_px * o->centroid_sigma_px);
+  o->star_tracker_error = source == ErrorSource::kStar;
+  o->gps_error = source == ErrorSource::kGps;
+  o->marker_error = source == ErrorSource::kMarkers;
+  o->focal_error = source == ErrorSource::kFocal;
+  if (source != ErrorSource::kResolution) {
+    o->rounding = false;
+    o->centroid_sigma_px = 0.0;
+    if (sigma_px > 0.0) o->sigma_px_floor = sigma_px;
+  }
+  o->outlier_fraction = 0.0;
+}
+
+bool SeriesOptions::IsValid(std::string* why) const {
+  if (runs < 1) {
+    *why = "runs must be >= 1";
+    return false;
+  }
+  if (threads < 1) {
+    *why = "threads must be >= 1";
+    return false;
+  }
+  if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count) {
+    *why = "shard must be K/N with 1 <= K <= N";
+    return false;
+  }
+  return fuzzy.IsValid(why) && iterated.IsValid(why) && ceres.IsValid(why);
+}
+
+namespace {
+
+Eigen::Vector3d ResidualAngles(const Eigen::Vector3d& truth, const CalibrationResult& r) {
+  const Eigen::Vector3d estimate = r.cameras.at(0).theta_rad;
+  return -LogRotation(ExpRotation(-truth) * ExpRotation(estimate));
+}
+
+struct Group {
+  std::vector<int> rows;  // indices into the rows, in row order
+};
+
+// One run of one scenario group: its records, one per row of the group. False with
+// *error only when the scenario cannot be simulated.
+bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
+             const SeriesOptions& options, std::vector<RunRecord>* out, std::string* error) {
+  const ScenarioOptions& scenario = rows[group.rows.front()].scenario;
+  ImageSet set;
+  SimulationReport report;
+  std::string why;
+  if (!Simulate(scenario, options.seed, run, &set, &why, &report)) {
+    *error = "row " + rows[group.rows.front()].name + " run " + std::to_string(run) +
+             ": cannot simulate: " + why;
+    return false;
+  }
+  std::vector<RunRecord> records(group.rows.size());
+  for (size_t i = 0; i < group.rows.size(); ++i) {
+    records[i].row = group.rows[i];
+    records[i].run = run;
+  }
+  auto fail_all = [&](const std::string& message) {
+    for (RunRecord& r : records) {
+      r.ok = false;
+      r.failure = message;
+    }
+    *out = std::move(records);
+    return true;
+  };
+  CalibrationData data;
+  if (!BuildCalibrationData(set, &data, &why)) return fail_all("sightings: " + why);
+  const Eigen::Vector3d truth = report.truth.theta_rad;
+
+  CeresCalibrationOptions ceres_options = options.ceres;
+  ceres_options.num_threads = 1;
+  CalibrationResult ceres;
+  if (!SolveCeres(data, ceres_options, &ceres, &why)) return fail_all("ceres: " + why);
+  const Eigen::Vector3d ceres_error = ResidualAngles(truth, ceres);
+  Eigen::Vector3d ceres_var = Eigen::Vector3d::Constant(NAN);
+  double nees = NAN;
+  if (ceres.cameras.at(0).covariance_rad2) {
+    const Eigen::Matrix3d& p = *ceres.cameras[0].covariance_rad2;
+    ceres_var = p.diagonal();
+    nees = ceres_error.dot(p.ldlt().solve(ceres_error));
+  }
+  Eigen::Vector3d crlb_var = Eigen::Vector3d::Constant(NAN);
+  if (options.crlb) {
+    std::vector<Eigen::Matrix3d> bound;
+    if (CramerRaoTheta(data, ceres_options, TruthOfSimulation(data, report.truth), &bound,
+                       &why) &&
+        !bound.empty())
+      crlb_var = bound[0].diagonal();
+  }
+  for (RunRecord& r : records) {
+    const SeriesRow& row = rows[r.row];
+    r.ceres_rad = ceres_error;
+    r.ceres_var_rad2 = ceres_var;
+    r.ceres_nees = nees;
+    r.crlb_var_rad2 = crlb_var;
+    FuzzyOptions fuzzy_options = options.fuzzy;
+    fuzzy_options.passes = row.n_l;
+    CalibrationResult fuzzy, iterated;
+    if (!SolveFuzzy(data, fuzzy_options, &fuzzy, &why)) {
+      r.failure = "fuzzy: " + why;
+      continue;
+    }
+    IteratedOptions iterated_options = options.iterated;
+    iterated_options.iterations = row.n_l;
+    if (!SolveIterated(data, iterated_options, &iterated, &why)) {
+      r.failure = "iterated: " + why;
+      continue;
+    }
+    r.fuzzy_rad = ResidualAngles(truth, fuzzy);
+    r.iterated_rad = ResidualAngles(truth, iterated);
+    r.ok = true;
+  }
+  *out = std::move(records);
+  return true;
+}
+
+}  // namespace
+
+bool RunSeries(const std::vector<SeriesRow>& rows, const SeriesOptions& options,
+               std::vector<RunRecord>* records, std::string* error) {
+  records->clear();
+  if (!options.IsValid(error)) return false;
+  for (const SeriesRow& row : rows) {
+    if (row.n_l < 1) {
+      *error = "row " + row.name + ": N_L must be >= 1";
+      return false;
+    }
+    std::string why;
+    if (!row.scenario.IsValid(&why)) {
+      *error = "row " + row.name + ": " + why;
+      return false;
+    }
+  }
+  std::vector<Group> groups;
+  std::map<std::string, int> group_of_key;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    auto [it, inserted] = group_of_key.emplace(rows[i].scenario_key, groups.size());
+    if (inserted) groups.emplace_back();
+    groups[it->second].rows.push_back(static_cast<int>(i));
+  }
+  std::vector<std::pair<int, int>> tasks;  // (group, run)
+  for (size_t g = 0; g < groups.size(); ++g)
+    for (int k = 0; k < options.runs; ++k)
+      if (options.InShard(k)) tasks.emplace_back(static_cast<int>(g), k);
+
+  std::vector<std::vector<RunRecord>> results(tasks.size());
+  std::vector<std::string> errors(tasks.size());
+  std::vector<char> failed(tasks.size(), 0);
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  std::atomic<int> finished_workers{0};
+  const int workers = std::max(1, std::min<int>(options.threads, tasks.size()));
+  auto work = [&]() {
+    for (size_t t = next++; t < tasks.size(); t = next++) {
+      const auto [g, k] = tasks[t];
+      if (!RunTask(rows, groups[g], k, options, &results[t], &errors[t])) failed[t] = 1;
+      ++done;
+    }
+    ++finished_workers;
+  };
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w) pool.emplace_back(work);
+  const int total = static_cast<int>(tasks.size());
+  for (int ticks = 1; finished_workers.load() < workers; ++ticks) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (options.progress && ticks % 4 == 0) options.progress(done.load(), total);
+  }
+  for (std::thread& t : pool) t.join();
+  if (options.progress) options.progress(total, total);
+  for (size_t t = 0; t < tasks.size(); ++t)
+    if (failed[t]) {
+      *error = errors[t];  // the first failing task in task order: thread-independent
+      return false;
+    }
+  for (std::vector<RunRecord>& r : results)
+    for (RunRecord& rec : r) records->push_back(std::move(rec));
+  std::sort(records->begin(), records->end(), [](const RunRecord& a, const RunRecord& b) {
+    return a.row != b.row ? a.row < b.row : a.run < b.run;
+  });
+  return true;
+}
+
+void NeesInterval(int n, int d, double* lo, double* hi) {
+  *lo = ChiSquareQuantile(0.025, static_cast<double>(d) * n) / n;
+  *hi = ChiSquareQuantile(0.975, static_cast<double>(d) * n) / n;
+}
+
+namespace {
+
+SolverStats Stats(const std::vector<Eigen::Vector3d>& x) {
+  SolverStats s;
+  const int n = static_cast<int>(x.size());
+  if (n == 0) return s;
+  for (const Eigen::Vector3d& v : x) s.mean_rad += v;
+  s.mean_rad /= n;
+  if (n < 2) return s;
+  Eigen::Vector3d ss = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& v : x) ss += (v - s.mean_rad).cwiseAbs2();
+  s.sd_rad = (ss / (n - 1)).cwiseSqrt();
+  return s;
+}
+
+}  // namespace
+
+RowSummary SummariseRow(const std::vector<RunRecord>& records, double tolerance) {
+  RowSummary s;
+  std::vector<Eigen::Vector3d> fuzzy, iterated, ceres;
+  Eigen::Vector3d crlb_sum = Eigen::Vector3d::Zero(), reported_sum = Eigen::Vector3d::Zero();
+  int n_crlb = 0;
+  double nees_sum = 0.0;
+  for (const RunRecord& r : records) {
+    if (!r.ok) {
+      ++s.failed;
+      continue;
+    }
+    fuzzy.push_back(r.fuzzy_rad);
+    iterated.push_back(r.iterated_rad);
+    ceres.push_back(r.ceres_rad);
+    if (r.crlb_var_rad2.allFinite()) {
+      crlb_sum += r.crlb_var_rad2;
+      ++n_crlb;
+    }
+    if (std::isfinite(r.ceres_nees) && r.ceres_var_rad2.allFinite()) {
+      nees_sum += r.ceres_nees;
+      reported_sum += r.ceres_var_rad2;
+      ++s.n_nees;
+    }
+  }
+  s.n = static_cast<int>(ceres.size());
+  s.fuzzy = Stats(fuzzy);
+  s.iterated = Stats(iterated);
+  s.ceres = Stats(ceres);
+  if (s.n >= 2) {
+    s.sd_ratio_lo = std::sqrt(ChiSquareQuantile(0.025, s.n - 1) / (s.n - 1));
+    s.sd_ratio_hi = std::sqrt(ChiSquareQuantile(0.975, s.n - 1) / (s.n - 1));
+  }
+  if (s.n_nees > 0) {
+    s.ceres_reported_sd_rad = (reported_sum / s.n_nees).cwiseSqrt();
+    s.nees_mean = nees_sum / s.n_nees;
+    NeesInterval(s.n_nees, 3, &s.nees_lo, &s.nees_hi);
+    s.nees_consistent = s.nees_mean >= s.nees_lo && s.nees_mean <= s.nees_hi;
+  }
+  // Every successful run must have a bound, or the average would describe other runs.
+  s.has_crlb = s.n >= 2 && n_crlb == s.n;
+  if (!s.has_crlb) return s;
+  s.crlb_sd_rad = (crlb_sum / n_crlb).cwiseSqrt();
+  s.efficiency_fuzzy = s.crlb_sd_rad.cwiseQuotient(s.fuzzy.sd_rad);
+  s.efficiency_iterated = s.crlb_sd_rad.cwiseQuotient(s.iterated.sd_rad);
+  s.efficiency_ceres = s.crlb_sd_rad.cwiseQuotient(s.ceres.sd_rad);
+  std::string axes;
+  bool beyond_sampling = false;
+  for (int i = 0; i < 3; ++i) {
+    const double ratio = s.ceres.sd_rad[i] / s.crlb_sd_rad[i];
+    if (std::abs(ratio - 1.0) > tolerance) {
+      axes += (axes.empty() ? "t" : ", t") + std::to_string(i + 1);
+      if (ratio < s.sd_ratio_lo || ratio > s.sd_ratio_hi) beyond_sampling = true;
+    }
+  }
+  if (axes.empty()) return s;
+  s.flagged = true;
+  char buf[160];
+  if (!beyond_sampling) {
+    std::snprintf(buf, sizeof(buf),
+                  "%s: within the 95 %% sampling interval [%.2f, %.2f] of an sd from %d runs; "
+                  "run more",
+                  axes.c_str(), s.sd_ratio_lo, s.sd_ratio_hi, s.n);
+  } else {
+    std::snprintf(buf, sizeof(buf),
+                  "%s: outside the 95 %% sampling interval [%.2f, %.2f] of %d runs; cause "
+                  "not identified",
+                  axes.c_str(), s.sd_ratio_lo, s.sd_ratio_hi, s.n);
+  }
+  s.reason = buf;
+  if (s.failed > 0) s.reason += "; " + std::to_string(s.failed) + " runs failed";
+  return s;
+}
+
+}  // namespace boresight

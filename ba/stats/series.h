@@ -1,0 +1,126 @@
+// Monte-Carlo series of the paper's tables: for each row (a named scenario variant with
+// its N_L), R runs of simulate -> calibrate with the fuzzy observer and the iterated
+// least squares at that N_L, Ceres full least squares, and the Cramer-Rao bound at the
+// run's truth. Run k of every row uses the streams (seed, k) (common random numbers: rows
+// that differ only in N_L see the same image sets), and results are collected by k, so
+// they do not depend on the thread count or on sharding (run k is in shard k mod N).
+#ifndef BORESIGHT_BA_STATS_SERIES_H_
+#define BORESIGHT_BA_STATS_SERIES_H_
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ba/calib/ceres_calibration.h"
+#include "ba/calib/fuzzy_observer.h"
+#include "ba/calib/reference_solvers.h"
+#include "ba/sim/scenario.h"
+
+namespace boresight {
+
+struct SeriesRow {
+  std::string name;  // the paper's row label, e.g. "60A"
+  int n_l = 1;       // N_L of the fuzzy observer and the iterated least squares (>= 1)
+  ScenarioOptions scenario;
+  // Rows with the same key promise the same scenario: each run is simulated, solved
+  // with Ceres and bounded once for all of them (only N_L differs).
+  std::string scenario_key;
+};
+
+// The paper's error budget: one error source at a time (MODEL.md section 4).
+enum class ErrorSource { kAll, kStar, kGps, kResolution, kMarkers, kFocal, kLinearisation };
+// "all" or "only:star|gps|resolution|markers|focal|linearisation". False if unknown.
+bool ParseErrorSource(const std::string& text, ErrorSource* source);
+std::string ErrorSourceName(ErrorSource source);  // inverse of ParseErrorSource
+// Switches every error source but `source` off (kLinearisation: all off, leaving the
+// initial boresight angles, whose linearisation is then the only error). The weights
+// do not change: sigmas are written either way, and without rounding sigma_px is held at
+// the rounding's sqrt(1/12 + centroid^2) px instead of falling to its floor.
+void ApplyErrorSource(ErrorSource source, ScenarioOptions* scenario);
+
+struct SeriesOptions {
+  int runs = 100;      // R >= 1: runs 0 .. R-1
+  uint64_t seed = 1;
+  int threads = 1;     // >= 1 worker threads
+  int shard_index = 0;  // 0-based, < shard_count: this shard holds runs k = index mod count
+  int shard_count = 1;
+  bool crlb = true;     // compute the Cramer-Rao bound of each run
+  FuzzyOptions fuzzy;          // passes set per row
+  IteratedOptions iterated;    // iterations set per row
+  CeresCalibrationOptions ceres;  // num_threads forced to 1 (runs are the parallel unit)
+  // Called from the calling thread about 5 times a second and once at the end.
+  std::function<void(int done, int total)> progress;
+
+  bool IsValid(std::string* why) const;
+  bool InShard(int run) const { return run % shard_count == shard_index; }
+};
+
+// One run of one row. Errors are the residual boresight angles after correction,
+// theta_r = -Log(Exp(-theta_true) Exp(theta_hat)) (~ theta_true - theta_hat), rad.
+struct RunRecord {
+  int row = 0;  // index into the rows
+  int run = 0;
+  bool ok = false;
+  std::string failure;  // solver and message when !ok
+  Eigen::Vector3d fuzzy_rad = Eigen::Vector3d::Zero();
+  Eigen::Vector3d iterated_rad = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ceres_rad = Eigen::Vector3d::Zero();
+  // Ceres' reported variances (rad^2) and NEES e^T P^-1 e; NaN without a covariance.
+  Eigen::Vector3d ceres_var_rad2 = Eigen::Vector3d::Constant(NAN);
+  double ceres_nees = NAN;
+  // The Cramer-Rao bound's variances (rad^2); NaN when not computed or singular.
+  Eigen::Vector3d crlb_var_rad2 = Eigen::Vector3d::Constant(NAN);
+};
+
+// Runs the shard's runs of every row; *records sorted by (row, run). False with *error
+// when the options are invalid or a scenario cannot be simulated (a configuration
+// error, named by row and run); a failing solver only marks its record.
+bool RunSeries(const std::vector<SeriesRow>& rows, const SeriesOptions& options,
+               std::vector<RunRecord>* records, std::string* error);
+
+struct SolverStats {
+  Eigen::Vector3d mean_rad = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sd_rad = Eigen::Vector3d::Zero();  // sample sd (n - 1)
+};
+
+// The statistics and the consistency checks of one row.
+struct RowSummary {
+  int n = 0;       // runs that succeeded
+  int failed = 0;  // runs that did not (excluded from every column)
+  SolverStats fuzzy, iterated, ceres;
+  // sqrt(mean of the per-run bound variances): the bound on the series' sd, the runs'
+  // geometries (pointing error) being random.
+  bool has_crlb = false;
+  Eigen::Vector3d crlb_sd_rad = Eigen::Vector3d::Zero();
+  // efficiency = CRLB sd / Monte-Carlo sd, per axis (1 = efficient).
+  Eigen::Vector3d efficiency_fuzzy = Eigen::Vector3d::Zero();
+  Eigen::Vector3d efficiency_iterated = Eigen::Vector3d::Zero();
+  Eigen::Vector3d efficiency_ceres = Eigen::Vector3d::Zero();
+  // Ceres' reported sd (sqrt of the mean reported variance) and NEES consistency.
+  int n_nees = 0;
+  Eigen::Vector3d ceres_reported_sd_rad = Eigen::Vector3d::Zero();
+  double nees_mean = NAN;
+  double nees_lo = NAN, nees_hi = NAN;  // 95 % interval of the mean NEES (chi2(3 n) / n)
+  bool nees_consistent = false;
+  // 95 % interval of (sample sd / true sd) for n runs: the sampling noise of any sd here.
+  double sd_ratio_lo = NAN, sd_ratio_hi = NAN;
+  // Ceres sd not within `tolerance` of the bound on some axis, and why if known.
+  bool flagged = false;
+  std::string reason;
+};
+
+// `records`: the runs of one row, sorted by run. Sums run in that order, so a merged
+// set of shards gives the same numbers bit for bit.
+RowSummary SummariseRow(const std::vector<RunRecord>& records, double tolerance = 0.10);
+
+// The mean NEES of n runs of a d-dimensional error: 95 % interval [lo, hi] of
+// chi2(d n) / n, and whether `mean` lies in it.
+void NeesInterval(int n, int d, double* lo, double* hi);
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_STATS_SERIES_H_
