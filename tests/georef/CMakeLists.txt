@@ -1,0 +1,3 @@
+boresight_add_test(NAME test_georef
+  SOURCES georef_test_util.cc georef_test.cc adjust_test.cc consistency_test.cc
+  LIBS ba_georef ba_sim ba_model)
