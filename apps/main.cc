@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/command.h"
+#include "io/interrupt_cleanup.h"
 
 namespace boresight::app {
 
@@ -107,6 +108,8 @@ int CheckFlags(const Command& command, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace boresight::app;
+  // Before any thread starts: interrupted runs remove their temporary output.
+  boresight::io::InstallInterruptCleanup();
   FLAGS_logtostderr = true;
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
       std::strcmp(argv[1], "help") == 0) {

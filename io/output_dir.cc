@@ -3,6 +3,8 @@
 // keeps a DIR created meanwhile by someone else (plain rename would replace an empty one).
 #include "io/output_dir.h"
 
+#include "io/interrupt_cleanup.h"
+
 #include <fcntl.h>
 #include <stdio.h>
 #include <sys/stat.h>
@@ -20,6 +22,7 @@ OutputDir::~OutputDir() {
   if (!committed_ && !temp_dir_.empty()) {
     std::error_code ec;
     fs::remove_all(temp_dir_, ec);  // best effort: nothing to report to from here
+    UnregisterTemporaryDir(temp_dir_);
   }
 }
 
@@ -52,7 +55,11 @@ bool OutputDir::Open(const std::string& final_dir, std::string* error) {
   // A temporary with our pid can only be left over from a crashed run (pids repeat, e.g.
   // in containers): it is ours to remove.
   fs::remove_all(temp, ec);
+  // Registered before it exists, so a signal between mkdir and registration cannot
+  // leave it behind.
+  RegisterTemporaryDir(temp);
   if (::mkdir(temp.c_str(), 0777) != 0) {
+    UnregisterTemporaryDir(temp);
     *error = clean + ": expected a writable parent directory " + parent.string() +
              ", found " + std::strerror(errno);
     return false;
@@ -86,6 +93,7 @@ bool OutputDir::Commit(std::string* error) {
     return false;
   }
   committed_ = true;
+  UnregisterTemporaryDir(temp_dir_);
   return true;
 }
 
