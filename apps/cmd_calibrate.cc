@@ -55,6 +55,9 @@ DEFINE_double(max_condition, 1e10,
 DEFINE_double(max_sd_arcsec, 600.0,
               "observability: an angle whose sd from the data alone exceeds this (arcsec) "
               "is unobservable");
+DEFINE_bool(allow_unconverged, false,
+            "write the results even when Ceres stops without converging (exit 0); "
+            "default: report the termination and exit 1 without output");
 DEFINE_bool(trace, false, "write trace.csv: theta after every pass/iteration of each solver");
 
 namespace boresight::app {
@@ -206,8 +209,15 @@ int RunCalibrate() {
     std::cerr << "boresight calibrate: " << error << "\n";
     return kExitBadData;
   }
-  LOG(INFO) << "calibrated " << set.cameras.size() << " camera(s) with " << run.results.size()
-            << " solver(s)";
+  for (const CalibrationResult& r : run.results) {
+    LOG(INFO) << r.solver << ": " << r.iterations << " iterations, "
+              << r.seconds * 1e3 << " ms, " << r.termination;
+    if (!r.converged && !FLAGS_allow_unconverged) {
+      std::cerr << "boresight calibrate: " << r.solver << " did not converge ("
+                << r.termination << "); rerun with --allow_unconverged to write it anyway\n";
+      return kExitBadData;
+    }
+  }
   const CalibrationResult& primary = run.results.front();
   io::OutputDir dir;
   const std::string report = io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run);

@@ -111,6 +111,9 @@ int main(int argc, char** argv) {
   // Before any thread starts: interrupted runs remove their temporary output.
   boresight::io::InstallInterruptCleanup();
   FLAGS_logtostderr = true;
+  // Milestones (INFO) only on request (--minloglevel=0 or -v=N): by default stderr carries
+  // warnings and the one-line error a script can rely on.
+  FLAGS_minloglevel = 1;
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0 ||
       std::strcmp(argv[1], "help") == 0) {
     PrintCommands(argc < 2 ? std::cerr : std::cout);

@@ -121,16 +121,17 @@ std::string CalibrationReportMarkdown(const std::string& dataset, const Calibrat
         md << "- " << set.cameras[cam].id << ": " << kAngle[i]
            << " held at the model value (0) by every solver; no number is reported for it.\n";
   md << "\n## Results\n\n";
-  md << "| camera | solver | t1 | t2 | t3 | iterations | final cost | time (ms) |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+  // No wall times here: the files of a run are byte-identical for the same inputs; the
+  // command logs times, and boresight_bench measures them properly.
+  md << "| camera | solver | t1 | t2 | t3 | iterations | final cost |\n"
+        "|---|---|---|---|---|---|---|\n";
   for (size_t cam = 0; cam < set.cameras.size(); ++cam) {
     for (const CalibrationResult& r : run.results) {
       for (const CameraCalibration& cal : r.cameras) {
         if (cal.camera != static_cast<int>(cam)) continue;
         md << "| " << set.cameras[cam].id << " | " << r.solver;
         for (int i = 0; i < 3; ++i) md << " | " << AngleCell(cal, i);
-        md << " | " << r.iterations << " | " << F("%.6g", r.final_cost) << " | "
-           << F("%.2f", r.seconds * 1e3) << " |\n";
+        md << " | " << r.iterations << " | " << F("%.6g", r.final_cost) << " |\n";
       }
     }
   }
