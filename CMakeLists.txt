@@ -15,7 +15,9 @@ add_compile_options(-Wall -Wextra)
 
 set(BORESIGHT_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined (empty: none)")
 if(BORESIGHT_SANITIZE)
-  add_compile_options(-fsanitize=${BORESIGHT_SANITIZE} -fno-omit-frame-pointer)
+  # No recovery: a sanitizer finding fails the test that triggers it.
+  add_compile_options(-fsanitize=${BORESIGHT_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${BORESIGHT_SANITIZE})
 endif()
 
@@ -38,6 +40,12 @@ foreach(dir residuals io)
   endif()
 endforeach()
 add_subdirectory(apps)
+
+# libFuzzer targets per reader (fuzz/README.md); a separate clang build directory.
+option(BORESIGHT_FUZZ "Build the libFuzzer targets under fuzz/ (clang only)" OFF)
+if(BORESIGHT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 option(BORESIGHT_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(BORESIGHT_BUILD_TESTS)
