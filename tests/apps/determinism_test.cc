@@ -1,0 +1,48 @@
+// Determinism: the same flags and seed give byte-identical files, run after run and for
+// any --threads (DESIGN rule 7: run k uses the stream (seed, k); no wall times in files).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app_test_util.h"
+
+namespace boresight::testing {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = BORESIGHT_SOURCE_DIR;
+
+// Every regular file under `dir`, by relative path, with its bytes.
+std::vector<std::pair<std::string, std::string>> Files(const std::string& dir) {
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file())
+      files.emplace_back(fs::relative(e.path(), dir).string(), ReadFile(e.path().string()));
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(DeterminismTest, SimulateAndCalibrateAreByteIdenticalAcrossRunsAndThreads) {
+  const std::string dir = MakeTempDir("det");
+  const std::string flags = "--flagfile=" + kSource + "/data/experiments/table2.flags --seed=77";
+  ASSERT_EQ(RunBoresight("simulate " + flags + " --out=" + dir + "/a").exit_code, 0);
+  ASSERT_EQ(RunBoresight("simulate " + flags + " --out=" + dir + "/b").exit_code, 0);
+  EXPECT_EQ(Files(dir + "/a"), Files(dir + "/b"));
+  std::vector<std::vector<std::pair<std::string, std::string>>> outputs;
+  for (const char* threads : {"1", "2", "1", "2"}) {
+    const std::string out = dir + "/cal" + std::to_string(outputs.size());
+    const CommandResult r = RunBoresight("calibrate --dataset=" + dir +
+                                         "/a --solver=all --threads=" + threads + " --out=" + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    outputs.push_back(Files(out));
+  }
+  ASSERT_EQ(outputs[0].size(), 4u);
+  for (size_t i = 1; i < outputs.size(); ++i) EXPECT_EQ(outputs[i], outputs[0]) << "run " << i;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace boresight::testing
