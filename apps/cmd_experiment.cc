@@ -100,8 +100,13 @@ std::string ConfigFlags(const std::string& rows, const std::string& paper) {
       << "\n--seed=" << FLAGS_seed << "\n--error_source=" << FLAGS_error_source
       << "\n--only_rows=" << FLAGS_only_rows << "\n";
   // The solver options of calibrate that an experiment honours.
-  for (const auto& f : all)
-    if (EndsWith(f.filename, "apps/cmd_calibrate.cc")) out << "--" << f.name << "=" << f.current_value << "\n";
+  for (const char* name : {"fuzzy_gain", "fuzzy_order", "fuzzy_s0_arcmin", "fuzzy_r_rad",
+                           "fuzzy_lambda", "fuzzy_eps", "estimate_points", "estimate_attitudes",
+                           "estimate_positions", "estimate_focal", "max_iterations"}) {
+    std::string value;
+    gflags::GetCommandLineOption(name, &value);
+    out << "--" << name << "=" << value << "\n";
+  }
   return out.str();
 }
 
@@ -357,7 +362,16 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::vector<std::vector<RunRecord>> by_row(rows.size());
   for (const RunRecord& r : records) by_row[r.row].push_back(r);
-  for (const auto& r : by_row) report.summaries.push_back(SummariseRow(r));
+  for (size_t k = 0; k < rows.size(); ++k) {
+    RowSummary summary = SummariseRow(by_row[k]);
+    const ScenarioOptions& o = rows[k].scenario;
+    // A cause found by experiment (docs/reproducing.md): with exact aiming the markers
+    // sit symmetrically about the image centre and their rounding errors are correlated.
+    if (summary.flagged && o.rounding && o.pointing_error_m == 0.0)
+      summary.reason += "; known: exact aiming makes the markers' rounding errors correlated, "
+                        "not the independent p^2/12 the bound assumes";
+    report.summaries.push_back(summary);
+  }
 
   const std::string table = io::MarkdownTable(report);
   const bool gnuplot = GnuplotAvailable();

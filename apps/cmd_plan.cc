@@ -24,7 +24,7 @@ DEFINE_string(sweep, "",
               "contain commas, e.g. pitches_deg:2.5,-2.5;25,-25)");
 DEFINE_int32(draws, 20, "geometries (pointing error, true angles) the bound is averaged over");
 DEFINE_double(target_t3_arcsec, 0.0, "> 0: mark the lines whose bound on t3 is below this");
-DEFINE_bool(nuisance, true,
+DEFINE_bool(plan_nuisance, true,
             "bound with the nuisance (attitude, GPS, markers, focal) unknown with its "
             "prior, as Ceres estimates it; false: nuisance known exactly");
 
@@ -43,7 +43,7 @@ struct Bound {
 bool BoundOf(const ScenarioOptions& scenario, Bound* bound, std::string* error) {
   CeresCalibrationOptions model;
   model.estimate_attitudes = model.estimate_positions = model.estimate_points =
-      model.estimate_focal = FLAGS_nuisance;
+      model.estimate_focal = FLAGS_plan_nuisance;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int k = 0; k < FLAGS_draws; ++k) {
     ImageSet set;
@@ -87,7 +87,7 @@ int RunPlan() {
   }
   std::cout << "## Cramer-Rao bound of the boresight angles, arcsec (1 sigma)\n\n"
             << "Model: the calibration's collinearity residuals and priors at the truth, "
-            << "nuisance " << (FLAGS_nuisance ? "unknown with its prior" : "known exactly")
+            << "nuisance " << (FLAGS_plan_nuisance ? "unknown with its prior" : "known exactly")
             << "; every whitened residual N(0, 1), pixel rounding as a Gaussian of variance "
                "p^2/12; averaged as variances over "
             << FLAGS_draws << " geometries (seed " << FLAGS_seed << ").\n\n";

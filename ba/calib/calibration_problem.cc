@@ -25,17 +25,22 @@ ceres::LossFunction* MakeLoss(const CeresCalibrationOptions& options, double sig
 
 }  // namespace
 
+void CalibrationParameters::Resize(size_t cameras, size_t images, size_t points) {
+  storage.assign(2 * cameras + 2 * images + points, Block3{0, 0, 0});
+  std::span<Block3> all(storage);
+  theta = all.subspan(0, cameras);
+  focal = FocalBlocks(all.subspan(cameras, cameras));
+  attitude = all.subspan(2 * cameras, images);
+  position = all.subspan(2 * cameras + images, images);
+  point = all.subspan(2 * cameras + 2 * images, points);
+}
+
 bool BuildCalibrationProblem(const CalibrationData& data, const CeresCalibrationOptions& options,
                              CalibrationProblem* out, std::string* error) {
   if (!options.IsValid(error)) return false;
   const ImageSet& set = *data.set;
   CalibrationParameters& p = out->params;
-  p = CalibrationParameters{};
-  p.theta.assign(set.cameras.size(), Block3{0, 0, 0});
-  p.focal.assign(set.cameras.size(), 0.0);
-  p.attitude.assign(set.images.size(), Block3{0, 0, 0});
-  p.position.assign(set.images.size(), Block3{0, 0, 0});
-  p.point.resize(set.points.size());
+  p.Resize(set.cameras.size(), set.images.size(), set.points.size());
   for (size_t i = 0; i < set.points.size(); ++i) {
     const Eigen::Vector3d& x = data.points_m[i];
     p.point[i] = {x.x(), x.y(), x.z()};

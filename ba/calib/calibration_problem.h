@@ -8,6 +8,7 @@
 
 #include <array>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,13 +21,37 @@ namespace boresight {
 
 using Block3 = std::array<double, 3>;
 
-// Parameter values, in the blocks' order of the measurement residuals.
+// The focal corrections df, one per camera, each the first double of a Block3 of the
+// shared storage (so every block lives in one buffer).
+class FocalBlocks {
+ public:
+  FocalBlocks() = default;
+  explicit FocalBlocks(std::span<Block3> blocks) : blocks_(blocks) {}
+  double& operator[](size_t c) { return blocks_[c][0]; }
+  const double& operator[](size_t c) const { return blocks_[c][0]; }
+  size_t size() const { return blocks_.size(); }
+
+ private:
+  std::span<Block3> blocks_;
+};
+
+// Parameter values, in the blocks' order of the measurement residuals. Every block lives
+// in one buffer in this layout: Ceres orders blocks by address (covariance.cc walks them
+// in that order), so one buffer makes the order, and hence every floating-point sum, the
+// same in every run and every thread; separate vectors would order by heap address.
 struct CalibrationParameters {
-  std::vector<Block3> theta;     // per camera, rad (C_EK = Exp(-theta) C_EK*)
-  std::vector<double> focal;     // per camera, df (f = f0 (1 + df))
-  std::vector<Block3> attitude;  // per image, delta rad (C_JE = C_JE* Exp(delta))
-  std::vector<Block3> position;  // per image, dR m (O = R* + dR)
-  std::vector<Block3> point;     // per point, ECEF m (catalogue for markers)
+  CalibrationParameters() = default;
+  CalibrationParameters(const CalibrationParameters&) = delete;  // the views point inside
+  CalibrationParameters& operator=(const CalibrationParameters&) = delete;
+  // Sizes the buffer and the views (all zero).
+  void Resize(size_t cameras, size_t images, size_t points);
+
+  std::vector<Block3> storage;
+  std::span<Block3> theta;     // per camera, rad (C_EK = Exp(-theta) C_EK*)
+  FocalBlocks focal;           // per camera, df (f = f0 (1 + df))
+  std::span<Block3> attitude;  // per image, delta rad (C_JE = C_JE* Exp(delta))
+  std::span<Block3> position;  // per image, dR m (O = R* + dR)
+  std::span<Block3> point;     // per point, ECEF m (catalogue for markers)
 };
 
 struct CalibrationProblem {

@@ -1,0 +1,103 @@
+// End-to-end checks of `boresight experiment` and `boresight merge` on a few runs of
+// Table 1: the outputs are byte-identical for 1 and 2 threads, and three shards merged
+// equal the unsharded experiment; a wrong shard set is refused (exit 1).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Dir(const std::string& name) {
+  static const std::string root = [] {
+    const std::string r = ::testing::TempDir() + "/experiment_test_" + std::to_string(::getpid());
+    fs::remove_all(r);
+    fs::create_directories(r);
+    return r;
+  }();
+  return root + "/" + name;
+}
+
+int RunBoresight(const std::string& args) {
+  const std::string cmd = std::string(BORESIGHT_BINARY) + " " + args + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string Experiment(const std::string& extra) {
+  return std::string("experiment --flagfile=") + BORESIGHT_SOURCE_DIR +
+         "/data/experiments/table1.flags --runs=7 --only_rows=1,60A,60A-p1200 "
+         "--progress=never " + extra;
+}
+
+std::string Read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void ExpectSameResults(const std::string& a, const std::string& b) {
+  for (const char* f : {"runs.csv", "summary.csv", "table.md", "t3_sd.dat"}) {
+    const std::string x = Read(a + "/" + f), y = Read(b + "/" + f);
+    EXPECT_FALSE(x.empty()) << a << "/" << f;
+    EXPECT_EQ(x, y) << f << " differs between " << a << " and " << b;
+  }
+}
+
+TEST(ExperimentCommandTest, ThreadCountDoesNotChangeResults) {
+  ASSERT_EQ(RunBoresight(Experiment("--threads=1 --out=" + Dir("t1"))), 0);
+  ASSERT_EQ(RunBoresight(Experiment("--threads=2 --out=" + Dir("t2"))), 0);
+  ExpectSameResults(Dir("t1"), Dir("t2"));
+  EXPECT_NE(Read(Dir("t1") + "/experiment.json").find("\"seed\": 1"), std::string::npos);
+}
+
+TEST(ExperimentCommandTest, MergedShardsEqualTheUnshardedRun) {
+  ASSERT_EQ(RunBoresight(Experiment("--threads=2 --out=" + Dir("whole"))), 0);
+  for (int k = 1; k <= 3; ++k)
+    ASSERT_EQ(RunBoresight(Experiment("--threads=1 --shard=" + std::to_string(k) + "/3 --out=" +
+                             Dir("s" + std::to_string(k)))),
+              0);
+  ASSERT_EQ(RunBoresight("merge --inputs=" + Dir("s3") + "," + Dir("s1") + "," + Dir("s2") +
+                " --out=" + Dir("merged")),
+            0);
+  ExpectSameResults(Dir("whole"), Dir("merged"));
+  // A missing shard or a shard given twice is bad data, and leaves no output.
+  EXPECT_EQ(RunBoresight("merge --inputs=" + Dir("s1") + "," + Dir("s2") + " --out=" + Dir("bad1")), 1);
+  EXPECT_EQ(RunBoresight("merge --inputs=" + Dir("s1") + "," + Dir("s1") + "," + Dir("s2") +
+                " --out=" + Dir("bad2")),
+            1);
+  EXPECT_FALSE(fs::exists(Dir("bad1")));
+  EXPECT_FALSE(fs::exists(Dir("bad2")));
+}
+
+TEST(ExperimentCommandTest, UsageAndDataErrors) {
+  EXPECT_EQ(RunBoresight(Experiment("--shard=4/3 --out=" + Dir("u1"))), 2);
+  EXPECT_EQ(RunBoresight(Experiment("--error_source=only:cosmic --out=" + Dir("u2"))), 2);
+  EXPECT_EQ(RunBoresight(Experiment("--iterations=3 --out=" + Dir("u3"))), 2);  // N_L is per row
+  const std::string rows = Dir("bad.rows");
+  std::ofstream(rows) << "1 1 --no_such_flag=3\n60A 60\n60A-p1200 60\n";
+  EXPECT_EQ(RunBoresight(Experiment("--rows=" + rows + " --out=" + Dir("u4"))), 1);
+  EXPECT_FALSE(fs::exists(Dir("u4")));
+}
+
+TEST(ExperimentCommandTest, ErrorBudgetAndPlanRun) {
+  ASSERT_EQ(RunBoresight(Experiment("--error_source=only:star --out=" + Dir("budget"))), 0);
+  EXPECT_NE(Read(Dir("budget") + "/table.md").find("only:star"), std::string::npos);
+  EXPECT_EQ(RunBoresight(std::string("plan --flagfile=") + BORESIGHT_SOURCE_DIR +
+                "/data/experiments/table1.flags --draws=2 --sweep=marker_separation_m:2800,7000"),
+            0);
+  EXPECT_EQ(RunBoresight(std::string("plan --flagfile=") + BORESIGHT_SOURCE_DIR +
+                "/data/experiments/table1.flags --sweep=no_such_flag:1"),
+            2);
+}
+
+}  // namespace

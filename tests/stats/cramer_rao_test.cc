@@ -1,0 +1,142 @@
+// The Cramer-Rao bound of ba/stats/cramer_rao.h against two independent computations:
+// (1) the inverse of J^T J with J from central differences of the same model written
+// out by hand (ProjectPoint and the priors' definitions), on a Table 1 run; (2) the
+// closed form of the star-tracker-only case, sigma_st / sqrt(n images), when every other
+// sigma is negligible.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "ba/calib/problem_terms.h"
+#include "ba/calib/sightings.h"
+#include "ba/geometry/wgs84.h"
+#include "ba/model/units.h"
+#include "ba/sim/simulator.h"
+#include "ba/stats/cramer_rao.h"
+#include "residuals/collinearity_residual.h"
+
+namespace boresight {
+namespace {
+
+struct Case {
+  ImageSet set;
+  SimulationReport report;
+  CalibrationData data;
+};
+
+void Make(const ScenarioOptions& o, int run, Case* c) {
+  std::string error;
+  ASSERT_TRUE(Simulate(o, 7, run, &c->set, &error, &c->report)) << error;
+  ASSERT_TRUE(BuildCalibrationData(c->set, &c->data, &error)) << error;
+}
+
+// Whitened residuals of the full model at x = [theta, df, (delta, dR) per image,
+// point per marker], in any fixed order: only J^T J matters.
+Eigen::VectorXd Residuals(const Case& c, const Eigen::VectorXd& x) {
+  const ImageSet& set = c.set;
+  const int n_images = static_cast<int>(set.images.size());
+  auto image_block = [&](int i, int k) { return x.segment<3>(4 + 6 * i + 3 * k); };
+  auto point_block = [&](int p) { return x.segment<3>(4 + 6 * n_images + 3 * p); };
+  std::vector<double> r;
+  for (const Sighting& s : c.data.sightings) {
+    Eigen::Vector2d pixel;
+    EXPECT_TRUE(ProjectPoint(PinholeOf(set.cameras[s.camera]), PoseOf(s), x.head<3>(), x[3],
+                             image_block(s.image, 0), image_block(s.image, 1),
+                             point_block(s.point), &pixel));
+    r.push_back((pixel.x() - s.col_px) / s.sigma_px);
+    r.push_back((pixel.y() - s.row_px) / s.sigma_px);
+  }
+  r.push_back(x[3] / set.cameras[0].sigma_focal_rel);
+  for (int i = 0; i < n_images; ++i) {
+    const Eigen::Vector3d st = set.images[i].SigmaStRad();
+    for (int a = 0; a < 3; ++a) r.push_back(image_block(i, 0)[a] / st[a]);
+    for (int a = 0; a < 3; ++a) r.push_back(image_block(i, 1)[a] / set.images[i].sigma_pos_m);
+  }
+  for (size_t p = 0; p < set.points.size(); ++p) {
+    const Point& point = set.points[p];
+    const Geodetic g = point.GeodeticRad();
+    const Eigen::Vector3d enu =
+        EcefFromEnu(g.lat_rad, g.lon_rad).transpose() * (point_block(p) - c.data.points_m[p]);
+    r.push_back(enu[0] / *point.sigma_e_m);
+    r.push_back(enu[1] / *point.sigma_n_m);
+    r.push_back(enu[2] / *point.sigma_u_m);
+  }
+  return Eigen::Map<Eigen::VectorXd>(r.data(), r.size());
+}
+
+TEST(CramerRaoTest, MatchesNumericFisherInformationOfTheSameModel) {
+  Case c;
+  Make(ScenarioOptions{}, 3, &c);
+  const CalibrationTruth t = TruthOfSimulation(c.data, c.report.truth);
+  const int n_images = static_cast<int>(c.set.images.size());
+  const int n_points = static_cast<int>(c.set.points.size());
+  Eigen::VectorXd x(4 + 6 * n_images + 3 * n_points);
+  x.head<3>() = t.theta_rad[0];
+  x[3] = t.focal_rel[0];
+  for (int i = 0; i < n_images; ++i) {
+    x.segment<3>(4 + 6 * i) = t.attitude_rad[i];
+    x.segment<3>(7 + 6 * i) = t.position_m[i];
+  }
+  for (int p = 0; p < n_points; ++p) x.segment<3>(4 + 6 * n_images + 3 * p) = t.point_m[p];
+  // Steps sized per block: rad, relative, rad, m, m.
+  Eigen::VectorXd step = Eigen::VectorXd::Constant(x.size(), 1e-3);
+  step.head<3>().setConstant(1e-8);
+  step[3] = 1e-7;
+  for (int i = 0; i < n_images; ++i) step.segment<3>(4 + 6 * i).setConstant(1e-8);
+  const Eigen::VectorXd r0 = Residuals(c, x);
+  Eigen::MatrixXd jacobian(r0.size(), x.size());
+  for (int j = 0; j < x.size(); ++j) {
+    Eigen::VectorXd plus = x, minus = x;
+    plus[j] += step[j];
+    minus[j] -= step[j];
+    jacobian.col(j) = (Residuals(c, plus) - Residuals(c, minus)) / (2 * step[j]);
+  }
+  const Eigen::MatrixXd information = jacobian.transpose() * jacobian;
+  // Jacobi scaling before the inverse, as the units differ by 1e12.
+  const Eigen::VectorXd d = information.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd scaled = d.asDiagonal() * information * d.asDiagonal();
+  const Eigen::MatrixXd inverse =
+      d.asDiagonal() * scaled.ldlt().solve(Eigen::MatrixXd::Identity(x.size(), x.size())) *
+      d.asDiagonal();
+  const Eigen::Matrix3d expected = inverse.topLeftCorner<3, 3>();
+
+  std::vector<Eigen::Matrix3d> bound;
+  std::string error;
+  ASSERT_TRUE(CramerRaoTheta(c.data, CeresCalibrationOptions{}, t, &bound, &error)) << error;
+  ASSERT_EQ(bound.size(), 1u);
+  // 1e-4 relative: central differences of a smooth model at these steps agree to ~1e-7;
+  // the margin covers the conditioning of the 22-parameter inverse.
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(std::sqrt(bound[0](i, i)) / std::sqrt(expected(i, i)), 1.0, 1e-4)
+        << "axis " << i + 1 << ": " << std::sqrt(bound[0](i, i)) * kRadToArcsec << "\" vs "
+        << std::sqrt(expected(i, i)) * kRadToArcsec << "\"";
+}
+
+TEST(CramerRaoTest, StarTrackerOnlyIsSigmaOverSqrtImages) {
+  ScenarioOptions o;
+  o.sigma_gps_m = 1e-3;
+  o.sigma_marker_m = 1e-3;
+  o.rounding = false;
+  o.sigma_px_floor = 1e-4;
+  o.star_tracker_error = o.gps_error = o.marker_error = false;
+  for (int images : {2, 5}) {
+    o.pitches_rad.clear();
+    for (int i = 0; i < images; ++i)
+      o.pitches_rad.push_back((2.5 - 5.0 * i / (images - 1)) * kDegToRad);
+    Case c;
+    Make(o, 0, &c);
+    std::vector<Eigen::Matrix3d> bound;
+    std::string error;
+    ASSERT_TRUE(CramerRaoTheta(c.data, CeresCalibrationOptions{},
+                               TruthOfSimulation(c.data, c.report.truth), &bound, &error))
+        << error;
+    const Eigen::Vector3d expected = o.sigma_st_rad / std::sqrt(static_cast<double>(images));
+    // 1 %: the other sigmas are 1e-3 m and 1e-4 px (below 1e-3 arcsec), far below the star tracker's share.
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(std::sqrt(bound[0](i, i)) / expected[i], 1.0, 0.01)
+          << images << " images, axis " << i + 1;
+  }
+}
+
+}  // namespace
+}  // namespace boresight

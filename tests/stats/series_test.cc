@@ -1,0 +1,97 @@
+// The series' consistency logic: the NEES interval of a mean of chi2(3) variables, and
+// the flag "Ceres not within 10 % of the bound" with its sampling reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ba/stats/chi_square.h"
+#include "ba/stats/series.h"
+
+namespace boresight {
+namespace {
+
+TEST(SeriesTest, NeesIntervalIsChiSquareOfThreeNOverN) {
+  double lo, hi;
+  NeesInterval(100, 3, &lo, &hi);
+  EXPECT_NEAR(lo, ChiSquareQuantile(0.025, 300) / 100, 1e-12);
+  EXPECT_NEAR(hi, ChiSquareQuantile(0.975, 300) / 100, 1e-12);
+  EXPECT_LT(lo, 3.0);
+  EXPECT_GT(hi, 3.0);
+  // Wilson-Hilferty check of the width: about 3 +- 1.96 sqrt(6 / n).
+  EXPECT_NEAR(hi - lo, 2 * 1.96 * std::sqrt(6.0 / 100), 0.03);
+}
+
+std::vector<RunRecord> Records(int n, double sd_ceres, double sd_bound, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal;
+  std::vector<RunRecord> out(n);
+  for (int k = 0; k < n; ++k) {
+    RunRecord& r = out[k];
+    r.run = k;
+    r.ok = true;
+    for (int i = 0; i < 3; ++i) {
+      r.ceres_rad[i] = sd_ceres * normal(rng);
+      r.fuzzy_rad[i] = r.iterated_rad[i] = r.ceres_rad[i];
+    }
+    r.ceres_var_rad2 = Eigen::Vector3d::Constant(sd_bound * sd_bound);
+    r.crlb_var_rad2 = r.ceres_var_rad2;
+    r.ceres_nees = r.ceres_rad.squaredNorm() / (sd_bound * sd_bound);
+  }
+  return out;
+}
+
+TEST(SeriesTest, EfficientConsistentSeriesIsNotFlagged) {
+  const RowSummary s = SummariseRow(Records(1000, 1e-5, 1e-5, 1));
+  EXPECT_EQ(s.n, 1000);
+  EXPECT_FALSE(s.flagged) << s.reason;
+  EXPECT_TRUE(s.nees_consistent) << s.nees_mean;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(s.efficiency_ceres[i], 1.0, 0.1);  // 2.2 sd of a 1000-run sd
+}
+
+TEST(SeriesTest, ScatterAboveTheBoundIsFlaggedBeyondSampling) {
+  const RowSummary s = SummariseRow(Records(1000, 1.3e-5, 1e-5, 2));
+  EXPECT_TRUE(s.flagged);
+  EXPECT_NE(s.reason.find("outside the 95 % sampling interval"), std::string::npos) << s.reason;
+  EXPECT_FALSE(s.nees_consistent);  // reported covariance too small for the scatter
+  EXPECT_GT(s.nees_mean, s.nees_hi);
+}
+
+TEST(SeriesTest, FewRunsNameSamplingAsTheReason) {
+  // 12 % above the bound with 20 runs: inside the sampling interval of 20 runs.
+  std::vector<RunRecord> r = Records(20, 1e-5, 1e-5, 3);
+  const RowSummary base = SummariseRow(r);
+  const double scale = 1.12 * 1e-5 / base.ceres.sd_rad[0];
+  for (RunRecord& x : r) x.ceres_rad[0] *= scale;
+  const RowSummary s = SummariseRow(r);
+  EXPECT_TRUE(s.flagged);
+  EXPECT_NE(s.reason.find("within the 95 % sampling interval"), std::string::npos) << s.reason;
+}
+
+TEST(SeriesTest, FailedRunsAreExcludedAndCounted) {
+  std::vector<RunRecord> r = Records(50, 1e-5, 1e-5, 4);
+  r[7].ok = false;
+  r[7].failure = "ceres: test";
+  const RowSummary s = SummariseRow(r);
+  EXPECT_EQ(s.n, 49);
+  EXPECT_EQ(s.failed, 1);
+}
+
+TEST(SeriesTest, ErrorSourceNamesRoundTrip) {
+  for (const char* name : {"all", "only:star", "only:gps", "only:resolution", "only:markers",
+                           "only:focal", "only:linearisation"}) {
+    ErrorSource s;
+    ASSERT_TRUE(ParseErrorSource(name, &s)) << name;
+    EXPECT_EQ(ErrorSourceName(s), name);
+  }
+  ErrorSource s;
+  EXPECT_FALSE(ParseErrorSource("only:cosmic", &s));
+  ScenarioOptions o;
+  ApplyErrorSource(ErrorSource::kStar, &o);
+  EXPECT_TRUE(o.star_tracker_error);
+  EXPECT_FALSE(o.gps_error || o.marker_error || o.rounding || o.focal_error);
+  EXPECT_NEAR(o.sigma_px_floor, std::sqrt(1.0 / 12.0), 1e-15);  // weights unchanged
+}
+
+}  // namespace
+}  // namespace boresight
