@@ -178,6 +178,8 @@ bool ReadCalibrationCsv(const std::string& path,
       if (!r.held[i] && !sd[i]) all_sd = false;
     }
     if (!row.Number("focal_m", NumberRule::kPositive, &r.focal_m, error)) return false;
+    if (!row.OptionalNumber("sd_focal_m", NumberRule::kNonNegative, &r.sd_focal_m, error))
+      return false;
     if (all_sd) {
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
       for (int i = 0; i < 3; ++i)

@@ -46,6 +46,7 @@ struct CameraCalibrationRecord {
   Eigen::Vector3i held = Eigen::Vector3i::Zero();
   std::optional<Eigen::Matrix3d> covariance_rad2;
   double focal_m = 0.0;
+  std::optional<double> sd_focal_m;  // when the file gives it (focal estimated)
 };
 
 // Reads calibration.csv; with several solvers per camera, keeps the first row of each

@@ -1,3 +1,4 @@
 boresight_add_test(NAME test_georef
-  SOURCES georef_test_util.cc georef_test.cc adjust_test.cc consistency_test.cc
-  LIBS ba_georef ba_sim ba_model)
+  SOURCES georef_test_util.cc georef_test.cc adjust_test.cc consistency_test.cc app_test.cc
+  LIBS ba_georef ba_sim ba_model boresight_io)
+add_dependencies(test_georef boresight)

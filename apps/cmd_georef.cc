@@ -1,0 +1,196 @@
+// `boresight georef --dataset=DIR --calibration=FILE --out=DIR`: locates the set's object
+// (and check) points with the boresight calibration of calibrate's calibration.csv, from
+// two or more images (lines of sight) or one image and a height source, and writes
+// points.csv, objects.csv, residuals.csv and report.md into --out (atomic).
+// Exit 0 ok, 1 bad data / failed run, 2 bad usage.
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "apps/command.h"
+#include "apps/common_flags.h"
+#include "ba/georef/georef.h"
+#include "io/calibration_io.h"
+#include "io/georef_io.h"
+#include "io/georef_report.h"
+#include "io/image_set_io.h"
+#include "io/output_dir.h"
+#include "io/terrain_io.h"
+#include "io/text_file.h"
+
+DEFINE_string(calibration, "", "calibration.csv written by `boresight calibrate` (required)");
+DEFINE_string(method, "auto",
+              "auto (lines of sight for points seen in >= 2 images, else the height "
+              "source) | multi (lines of sight only) | single (height source for every point)");
+DEFINE_string(single_solver, "ceres",
+              "one-image solver: ceres (collinearity + height residual, from the closed "
+              "form) | closed_form (exact line / raised-ellipsoid intersection) | fuzzy (the "
+              "paper's eqs. 4-5 with the fuzzy observer)");
+DEFINE_string(height_source, "ellipsoid",
+              "height for one-image points: ellipsoid (h = 0) | points (points.csv h_m, "
+              "sigma_u_m) | terrain:FILE (a lat_deg,lon_deg,h_m grid, io/terrain_io.h)");
+DEFINE_double(height_sigma_m, 1.0,
+              "sd of the height source, m (> 0; points: where sigma_u_m is empty)");
+DEFINE_double(min_convergence_deg, 1.0,
+              "lines of sight converging below this angle (deg, >= 0) are near-parallel");
+DEFINE_int32(passes, 50000, "fuzzy single-image solver: N_L passes (>= 1; paper 50,000)");
+DEFINE_string(eq4_sign, "derived",
+              "fuzzy: sign of eq. (4): derived (e°^T dr = s - a, for r* = r + dr) | printed "
+              "(a - s, as in the paper; diverges)");
+DEFINE_bool(propagate_calibration, true,
+            "carry the calibration's theta covariance (and focal sd) into the points' "
+            "covariance");
+DEFINE_bool(nuisance, true,
+            "estimate each image's star-tracker and GPS errors with their priors (so the "
+            "sds include them)");
+
+namespace boresight::app {
+namespace {
+
+constexpr char kName[] = "georef";
+
+// Parses --height_source; the terrain grid (if any) is read later, as data.
+bool ParseHeightSource(const std::string& text, HeightSourceKind* kind, std::string* file) {
+  if (text == "ellipsoid") *kind = HeightSourceKind::kEllipsoid;
+  else if (text == "points") *kind = HeightSourceKind::kPoints;
+  else if (text.rfind("terrain:", 0) == 0 && text.size() > 8) {
+    *kind = HeightSourceKind::kTerrain;
+    *file = text.substr(8);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+bool OptionsFromFlags(GeorefOptions* o, std::string* terrain_file, std::string* why) {
+  if (FLAGS_method == "auto") o->method = GeorefMethod::kAuto;
+  else if (FLAGS_method == "multi") o->method = GeorefMethod::kMulti;
+  else if (FLAGS_method == "single") o->method = GeorefMethod::kSingle;
+  else {
+    *why = "--method: expected auto|multi|single, found '" + FLAGS_method + "'";
+    return false;
+  }
+  if (FLAGS_single_solver == "ceres") o->single_solver = SingleSolver::kCeres;
+  else if (FLAGS_single_solver == "closed_form") o->single_solver = SingleSolver::kClosedForm;
+  else if (FLAGS_single_solver == "fuzzy") o->single_solver = SingleSolver::kFuzzy;
+  else {
+    *why = "--single_solver: expected ceres|closed_form|fuzzy, found '" + FLAGS_single_solver + "'";
+    return false;
+  }
+  if (!ParseHeightSource(FLAGS_height_source, &o->height.kind, terrain_file)) {
+    *why = "--height_source: expected ellipsoid|points|terrain:FILE, found '" +
+           FLAGS_height_source + "'";
+    return false;
+  }
+  o->height.label = *terrain_file;
+  if (!(FLAGS_height_sigma_m > 0.0)) {
+    *why = "--height_sigma_m: expected > 0, found " + std::to_string(FLAGS_height_sigma_m);
+    return false;
+  }
+  o->height.sigma_m = FLAGS_height_sigma_m;
+  if (!(FLAGS_min_convergence_deg >= 0.0)) {
+    *why = "--min_convergence_deg: expected >= 0";
+    return false;
+  }
+  o->min_convergence_rad = FLAGS_min_convergence_deg * kDegToRad;
+  o->fuzzy.passes = FLAGS_passes;
+  if (FLAGS_eq4_sign == "derived") o->fuzzy.printed_sign = false;
+  else if (FLAGS_eq4_sign == "printed") o->fuzzy.printed_sign = true;
+  else {
+    *why = "--eq4_sign: expected derived|printed, found '" + FLAGS_eq4_sign + "'";
+    return false;
+  }
+  o->locate.propagate_theta = o->locate.propagate_focal = FLAGS_propagate_calibration;
+  o->locate.estimate_attitudes = o->locate.estimate_positions = FLAGS_nuisance;
+  // The terrain grid is not read yet: validate everything else.
+  if (!o->locate.IsValid(why) || !o->fuzzy.IsValid(why)) {
+    *why = "invalid options: " + *why;
+    return false;
+  }
+  return true;
+}
+
+int RunGeorefCommand() {
+  if (FLAGS_dataset.empty()) return UsageError(kName, "missing --dataset=DIR");
+  if (FLAGS_calibration.empty()) return UsageError(kName, "missing --calibration=FILE");
+  if (FLAGS_out.empty()) return UsageError(kName, "missing --out=DIR");
+  std::error_code ec;
+  if (std::filesystem::exists(FLAGS_out, ec))
+    return UsageError(kName, "--out: expected a directory that does not exist yet, found " +
+                                 FLAGS_out);
+  GeorefOptions options;
+  std::string terrain_file, why;
+  if (!OptionsFromFlags(&options, &terrain_file, &why)) return UsageError(kName, why);
+
+  ImageSet set;
+  std::string error;
+  std::vector<io::CameraCalibrationRecord> records;
+  std::vector<CameraCalibrationInput> calibration;
+  TerrainGrid terrain;
+  GeorefContext context;
+  GeorefResult result;
+  if (!io::ReadImageSet(FLAGS_dataset, &set, &error) ||
+      !io::ReadCalibrationCsv(FLAGS_calibration, &records, &error) ||
+      !io::CalibrationInputsFromRecords(set, records, FLAGS_calibration, &calibration, &error) ||
+      (!terrain_file.empty() && !io::ReadTerrainGrid(terrain_file, &terrain, &error))) {
+    std::cerr << error << "\n";
+    return kExitBadData;
+  }
+  if (!terrain_file.empty()) options.height.terrain = &terrain;
+  if (!MakeGeorefContext(set, calibration, &context, &error)) {
+    std::cerr << FLAGS_dataset << "/" << error << "\n";
+    return kExitBadData;
+  }
+  if (!RunGeoref(context, options, &result, &error)) {
+    std::cerr << "boresight georef: " << error << "\n";
+    return kExitBadData;
+  }
+  int located = 0;
+  for (const LocatedPoint& p : result.points) located += p.located;
+  LOG(INFO) << "located " << located << " of " << result.points.size() << " point(s)";
+  if (!result.warnings.empty())
+    LOG(WARNING) << result.warnings.size() << " warning(s), see report.md";
+
+  CalibrationResult residuals;
+  residuals.residuals = result.residuals;
+  io::OutputDir dir;
+  const std::string source = HeightSourceName(options.height.kind);
+  const std::string report =
+      io::GeorefReportMarkdown(FLAGS_dataset, FLAGS_calibration, set, options, result);
+  if (!dir.Open(FLAGS_out, &error) ||
+      !io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),
+                          dir.path() + "/points.csv", &error) ||
+      !io::WriteObjectsCsv(set, result.points, source, dir.path() + "/objects.csv", &error) ||
+      !io::WriteResidualsCsv(set, residuals, dir.path() + "/residuals.csv", &error) ||
+      !io::WriteTextFile(dir.path() + "/report.md", report, &error) || !dir.Commit(&error)) {
+    std::cerr << "boresight georef: " << error << "\n";
+    return kExitBadData;
+  }
+  std::cout << "located " << located << " of " << result.points.size()
+            << " object/check point(s); theta covariance "
+            << (result.theta_propagated ? "propagated" : "not propagated") << "\n";
+  if (result.checks.n > 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), "check points: %d, RMSE E/N/U %.3f/%.3f/%.3f m, CE90 %.3f m, LE90 %.3f m\n",
+                  result.checks.n, result.checks.rmse_enu_m.x(), result.checks.rmse_enu_m.y(),
+                  result.checks.rmse_enu_m.z(), result.checks.ce90_m, result.checks.le90_m);
+    std::cout << buf;
+  }
+  std::cout << "wrote " << FLAGS_out << "/{points.csv,objects.csv,residuals.csv,report.md}\n";
+  return kExitOk;
+}
+
+const Registrar kRegistrar({
+    .name = kName,
+    .summary = "locate object points with a calibration (lines of sight, or one image and a height)",
+    .usage = "boresight georef --dataset=DIR --calibration=FILE --out=DIR "
+             "[--method=auto|multi|single] [--height_source=ellipsoid|points|terrain:FILE]",
+    .flag_files = {"apps/cmd_georef.cc"},
+    .common_flags = {"dataset", "out"},
+    .run = RunGeorefCommand,
+});
+
+}  // namespace
+}  // namespace boresight::app

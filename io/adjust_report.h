@@ -1,0 +1,19 @@
+// report.md of `adjust`: the joint problem (what was estimated, solver, size), the
+// boresight angles with their sd, the adjustment statistics, the points with their
+// accuracy, check-point errors, and the comparison with calibrate-then-georef on the
+// same set (angles and object positions side by side).
+#ifndef BORESIGHT_IO_ADJUST_REPORT_H_
+#define BORESIGHT_IO_ADJUST_REPORT_H_
+
+#include <string>
+
+#include "ba/georef/adjust.h"
+
+namespace boresight::io {
+
+std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set,
+                                 const AdjustOptions& options, const AdjustResult& result);
+
+}  // namespace boresight::io
+
+#endif  // BORESIGHT_IO_ADJUST_REPORT_H_

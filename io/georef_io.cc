@@ -1,0 +1,118 @@
+#include "io/georef_io.h"
+
+#include <set>
+
+#include "io/csv_writer.h"
+#include "io/text_file.h"
+
+namespace boresight::io {
+
+bool CalibrationInputsFromRecords(const ImageSet& set,
+                                  const std::vector<CameraCalibrationRecord>& records,
+                                  const std::string& path,
+                                  std::vector<CameraCalibrationInput>* inputs,
+                                  std::string* error) {
+  inputs->assign(set.cameras.size(), CameraCalibrationInput{});
+  for (size_t c = 0; c < set.cameras.size(); ++c) {
+    const CameraCalibrationRecord* found = nullptr;
+    for (const CameraCalibrationRecord& r : records)
+      if (r.camera_id == set.cameras[c].id) found = &r;
+    if (found == nullptr) {
+      *error = path + ": expected a row for camera '" + set.cameras[c].id + "', found none";
+      return false;
+    }
+    CameraCalibrationInput& in = (*inputs)[c];
+    in.theta_rad = found->theta_rad;
+    in.held = found->held;
+    in.covariance_rad2 = found->covariance_rad2;
+    in.focal_m = found->focal_m;
+    in.sd_focal_m = found->sd_focal_m;
+  }
+  return true;
+}
+
+bool WriteObjectsCsv(const ImageSet& set, const std::vector<LocatedPoint>& points,
+                     const std::string& height_source, const std::string& path,
+                     std::string* error) {
+  CsvWriter out(path, {"point_id", "role", "method", "solver", "located", "n_images",
+                       "n_observations", "x_m", "y_m", "z_m", "lat_deg", "lon_deg", "h_m",
+                       "cov_xx_m2", "cov_xy_m2", "cov_xz_m2", "cov_yy_m2", "cov_yz_m2",
+                       "cov_zz_m2", "sd_e_m", "sd_n_m", "sd_u_m", "ce90_m", "le90_m",
+                       "convergence_deg", "near_parallel", "height_source", "height_used_m",
+                       "height_sigma_m", "iterations", "err_e_m", "err_n_m", "err_u_m",
+                       "note"});
+  auto empty = [&](int n) {
+    for (int i = 0; i < n; ++i) out.Empty();
+  };
+  for (const LocatedPoint& p : points) {
+    const Point& point = set.points[p.point];
+    out.Id(point.id);
+    out.Text(PointRoleName(point.role));
+    if (p.method.empty()) out.Empty(); else out.Text(p.method);
+    if (p.solver.empty()) out.Empty(); else out.Text(p.solver);
+    out.Integer(p.located ? 1 : 0);
+    out.Integer(p.n_images);
+    out.Integer(p.n_observations);
+    if (p.located) {
+      for (int i = 0; i < 3; ++i) out.Number(p.position_m[i]);
+      out.Number(p.geodetic.lat_rad * kRadToDeg);
+      out.Number(p.geodetic.lon_rad * kRadToDeg);
+      out.Number(p.geodetic.h_m);
+    } else {
+      empty(6);
+    }
+    if (p.located && p.covariance_m2) {
+      const Eigen::Matrix3d& c = *p.covariance_m2;
+      for (auto [i, j] : {std::pair{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}})
+        out.Number(c(i, j));
+    } else {
+      empty(6);
+    }
+    if (p.located && p.accuracy) {
+      for (int i = 0; i < 3; ++i) out.Number(p.accuracy->sd_enu_m[i]);
+      out.Number(p.accuracy->ce90_m);
+      out.Number(p.accuracy->le90_m);
+    } else {
+      empty(5);
+    }
+    if (p.n_images >= 2) out.Number(p.convergence_rad * kRadToDeg); else out.Empty();
+    out.Integer(p.near_parallel ? 1 : 0);
+    if (p.height_used_m) out.Text(height_source); else out.Empty();
+    out.OptionalNumber(p.height_used_m);
+    out.OptionalNumber(p.height_sigma_m);
+    out.Integer(p.iterations);
+    if (p.check_error_enu_m) {
+      for (int i = 0; i < 3; ++i) out.Number((*p.check_error_enu_m)[i]);
+    } else {
+      empty(3);
+    }
+    // The format has no quoting: commas in a note become semicolons.
+    std::string note = p.note;
+    for (char& ch : note)
+      if (ch == ',') ch = ';';
+    if (note.empty()) out.Empty(); else out.Text(note);
+    out.EndRow();
+  }
+  if (!out.ok()) {
+    *error = out.error();
+    return false;
+  }
+  return WriteTextFile(path, out.content(), error);
+}
+
+std::vector<PointEstimate> PointEstimatesOf(const ImageSet& set,
+                                            const std::vector<LocatedPoint>& points) {
+  std::vector<PointEstimate> out(set.points.size());
+  std::vector<std::set<int>> images(set.points.size());
+  for (const Observation& o : set.observations) images[o.point].insert(o.image);
+  for (size_t k = 0; k < set.points.size(); ++k)
+    out[k].n_images = static_cast<int>(images[k].size());
+  for (const LocatedPoint& p : points) {
+    if (!p.located) continue;
+    out[p.point].position_m = p.position_m;
+    out[p.point].covariance_m2 = p.covariance_m2;
+  }
+  return out;
+}
+
+}  // namespace boresight::io
