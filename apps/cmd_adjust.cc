@@ -41,29 +41,33 @@ int RunAdjustCommand() {
   if (FLAGS_out.empty()) return UsageError(kName, "missing --out=DIR");
   std::error_code ec;
   if (std::filesystem::exists(FLAGS_out, ec))
-    return UsageError(kName, "--out: expected a directory that does not exist yet, found " +
-                                 FLAGS_out);
+    return UsageError(
+        kName, "--out: expected a directory that does not exist yet, found " + FLAGS_out);
   AdjustOptions options;
   std::string terrain_file;
   const std::string& hs = FLAGS_objects_height;
-  if (hs == "ellipsoid") options.height.kind = HeightSourceKind::kEllipsoid;
-  else if (hs == "points") options.height.kind = HeightSourceKind::kPoints;
+  if (hs == "ellipsoid")
+    options.height.kind = HeightSourceKind::kEllipsoid;
+  else if (hs == "points")
+    options.height.kind = HeightSourceKind::kPoints;
   else if (hs.rfind("terrain:", 0) == 0 && hs.size() > 8) {
     options.height.kind = HeightSourceKind::kTerrain;
     terrain_file = hs.substr(8);
     options.height.label = terrain_file;
   } else {
-    return UsageError(kName, "--objects_height: expected ellipsoid|points|terrain:FILE, found '" +
-                                 hs + "'");
+    return UsageError(
+        kName,
+        "--objects_height: expected ellipsoid|points|terrain:FILE, found '" + hs + "'");
   }
   options.height.sigma_m = FLAGS_objects_height_sigma_m;
   options.estimate_focal = FLAGS_adjust_focal;
   options.max_iterations = FLAGS_adjust_max_iterations;
   options.compare_two_step = FLAGS_compare;
   if (FLAGS_threads < 0) return UsageError(kName, "--threads: expected >= 0");
-  options.num_threads = FLAGS_threads == 0
-                            ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
-                            : FLAGS_threads;
+  options.num_threads =
+      FLAGS_threads == 0
+          ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
+          : FLAGS_threads;
   std::string error;
   if (!options.IsValid(&error)) return UsageError(kName, "invalid options: " + error);
 
@@ -84,17 +88,21 @@ int RunAdjustCommand() {
             << result.calibration.iterations << " iterations";
   CalibrationRun run;
   run.results.push_back(result.calibration);
-  for (const CameraCalibration& c : result.calibration.cameras) run.held.push_back(c.held);
+  for (const CameraCalibration& c : result.calibration.cameras)
+    run.held.push_back(c.held);
   io::OutputDir dir;
-  const std::string report = io::AdjustReportMarkdown(FLAGS_dataset, set, options, result);
+  const std::string report =
+      io::AdjustReportMarkdown(FLAGS_dataset, set, options, result);
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteCalibrationCsv(set, run, dir.path() + "/calibration.csv", &error) ||
       !io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),
                           dir.path() + "/points.csv", &error) ||
       !io::WriteObjectsCsv(set, result.points, HeightSourceName(options.height.kind),
                            dir.path() + "/objects.csv", &error) ||
-      !io::WriteResidualsCsv(set, result.calibration, dir.path() + "/residuals.csv", &error) ||
-      !io::WriteTextFile(dir.path() + "/report.md", report, &error) || !dir.Commit(&error)) {
+      !io::WriteResidualsCsv(set, result.calibration, dir.path() + "/residuals.csv",
+                             &error) ||
+      !io::WriteTextFile(dir.path() + "/report.md", report, &error) ||
+      !dir.Commit(&error)) {
     std::cerr << "boresight adjust: " << error << "\n";
     return kExitBadData;
   }
@@ -102,7 +110,8 @@ int RunAdjustCommand() {
     std::cout << set.cameras[c.camera].id << " adjust:";
     for (int i = 0; i < 3; ++i) {
       char buf[64];
-      std::snprintf(buf, sizeof(buf), " t%d %+.3f\"", i + 1, c.theta_rad[i] * kRadToArcsec);
+      std::snprintf(buf, sizeof(buf), " t%d %+.3f\"", i + 1,
+                    c.theta_rad[i] * kRadToArcsec);
       std::cout << buf;
       if (c.covariance_rad2) {
         std::snprintf(buf, sizeof(buf), " ± %.3f\"",
@@ -114,9 +123,11 @@ int RunAdjustCommand() {
   }
   if (result.checks.n > 0) {
     char buf[160];
-    std::snprintf(buf, sizeof(buf), "check points: %d, RMSE E/N/U %.3f/%.3f/%.3f m, CE90 %.3f m, LE90 %.3f m\n",
-                  result.checks.n, result.checks.rmse_enu_m.x(), result.checks.rmse_enu_m.y(),
-                  result.checks.rmse_enu_m.z(), result.checks.ce90_m, result.checks.le90_m);
+    std::snprintf(
+        buf, sizeof(buf),
+        "check points: %d, RMSE E/N/U %.3f/%.3f/%.3f m, CE90 %.3f m, LE90 %.3f m\n",
+        result.checks.n, result.checks.rmse_enu_m.x(), result.checks.rmse_enu_m.y(),
+        result.checks.rmse_enu_m.z(), result.checks.ce90_m, result.checks.le90_m);
     std::cout << buf;
   }
   std::cout << "wrote " << FLAGS_out
@@ -127,8 +138,9 @@ int RunAdjustCommand() {
 const Registrar kRegistrar({
     .name = kName,
     .summary = "one bundle adjustment over everything (angles, points, per-image errors)",
-    .usage = "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
-             "terrain:FILE] [--adjust_focal]",
+    .usage =
+        "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
+        "terrain:FILE] [--adjust_focal]",
     .flag_files = {"apps/cmd_adjust.cc"},
     .common_flags = {"dataset", "out", "threads"},
     .run = RunAdjustCommand,

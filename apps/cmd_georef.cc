@@ -20,14 +20,17 @@
 #include "io/terrain_io.h"
 #include "io/text_file.h"
 
-DEFINE_string(calibration, "", "calibration.csv written by `boresight calibrate` (required)");
-DEFINE_string(method, "auto",
-              "auto (lines of sight for points seen in >= 2 images, else the height "
-              "source) | multi (lines of sight only) | single (height source for every point)");
-DEFINE_string(single_solver, "ceres",
-              "one-image solver: ceres (collinearity + height residual, from the closed "
-              "form) | closed_form (exact line / raised-ellipsoid intersection) | fuzzy (the "
-              "paper's eqs. 4-5 with the fuzzy observer)");
+DEFINE_string(calibration, "",
+              "calibration.csv written by `boresight calibrate` (required)");
+DEFINE_string(
+    method, "auto",
+    "auto (lines of sight for points seen in >= 2 images, else the height "
+    "source) | multi (lines of sight only) | single (height source for every point)");
+DEFINE_string(
+    single_solver, "ceres",
+    "one-image solver: ceres (collinearity + height residual, from the closed "
+    "form) | closed_form (exact line / raised-ellipsoid intersection) | fuzzy (the "
+    "paper's eqs. 4-5 with the fuzzy observer)");
 DEFINE_string(height_source, "ellipsoid",
               "height for one-image points: ellipsoid (h = 0) | points (points.csv h_m, "
               "sigma_u_m) | terrain:FILE (a lat_deg,lon_deg,h_m grid, io/terrain_io.h)");
@@ -36,9 +39,10 @@ DEFINE_double(height_sigma_m, 1.0,
 DEFINE_double(min_convergence_deg, 1.0,
               "lines of sight converging below this angle (deg, >= 0) are near-parallel");
 DEFINE_int32(passes, 50000, "fuzzy single-image solver: N_L passes (>= 1; paper 50,000)");
-DEFINE_string(eq4_sign, "derived",
-              "fuzzy: sign of eq. (4): derived (e°^T dr = s - a, for r* = r + dr) | printed "
-              "(a - s, as in the paper; diverges)");
+DEFINE_string(
+    eq4_sign, "derived",
+    "fuzzy: sign of eq. (4): derived (e°^T dr = s - a, for r* = r + dr) | printed "
+    "(a - s, as in the paper; diverges)");
 DEFINE_bool(propagate_calibration, true,
             "carry the calibration's theta covariance (and focal sd) into the points' "
             "covariance");
@@ -52,9 +56,12 @@ namespace {
 constexpr char kName[] = "georef";
 
 // Parses --height_source; the terrain grid (if any) is read later, as data.
-bool ParseHeightSource(const std::string& text, HeightSourceKind* kind, std::string* file) {
-  if (text == "ellipsoid") *kind = HeightSourceKind::kEllipsoid;
-  else if (text == "points") *kind = HeightSourceKind::kPoints;
+bool ParseHeightSource(const std::string& text, HeightSourceKind* kind,
+                       std::string* file) {
+  if (text == "ellipsoid")
+    *kind = HeightSourceKind::kEllipsoid;
+  else if (text == "points")
+    *kind = HeightSourceKind::kPoints;
   else if (text.rfind("terrain:", 0) == 0 && text.size() > 8) {
     *kind = HeightSourceKind::kTerrain;
     *file = text.substr(8);
@@ -65,18 +72,25 @@ bool ParseHeightSource(const std::string& text, HeightSourceKind* kind, std::str
 }
 
 bool OptionsFromFlags(GeorefOptions* o, std::string* terrain_file, std::string* why) {
-  if (FLAGS_method == "auto") o->method = GeorefMethod::kAuto;
-  else if (FLAGS_method == "multi") o->method = GeorefMethod::kMulti;
-  else if (FLAGS_method == "single") o->method = GeorefMethod::kSingle;
+  if (FLAGS_method == "auto")
+    o->method = GeorefMethod::kAuto;
+  else if (FLAGS_method == "multi")
+    o->method = GeorefMethod::kMulti;
+  else if (FLAGS_method == "single")
+    o->method = GeorefMethod::kSingle;
   else {
     *why = "--method: expected auto|multi|single, found '" + FLAGS_method + "'";
     return false;
   }
-  if (FLAGS_single_solver == "ceres") o->single_solver = SingleSolver::kCeres;
-  else if (FLAGS_single_solver == "closed_form") o->single_solver = SingleSolver::kClosedForm;
-  else if (FLAGS_single_solver == "fuzzy") o->single_solver = SingleSolver::kFuzzy;
+  if (FLAGS_single_solver == "ceres")
+    o->single_solver = SingleSolver::kCeres;
+  else if (FLAGS_single_solver == "closed_form")
+    o->single_solver = SingleSolver::kClosedForm;
+  else if (FLAGS_single_solver == "fuzzy")
+    o->single_solver = SingleSolver::kFuzzy;
   else {
-    *why = "--single_solver: expected ceres|closed_form|fuzzy, found '" + FLAGS_single_solver + "'";
+    *why = "--single_solver: expected ceres|closed_form|fuzzy, found '" +
+           FLAGS_single_solver + "'";
     return false;
   }
   if (!ParseHeightSource(FLAGS_height_source, &o->height.kind, terrain_file)) {
@@ -86,7 +100,8 @@ bool OptionsFromFlags(GeorefOptions* o, std::string* terrain_file, std::string* 
   }
   o->height.label = *terrain_file;
   if (!(FLAGS_height_sigma_m > 0.0)) {
-    *why = "--height_sigma_m: expected > 0, found " + std::to_string(FLAGS_height_sigma_m);
+    *why =
+        "--height_sigma_m: expected > 0, found " + std::to_string(FLAGS_height_sigma_m);
     return false;
   }
   o->height.sigma_m = FLAGS_height_sigma_m;
@@ -96,8 +111,10 @@ bool OptionsFromFlags(GeorefOptions* o, std::string* terrain_file, std::string* 
   }
   o->min_convergence_rad = FLAGS_min_convergence_deg * kDegToRad;
   o->fuzzy.passes = FLAGS_passes;
-  if (FLAGS_eq4_sign == "derived") o->fuzzy.printed_sign = false;
-  else if (FLAGS_eq4_sign == "printed") o->fuzzy.printed_sign = true;
+  if (FLAGS_eq4_sign == "derived")
+    o->fuzzy.printed_sign = false;
+  else if (FLAGS_eq4_sign == "printed")
+    o->fuzzy.printed_sign = true;
   else {
     *why = "--eq4_sign: expected derived|printed, found '" + FLAGS_eq4_sign + "'";
     return false;
@@ -118,8 +135,8 @@ int RunGeorefCommand() {
   if (FLAGS_out.empty()) return UsageError(kName, "missing --out=DIR");
   std::error_code ec;
   if (std::filesystem::exists(FLAGS_out, ec))
-    return UsageError(kName, "--out: expected a directory that does not exist yet, found " +
-                                 FLAGS_out);
+    return UsageError(
+        kName, "--out: expected a directory that does not exist yet, found " + FLAGS_out);
   GeorefOptions options;
   std::string terrain_file, why;
   if (!OptionsFromFlags(&options, &terrain_file, &why)) return UsageError(kName, why);
@@ -133,7 +150,8 @@ int RunGeorefCommand() {
   GeorefResult result;
   if (!io::ReadImageSet(FLAGS_dataset, &set, &error) ||
       !io::ReadCalibrationCsv(FLAGS_calibration, &records, &error) ||
-      !io::CalibrationInputsFromRecords(set, records, FLAGS_calibration, &calibration, &error) ||
+      !io::CalibrationInputsFromRecords(set, records, FLAGS_calibration, &calibration,
+                                        &error) ||
       (!terrain_file.empty() && !io::ReadTerrainGrid(terrain_file, &terrain, &error))) {
     std::cerr << error << "\n";
     return kExitBadData;
@@ -162,9 +180,11 @@ int RunGeorefCommand() {
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),
                           dir.path() + "/points.csv", &error) ||
-      !io::WriteObjectsCsv(set, result.points, source, dir.path() + "/objects.csv", &error) ||
+      !io::WriteObjectsCsv(set, result.points, source, dir.path() + "/objects.csv",
+                           &error) ||
       !io::WriteResidualsCsv(set, residuals, dir.path() + "/residuals.csv", &error) ||
-      !io::WriteTextFile(dir.path() + "/report.md", report, &error) || !dir.Commit(&error)) {
+      !io::WriteTextFile(dir.path() + "/report.md", report, &error) ||
+      !dir.Commit(&error)) {
     std::cerr << "boresight georef: " << error << "\n";
     return kExitBadData;
   }
@@ -173,20 +193,25 @@ int RunGeorefCommand() {
             << (result.theta_propagated ? "propagated" : "not propagated") << "\n";
   if (result.checks.n > 0) {
     char buf[160];
-    std::snprintf(buf, sizeof(buf), "check points: %d, RMSE E/N/U %.3f/%.3f/%.3f m, CE90 %.3f m, LE90 %.3f m\n",
-                  result.checks.n, result.checks.rmse_enu_m.x(), result.checks.rmse_enu_m.y(),
-                  result.checks.rmse_enu_m.z(), result.checks.ce90_m, result.checks.le90_m);
+    std::snprintf(
+        buf, sizeof(buf),
+        "check points: %d, RMSE E/N/U %.3f/%.3f/%.3f m, CE90 %.3f m, LE90 %.3f m\n",
+        result.checks.n, result.checks.rmse_enu_m.x(), result.checks.rmse_enu_m.y(),
+        result.checks.rmse_enu_m.z(), result.checks.ce90_m, result.checks.le90_m);
     std::cout << buf;
   }
-  std::cout << "wrote " << FLAGS_out << "/{points.csv,objects.csv,residuals.csv,report.md}\n";
+  std::cout << "wrote " << FLAGS_out
+            << "/{points.csv,objects.csv,residuals.csv,report.md}\n";
   return kExitOk;
 }
 
 const Registrar kRegistrar({
     .name = kName,
-    .summary = "locate object points with a calibration (lines of sight, or one image and a height)",
-    .usage = "boresight georef --dataset=DIR --calibration=FILE --out=DIR "
-             "[--method=auto|multi|single] [--height_source=ellipsoid|points|terrain:FILE]",
+    .summary = "locate object points with a calibration (lines of sight, or one image "
+               "and a height)",
+    .usage =
+        "boresight georef --dataset=DIR --calibration=FILE --out=DIR "
+        "[--method=auto|multi|single] [--height_source=ellipsoid|points|terrain:FILE]",
     .flag_files = {"apps/cmd_georef.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunGeorefCommand,

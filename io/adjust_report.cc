@@ -30,7 +30,8 @@ std::string Angles(const CameraCalibration& c) {
     }
     s += F("%+.3f\"", c.theta_rad[i] * kRadToArcsec);
     if (c.covariance_rad2)
-      s += " ± " + F("%.3f\"", std::sqrt(std::max(0.0, (*c.covariance_rad2)(i, i))) * kRadToArcsec);
+      s += " ± " + F("%.3f\"",
+                     std::sqrt(std::max(0.0, (*c.covariance_rad2)(i, i))) * kRadToArcsec);
   }
   return s;
 }
@@ -43,14 +44,18 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
   std::ostringstream md;
   md << "# boresight adjust\n\n- dataset: `" << dataset << "`\n"
      << "- one Ceres problem (Levenberg-Marquardt, " << r.linear_solver
-     << ", points eliminated first by the Schur complement) over: boresight angles per camera, "
+     << ", points eliminated first by the Schur complement) over: boresight angles per "
+        "camera, "
      << (options.estimate_points ? "control points with their catalogue priors, "
                                  : "control points held at the catalogue, ")
-     << "object points (free; a height prior from `" << HeightSourceName(options.height.kind)
-     << "` with sd " << F("%g", options.height.sigma_m) << " m for objects seen once), "
-     << (options.estimate_attitudes ? "per-image star-tracker corrections with priors, " : "")
+     << "object points (free; a height prior from `"
+     << HeightSourceName(options.height.kind) << "` with sd "
+     << F("%g", options.height.sigma_m) << " m for objects seen once), "
+     << (options.estimate_attitudes ? "per-image star-tracker corrections with priors, "
+                                    : "")
      << (options.estimate_positions ? "per-image GPS corrections with priors, " : "")
-     << (options.estimate_focal ? "the focal length with its prior" : "the focal length held at the model")
+     << (options.estimate_focal ? "the focal length with its prior"
+                                : "the focal length held at the model")
      << "\n- check points: never in the problem; located afterwards with the adjusted "
         "calibration and compared with their catalogue\n"
      << "- size: " << r.parameter_blocks << " parameter blocks, " << r.residual_blocks
@@ -58,31 +63,36 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
      << F("%.6g", cal.final_cost) << ", " << cal.termination << "\n";
   if (cal.sigma0)
     md << "- sigma0 " << F("%.4f", *cal.sigma0) << " with " << cal.degrees_of_freedom
-       << " degrees of freedom (chi-square p = " << F("%.3g", cal.chi2_p_value.value_or(0)) << ")\n";
+       << " degrees of freedom (chi-square p = "
+       << F("%.3g", cal.chi2_p_value.value_or(0)) << ")\n";
   md << "\n## Boresight angles (arcsec)\n\n";
   for (const CameraCalibration& c : cal.cameras)
     md << "- " << set.cameras[c.camera].id << ": " << Angles(c) << "; focal "
        << F("%.6f", c.focal_m) << " m\n";
-  md << "\n## Points\n\n" << LocatedPointsTable(set, r.points)
-     << CheckPointsSection(set, r.points, r.checks) << TruthSection(set, r.points);
+  md << "\n## Points\n\n"
+     << LocatedPointsTable(set, r.points) << CheckPointsSection(set, r.points, r.checks)
+     << TruthSection(set, r.points);
 
   md << "\n## Compared with calibrate-then-georef on the same set\n\n";
   if (!r.two_step_done) {
-    md << "Not available: " << (r.two_step_error.empty() ? "not run" : r.two_step_error) << "\n";
+    md << "Not available: " << (r.two_step_error.empty() ? "not run" : r.two_step_error)
+       << "\n";
   } else {
     const CalibrationResult& two = r.two_step_calibration.results.front();
-    md << "Two steps: `calibrate` (Ceres, control points only, unobservable angles held) then "
+    md << "Two steps: `calibrate` (Ceres, control points only, unobservable angles held) "
+          "then "
           "`georef` (auto) with that calibration and its covariance.\n\n";
     for (const CameraCalibration& c : two.cameras)
       md << "- " << set.cameras[c.camera].id << " two-step: " << Angles(c) << "\n";
-    md << "\n| point | joint - two-step (m) | sd joint E/N/U (m) | sd two-step E/N/U (m) |\n"
+    md << "\n| point | joint - two-step (m) | sd joint E/N/U (m) | sd two-step E/N/U (m) "
+          "|\n"
           "|---|---|---|---|\n";
     for (const LocatedPoint& j : r.points) {
       if (!j.located || set.points[j.point].role != PointRole::kObject) continue;
       for (const LocatedPoint& t : r.two_step_georef.points) {
         if (t.point != j.point || !t.located) continue;
-        md << "| " << set.points[j.point].id << " | " << F("%.3f", (j.position_m - t.position_m).norm())
-           << " | ";
+        md << "| " << set.points[j.point].id << " | "
+           << F("%.3f", (j.position_m - t.position_m).norm()) << " | ";
         auto sd = [&](const LocatedPoint& p) {
           return p.accuracy ? F("%.2f", p.accuracy->sd_enu_m.x()) + " / " +
                                   F("%.2f", p.accuracy->sd_enu_m.y()) + " / " +
@@ -93,7 +103,8 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
       }
     }
     md << "\nThe two-step object sds treat the per-image corrections of each point "
-          "independently; the joint sds account for the corrections shared by all points.\n";
+          "independently; the joint sds account for the corrections shared by all "
+          "points.\n";
     md << TruthSection(set, r.two_step_georef.points);
   }
   md << "\n## Warnings\n\n";

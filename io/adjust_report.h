@@ -12,7 +12,8 @@
 namespace boresight::io {
 
 std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set,
-                                 const AdjustOptions& options, const AdjustResult& result);
+                                 const AdjustOptions& options,
+                                 const AdjustResult& result);
 
 }  // namespace boresight::io
 

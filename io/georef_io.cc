@@ -18,7 +18,8 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
     for (const CameraCalibrationRecord& r : records)
       if (r.camera_id == set.cameras[c].id) found = &r;
     if (found == nullptr) {
-      *error = path + ": expected a row for camera '" + set.cameras[c].id + "', found none";
+      *error =
+          path + ": expected a row for camera '" + set.cameras[c].id + "', found none";
       return false;
     }
     CameraCalibrationInput& in = (*inputs)[c];
@@ -34,12 +35,39 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
 bool WriteObjectsCsv(const ImageSet& set, const std::vector<LocatedPoint>& points,
                      const std::string& height_source, const std::string& path,
                      std::string* error) {
-  CsvWriter out(path, {"point_id", "role", "method", "solver", "located", "n_images",
-                       "n_observations", "x_m", "y_m", "z_m", "lat_deg", "lon_deg", "h_m",
-                       "cov_xx_m2", "cov_xy_m2", "cov_xz_m2", "cov_yy_m2", "cov_yz_m2",
-                       "cov_zz_m2", "sd_e_m", "sd_n_m", "sd_u_m", "ce90_m", "le90_m",
-                       "convergence_deg", "near_parallel", "height_source", "height_used_m",
-                       "height_sigma_m", "iterations", "err_e_m", "err_n_m", "err_u_m",
+  CsvWriter out(path, {"point_id",
+                       "role",
+                       "method",
+                       "solver",
+                       "located",
+                       "n_images",
+                       "n_observations",
+                       "x_m",
+                       "y_m",
+                       "z_m",
+                       "lat_deg",
+                       "lon_deg",
+                       "h_m",
+                       "cov_xx_m2",
+                       "cov_xy_m2",
+                       "cov_xz_m2",
+                       "cov_yy_m2",
+                       "cov_yz_m2",
+                       "cov_zz_m2",
+                       "sd_e_m",
+                       "sd_n_m",
+                       "sd_u_m",
+                       "ce90_m",
+                       "le90_m",
+                       "convergence_deg",
+                       "near_parallel",
+                       "height_source",
+                       "height_used_m",
+                       "height_sigma_m",
+                       "iterations",
+                       "err_e_m",
+                       "err_n_m",
+                       "err_u_m",
                        "note"});
   auto empty = [&](int n) {
     for (int i = 0; i < n; ++i) out.Empty();
@@ -48,8 +76,14 @@ bool WriteObjectsCsv(const ImageSet& set, const std::vector<LocatedPoint>& point
     const Point& point = set.points[p.point];
     out.Id(point.id);
     out.Text(PointRoleName(point.role));
-    if (p.method.empty()) out.Empty(); else out.Text(p.method);
-    if (p.solver.empty()) out.Empty(); else out.Text(p.solver);
+    if (p.method.empty())
+      out.Empty();
+    else
+      out.Text(p.method);
+    if (p.solver.empty())
+      out.Empty();
+    else
+      out.Text(p.solver);
     out.Integer(p.located ? 1 : 0);
     out.Integer(p.n_images);
     out.Integer(p.n_observations);
@@ -75,9 +109,15 @@ bool WriteObjectsCsv(const ImageSet& set, const std::vector<LocatedPoint>& point
     } else {
       empty(5);
     }
-    if (p.n_images >= 2) out.Number(p.convergence_rad * kRadToDeg); else out.Empty();
+    if (p.n_images >= 2)
+      out.Number(p.convergence_rad * kRadToDeg);
+    else
+      out.Empty();
     out.Integer(p.near_parallel ? 1 : 0);
-    if (p.height_used_m) out.Text(height_source); else out.Empty();
+    if (p.height_used_m)
+      out.Text(height_source);
+    else
+      out.Empty();
     out.OptionalNumber(p.height_used_m);
     out.OptionalNumber(p.height_sigma_m);
     out.Integer(p.iterations);
@@ -90,7 +130,10 @@ bool WriteObjectsCsv(const ImageSet& set, const std::vector<LocatedPoint>& point
     std::string note = p.note;
     for (char& ch : note)
       if (ch == ',') ch = ';';
-    if (note.empty()) out.Empty(); else out.Text(note);
+    if (note.empty())
+      out.Empty();
+    else
+      out.Text(note);
     out.EndRow();
   }
   if (!out.ok()) {

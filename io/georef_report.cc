@@ -18,16 +18,18 @@ std::string F(const char* fmt, double v) {
 
 }  // namespace
 
-std::string LocatedPointsTable(const ImageSet& set, const std::vector<LocatedPoint>& points) {
+std::string LocatedPointsTable(const ImageSet& set,
+                               const std::vector<LocatedPoint>& points) {
   std::ostringstream md;
-  md << "| point | role | method | images | lat (deg) | lon (deg) | h (m) | sd E/N/U (m) | "
+  md << "| point | role | method | images | lat (deg) | lon (deg) | h (m) | sd E/N/U (m) "
+        "| "
         "CE90 (m) | LE90 (m) | convergence (deg) | height used (m) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const LocatedPoint& p : points) {
     const Point& point = set.points[p.point];
     md << "| " << point.id << " | " << PointRoleName(point.role) << " | "
-       << (p.located ? p.method + " (" + p.solver + ")" : "not located: " + p.note) << " | "
-       << p.n_images << " | ";
+       << (p.located ? p.method + " (" + p.solver + ")" : "not located: " + p.note)
+       << " | " << p.n_images << " | ";
     if (!p.located) {
       md << "| | | | | | | |\n";
       continue;
@@ -36,8 +38,9 @@ std::string LocatedPointsTable(const ImageSet& set, const std::vector<LocatedPoi
        << F("%.7f", p.geodetic.lon_rad * kRadToDeg) << " | " << F("%.2f", p.geodetic.h_m)
        << " | ";
     if (p.accuracy)
-      md << F("%.2f", p.accuracy->sd_enu_m.x()) << " / " << F("%.2f", p.accuracy->sd_enu_m.y())
-         << " / " << F("%.2f", p.accuracy->sd_enu_m.z()) << " | " << F("%.2f", p.accuracy->ce90_m)
+      md << F("%.2f", p.accuracy->sd_enu_m.x()) << " / "
+         << F("%.2f", p.accuracy->sd_enu_m.y()) << " / "
+         << F("%.2f", p.accuracy->sd_enu_m.z()) << " | " << F("%.2f", p.accuracy->ce90_m)
          << " | " << F("%.2f", p.accuracy->le90_m) << " | ";
     else
       md << "no covariance | | | ";
@@ -45,18 +48,21 @@ std::string LocatedPointsTable(const ImageSet& set, const std::vector<LocatedPoi
                                  (p.near_parallel ? " (near-parallel)" : "")
                            : std::string("-"))
        << " | "
-       << (p.height_used_m ? F("%.2f", *p.height_used_m) + " ± " + F("%.2f", *p.height_sigma_m)
-                           : std::string("-"))
+       << (p.height_used_m
+               ? F("%.2f", *p.height_used_m) + " ± " + F("%.2f", *p.height_sigma_m)
+               : std::string("-"))
        << " |\n";
   }
   return md.str();
 }
 
-std::string CheckPointsSection(const ImageSet& set, const std::vector<LocatedPoint>& points,
+std::string CheckPointsSection(const ImageSet& set,
+                               const std::vector<LocatedPoint>& points,
                                const CheckPointStats& stats) {
   std::ostringstream md;
   md << "\n## Check points\n\nCheck points never enter an adjustment: each is located on "
-        "its own, like an object, and compared with its catalogue position (estimate minus "
+        "its own, like an object, and compared with its catalogue position (estimate "
+        "minus "
         "catalogue, in the catalogue's east/north/up frame).\n\n";
   if (stats.n == 0) {
     md << "No located check points.\n";
@@ -65,12 +71,14 @@ std::string CheckPointsSection(const ImageSet& set, const std::vector<LocatedPoi
   md << "| point | err E (m) | err N (m) | err U (m) |\n|---|---|---|---|\n";
   for (const LocatedPoint& p : points)
     if (p.check_error_enu_m)
-      md << "| " << set.points[p.point].id << " | " << F("%+.3f", p.check_error_enu_m->x())
-         << " | " << F("%+.3f", p.check_error_enu_m->y()) << " | "
+      md << "| " << set.points[p.point].id << " | "
+         << F("%+.3f", p.check_error_enu_m->x()) << " | "
+         << F("%+.3f", p.check_error_enu_m->y()) << " | "
          << F("%+.3f", p.check_error_enu_m->z()) << " |\n";
-  md << "\nOver " << stats.n << " check point(s): RMSE E/N/U " << F("%.3f", stats.rmse_enu_m.x())
-     << " / " << F("%.3f", stats.rmse_enu_m.y()) << " / " << F("%.3f", stats.rmse_enu_m.z())
-     << " m (horizontal " << F("%.3f", stats.rmse_horizontal_m) << " m); empirical CE90 "
+  md << "\nOver " << stats.n << " check point(s): RMSE E/N/U "
+     << F("%.3f", stats.rmse_enu_m.x()) << " / " << F("%.3f", stats.rmse_enu_m.y())
+     << " / " << F("%.3f", stats.rmse_enu_m.z()) << " m (horizontal "
+     << F("%.3f", stats.rmse_horizontal_m) << " m); empirical CE90 "
      << F("%.3f", stats.ce90_m) << " m, LE90 " << F("%.3f", stats.le90_m)
      << " m (90th percentiles of the horizontal and vertical errors"
      << (stats.n < 10 ? "; with fewer than 10 points these are rough" : "") << ").\n";
@@ -94,18 +102,21 @@ std::string TruthSection(const ImageSet& set, const std::vector<LocatedPoint>& p
       }
   }
   if (n == 0) return "";
-  return "\n## Against the simulator's truth (truth/; not used by the solve)\n\n3-D error over " +
-         std::to_string(n) + " located object/check point(s): RMS " + F("%.3f", std::sqrt(sum / n)) +
-         " m, largest " + F("%.3f", worst) + " m.\n";
+  return "\n## Against the simulator's truth (truth/; not used by the solve)\n\n3-D "
+         "error over " +
+         std::to_string(n) + " located object/check point(s): RMS " +
+         F("%.3f", std::sqrt(sum / n)) + " m, largest " + F("%.3f", worst) + " m.\n";
 }
 
-std::string GeorefReportMarkdown(const std::string& dataset, const std::string& calibration,
-                                 const ImageSet& set, const GeorefOptions& options,
+std::string GeorefReportMarkdown(const std::string& dataset,
+                                 const std::string& calibration, const ImageSet& set,
+                                 const GeorefOptions& options,
                                  const GeorefResult& result) {
   std::ostringstream md;
-  md << "# boresight georef\n\n- dataset: `" << dataset << "`\n- calibration: `" << calibration
-     << "`\n- method: " << GeorefMethodName(options.method)
-     << " (multi: least-squares intersection of the lines of sight, eq. 2, refined by Ceres "
+  md << "# boresight georef\n\n- dataset: `" << dataset << "`\n- calibration: `"
+     << calibration << "`\n- method: " << GeorefMethodName(options.method)
+     << " (multi: least-squares intersection of the lines of sight, eq. 2, refined by "
+        "Ceres "
         "with collinearity residuals; single: one line of sight with a height source)\n"
      << "- single-image solver: " << SingleSolverName(options.single_solver);
   if (options.single_solver == SingleSolver::kFuzzy)
@@ -115,10 +126,11 @@ std::string GeorefReportMarkdown(const std::string& dataset, const std::string& 
   md << "\n- height source: " << HeightSourceName(options.height.kind);
   if (!options.height.label.empty()) md << " (`" << options.height.label << "`)";
   md << ", height sd " << F("%g", options.height.sigma_m) << " m"
-     << (options.height.kind == HeightSourceKind::kPoints ? " where points.csv gives no sigma_u_m"
-                                                          : "")
-     << "\n- near-parallel threshold: " << F("%g", options.min_convergence_rad * kRadToDeg)
-     << " deg\n"
+     << (options.height.kind == HeightSourceKind::kPoints
+             ? " where points.csv gives no sigma_u_m"
+             : "")
+     << "\n- near-parallel threshold: "
+     << F("%g", options.min_convergence_rad * kRadToDeg) << " deg\n"
      << "- boresight angles: held at the calibration; their covariance "
      << (result.theta_propagated ? "WAS propagated (theta a block with the calibration's "
                                    "Gaussian prior, marginalised)"
@@ -134,7 +146,8 @@ std::string GeorefReportMarkdown(const std::string& dataset, const std::string& 
      << "\n- each point is located in its own problem (points do not share the per-image "
         "corrections; `boresight adjust` solves everything jointly)\n\n## Points\n\n"
      << LocatedPointsTable(set, result.points)
-     << CheckPointsSection(set, result.points, result.checks) << TruthSection(set, result.points);
+     << CheckPointsSection(set, result.points, result.checks)
+     << TruthSection(set, result.points);
   md << "\n## Warnings\n\n";
   if (result.warnings.empty()) md << "None.\n";
   for (const std::string& w : result.warnings) md << "- " << w << "\n";

@@ -13,15 +13,18 @@
 namespace boresight::io {
 
 // A Markdown table of located points (shared with the adjust report).
-std::string LocatedPointsTable(const ImageSet& set, const std::vector<LocatedPoint>& points);
+std::string LocatedPointsTable(const ImageSet& set,
+                               const std::vector<LocatedPoint>& points);
 // "Check points" section: per point E/N/U errors, then RMSE, CE90, LE90 over them.
-std::string CheckPointsSection(const ImageSet& set, const std::vector<LocatedPoint>& points,
+std::string CheckPointsSection(const ImageSet& set,
+                               const std::vector<LocatedPoint>& points,
                                const CheckPointStats& stats);
 // Errors against truth/ (when present): largest and RMS 3-D error over located objects.
 std::string TruthSection(const ImageSet& set, const std::vector<LocatedPoint>& points);
 
-std::string GeorefReportMarkdown(const std::string& dataset, const std::string& calibration,
-                                 const ImageSet& set, const GeorefOptions& options,
+std::string GeorefReportMarkdown(const std::string& dataset,
+                                 const std::string& calibration, const ImageSet& set,
+                                 const GeorefOptions& options,
                                  const GeorefResult& result);
 
 }  // namespace boresight::io

@@ -72,9 +72,11 @@ bool ReadTerrainGrid(const std::string& path, TerrainGrid* grid, std::string* er
     lons.push_back(n.lon);
   }
   const std::vector<double> lat_axis = Distinct(lats), lon_axis = Distinct(lons);
-  if (!Regular(lat_axis, path, "latitude", error) || !Regular(lon_axis, path, "longitude", error))
+  if (!Regular(lat_axis, path, "latitude", error) ||
+      !Regular(lon_axis, path, "longitude", error))
     return false;
-  const int n_lat = static_cast<int>(lat_axis.size()), n_lon = static_cast<int>(lon_axis.size());
+  const int n_lat = static_cast<int>(lat_axis.size()),
+            n_lon = static_cast<int>(lon_axis.size());
   std::vector<int> line_of(static_cast<size_t>(n_lat) * n_lon, 0);
   TerrainGrid g;
   g.n_lat = n_lat;
@@ -85,11 +87,12 @@ bool ReadTerrainGrid(const std::string& path, TerrainGrid* grid, std::string* er
   g.dlon_rad = (lon_axis.back() - lon_axis.front()) / (n_lon - 1) * kDegToRad;
   g.heights_m.assign(line_of.size(), 0.0);
   for (const Node& n : nodes) {
-    const size_t idx = static_cast<size_t>(IndexOf(lat_axis, n.lat)) * n_lon +
-                       IndexOf(lon_axis, n.lon);
+    const size_t idx =
+        static_cast<size_t>(IndexOf(lat_axis, n.lat)) * n_lon + IndexOf(lon_axis, n.lon);
     if (line_of[idx] != 0) {
-      *error = path + ":" + std::to_string(n.line) + ": expected each grid node once, found lat " +
-               std::to_string(n.lat) + ", lon " + std::to_string(n.lon) + " again (first on line " +
+      *error = path + ":" + std::to_string(n.line) +
+               ": expected each grid node once, found lat " + std::to_string(n.lat) +
+               ", lon " + std::to_string(n.lon) + " again (first on line " +
                std::to_string(line_of[idx]) + ")";
       return false;
     }

@@ -3,10 +3,9 @@
 // angles with zero variance do not make it singular).
 #include "residuals/gaussian_prior_residual.h"
 
-#include <vector>
-
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
+#include <vector>
 
 namespace boresight {
 
@@ -19,7 +18,8 @@ bool SqrtInformationOf(const Eigen::Matrix3d& covariance, const Eigen::Vector3i&
   Eigen::MatrixXd sub(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) sub(i, j) = covariance(free[i], free[j]);
-  if (!sub.allFinite() || (sub - sub.transpose()).norm() > 1e-9 * sub.norm()) return false;
+  if (!sub.allFinite() || (sub - sub.transpose()).norm() > 1e-9 * sub.norm())
+    return false;
   Eigen::LLT<Eigen::MatrixXd> cov_llt(sub);
   if (n > 0 && cov_llt.info() != Eigen::Success) return false;
   // information = sub^-1 = U^T U with U upper triangular: the Cholesky of the inverse.
@@ -42,7 +42,8 @@ bool GaussianPriorResidual::Evaluate(double const* const* parameters, double* re
   const Eigen::Map<const Eigen::Vector3d> x(parameters[0]);
   Eigen::Map<Eigen::Vector3d>{residuals} = sqrt_information_ * (x - mean_);
   if (jacobians == nullptr || jacobians[0] == nullptr) return true;
-  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{jacobians[0]} = sqrt_information_;
+  Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{jacobians[0]} =
+      sqrt_information_;
   return true;
 }
 

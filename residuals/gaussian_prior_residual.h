@@ -21,7 +21,8 @@ bool SqrtInformationOf(const Eigen::Matrix3d& covariance, const Eigen::Vector3i&
 class GaussianPriorResidual final : public ceres::SizedCostFunction<3, 3> {
  public:
   // sqrt_information: W as given by SqrtInformationOf (any 3x3 matrix is accepted).
-  GaussianPriorResidual(const Eigen::Vector3d& mean, const Eigen::Matrix3d& sqrt_information);
+  GaussianPriorResidual(const Eigen::Vector3d& mean,
+                        const Eigen::Matrix3d& sqrt_information);
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;

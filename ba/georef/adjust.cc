@@ -3,12 +3,12 @@
 // boresight error of ~10' moves them by ~2 km, well inside Ceres' reach.
 #include "ba/georef/adjust.h"
 
+#include <ceres/ceres.h>
+
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <set>
-
-#include <ceres/ceres.h>
 
 #include "ba/calib/covariance.h"
 #include "ba/calib/sightings.h"
@@ -76,8 +76,8 @@ MeasuredPose Pose(const Exposure& x) {
 
 }  // namespace
 
-bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResult* result,
-                   std::string* error) {
+bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
+                   AdjustResult* result, std::string* error) {
   if (!options.IsValid(error)) return false;
   const auto start = std::chrono::steady_clock::now();
   *result = AdjustResult{};
@@ -115,7 +115,8 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResu
     }
     if (obs_of_point[k].empty()) continue;
     std::vector<LineOfSight> lines;
-    for (int o : obs_of_point[k]) lines.push_back(MakeLineOfSight(set, exposures, model_cal, o));
+    for (int o : obs_of_point[k])
+      lines.push_back(MakeLineOfSight(set, exposures, model_cal, o));
     Eigen::Vector3d x;
     std::string why;
     if (n_images[k] < 2 || !IntersectLines(lines, &x, &why)) {
@@ -149,11 +150,11 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResu
     if (p.role == PointRole::kCheck) continue;  // never in the adjustment
     if (p.role == PointRole::kControl && !p.has_position) continue;
     const int c = set.images[o.image].camera;
-    problem.AddResidualBlock(new CollinearityResidual(Pinhole(set.cameras[c]),
-                                                      Pose(exposures[o.image]),
-                                                      {o.col_px, o.row_px, o.sigma_px}),
-                             nullptr, theta[c].data(), &focal[c], attitude[o.image].data(),
-                             position[o.image].data(), point[o.point].data());
+    problem.AddResidualBlock(
+        new CollinearityResidual(Pinhole(set.cameras[c]), Pose(exposures[o.image]),
+                                 {o.col_px, o.row_px, o.sigma_px}),
+        nullptr, theta[c].data(), &focal[c], attitude[o.image].data(),
+        position[o.image].data(), point[o.point].data());
     residuals += 2;
     camera_used[c] = image_used[o.image] = point_used[o.point] = true;
   }
@@ -184,16 +185,16 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResu
   for (size_t i = 0; i < ni; ++i) {
     if (!image_used[i]) continue;
     if (options.estimate_attitudes) {
-      problem.AddResidualBlock(new AttitudePriorResidual(set.images[i].SigmaStRad()), nullptr,
-                               attitude[i].data());
+      problem.AddResidualBlock(new AttitudePriorResidual(set.images[i].SigmaStRad()),
+                               nullptr, attitude[i].data());
       residuals += 3;
       free_parameters += 3;
     } else {
       problem.SetParameterBlockConstant(attitude[i].data());
     }
     if (options.estimate_positions) {
-      problem.AddResidualBlock(new PositionPriorResidual(set.images[i].sigma_pos_m), nullptr,
-                               position[i].data());
+      problem.AddResidualBlock(new PositionPriorResidual(set.images[i].sigma_pos_m),
+                               nullptr, position[i].data());
       residuals += 3;
       free_parameters += 3;
     } else {
@@ -208,8 +209,9 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResu
       if (options.estimate_points && p.sigma_e_m && p.sigma_n_m && p.sigma_u_m) {
         const Geodetic g = p.GeodeticRad();
         problem.AddResidualBlock(
-            new PointPriorResidual(p.EcefM(), g.lat_rad, g.lon_rad,
-                                   Eigen::Vector3d(*p.sigma_e_m, *p.sigma_n_m, *p.sigma_u_m)),
+            new PointPriorResidual(
+                p.EcefM(), g.lat_rad, g.lon_rad,
+                Eigen::Vector3d(*p.sigma_e_m, *p.sigma_n_m, *p.sigma_u_m)),
             nullptr, point[k].data());
         residuals += 3;
         free_parameters += 3;
@@ -220,8 +222,9 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResu
     } else {
       free_parameters += 3;
       if (height_of[k]) {
-        problem.AddResidualBlock(new HeightResidual(height_of[k]->height_m, height_of[k]->sigma_m),
-                                 nullptr, point[k].data());
+        problem.AddResidualBlock(
+            new HeightResidual(height_of[k]->height_m, height_of[k]->sigma_m), nullptr,
+            point[k].data());
         residuals += 1;
       }
     }
@@ -281,7 +284,8 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResu
     }
   std::vector<Eigen::MatrixXd> cov;
   std::string why;
-  const bool have_cov = MarginalCovariances(&problem, wanted, CovarianceOptions{}, &cov, &why);
+  const bool have_cov =
+      MarginalCovariances(&problem, wanted, CovarianceOptions{}, &cov, &why);
   if (!have_cov) result->warnings.push_back("no covariance: " + why);
 
   size_t slot = 0;
@@ -306,8 +310,9 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResu
     if (!point_used[o.point] || set.points[o.point].role == PointRole::kCheck) continue;
     const int c = set.images[o.image].camera;
     Eigen::Vector2d pixel;
-    if (!ProjectPoint(Pinhole(set.cameras[c]), Pose(exposures[o.image]), V(theta[c]), focal[c],
-                      V(attitude[o.image]), V(position[o.image]), V(point[o.point]), &pixel))
+    if (!ProjectPoint(Pinhole(set.cameras[c]), Pose(exposures[o.image]), V(theta[c]),
+                      focal[c], V(attitude[o.image]), V(position[o.image]),
+                      V(point[o.point]), &pixel))
       continue;
     ObservationResidual r;
     r.observation = static_cast<int>(i);
@@ -362,7 +367,8 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResu
     }
     result->points.push_back(lp);
   }
-  cal.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  cal.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (options.compare_two_step) {
     CalibrationData data;
@@ -375,8 +381,9 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResu
     go.height = options.height;
     if (BuildCalibrationData(set, &data, &e2) &&
         RunCalibration(data, co, &result->two_step_calibration, &e2) &&
-        MakeGeorefContext(set, CalibrationInputs(set, result->two_step_calibration.results.front()),
-                          &tc, &e2) &&
+        MakeGeorefContext(
+            set, CalibrationInputs(set, result->two_step_calibration.results.front()),
+            &tc, &e2) &&
         RunGeoref(tc, go, &result->two_step_georef, &e2)) {
       result->two_step_done = true;
     } else {

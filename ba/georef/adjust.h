@@ -41,7 +41,7 @@ struct AdjustResult {
   CalibrationResult calibration;
   std::vector<LocatedPoint> points;  // every point of the set, in set order
   CheckPointStats checks;
-  std::string linear_solver;         // "DENSE_SCHUR" or "SPARSE_SCHUR"
+  std::string linear_solver;  // "DENSE_SCHUR" or "SPARSE_SCHUR"
   int parameter_blocks = 0;
   int residual_blocks = 0;
   std::vector<std::string> warnings;
@@ -52,8 +52,8 @@ struct AdjustResult {
   GeorefResult two_step_georef;
 };
 
-bool RunAdjustment(const ImageSet& set, const AdjustOptions& options, AdjustResult* result,
-                   std::string* error);
+bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
+                   AdjustResult* result, std::string* error);
 
 // The calibration a georef applies, from a calibration result's cameras (focal and its
 // sd included); cameras the result does not have get theta 0 and the model focal.

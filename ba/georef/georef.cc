@@ -13,25 +13,34 @@ namespace boresight {
 
 const char* GeorefMethodName(GeorefMethod m) {
   switch (m) {
-    case GeorefMethod::kAuto: return "auto";
-    case GeorefMethod::kMulti: return "multi";
-    case GeorefMethod::kSingle: return "single";
+    case GeorefMethod::kAuto:
+      return "auto";
+    case GeorefMethod::kMulti:
+      return "multi";
+    case GeorefMethod::kSingle:
+      return "single";
   }
   return "?";
 }
 const char* SingleSolverName(SingleSolver s) {
   switch (s) {
-    case SingleSolver::kCeres: return "ceres";
-    case SingleSolver::kClosedForm: return "closed_form";
-    case SingleSolver::kFuzzy: return "fuzzy";
+    case SingleSolver::kCeres:
+      return "ceres";
+    case SingleSolver::kClosedForm:
+      return "closed_form";
+    case SingleSolver::kFuzzy:
+      return "fuzzy";
   }
   return "?";
 }
 const char* HeightSourceName(HeightSourceKind k) {
   switch (k) {
-    case HeightSourceKind::kEllipsoid: return "ellipsoid";
-    case HeightSourceKind::kPoints: return "points";
-    case HeightSourceKind::kTerrain: return "terrain";
+    case HeightSourceKind::kEllipsoid:
+      return "ellipsoid";
+    case HeightSourceKind::kPoints:
+      return "points";
+    case HeightSourceKind::kTerrain:
+      return "terrain";
   }
   return "?";
 }
@@ -77,11 +86,13 @@ CheckPointStats CheckStatsOf(const std::vector<Eigen::Vector3d>& errors) {
   return s;
 }
 
-bool MakeGeorefContext(const ImageSet& set, const std::vector<CameraCalibrationInput>& cal,
+bool MakeGeorefContext(const ImageSet& set,
+                       const std::vector<CameraCalibrationInput>& cal,
                        GeorefContext* context, std::string* error) {
   if (cal.size() != set.cameras.size()) {
-    *error = "expected a calibration for each of the " + std::to_string(set.cameras.size()) +
-             " camera(s), found " + std::to_string(cal.size());
+    *error = "expected a calibration for each of the " +
+             std::to_string(set.cameras.size()) + " camera(s), found " +
+             std::to_string(cal.size());
     return false;
   }
   for (const CameraCalibrationInput& c : cal)
@@ -155,7 +166,8 @@ bool SurfacePoint(const GeorefContext& context, const GeorefOptions& options, in
     }
     if (change < 1e-4) return true;
   }
-  *error = "point '" + point.id + "': the terrain intersection did not settle in 30 steps";
+  *error =
+      "point '" + point.id + "': the terrain intersection did not settle in 30 steps";
   return false;
 }
 
@@ -182,13 +194,16 @@ bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
     lp.n_images = static_cast<int>(images.size());
     lp.n_observations = static_cast<int>(obs.size());
     std::vector<LineOfSight> lines;
-    for (int o : obs) lines.push_back(MakeLineOfSight(set, context.exposures, context.calibration, o));
+    for (int o : obs)
+      lines.push_back(MakeLineOfSight(set, context.exposures, context.calibration, o));
     lp.convergence_rad = LargestConvergenceAngle(lines);
-    lp.near_parallel = lp.n_images >= 2 && lp.convergence_rad < options.min_convergence_rad;
+    lp.near_parallel =
+        lp.n_images >= 2 && lp.convergence_rad < options.min_convergence_rad;
     if (lp.near_parallel)
       result->warnings.push_back("point '" + point.id + "': lines of sight converge at " +
                                  Deg(lp.convergence_rad) + " deg (below " +
-                                 Deg(options.min_convergence_rad) + " deg): near-parallel");
+                                 Deg(options.min_convergence_rad) +
+                                 " deg): near-parallel");
 
     if (obs.empty()) {
       lp.note = "not observed";
@@ -197,9 +212,15 @@ bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
     }
     bool multi = false;
     switch (options.method) {
-      case GeorefMethod::kMulti: multi = true; break;
-      case GeorefMethod::kSingle: multi = false; break;
-      case GeorefMethod::kAuto: multi = lp.n_images >= 2 && !lp.near_parallel; break;
+      case GeorefMethod::kMulti:
+        multi = true;
+        break;
+      case GeorefMethod::kSingle:
+        multi = false;
+        break;
+      case GeorefMethod::kAuto:
+        multi = lp.n_images >= 2 && !lp.near_parallel;
+        break;
     }
     if (multi && lp.n_images < 2) {
       lp.note = "seen in one image: not located by --method=multi";
@@ -227,8 +248,8 @@ bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
       }
     } else {
       double h = 0.0, sigma = 0.0;
-      if (!SurfacePoint(context, options, static_cast<int>(k), lines.front(), &lp.initial_m, &h,
-                        &sigma, error))
+      if (!SurfacePoint(context, options, static_cast<int>(k), lines.front(),
+                        &lp.initial_m, &h, &sigma, error))
         return false;
       height = HeightConstraint{h, sigma};
       lp.height_used_m = h;
@@ -239,7 +260,8 @@ bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
         const Exposure& x = context.exposures[set.observations[obs.front()].image];
         Geodetic nadir = GeodeticFromEcef(x.position_m);
         nadir.h_m = h;
-        const Eigen::Vector3d rough = point.has_position ? point.EcefM() : EcefFromGeodetic(nadir);
+        const Eigen::Vector3d rough =
+            point.has_position ? point.EcefM() : EcefFromGeodetic(nadir);
         FuzzySingleResult fr;
         if (!FuzzySingleImage(lines.front(), h, rough, options.fuzzy, &fr, error)) {
           *error = "point '" + point.id + "': " + *error;
@@ -261,8 +283,8 @@ bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
     lp.covariance_m2 = solution.covariance_m2;
     if (locate.solve) lp.iterations = solution.iterations;
     if (!solution.covariance_warning.empty())
-      result->warnings.push_back("point '" + point.id + "': no covariance: " +
-                                 solution.covariance_warning);
+      result->warnings.push_back("point '" + point.id +
+                                 "': no covariance: " + solution.covariance_warning);
     if (!solution.converged)
       result->warnings.push_back("point '" + point.id + "': the solver did not converge");
     result->theta_propagated |= solution.theta_propagated;

@@ -6,11 +6,10 @@
 #ifndef BORESIGHT_BA_GEOREF_GEOREF_H_
 #define BORESIGHT_BA_GEOREF_GEOREF_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/georef/line_of_sight.h"
 #include "ba/georef/locate.h"
@@ -35,9 +34,9 @@ enum class HeightSourceKind {
   kPoints,     // points.csv h_m (sigma_u_m when given)
   kTerrain,    // a terrain grid
 };
-const char* GeorefMethodName(GeorefMethod m);     // "auto", "multi", "single"
-const char* SingleSolverName(SingleSolver s);     // "ceres", "closed_form", "fuzzy"
-const char* HeightSourceName(HeightSourceKind k); // "ellipsoid", "points", "terrain"
+const char* GeorefMethodName(GeorefMethod m);      // "auto", "multi", "single"
+const char* SingleSolverName(SingleSolver s);      // "ceres", "closed_form", "fuzzy"
+const char* HeightSourceName(HeightSourceKind k);  // "ellipsoid", "points", "terrain"
 
 struct HeightSource {
   HeightSourceKind kind = HeightSourceKind::kEllipsoid;
@@ -62,14 +61,14 @@ struct GeorefOptions {
 
 // One located (or not) point.
 struct LocatedPoint {
-  int point = -1;                 // index into the set
-  std::string method;             // "multi", "single" or "" (not located)
-  std::string solver;             // "ceres", "closed_form", "fuzzy", "adjust"
+  int point = -1;      // index into the set
+  std::string method;  // "multi", "single" or "" (not located)
+  std::string solver;  // "ceres", "closed_form", "fuzzy", "adjust"
   bool located = false;
-  std::string note;               // why not located, or what was special
+  std::string note;  // why not located, or what was special
   int n_images = 0;
   int n_observations = 0;
-  double convergence_rad = 0.0;   // largest angle between its lines of sight
+  double convergence_rad = 0.0;  // largest angle between its lines of sight
   bool near_parallel = false;
   Eigen::Vector3d initial_m = Eigen::Vector3d::Zero();  // intersection or closed form
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
@@ -106,7 +105,8 @@ struct GeorefResult {
 };
 
 // The context of a set: exposures and, per camera, the calibration to apply.
-bool MakeGeorefContext(const ImageSet& set, const std::vector<CameraCalibrationInput>& cal,
+bool MakeGeorefContext(const ImageSet& set,
+                       const std::vector<CameraCalibrationInput>& cal,
                        GeorefContext* context, std::string* error);
 
 // Locates every object and check point. False with *error for invalid options, an

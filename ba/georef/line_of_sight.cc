@@ -3,9 +3,8 @@
 // elementary correction r* <- r* - K z with P <- (I - K H) P (Joseph form).
 #include "ba/georef/line_of_sight.h"
 
-#include <cmath>
-
 #include <Eigen/Dense>
+#include <cmath>
 
 #include "ba/geometry/rotation.h"
 #include "ba/geometry/wgs84.h"
@@ -32,7 +31,8 @@ LineOfSight MakeLineOfSight(const ImageSet& set, const std::vector<Exposure>& ex
 bool IntersectLines(const std::vector<LineOfSight>& lines, Eigen::Vector3d* point_m,
                     std::string* error) {
   if (lines.size() < 2) {
-    *error = "expected at least two lines of sight, found " + std::to_string(lines.size());
+    *error =
+        "expected at least two lines of sight, found " + std::to_string(lines.size());
     return false;
   }
   // Phi(e)^T Phi(e) = I - e e^T; Phi(e)^T (e x R) = (I - e e^T) R. Centred on the first
@@ -41,7 +41,8 @@ bool IntersectLines(const std::vector<LineOfSight>& lines, Eigen::Vector3d* poin
   Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();
   for (const LineOfSight& l : lines) {
-    const Eigen::Matrix3d p = Eigen::Matrix3d::Identity() - l.direction * l.direction.transpose();
+    const Eigen::Matrix3d p =
+        Eigen::Matrix3d::Identity() - l.direction * l.direction.transpose();
     a += p;
     b += p * (l.origin_m - centre);
   }
@@ -88,8 +89,8 @@ bool IntersectSurface(const LineOfSight& line, double height_m, Eigen::Vector3d*
   // Nearer root, written to avoid cancellation: t = q0 / (-q1 + sqrt(disc)).
   double t = q0 / (-q1 + std::sqrt(disc));
   if (!(t > 0.0)) {
-    *error = "the surface at height " + std::to_string(height_m) +
-             " m lies behind the camera";
+    *error =
+        "the surface at height " + std::to_string(height_m) + " m lies behind the camera";
     return false;
   }
   int steps = 0;
@@ -140,7 +141,8 @@ bool FuzzySingleImage(const LineOfSight& line, double height_m,
     Eigen::Vector3d total = Eigen::Vector3d::Zero();
     {  // Eq. (5): Phi(e) dr = e x (r* - R).
       const Eigen::Vector3d z = e.cross(r - line.origin_m);
-      const Eigen::Matrix3d s = phi_e * p * phi_e.transpose() + r2 * Eigen::Matrix3d::Identity();
+      const Eigen::Matrix3d s =
+          phi_e * p * phi_e.transpose() + r2 * Eigen::Matrix3d::Identity();
       const Eigen::Matrix3d k = p * phi_e.transpose() * s.inverse();
       const Eigen::Vector3d dr = k * z;
       r -= dr;

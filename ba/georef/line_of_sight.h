@@ -6,11 +6,10 @@
 #ifndef BORESIGHT_BA_GEOREF_LINE_OF_SIGHT_H_
 #define BORESIGHT_BA_GEOREF_LINE_OF_SIGHT_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/model/exposure.h"
 #include "ba/model/image_set.h"
@@ -28,9 +27,9 @@ struct CameraCalibrationInput {
 
 // A line of sight in J: from the measured position O of an image towards the point.
 struct LineOfSight {
-  Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();  // O (GPS), ECEF m
+  Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();    // O (GPS), ECEF m
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();  // unit, O -> point (= -e_J)
-  int observation = -1;                                 // index into the set
+  int observation = -1;                                  // index into the set
 };
 
 // d_J = C_JE* C_EK d_K, C_EK from the calibration, d_K from the pixel and focal_m.
@@ -59,9 +58,9 @@ bool IntersectSurface(const LineOfSight& line, double height_m, Eigen::Vector3d*
 // reconstructed in shared/paper/fuzzy-observer.md: a recursive estimator of the error
 // dr of the approximation r* = r + dr, covariance P carried over the passes).
 struct FuzzySingleOptions {
-  int passes = 50000;            // N_L (the paper: 50,000), >= 1
-  double s0_m = 100e3;           // a-priori sd of each component of dr, m (> 0)
-  double noise_m = 1.0;          // sd of each equation's right-hand side, m (> 0)
+  int passes = 50000;    // N_L (the paper: 50,000), >= 1
+  double s0_m = 100e3;   // a-priori sd of each component of dr, m (> 0)
+  double noise_m = 1.0;  // sd of each equation's right-hand side, m (> 0)
   // The sign of eq. (4). false: the derived e°^T dr = s - a (first-order expansion with
   // r* = r + dr); true: the paper as printed, e°^T dr = a - s.
   bool printed_sign = false;

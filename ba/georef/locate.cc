@@ -3,12 +3,12 @@
 // correction of the *calibrated* focal length (PinholeCamera built with it).
 #include "ba/georef/locate.h"
 
+#include <ceres/ceres.h>
+
 #include <array>
 #include <cmath>
 #include <map>
 #include <memory>
-
-#include <ceres/ceres.h>
 
 #include "ba/calib/covariance.h"
 #include "residuals/collinearity_residual.h"
@@ -47,8 +47,9 @@ PinholeCamera CalibratedPinhole(const Camera& camera, const CameraCalibrationInp
 }  // namespace
 
 bool LocatePoint(const GeorefContext& context, const std::vector<int>& observations,
-                 const std::optional<HeightConstraint>& height, const Eigen::Vector3d& initial_m,
-                 const LocateOptions& options, PointSolution* solution, std::string* error) {
+                 const std::optional<HeightConstraint>& height,
+                 const Eigen::Vector3d& initial_m, const LocateOptions& options,
+                 PointSolution* solution, std::string* error) {
   if (!options.IsValid(error)) return false;
   const ImageSet& set = *context.set;
   *solution = PointSolution{};
@@ -64,8 +65,8 @@ bool LocatePoint(const GeorefContext& context, const std::vector<int>& observati
     const Image& image = set.images[o.image];
     const int c = image.camera;
     const CameraCalibrationInput& cal = context.calibration[c];
-    auto [t, new_camera] = theta.try_emplace(c, Block3{cal.theta_rad[0], cal.theta_rad[1],
-                                                       cal.theta_rad[2]});
+    auto [t, new_camera] = theta.try_emplace(
+        c, Block3{cal.theta_rad[0], cal.theta_rad[1], cal.theta_rad[2]});
     double* df = &focal.try_emplace(c, 0.0).first->second;
     double* delta = attitude.try_emplace(o.image, Block3{0, 0, 0}).first->second.data();
     double* dr = position.try_emplace(o.image, Block3{0, 0, 0}).first->second.data();
@@ -81,15 +82,16 @@ bool LocatePoint(const GeorefContext& context, const std::vector<int>& observati
       return false;
     }
     problem.AddResidualBlock(
-        new CollinearityResidual(pinhole, pose, {o.col_px, o.row_px, o.sigma_px}), nullptr,
-        t->second.data(), df, delta, dr, point.data());
+        new CollinearityResidual(pinhole, pose, {o.col_px, o.row_px, o.sigma_px}),
+        nullptr, t->second.data(), df, delta, dr, point.data());
   }
   for (auto& [c, t] : theta) {
     const CameraCalibrationInput& cal = context.calibration[c];
     Eigen::Matrix3d w;
     if (options.propagate_theta && cal.covariance_rad2 && cal.held.sum() < 3 &&
         SqrtInformationOf(*cal.covariance_rad2, cal.held, &w)) {
-      problem.AddResidualBlock(new GaussianPriorResidual(cal.theta_rad, w), nullptr, t.data());
+      problem.AddResidualBlock(new GaussianPriorResidual(cal.theta_rad, w), nullptr,
+                               t.data());
       if (cal.held.sum() > 0) {
         std::vector<int> constant;
         for (int i = 0; i < 3; ++i)
@@ -101,8 +103,8 @@ bool LocatePoint(const GeorefContext& context, const std::vector<int>& observati
       problem.SetParameterBlockConstant(t.data());
     }
     if (options.propagate_focal && cal.sd_focal_m && *cal.sd_focal_m > 0.0) {
-      problem.AddResidualBlock(new FocalPriorResidual(*cal.sd_focal_m / cal.focal_m), nullptr,
-                               &focal[c]);
+      problem.AddResidualBlock(new FocalPriorResidual(*cal.sd_focal_m / cal.focal_m),
+                               nullptr, &focal[c]);
       solution->focal_propagated = true;
     } else {
       problem.SetParameterBlockConstant(&focal[c]);
@@ -110,21 +112,21 @@ bool LocatePoint(const GeorefContext& context, const std::vector<int>& observati
   }
   for (auto& [i, d] : attitude) {
     if (options.estimate_attitudes && set.images[i].SigmaStRad().minCoeff() > 0.0)
-      problem.AddResidualBlock(new AttitudePriorResidual(set.images[i].SigmaStRad()), nullptr,
-                               d.data());
+      problem.AddResidualBlock(new AttitudePriorResidual(set.images[i].SigmaStRad()),
+                               nullptr, d.data());
     else
       problem.SetParameterBlockConstant(d.data());
   }
   for (auto& [i, d] : position) {
     if (options.estimate_positions)
-      problem.AddResidualBlock(new PositionPriorResidual(set.images[i].sigma_pos_m), nullptr,
-                               d.data());
+      problem.AddResidualBlock(new PositionPriorResidual(set.images[i].sigma_pos_m),
+                               nullptr, d.data());
     else
       problem.SetParameterBlockConstant(d.data());
   }
   if (height)
-    problem.AddResidualBlock(new HeightResidual(height->height_m, height->sigma_m), nullptr,
-                             point.data());
+    problem.AddResidualBlock(new HeightResidual(height->height_m, height->sigma_m),
+                             nullptr, point.data());
 
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;

@@ -7,11 +7,10 @@
 #ifndef BORESIGHT_BA_GEOREF_LOCATE_H_
 #define BORESIGHT_BA_GEOREF_LOCATE_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/calib/calibration_result.h"
 #include "ba/georef/line_of_sight.h"
@@ -23,8 +22,8 @@ namespace boresight {
 // What every locator needs: the set, its exposures and the calibration per camera.
 struct GeorefContext {
   const ImageSet* set = nullptr;
-  std::vector<Exposure> exposures;                   // per image
-  std::vector<CameraCalibrationInput> calibration;   // per camera
+  std::vector<Exposure> exposures;                  // per image
+  std::vector<CameraCalibrationInput> calibration;  // per camera
 };
 
 // A height prior h(P) = height_m +- sigma_m (m; sigma > 0).
@@ -64,8 +63,9 @@ struct PointSolution {
 // (which must be in front of every camera). False with *error when the start is not in
 // front of a camera or the solver fails.
 bool LocatePoint(const GeorefContext& context, const std::vector<int>& observations,
-                 const std::optional<HeightConstraint>& height, const Eigen::Vector3d& initial_m,
-                 const LocateOptions& options, PointSolution* solution, std::string* error);
+                 const std::optional<HeightConstraint>& height,
+                 const Eigen::Vector3d& initial_m, const LocateOptions& options,
+                 PointSolution* solution, std::string* error);
 
 }  // namespace boresight
 

@@ -12,8 +12,8 @@ namespace boresight {
 
 bool TerrainGrid::IsValid(std::string* why) const {
   if (n_lat < 2 || n_lon < 2) {
-    *why = "expected a terrain grid of at least 2 x 2 nodes, found " + std::to_string(n_lat) +
-           " x " + std::to_string(n_lon);
+    *why = "expected a terrain grid of at least 2 x 2 nodes, found " +
+           std::to_string(n_lat) + " x " + std::to_string(n_lon);
     return false;
   }
   if (!(dlat_rad > 0.0) || !(dlon_rad > 0.0)) {
@@ -34,12 +34,13 @@ bool TerrainGrid::HeightAt(double lat_rad, double lon_rad, double* height_m,
   // A relative slack of 1e-9 cell lets a node read back exactly through degrees.
   if (!(u >= -1e-9 && u <= n_lat - 1 + 1e-9 && v >= -1e-9 && v <= n_lon - 1 + 1e-9)) {
     char buf[256];
-    std::snprintf(buf, sizeof(buf),
-                  "point at lat %.6f, lon %.6f deg is outside the terrain grid (lat %.6f to "
-                  "%.6f, lon %.6f to %.6f deg)",
-                  lat_rad * kRadToDeg, lon_rad * kRadToDeg, lat0_rad * kRadToDeg,
-                  (lat0_rad + (n_lat - 1) * dlat_rad) * kRadToDeg, lon0_rad * kRadToDeg,
-                  (lon0_rad + (n_lon - 1) * dlon_rad) * kRadToDeg);
+    std::snprintf(
+        buf, sizeof(buf),
+        "point at lat %.6f, lon %.6f deg is outside the terrain grid (lat %.6f to "
+        "%.6f, lon %.6f to %.6f deg)",
+        lat_rad * kRadToDeg, lon_rad * kRadToDeg, lat0_rad * kRadToDeg,
+        (lat0_rad + (n_lat - 1) * dlat_rad) * kRadToDeg, lon0_rad * kRadToDeg,
+        (lon0_rad + (n_lon - 1) * dlon_rad) * kRadToDeg);
     *error = buf;
     return false;
   }

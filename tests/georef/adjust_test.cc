@@ -1,10 +1,11 @@
 // The joint adjustment on a Table 1 set with a 4 x 4 object grid: noise-free recovery of
 // theta and objects, check points that change nothing, and the two-step comparison.
+#include "ba/georef/adjust.h"
+
 #include <gtest/gtest.h>
 
 #include <iostream>
 
-#include "ba/georef/adjust.h"
 #include "tests/georef/georef_test_util.h"
 
 namespace boresight::testing {
@@ -74,9 +75,11 @@ TEST(AdjustTest, CheckPointsNeverEnterAndTheirErrorsAreReported) {
   // Identical up to rounding: the Schur elimination order follows block addresses,
   // which differ between the two problems, so the last bits may differ (1e-9 m and
   // 1e-9 arcsec are 1e-16 relative to the coordinates, i.e. a few ulps).
-  EXPECT_LT((with.calibration.cameras[0].theta_rad - without.calibration.cameras[0].theta_rad)
-                    .norm() * kRadToArcsec,
-            1e-9);
+  EXPECT_LT(
+      (with.calibration.cameras[0].theta_rad - without.calibration.cameras[0].theta_rad)
+              .norm() *
+          kRadToArcsec,
+      1e-9);
   EXPECT_NEAR(with.calibration.final_cost, without.calibration.final_cost,
               1e-9 * without.calibration.final_cost);
   double worst = 0.0;

@@ -41,14 +41,15 @@ TEST(ConsistencyTest, ReportedSdMatchesMonteCarloScatterTwoImages) {
     for (int a = 0; a < 3; ++a) {
       const double ratio = reported[a] / scatter[a];
       worst = std::max(worst, std::fabs(ratio - 1.0));
-      EXPECT_NEAR(ratio, 1.0, 0.15) << "object " << i + 1 << " axis " << a
-                                    << " reported " << reported[a] << " scatter " << scatter[a];
+      EXPECT_NEAR(ratio, 1.0, 0.15) << "object " << i + 1 << " axis " << a << " reported "
+                                    << reported[a] << " scatter " << scatter[a];
     }
     if (i == 6)
       std::cout << "O7 scatter E/N/U " << scatter.transpose() << " m, reported "
                 << reported.transpose() << " m\n";
   }
-  std::cout << "largest |reported/scatter - 1| over 16 objects x 3 axes: " << worst << "\n";
+  std::cout << "largest |reported/scatter - 1| over 16 objects x 3 axes: " << worst
+            << "\n";
 }
 
 }  // namespace

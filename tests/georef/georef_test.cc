@@ -2,13 +2,14 @@
 // two images and from one image on the ellipsoid, convergence from 100 km off (Ceres,
 // and the paper's fuzzy observer, whose eq. (4) sign a test decides), the 40 m height
 // bias, terrain heights, and check points that change nothing.
+#include "ba/georef/georef.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
 
 #include "ba/geometry/wgs84.h"
-#include "ba/georef/georef.h"
 #include "ba/georef/line_of_sight.h"
 #include "ba/georef/locate.h"
 #include "tests/georef/georef_test_util.h"
@@ -21,7 +22,8 @@ double LargestError(const GeorefCase& c, const GeorefResult& r) {
   double worst = 0.0;
   for (const LocatedPoint& p : r.points) {
     EXPECT_TRUE(p.located) << c.set.points[p.point].id << ": " << p.note;
-    worst = std::max(worst, (p.position_m - c.report.truth.point_position_j[p.point]).norm());
+    worst =
+        std::max(worst, (p.position_m - c.report.truth.point_position_j[p.point]).norm());
   }
   return worst;
 }
@@ -123,7 +125,8 @@ TEST(GeorefTest, FuzzyObserverReachesTheClosedFormWithTheDerivedSignOfEquation4)
   const bool ok = FuzzySingleImage(line, 0.0, start, options, &r, &error);
   std::cout << "fuzzy, derived sign, 200000 passes: " << previous * 1e3
             << " mm from the closed form; printed sign: "
-            << (ok ? std::to_string((r.point_m - closed).norm()) + " m off" : error) << "\n";
+            << (ok ? std::to_string((r.point_m - closed).norm()) + " m off" : error)
+            << "\n";
   if (ok) {
     EXPECT_GT((r.point_m - closed).norm(), 1e3);
   }
@@ -157,14 +160,12 @@ TEST(GeorefTest, ObjectsFortyMetresUpBiasedExactlyAsTheGeometryPredicts) {
   ASSERT_TRUE(RunGeoref(c->context, bare, &r, &error)) << error;
   for (const LocatedPoint& p : r.points) {
     const Eigen::Vector3d truth = c->report.truth.point_position_j[p.point];
-    const LineOfSight line = MakeLineOfSight(c->set, c->context.exposures,
-                                             c->context.calibration,
-                                             [&] {
-                                               for (size_t i = 0; i < c->set.observations.size(); ++i)
-                                                 if (c->set.observations[i].point == p.point)
-                                                   return static_cast<int>(i);
-                                               return -1;
-                                             }());
+    const LineOfSight line =
+        MakeLineOfSight(c->set, c->context.exposures, c->context.calibration, [&] {
+          for (size_t i = 0; i < c->set.observations.size(); ++i)
+            if (c->set.observations[i].point == p.point) return static_cast<int>(i);
+          return -1;
+        }());
     // 40 m down the line of sight, projected: t = 40 / (up . d) along d.
     const Geodetic g = GeodeticFromEcef(truth);
     const Eigen::Vector3d up = EcefFromEnu(g.lat_rad, g.lon_rad).col(2);
@@ -227,7 +228,8 @@ TEST(GeorefTest, NearParallelLinesAreReportedAndFallBackToTheHeightSource) {
   std::string error;
   ASSERT_TRUE(RunGeoref(c->context, options, &r, &error)) << error;
   int warned = 0;
-  for (const std::string& w : r.warnings) warned += w.find("near-parallel") != std::string::npos;
+  for (const std::string& w : r.warnings)
+    warned += w.find("near-parallel") != std::string::npos;
   EXPECT_EQ(warned, 16);
   for (const LocatedPoint& p : r.points) {
     EXPECT_TRUE(p.near_parallel);

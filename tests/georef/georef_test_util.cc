@@ -46,7 +46,8 @@ std::unique_ptr<GeorefCase> SimulateGeoref(const ScenarioOptions& options, uint6
   auto c = std::make_unique<GeorefCase>();
   std::string error;
   EXPECT_TRUE(Simulate(options, seed, run, &c->set, &error, &c->report)) << error;
-  EXPECT_TRUE(MakeGeorefContext(c->set, TrueCalibration(c->set, c->report), &c->context, &error))
+  EXPECT_TRUE(
+      MakeGeorefContext(c->set, TrueCalibration(c->set, c->report), &c->context, &error))
       << error;
   return c;
 }

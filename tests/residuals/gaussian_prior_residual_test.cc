@@ -1,12 +1,13 @@
 // GaussianPriorResidual against an autodiff twin that whitens with the inverse
 // covariance's Cholesky factor computed independently (Eigen LDLT of the full inverse),
 // GradientChecker, and the held-component case (zero rows, finite W).
+#include "residuals/gaussian_prior_residual.h"
+
 #include <ceres/autodiff_cost_function.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 
-#include "residuals/gaussian_prior_residual.h"
 #include "tests/residuals/residual_test_util.h"
 
 namespace boresight {
