@@ -9,7 +9,6 @@
 #include <iostream>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
@@ -111,12 +110,10 @@ bool OptionsFromFlags(CalibrateOptions* o, std::string* why) {
   c.robust_scale_px = FLAGS_robust_scale_px;
   c.max_iterations = FLAGS_max_iterations;
   c.trace = FLAGS_trace;
-  if (FLAGS_threads < 0) {
-    *why = "--threads: expected >= 0, found " + std::to_string(FLAGS_threads);
-    return false;
-  }
-  c.num_threads = FLAGS_threads == 0 ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
-                                     : FLAGS_threads;
+  // One thread: Ceres' multi-threaded evaluation and Schur elimination sum in an order
+  // that depends on the thread count, and calibrate's files must be byte-identical for
+  // the same inputs. Calibration problems are small; series parallelise over runs.
+  c.num_threads = 1;
   Eigen::Vector3i hold = Eigen::Vector3i::Zero();
   if (!FLAGS_hold.empty()) {
     std::stringstream in(FLAGS_hold);
@@ -263,7 +260,7 @@ const Registrar kRegistrar({
     .usage = "boresight calibrate --dataset=DIR --solver=ceres|iterated|linear|fuzzy|all "
              "--out=DIR",
     .flag_files = {"apps/cmd_calibrate.cc"},
-    .common_flags = {"dataset", "out", "threads"},
+    .common_flags = {"dataset", "out"},
     .run = RunCalibrate,
 });
 
