@@ -378,11 +378,11 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
   io::OutputDir dir;
   char shard_text[32];
   std::snprintf(shard_text, sizeof(shard_text), "%d/%d\n", shard_k, shard_n);
+  // No wall time in the files (stderr has it): the same flags and seed give the same bytes.
   const std::vector<std::pair<std::string, std::string>> extra = {
       {"version", io::JsonString(kVersion)},
       {"shard", io::JsonString(std::to_string(shard_k) + "/" + std::to_string(shard_n))},
       {"threads", std::to_string(options.threads)},
-      {"wall_seconds", std::to_string(seconds)},
       {"merged", loader ? "true" : "false"},
   };
   if (!dir.Open(FLAGS_out, &error) ||
