@@ -1,63 +1,20 @@
-// CollinearityResidual against an autodiff twin written here from ceres/rotation.h (no
-// call into the analytic code), against ceres::GradientChecker, on the edge-case set:
+// CollinearityResidual against its autodiff twin (tests/residuals/collinearity_twin.h,
+// written from ceres/rotation.h with no call into the analytic code), against
+// ceres::GradientChecker, on the edge-case set:
 // image centre and corners, theta 0 / 1e-6 / 10' / 1 deg, delta 0 / a few arcsec, a point
 // at 670 km, near-zero depth, and points on or behind the camera plane.
-#include <ceres/autodiff_cost_function.h>
-#include <ceres/rotation.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
 
 #include "residuals/collinearity_residual.h"
+#include "tests/residuals/collinearity_twin.h"
 #include "tests/residuals/residual_test_util.h"
 
 namespace boresight {
 namespace testing {
 namespace {
-
-// The collinearity model spelled out with angle-axis rotations.
-struct CollinearityTwin {
-  PinholeCamera camera;
-  MeasuredPose pose;
-  PixelObservation observation;
-
-  template <typename T>
-  bool operator()(const T* theta, const T* focal_rel, const T* delta, const T* dr,
-                  const T* point, T* residual) const {
-    T w[3], a[3], b[3], c[3], d[3];
-    for (int i = 0; i < 3; ++i) w[i] = point[i] - pose.position_m[i] - dr[i];
-    for (int i = 0; i < 3; ++i) {  // a = C_JE*^T w
-      a[i] = T(0.0);
-      for (int j = 0; j < 3; ++j) a[i] += pose.c_je_measured(j, i) * w[j];
-    }
-    const T minus_delta[3] = {-delta[0], -delta[1], -delta[2]};
-    ceres::AngleAxisRotatePoint(minus_delta, a, b);
-    ceres::AngleAxisRotatePoint(theta, b, c);
-    for (int i = 0; i < 3; ++i) {  // d = C_EK*^T c
-      d[i] = T(0.0);
-      for (int j = 0; j < 3; ++j) d[i] += camera.c_ek_model(j, i) * c[j];
-    }
-    using std::sqrt;
-    if (!(d[2] < -1e-12 * sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]))) return false;
-    const T f = camera.focal_m * (1.0 + focal_rel[0]);
-    const T u = -f * d[0] / d[2];
-    const T v = f * d[1] / d[2];
-    residual[0] =
-        (camera.cx_px + u / camera.pixel_m - observation.col_px) / observation.sigma_px;
-    residual[1] =
-        (camera.cy_px + v / camera.pixel_m - observation.row_px) / observation.sigma_px;
-    return true;
-  }
-};
-
-std::unique_ptr<ceres::CostFunction> MakeTwin(const PinholeCamera& camera,
-                                              const MeasuredPose& pose,
-                                              const PixelObservation& observation) {
-  return std::make_unique<
-      ceres::AutoDiffCostFunction<CollinearityTwin, 2, 3, 1, 3, 3, 3>>(
-      new CollinearityTwin{camera, pose, observation});
-}
 
 // Parameters of the scene's truth, in block order.
 struct Parameters {
