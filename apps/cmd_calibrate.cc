@@ -45,6 +45,9 @@ DEFINE_bool(estimate_focal, true,
             "ceres: estimate the focal length where camera.csv gives sigma_focal_rel > 0");
 DEFINE_string(robust, "none", "ceres robust loss: none | huber | cauchy");
 DEFINE_double(robust_scale_px, 3.0, "ceres robust loss scale, pixels (> 0)");
+DEFINE_double(reject_sigma, 0.0,
+              "ceres: drop observations with |residual| / sigma_px above this and solve "
+              "again until none is added (0 = off; >= 2; e.g. 5 with --robust=cauchy)");
 DEFINE_int32(max_iterations, 100, "ceres: maximum Levenberg-Marquardt iterations (>= 1)");
 DEFINE_string(hold, "", "angles to hold at the model value for every camera: any of t1,t2,t3");
 DEFINE_bool(hold_unobservable, false,
@@ -109,6 +112,7 @@ bool OptionsFromFlags(CalibrateOptions* o, std::string* why) {
   }
   c.robust_scale_px = FLAGS_robust_scale_px;
   c.max_iterations = FLAGS_max_iterations;
+  c.reject_sigma = FLAGS_reject_sigma;
   c.trace = FLAGS_trace;
   // One thread: Ceres' multi-threaded evaluation and Schur elimination sum in an order
   // that depends on the thread count, and calibrate's files must be byte-identical for

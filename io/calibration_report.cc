@@ -59,6 +59,7 @@ struct ResidualStats {
 ResidualStats Stats(const CalibrationResult& r) {
   ResidualStats s;
   for (const ObservationResidual& o : r.residuals) {
+    if (o.outlier) continue;  // rejected: counted in their own column
     ++s.n;
     s.rms_col += o.res_col_px * o.res_col_px;
     s.rms_row += o.res_row_px * o.res_row_px;
@@ -167,11 +168,12 @@ std::string CalibrationReportMarkdown(const std::string& dataset, const Calibrat
     }
   }
 
-  md << "\n## Residuals (pixels, predicted - measured)\n\n| solver | observations | RMS col | "
-        "RMS row | max |res|/sigma |\n|---|---|---|---|---|\n";
+  md << "\n## Residuals (pixels, predicted - measured)\n\n| solver | observations | "
+        "rejected | RMS col | RMS row | max |res|/sigma |\n|---|---|---|---|---|---|\n";
   for (const CalibrationResult& r : run.results) {
     const ResidualStats s = Stats(r);
-    md << "| " << r.solver << " | " << s.n << " | " << F("%.4f", s.rms_col) << " | "
+    md << "| " << r.solver << " | " << s.n << " | " << r.rejected_observations << " | "
+       << F("%.4f", s.rms_col) << " | "
        << F("%.4f", s.rms_row) << " | " << F("%.3f", s.max_norm) << " |\n";
   }
 

@@ -51,7 +51,9 @@ bool BuildCalibrationProblem(const CalibrationData& data, const CeresCalibration
   out->image_used.assign(set.images.size(), false);
   out->point_used.assign(set.points.size(), false);
   int residual_count = 0;
-  for (const Sighting& s : data.sightings) {
+  for (size_t k = 0; k < data.sightings.size(); ++k) {
+    const Sighting& s = data.sightings[k];
+    if (k < options.excluded_sightings.size() && options.excluded_sightings[k]) continue;
     ceres::CostFunction* cost =
         options.model == CalibrationModel::kCollinearity
             ? MakeCollinearityCost(data, s).release()

@@ -57,6 +57,7 @@ struct CalibrationResult {
   // Pixel residuals of the control sightings at the solution (nuisance at their
   // estimates for ceres, at their measured values for the reference solvers).
   std::vector<ObservationResidual> residuals;
+  int rejected_observations = 0;  // by iterative rejection (ceres --reject_sigma)
   // Adjusted marker positions (ECEF, m) with covariance, per point (ceres with
   // estimate_points); empty otherwise.
   std::vector<std::optional<Eigen::Vector3d>> points_m;

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 
 #include <ceres/ceres.h>
@@ -22,6 +23,14 @@ namespace boresight {
 bool CeresCalibrationOptions::IsValid(std::string* why) const {
   if (!(robust_scale_px > 0.0)) {
     *why = "robust_scale_px must be > 0";
+    return false;
+  }
+  if (!(reject_sigma == 0.0 || reject_sigma >= 2.0)) {
+    *why = "reject_sigma must be 0 (off) or >= 2, found " + std::to_string(reject_sigma);
+    return false;
+  }
+  if (max_reject_rounds < 1) {
+    *why = "max_reject_rounds must be >= 1";
     return false;
   }
   if (max_iterations < 1) {
@@ -64,9 +73,11 @@ class TraceCallback : public ceres::IterationCallback {
 
 }  // namespace
 
-bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& options,
-                CalibrationResult* result, std::string* error) {
-  if (!options.IsValid(error)) return false;
+namespace {
+
+// One solve with options.excluded_sightings left out.
+bool SolveOnce(const CalibrationData& data, const CeresCalibrationOptions& options,
+               CalibrationResult* result, std::string* error) {
   const auto start = std::chrono::steady_clock::now();
   const ImageSet& set = *data.set;
   *result = CalibrationResult{};
@@ -178,6 +189,52 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
   }
   result->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
                         .count();
+  return true;
+}
+
+}  // namespace
+
+bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& options,
+                CalibrationResult* result, std::string* error) {
+  if (!options.IsValid(error)) return false;
+  if (options.reject_sigma <= 0.0) return SolveOnce(data, options, result, error);
+  CeresCalibrationOptions round = options;
+  round.excluded_sightings.resize(data.sightings.size(), false);
+  std::vector<bool> is_sighting(data.set->observations.size(), false);
+  std::vector<int> sighting_of(data.set->observations.size(), -1);
+  for (size_t k = 0; k < data.sightings.size(); ++k)
+    sighting_of[data.sightings[k].observation] = static_cast<int>(k);
+  int rounds = 0;
+  double seconds = 0.0;
+  while (true) {
+    if (!SolveOnce(data, round, result, error)) return false;
+    seconds += result->seconds;
+    ++rounds;
+    int added = 0;
+    for (const ObservationResidual& r : result->residuals) {
+      const int k = sighting_of[r.observation];
+      if (!round.excluded_sightings[k] && r.norm_res > options.reject_sigma) {
+        round.excluded_sightings[k] = true;
+        ++added;
+      }
+    }
+    if (added == 0 || rounds >= options.max_reject_rounds) break;
+  }
+  int rejected = 0;
+  for (ObservationResidual& r : result->residuals) {
+    r.outlier = round.excluded_sightings[sighting_of[r.observation]];
+    rejected += r.outlier ? 1 : 0;
+  }
+  result->rejected_observations = rejected;
+  result->seconds = seconds;
+  if (rejected > 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf),
+                  "rejected %d of %zu observations with |residual| / sigma_px > %g (%d "
+                  "solves); residuals.csv marks them outlier = 1",
+                  rejected, data.sightings.size(), options.reject_sigma, rounds);
+    result->warnings.push_back(buf);
+  }
   return true;
 }
 

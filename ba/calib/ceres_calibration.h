@@ -40,6 +40,15 @@ struct CeresCalibrationOptions {
   int sparse_threshold_blocks = 400;
   int num_threads = 1;
   bool compute_covariance = true;
+  // Iterative rejection of gross errors (mis-identified markers): after a solve, every
+  // sighting whose |residual| / sigma_px exceeds reject_sigma is dropped and the problem
+  // solved again, until none is added (at most max_reject_rounds). 0 = off. Best with a
+  // robust loss, whose first solve is not dragged by the outliers.
+  double reject_sigma = 0.0;
+  int max_reject_rounds = 10;
+  // Sightings (indices into CalibrationData::sightings) left out of the problem; set by
+  // the rejection loop.
+  std::vector<bool> excluded_sightings;
   bool trace = false;  // theta after every Levenberg-Marquardt iteration
 
   bool IsValid(std::string* why) const;
