@@ -198,7 +198,7 @@ std::string CalibrationReportMarkdown(const std::string& dataset, const Calibrat
     }
   }
 
-  std::vector<std::string> warnings;
+  std::vector<std::string> warnings = run.warnings;
   for (const CalibrationResult& r : run.results) {
     for (const std::string& w : r.warnings) warnings.push_back(r.solver + ": " + w);
     if (!r.converged) warnings.push_back(r.solver + ": did not converge (" + r.termination + ")");

@@ -1,6 +1,9 @@
 #include "ba/calib/calibrate.h"
 
+#include <cstdio>
+
 #include "ba/calib/problem_terms.h"
+#include "ba/model/units.h"
 
 namespace boresight {
 
@@ -46,12 +49,77 @@ void ReferenceResiduals(const CalibrationData& data, CalibrationResult* result) 
   }
 }
 
+// Degenerate or suspicious data, found before solving: a marker behind the camera is an
+// error (no solver can use it); images without markers and measurements off the sensor
+// are warnings with their counts.
+bool CheckSightings(const CalibrationData& data, CalibrationRun* run, std::string* error) {
+  const ImageSet& set = *data.set;
+  std::vector<int> per_image(set.images.size(), 0);
+  int off_sensor = 0;
+  std::string first_off;
+  for (const Sighting& s : data.sightings) {
+    ++per_image[s.image];
+    ObservationResidual r;
+    if (!PixelResidual(data, s, Eigen::Vector3d::Zero(), 0.0, Eigen::Vector3d::Zero(),
+                       Eigen::Vector3d::Zero(), s.point_m, &r)) {
+      const Observation& o = set.observations[s.observation];
+      *error = "observations.csv: image '" + o.image_id + "' point '" + o.point_id +
+               "': expected the marker in front of the camera, found it behind (its "
+               "catalogue position, the GPS position and the star-tracker attitude put it on "
+               "the far side of the image plane)";
+      return false;
+    }
+    const Camera& camera = set.cameras[s.camera];
+    if (s.col_px < -0.5 || s.col_px > camera.cols - 0.5 || s.row_px < -0.5 ||
+        s.row_px > camera.rows - 0.5) {
+      if (off_sensor++ == 0)
+        first_off = set.observations[s.observation].image_id + "/" +
+                    set.observations[s.observation].point_id;
+    }
+  }
+  if (off_sensor > 0)
+    run->warnings.push_back(std::to_string(off_sensor) +
+                            " marker measurement(s) lie off the sensor (first: " + first_off +
+                            "): check the camera size and principal point");
+  int empty = 0;
+  std::string names;
+  for (size_t i = 0; i < set.images.size(); ++i) {
+    if (per_image[i] > 0) continue;
+    if (empty++ < 5) names += (names.empty() ? "" : ", ") + set.images[i].id;
+  }
+  if (empty > 0)
+    run->warnings.push_back(std::to_string(empty) + " image(s) without marker observations (" +
+                            names + (empty > 5 ? ", ..." : "") +
+                            ") contribute nothing to the calibration");
+  return true;
+}
+
+// The paper's equation (1) is linearised about small angles; beyond ~1 deg the linear
+// step is far off and the model matrix C_EK* should be corrected first.
+void CheckSmallAngles(const CalibrationRun& run, const ImageSet& set,
+                      std::vector<std::string>* warnings) {
+  constexpr double kLarge = 1.0 * kDegToRad;
+  for (const CalibrationResult& r : run.results)
+    for (const CameraCalibration& c : r.cameras)
+      if (c.theta_rad.cwiseAbs().maxCoeff() > kLarge) {
+        char buf[200];
+        std::snprintf(buf, sizeof(buf),
+                      "camera '%s': %s found angles up to %.3f deg, beyond the small-angle "
+                      "regime of equation (1); the linear and fuzzy solvers are unreliable "
+                      "there: correct C_EK* in camera.csv and calibrate again",
+                      set.cameras[c.camera].id.c_str(), r.solver.c_str(),
+                      c.theta_rad.cwiseAbs().maxCoeff() * kRadToDeg);
+        warnings->push_back(buf);
+      }
+}
+
 }  // namespace
 
 bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options,
                     CalibrationRun* run, std::string* error) {
   *run = CalibrationRun{};
   const size_t n_cameras = data.set->cameras.size();
+  if (!CheckSightings(data, run, error)) return false;
   run->observability = AnalyseObservability(data, options.observability);
   run->held.assign(n_cameras, Eigen::Vector3i::Zero());
   for (size_t c = 0; c < n_cameras; ++c) run->held[c] = HeldAngles(options.held, c);
@@ -107,6 +175,7 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
     }
     run->results.push_back(std::move(result));
   }
+  CheckSmallAngles(*run, *data.set, &run->warnings);
   return true;
 }
 

@@ -35,12 +35,16 @@ struct CalibrateOptions {
 
 struct CalibrationRun {
   std::vector<CameraObservability> observability;
+  // Named findings about the data and the result (images without markers, markers off
+  // the sensor, angles beyond the small-angle regime), one line each.
+  std::vector<std::string> warnings;
   std::vector<Eigen::Vector3i> held;        // per camera, what every solver held
   std::vector<CalibrationResult> results;   // one per solver, in the requested order
 };
 
-// False with *error when an angle is unobservable and not held (the error names the
-// camera, the angle and the figure), or when a solver fails.
+// False with *error when a marker lies behind the camera (named), when an angle is
+// unobservable and not held (the error names the camera, the angle and the figure), or
+// when a solver fails.
 bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options,
                     CalibrationRun* run, std::string* error);
 
