@@ -1,7 +1,7 @@
-// Dense information for now: small calibration problems have at most a few hundred free
-// parameters. The wanted blocks' marginal is the inverse of the Schur complement, here
-// simply the corresponding blocks of the full inverse through an eigen-decomposition
-// (which also yields the condition number that decides "rank-deficient").
+// The wanted blocks' marginal is the inverse of their Schur complement, i.e. their
+// blocks of the full inverse information. Small problems: an eigen-decomposition of the
+// dense information (which also yields the condition number that decides
+// "rank-deficient"). Large ones: a sparse LDL^T and one solve per wanted column.
 #include "ba/calib/covariance.h"
 
 #include <cstdio>
@@ -10,8 +10,85 @@
 #include <ceres/ceres.h>
 #include <ceres/crs_matrix.h>
 #include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
 
 namespace boresight {
+namespace {
+
+using ColumnMap = std::map<const double*, std::pair<int, int>>;
+
+// Maps a tangent-space covariance back through the block's manifold (a selection matrix
+// for SubsetManifold: held coordinates get zeros).
+Eigen::MatrixXd ToAmbient(ceres::Problem* problem, const double* b,
+                          const Eigen::MatrixXd& tangent_cov) {
+  const int ambient = problem->ParameterBlockSize(b);
+  const int tangent = static_cast<int>(tangent_cov.rows());
+  if (tangent == ambient) return tangent_cov;
+  const ceres::Manifold* manifold = problem->GetManifold(const_cast<double*>(b));
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> plus(ambient,
+                                                                             tangent);
+  manifold->PlusJacobian(b, plus.data());
+  return plus * tangent_cov * plus.transpose();
+}
+
+bool SparseMarginals(ceres::Problem* problem, const std::vector<const double*>& blocks,
+                     const ColumnMap& column_of, const ceres::CRSMatrix& jacobian,
+                     const CovarianceOptions& options,
+                     std::vector<Eigen::MatrixXd>* covariances, std::string* error) {
+  using Sparse = Eigen::SparseMatrix<double>;
+  const int n = jacobian.num_cols;
+  const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> j(
+      jacobian.num_rows, n, static_cast<int>(jacobian.values.size()), jacobian.rows.data(),
+      jacobian.cols.data(), jacobian.values.data());
+  Sparse h = Sparse(j.transpose()) * Sparse(j);
+  Eigen::VectorXd scale(n);
+  for (int i = 0; i < n; ++i) {
+    const double d = h.coeff(i, i);
+    if (!(d > 0.0)) {
+      *error = "covariance: rank-deficient (a parameter has no information at all)";
+      return false;
+    }
+    scale[i] = 1.0 / std::sqrt(d);
+  }
+  h = scale.asDiagonal() * h * scale.asDiagonal();
+  Eigen::SimplicialLDLT<Sparse> ldlt(h);
+  if (ldlt.info() != Eigen::Success) {
+    *error = "covariance: rank-deficient information (sparse LDL^T failed)";
+    return false;
+  }
+  const Eigen::VectorXd d = ldlt.vectorD();
+  const double lo = d.minCoeff(), hi = d.maxCoeff();
+  if (!(lo > 0.0) || hi / lo > options.max_condition) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf),
+                  "covariance: rank-deficient information (LDL^T pivot ratio %.3g after "
+                  "scaling, limit %.3g)",
+                  lo > 0.0 ? hi / lo : INFINITY, options.max_condition);
+    *error = buf;
+    return false;
+  }
+  covariances->clear();
+  for (const double* b : blocks) {
+    auto it = column_of.find(b);
+    if (it == column_of.end()) {
+      const int ambient = problem->ParameterBlockSize(b);
+      covariances->push_back(Eigen::MatrixXd::Zero(ambient, ambient));
+      continue;
+    }
+    const auto [first, tangent] = it->second;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, tangent);
+    for (int k = 0; k < tangent; ++k) rhs(first + k, k) = 1.0;
+    const Eigen::MatrixXd x = ldlt.solve(rhs);
+    Eigen::MatrixXd cov = x.middleRows(first, tangent);
+    cov = scale.segment(first, tangent).asDiagonal() * cov *
+          scale.segment(first, tangent).asDiagonal();
+    covariances->push_back(ToAmbient(problem, b, 0.5 * (cov + cov.transpose())));
+  }
+  return true;
+}
+
+}  // namespace
 
 bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double*>& blocks,
                          const CovarianceOptions& options,
@@ -19,7 +96,7 @@ bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double
   std::vector<double*> all;
   problem->GetParameterBlocks(&all);
   ceres::Problem::EvaluateOptions eval;
-  std::map<const double*, std::pair<int, int>> column_of;  // block -> (first, tangent size)
+  ColumnMap column_of;  // block -> (first column, tangent size)
   int columns = 0;
   for (double* b : all) {
     if (problem->IsParameterBlockConstant(b)) continue;
@@ -28,19 +105,13 @@ bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double
     column_of[b] = {columns, size};
     columns += size;
   }
-  // The dense path is O(n^3): beyond this many free parameters say so rather than stall.
-  constexpr int kMaxDenseColumns = 4000;
-  if (columns > kMaxDenseColumns) {
-    *error = "covariance: not computed, " + std::to_string(columns) +
-             " free parameters exceed the dense limit of " +
-             std::to_string(kMaxDenseColumns);
-    return false;
-  }
   ceres::CRSMatrix jacobian;
   if (!problem->Evaluate(eval, nullptr, nullptr, nullptr, &jacobian)) {
     *error = "covariance: the problem cannot be evaluated at the solution";
     return false;
   }
+  if (columns > options.max_dense_columns)
+    return SparseMarginals(problem, blocks, column_of, jacobian, options, covariances, error);
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(columns, columns);
   for (int r = 0; r < jacobian.num_rows; ++r) {
     for (int i = jacobian.rows[r]; i < jacobian.rows[r + 1]; ++i) {
@@ -82,18 +153,7 @@ bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double
       continue;
     }
     const auto [first, tangent] = it->second;
-    Eigen::MatrixXd tangent_cov = inv.block(first, first, tangent, tangent);
-    if (tangent == ambient) {
-      covariances->push_back(tangent_cov);
-      continue;
-    }
-    // Map the tangent covariance back through the manifold's PlusJacobian (a selection
-    // matrix for SubsetManifold: held coordinates get zeros).
-    const ceres::Manifold* manifold = problem->GetManifold(const_cast<double*>(b));
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> plus(ambient,
-                                                                               tangent);
-    manifold->PlusJacobian(b, plus.data());
-    covariances->push_back(plus * tangent_cov * plus.transpose());
+    covariances->push_back(ToAmbient(problem, b, inv.block(first, first, tangent, tangent)));
   }
   return true;
 }

@@ -15,8 +15,14 @@
 namespace boresight {
 
 struct CovarianceOptions {
-  // Scaled information with eigenvalue ratio above this is rank-deficient.
+  // Scaled information with eigenvalue ratio above this is rank-deficient (dense path:
+  // exact eigenvalues; sparse path: the ratio of the LDL^T pivots, a close proxy).
   double max_condition = 1e12;
+  // Up to this many free parameters the information is inverted densely (O(n^3), and
+  // any block's covariance is available); above it, a sparse LDL^T (AMD ordering)
+  // solves only for the requested blocks' columns, so a million-observation adjustment
+  // still gets the covariance of its angles.
+  int max_dense_columns = 4000;
 };
 
 // The marginal covariance of each block in `blocks` (tangent space of each block; a
