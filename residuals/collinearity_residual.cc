@@ -1,6 +1,9 @@
 // Analytic Jacobians of the collinearity residual by the chain rule through the chain
 // w (J) -> a (E*) -> b (E) -> c = Exp(theta) b -> d (K) -> whitened pixel, using
 // d(Exp(x) y)/dx = -Phi(Exp(x) y) J_l(x), J_l(-x) = J_l(x)^T, Exp(-x) = Exp(x)^T.
+// Evaluate works on vectors, never on 3x3 rotation matrices: each Jacobian row is pulled
+// back through the chain with cross products, and Exp and J_l of an angle share one
+// sin/cos (boresight_bench BM_CollinearityAnalytic measures this against autodiff).
 #include "residuals/collinearity_residual.h"
 
 #include <glog/logging.h>
@@ -11,8 +14,63 @@
 
 namespace boresight {
 namespace {
-using Matrix23 = Eigen::Matrix<double, 2, 3>;
-using RowMajor23 = Eigen::Matrix<double, 2, 3, Eigen::RowMajor>;
+
+// The branch point of ba/geometry/rotation.cc, so ProjectPoint (through ExpRotation)
+// and Evaluate agree to rounding: below it the three-term series are exact in double.
+constexpr double kSeriesAngle = 1e-4;
+
+// Exp(Phi(v)) = I + a K + b K^2 and J_l(v) = I + b K + c K^2 with K = Phi(v), applied to
+// vectors (K x = v x x, K^2 x = v x (v x x)); a, b, c come from one sin/cos.
+class SmallRotation {
+ public:
+  explicit SmallRotation(const Eigen::Vector3d& v) : v_(v) {
+    const double t2 = v.squaredNorm();
+    if (t2 < kSeriesAngle * kSeriesAngle) {
+      a_ = 1.0 - t2 / 6.0 + t2 * t2 / 120.0;
+      b_ = 0.5 - t2 / 24.0 + t2 * t2 / 720.0;
+      c_ = 1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0;
+    } else {
+      const double t = std::sqrt(t2);
+      const double s = std::sin(t), co = std::cos(t);
+      a_ = s / t;
+      b_ = (1.0 - co) / t2;
+      c_ = (t - s) / (t2 * t);
+    }
+  }
+  // Exp(v) x and Exp(-v) x = Exp(v)^T x.
+  Eigen::Vector3d Rotate(const Eigen::Vector3d& x) const { return Apply(x, a_, b_); }
+  Eigen::Vector3d RotateInverse(const Eigen::Vector3d& x) const {
+    return Apply(x, -a_, b_);
+  }
+  // J_l(v) x and J_l(v)^T x = J_l(-v) x.
+  Eigen::Vector3d LeftJacobian(const Eigen::Vector3d& x) const {
+    return Apply(x, b_, c_);
+  }
+  Eigen::Vector3d LeftJacobianTranspose(const Eigen::Vector3d& x) const {
+    return Apply(x, -b_, c_);
+  }
+
+ private:
+  // x + p (v x x) + q v x (v x x).
+  Eigen::Vector3d Apply(const Eigen::Vector3d& x, double p, double q) const {
+    const Eigen::Vector3d vx = v_.cross(x);
+    return x + p * vx + q * v_.cross(vx);
+  }
+
+  Eigen::Vector3d v_;
+  double a_, b_, c_;
+};
+
+void StoreRows(const Eigen::Vector3d& row0, const Eigen::Vector3d& row1,
+               double* jacobian) {
+  jacobian[0] = row0.x();
+  jacobian[1] = row0.y();
+  jacobian[2] = row0.z();
+  jacobian[3] = row1.x();
+  jacobian[4] = row1.y();
+  jacobian[5] = row1.z();
+}
+
 }  // namespace
 
 bool IsInFront(const Eigen::Vector3d& d_k) {
@@ -67,12 +125,12 @@ bool CollinearityResidual::Evaluate(double const* const* parameters, double* res
   const Eigen::Map<const Eigen::Vector3d> position_correction(parameters[kPosition]);
   const Eigen::Map<const Eigen::Vector3d> point(parameters[kPoint]);
 
-  const Eigen::Matrix3d exp_theta = ExpRotation(theta);
-  const Eigen::Matrix3d exp_delta = ExpRotation(delta);
+  const SmallRotation exp_theta(theta);
+  const SmallRotation exp_delta(delta);
   const Eigen::Vector3d w_j = point - position_m_ - position_correction;
-  const Eigen::Vector3d a = c_ej_measured_ * w_j;       // in E as measured
-  const Eigen::Vector3d b = exp_delta.transpose() * a;  // in the true E
-  const Eigen::Vector3d c = exp_theta * b;              // in E of the model mounting
+  const Eigen::Vector3d a = c_ej_measured_ * w_j;        // in E as measured
+  const Eigen::Vector3d b = exp_delta.RotateInverse(a);  // in the true E
+  const Eigen::Vector3d c = exp_theta.Rotate(b);         // in E of the model mounting
   const Eigen::Vector3d d_k = c_ke_model_ * c;
   // Reject before writing anything: a point on or behind the camera plane has no pixel.
   if (!IsInFront(d_k)) return false;
@@ -93,28 +151,33 @@ bool CollinearityResidual::Evaluate(double const* const* parameters, double* res
                       jacobians[kPosition] != nullptr || jacobians[kPoint] != nullptr;
   if (jacobians[kTheta] == nullptr && !need_b) return true;
 
-  Matrix23 J_r_d;
-  J_r_d << -k * inv_d3, 0.0, k * x * inv_d3,  //
-      0.0, k * inv_d3, -k * y * inv_d3;
-  const Matrix23 J_r_c = J_r_d * c_ke_model_;
+  // Rows of J_r_d, pulled back one link at a time as column vectors: a row r^T times
+  // M is (M^T r)^T, and r^T Phi(v) = (r x v)^T.
+  const double g = k * inv_d3;
+  const Eigen::Vector3d r_d0(-g, 0.0, g * x);
+  const Eigen::Vector3d r_d1(0.0, g, -g * y);
+  const Eigen::Vector3d r_c0 = c_ke_model_.transpose() * r_d0;
+  const Eigen::Vector3d r_c1 = c_ke_model_.transpose() * r_d1;
   if (jacobians[kTheta] != nullptr) {
-    const Matrix23 J_r_theta = -(J_r_c * Phi(c)) * LeftJacobian(theta);
-    Eigen::Map<RowMajor23>{jacobians[kTheta]} = J_r_theta;
+    // J_r_theta = -J_r_c Phi(c) J_l(theta).
+    StoreRows(-exp_theta.LeftJacobianTranspose(r_c0.cross(c)),
+              -exp_theta.LeftJacobianTranspose(r_c1.cross(c)), jacobians[kTheta]);
   }
   if (!need_b) return true;
 
-  const Matrix23 J_r_b = J_r_c * exp_theta;
+  const Eigen::Vector3d r_b0 = exp_theta.RotateInverse(r_c0);  // J_r_b = J_r_c Exp(theta)
+  const Eigen::Vector3d r_b1 = exp_theta.RotateInverse(r_c1);
   if (jacobians[kAttitude] != nullptr) {
     // d b / d delta = Phi(b) J_l(-delta) = Phi(b) J_l(delta)^T.
-    const Matrix23 J_r_delta = (J_r_b * Phi(b)) * LeftJacobian(delta).transpose();
-    Eigen::Map<RowMajor23>{jacobians[kAttitude]} = J_r_delta;
+    StoreRows(exp_delta.LeftJacobian(r_b0.cross(b)),
+              exp_delta.LeftJacobian(r_b1.cross(b)), jacobians[kAttitude]);
   }
   if (jacobians[kPosition] != nullptr || jacobians[kPoint] != nullptr) {
-    const Matrix23 J_r_w = (J_r_b * exp_delta.transpose()) * c_ej_measured_;
-    if (jacobians[kPosition] != nullptr) {
-      Eigen::Map<RowMajor23>{jacobians[kPosition]} = -J_r_w;
-    }
-    if (jacobians[kPoint] != nullptr) Eigen::Map<RowMajor23>{jacobians[kPoint]} = J_r_w;
+    // J_r_w = J_r_b Exp(-delta) C_JE*^T.
+    const Eigen::Vector3d r_w0 = c_ej_measured_.transpose() * exp_delta.Rotate(r_b0);
+    const Eigen::Vector3d r_w1 = c_ej_measured_.transpose() * exp_delta.Rotate(r_b1);
+    if (jacobians[kPosition] != nullptr) StoreRows(-r_w0, -r_w1, jacobians[kPosition]);
+    if (jacobians[kPoint] != nullptr) StoreRows(r_w0, r_w1, jacobians[kPoint]);
   }
   return true;
 }
