@@ -4,7 +4,11 @@
 # observations = 100 * (20 + N^2): N = 10, 32, 100 give ~12k, ~104k, ~1.0M. Each size is
 # adjusted twice under /usr/bin/time -v, to convergence and with one Levenberg-Marquardt
 # iteration; time per iteration = (T_full - T_one) / (iterations - 1), which removes
-# reading, set-up and writing. Usage: scripts/scale.sh [BUILD_DIR] [OUT_DIR] [GRIDS...]
+# reading, set-up, covariance and writing (AdjustResult has no per-iteration timings).
+# REPS=k (default 1) repeats each pair and takes the median wall times (peak memory: max).
+# N = 34 (117,600 observations) is the first grid above the dense covariance's 4000
+# free parameters, where that O(n^3) step and the per-point CE90 drop out of the wall.
+# Usage: [REPS=k] [THREADS=n] scripts/scale.sh [BUILD_DIR] [OUT_DIR] [GRIDS...]
 set -euo pipefail
 build=${1:-build}
 out=${2:-out/scale}
@@ -34,18 +38,24 @@ for n in "${grids[@]}"; do
     --object_grid_side_m=6000 --out="$dir/set" >"$dir/simulate.out" 2>"$dir/simulate.time"
   obs=$(($(wc -l <"$dir/set/observations.csv") - 1))
   images=$(($(wc -l <"$dir/set/images.csv") - 1))
-  for mode in full one; do
-    extra=()
-    [ "$mode" = one ] && extra=(--adjust_max_iterations=1)
-    /usr/bin/time -v "$bin" adjust --dataset="$dir/set" --out="$dir/adjust-$mode" \
-      --compare=false --threads="$threads" "${extra[@]}" \
-      >"$dir/adjust-$mode.out" 2>"$dir/adjust-$mode.time"
+  for rep in $(seq 1 "${REPS:-1}"); do
+    for mode in full one; do
+      extra=()
+      [ "$mode" = one ] && extra=(--adjust_max_iterations=1)
+      rm -rf "$dir/adjust-$mode"
+      /usr/bin/time -v "$bin" adjust --dataset="$dir/set" --out="$dir/adjust-$mode" \
+        --compare=false --threads="$threads" "${extra[@]}" \
+        >"$dir/adjust-$mode.out" 2>"$dir/adjust-$mode.time.$rep"
+    done
   done
-  sim_s=$(field "$dir/simulate.time" "Elapsed (wall clock) time (h:mm:ss or m:ss)" | seconds)
-  full_s=$(field "$dir/adjust-full.time" "Elapsed (wall clock) time (h:mm:ss or m:ss)" | seconds)
-  one_s=$(field "$dir/adjust-one.time" "Elapsed (wall clock) time (h:mm:ss or m:ss)" | seconds)
-  full_kb=$(field "$dir/adjust-full.time" "Maximum resident set size (kbytes)")
-  one_kb=$(field "$dir/adjust-one.time" "Maximum resident set size (kbytes)")
+  wall="Elapsed (wall clock) time (h:mm:ss or m:ss)"
+  sim_s=$(field "$dir/simulate.time" "$wall" | seconds)
+  median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+  full_s=$(for f in "$dir"/adjust-full.time.*; do field "$f" "$wall" | seconds; done | median)
+  one_s=$(for f in "$dir"/adjust-one.time.*; do field "$f" "$wall" | seconds; done | median)
+  rss="Maximum resident set size (kbytes)"
+  full_kb=$(for f in "$dir"/adjust-full.time.*; do field "$f" "$rss"; done | sort -g | tail -1)
+  one_kb=$(for f in "$dir"/adjust-one.time.*; do field "$f" "$rss"; done | sort -g | tail -1)
   iters=$(sed -n 's/^- \([0-9]*\) iterations.*/\1/p' "$dir/adjust-full/report.md" | head -1)
   per_iter=$(awk -v f="$full_s" -v o="$one_s" -v k="$iters" \
     'BEGIN { if (k > 1) printf "%.3f", (f - o) / (k - 1); else print "n/a" }')
