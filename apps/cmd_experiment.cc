@@ -2,8 +2,14 @@
 // [--threads=0] [--shard=K/N] [--error_source=all|only:...]`: the Monte-Carlo series of a
 // paper table (ba/stats/series.h), one row per line of the rows file
 // (data/experiments/tableN.rows: NAME N_L [--scenario_flag=value ...]) beside the
-// paper's values. Writes table.md (also printed), summary.csv, runs.csv, experiment.json,
-// config.flags, shard.txt and t3_sd.{dat,gp[,png]} into --out, atomically.
+// paper's values. Writes table.md (also printed), summary.csv, runs.csv, objects.csv,
+// objects_summary.csv, experiment.json, config.flags, shard.txt and t3_sd.{dat,gp[,png]}
+// into --out, atomically.
+//
+// Geo-referencing rows (Tables 3-4) name the calibration before them in the rows file:
+// --calibration.flagfile=FILE (relative to the rows file's folder) is the calibration
+// scenario, --calibration.NAME=value overrides one of its scenario flags; the row's
+// other flags override the flagfile's scenario, which is what is geo-referenced.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 #include <unistd.h>
@@ -40,6 +46,9 @@ DEFINE_string(error_source, "all",
               "all | only:star | only:gps | only:resolution | only:markers | only:focal | "
               "only:linearisation (the paper's error budget, one source at a time)");
 DEFINE_string(only_rows, "", "comma list of row names to run (empty = every row)");
+DEFINE_int32(georef_fuzzy_passes, 0,
+             "single-image geo-referencing rows: also locate with the paper's eqs. (4)-(5) and "
+             "the fuzzy observer, this many passes (the paper: 50000); 0 = Ceres only");
 DEFINE_string(progress, "auto",
               "progress line on stderr: auto (when stderr is a terminal) | never");
 
@@ -98,7 +107,8 @@ std::string ConfigFlags(const std::string& rows, const std::string& paper) {
       out << "--" << f.name << "=" << f.current_value << "\n";
   out << "--rows=" << rows << "\n--paper=" << paper << "\n--runs=" << FLAGS_runs
       << "\n--seed=" << FLAGS_seed << "\n--error_source=" << FLAGS_error_source
-      << "\n--only_rows=" << FLAGS_only_rows << "\n";
+      << "\n--only_rows=" << FLAGS_only_rows
+      << "\n--georef_fuzzy_passes=" << FLAGS_georef_fuzzy_passes << "\n";
   // The solver options of calibrate that an experiment honours.
   for (const char* name : {"fuzzy_gain", "fuzzy_order", "fuzzy_s0_arcmin", "fuzzy_r_rad",
                            "fuzzy_lambda", "fuzzy_eps", "estimate_points", "estimate_attitudes",
@@ -281,9 +291,69 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
     row.name = spec.name;
     row.n_l = spec.n_l;
     std::string joined;
+    // The calibration before a geo-referencing row: its flagfile and overrides.
+    std::string calibration_flagfile;
+    std::vector<std::string> calibration_flags, scenario_flags;
+    for (const std::string& flag : spec.flags) {
+      joined += (joined.empty() ? "" : " ") + flag;
+      const std::string kPrefix = "--calibration.";
+      if (flag.rfind(kPrefix, 0) != 0) {
+        scenario_flags.push_back(flag);
+      } else if (flag.rfind(kPrefix + "flagfile=", 0) == 0) {
+        calibration_flagfile = flag.substr(kPrefix.size() + 9);
+      } else {
+        calibration_flags.push_back("--" + flag.substr(kPrefix.size()));
+      }
+    }
+    if (!calibration_flags.empty() && calibration_flagfile.empty()) {
+      std::cerr << rows_path << ":" << spec.line << ": expected --calibration.flagfile=FILE "
+                << "with the --calibration.* overrides, found none\n";
+      return kExitBadData;
+    }
+    // Sets each flag of `flags` (scenario flags only); false after naming the problem.
+    auto set_flags = [&](const std::vector<std::string>& flags) {
+      for (const std::string& flag : flags) {
+        const size_t eq = flag.find('=');
+        const std::string name = flag.substr(2, eq - 2), value = flag.substr(eq + 1);
+        if (!IsScenarioFlag(name)) {
+          std::cerr << rows_path << ":" << spec.line << ": expected a scenario flag (boresight "
+                    << "simulate --help), found '--" << name << "'\n";
+          return false;
+        }
+        if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
+          std::cerr << rows_path << ":" << spec.line << ": expected a valid value of --" << name
+                    << ", found '" << value << "'\n";
+          return false;
+        }
+      }
+      return true;
+    };
+    if (!calibration_flagfile.empty()) {
+      gflags::FlagSaver saver;  // the calibration's flags apply to it only
+      const std::filesystem::path file =
+          std::filesystem::path(calibration_flagfile).is_absolute()
+              ? std::filesystem::path(calibration_flagfile)
+              : std::filesystem::path(rows_path).parent_path() / calibration_flagfile;
+      std::error_code exists_ec;
+      if (!std::filesystem::is_regular_file(file, exists_ec) ||
+          !gflags::ReadFromFlagsFile(file.string(), "boresight", /*errors_are_fatal=*/false)) {
+        std::cerr << rows_path << ":" << spec.line << ": expected a readable flagfile of "
+                  << "scenario flags for --calibration.flagfile, found '" << file.string()
+                  << "'\n";
+        return kExitBadData;
+      }
+      if (!set_flags(calibration_flags)) return kExitBadData;
+      ScenarioOptions calibration;
+      if (!ScenarioFromFlags(&calibration, &why, &bad_data)) {
+        std::cerr << rows_path << ":" << spec.line << ": calibration: " << why << "\n";
+        return kExitBadData;
+      }
+      ApplyErrorSource(source, &calibration);
+      row.calibration = calibration;
+    }
     {
       gflags::FlagSaver saver;  // the overrides apply to this row only
-      for (const std::string& flag : spec.flags) {
+      for (const std::string& flag : scenario_flags) {
         const size_t eq = flag.find('=');
         const std::string name = flag.substr(2, eq - 2), value = flag.substr(eq + 1);
         if (!IsScenarioFlag(name)) {
@@ -296,7 +366,6 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
                     << ", found '" << value << "'\n";
           return kExitBadData;
         }
-        joined += (joined.empty() ? "" : " ") + flag;
       }
       if (!ScenarioFromFlags(&row.scenario, &why, &bad_data)) {
         std::cerr << rows_path << ":" << spec.line << ": " << why << "\n";
@@ -340,6 +409,7 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
   options.shard_index = shard_k - 1;
   options.shard_count = shard_n;
   options.crlb = source == ErrorSource::kAll;
+  options.georef_fuzzy_passes = FLAGS_georef_fuzzy_passes;
   if (!SolverOptionsFromFlags(&options, &why)) return UsageError(command, why);
   if (!options.IsValid(&why)) return UsageError(command, "invalid options: " + why);
 
@@ -364,7 +434,7 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
   for (const RunRecord& r : records) by_row[r.row].push_back(r);
   for (size_t k = 0; k < rows.size(); ++k) {
     RowSummary summary = SummariseRow(by_row[k]);
-    const ScenarioOptions& o = rows[k].scenario;
+    const ScenarioOptions& o = rows[k].calibration ? *rows[k].calibration : rows[k].scenario;
     // A cause found by experiment (docs/reproducing.md): with exact aiming the markers
     // sit symmetrically about the image centre and their rounding errors are correlated.
     if (summary.flagged && o.rounding && o.pointing_error_m == 0.0)
@@ -389,6 +459,10 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
       !io::WriteTextFile(dir.path() + "/table.md", table, &error) ||
       !io::WriteTextFile(dir.path() + "/summary.csv", io::SummaryCsv(report), &error) ||
       !io::WriteTextFile(dir.path() + "/runs.csv", io::RunsCsv(report.row_names, records),
+                         &error) ||
+      !io::WriteTextFile(dir.path() + "/objects.csv", io::ObjectsCsv(report.row_names, records),
+                         &error) ||
+      !io::WriteTextFile(dir.path() + "/objects_summary.csv", io::ObjectSummaryCsv(report),
                          &error) ||
       !io::WriteTextFile(dir.path() + "/experiment.json",
                          io::ExperimentJson(report, AllFlagValues(), extra), &error) ||
@@ -416,7 +490,8 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
   std::cout << table << "\n";
   std::cout.flush();
   std::cout << "wrote " << FLAGS_out
-            << "/{table.md,summary.csv,runs.csv,experiment.json,config.flags,shard.txt,"
+            << "/{table.md,summary.csv,runs.csv,objects.csv,objects_summary.csv,experiment.json,"
+               "config.flags,shard.txt,"
                "t3_sd.dat,t3_sd.gp}; plot: "
             << plot_note << "\n";
   std::fprintf(stderr, "boresight %s: %zu records in %.2f s (%d threads)\n", command.c_str(),

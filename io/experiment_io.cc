@@ -3,7 +3,9 @@
 #include "io/experiment_io.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -92,9 +94,74 @@ bool ReadRowsFile(const std::string& path, std::vector<RowSpec>* rows, std::stri
   return true;
 }
 
+namespace {
+
+// Whether the header of a CSV file (its first line that is not a # comment) names
+// `column`: the two kinds of paper table have disjoint required columns.
+bool HeaderHas(const std::string& path, const std::string& column) {
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');) {
+      if (!f.empty() && f.back() == '\r') f.pop_back();
+      if (f == column) return true;
+    }
+    return false;
+  }
+  return false;
+}
+
+const char* kXyz[3] = {"x", "y", "z"};
+
+bool ReadGeorefPaperTable(const std::string& path, std::map<std::string, PaperRow>* rows,
+                          std::string* error) {
+  CsvTable table;
+  CsvSchema schema{"paper table", {"row"}, {}};
+  for (const char* a : kXyz)
+    for (const char* e : {"_min_m", "_max_m"}) {
+      schema.required.push_back(std::string("s") + a + e);
+      schema.optional.push_back(std::string("m") + a + e);
+    }
+  schema.optional.insert(schema.optional.end(), {"pitch_deg", "pitch1_deg", "pitch2_deg"});
+  if (!table.Read(path, schema, error)) return false;
+  const bool means = table.Has("mx_min_m");
+  for (const CsvRow& r : table.rows()) {
+    std::string name;
+    PaperRow p;
+    p.georef = true;
+    if (!r.Id("row", &name, error)) return false;
+    Eigen::Vector3d m_lo = Eigen::Vector3d::Constant(NAN), m_hi = m_lo;
+    for (int i = 0; i < 3; ++i) {
+      // An empty cell is one the paper's print cut off (Table 3 row 1, sy max).
+      auto read = [&](const std::string& column, double* v) {
+        std::optional<double> x;
+        if (!r.OptionalNumber(column, NumberRule::kNonNegative, &x, error)) return false;
+        *v = x ? *x : NAN;
+        return true;
+      };
+      const std::string a = kXyz[i];
+      if (!read("s" + a + "_min_m", &p.sd_min_m[i]) || !read("s" + a + "_max_m", &p.sd_max_m[i]))
+        return false;
+      if (means &&
+          (!read("m" + a + "_min_m", &m_lo[i]) || !read("m" + a + "_max_m", &m_hi[i])))
+        return false;
+    }
+    if (means) {
+      p.abs_mean_min_m = m_lo;
+      p.abs_mean_max_m = m_hi;
+    }
+    (*rows)[name] = p;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool ReadPaperTable(const std::string& path, std::map<std::string, PaperRow>* rows,
                     std::string* error) {
   rows->clear();
+  if (HeaderHas(path, "sx_min_m")) return ReadGeorefPaperTable(path, rows, error);
   CsvTable table;
   const CsvSchema schema{"paper table",
                          {"row", "sigma1_arcsec", "sigma2_arcsec", "sigma3_arcsec"},
@@ -197,6 +264,75 @@ bool ReadRunsCsv(const std::string& path, const std::vector<std::string>& row_na
     rec.failure = std::string(r.Text("failure"));
     records->push_back(rec);
   }
+  const std::string objects =
+      (std::filesystem::path(path).parent_path() / "objects.csv").string();
+  std::error_code ec;
+  if (std::filesystem::exists(objects, ec))
+    return ReadObjectsCsv(objects, row_names, records, error);
+  return true;
+}
+
+std::string ObjectsCsv(const std::vector<std::string>& row_names,
+                       const std::vector<RunRecord>& records) {
+  CsvWriter out("objects.csv",
+                {"row", "run", "solver", "object", "err_x_m", "err_y_m", "err_z_m"});
+  for (const RunRecord& r : records) {
+    if (!r.ok) continue;
+    for (const RunRecord::ObjectErrors& e : r.georef)
+      for (size_t j = 0; j < e.error_m.size(); ++j) {
+        out.Id(row_names.at(r.row));
+        out.Integer(r.run);
+        out.Id(e.solver);
+        out.Integer(static_cast<int>(j) + 1);
+        for (int i = 0; i < 3; ++i) out.OptionalNumber(Finite(e.error_m[j][i]));
+        out.EndRow();
+      }
+  }
+  return out.content();
+}
+
+bool ReadObjectsCsv(const std::string& path, const std::vector<std::string>& row_names,
+                    std::vector<RunRecord>* records, std::string* error) {
+  CsvTable table;
+  const CsvSchema schema{"objects.csv",
+                         {"row", "run", "solver", "object", "err_x_m", "err_y_m", "err_z_m"},
+                         {}};
+  if (!table.Read(path, schema, error)) return false;
+  std::map<std::pair<int, int>, RunRecord*> by_key;
+  for (RunRecord& r : *records) by_key[{r.row, r.run}] = &r;
+  for (const CsvRow& r : table.rows()) {
+    std::string name, solver;
+    double run = 0, object = 0;
+    if (!r.Id("row", &name, error) || !r.Number("run", NumberRule::kNonNegative, &run, error) ||
+        !r.Id("solver", &solver, error) ||
+        !r.Number("object", NumberRule::kPositive, &object, error))
+      return false;
+    int row = -1;
+    for (size_t i = 0; i < row_names.size(); ++i)
+      if (row_names[i] == name) row = static_cast<int>(i);
+    auto it = by_key.find({row, static_cast<int>(run)});
+    if (it == by_key.end() || !it->second->ok) {
+      *error = r.RowError("an ok run of runs.csv", "row " + name + " run " +
+                                                       std::to_string(static_cast<int>(run)));
+      return false;
+    }
+    std::vector<RunRecord::ObjectErrors>& georef = it->second->georef;
+    if (georef.empty() || georef.back().solver != solver) georef.push_back({solver, {}});
+    if (static_cast<size_t>(object) != georef.back().error_m.size() + 1) {
+      *error = r.ColumnError("object", "object " +
+                                           std::to_string(georef.back().error_m.size() + 1),
+                             std::to_string(static_cast<int>(object)));
+      return false;
+    }
+    Eigen::Vector3d e;
+    for (int i = 0; i < 3; ++i) {
+      std::optional<double> x;
+      if (!r.OptionalNumber(std::string("err_") + kXyz[i] + "_m", NumberRule::kAny, &x, error))
+        return false;
+      e[i] = x ? *x : NAN;
+    }
+    georef.back().error_m.push_back(e);
+  }
   return true;
 }
 
@@ -257,7 +393,7 @@ std::string SummaryCsv(const ExperimentReport& report) {
     auto eff = [&](const Eigen::Vector3d& e) {
       return crlb ? std::optional<Eigen::Vector3d>(e) : std::nullopt;
     };
-    if (report.paper[k]) {
+    if (report.paper[k] && !report.paper[k]->georef) {
       const PaperRow& p = *report.paper[k];
       std::optional<Eigen::Vector3d> mean;
       if (p.mean_arcsec) mean = *p.mean_arcsec * kArcsecToRad;
@@ -271,9 +407,98 @@ std::string SummaryCsv(const ExperimentReport& report) {
   return out.content();
 }
 
+namespace {
+
+// "lo - hi", m; "?" for a value the paper's print does not give.
+std::string Range(double lo, double hi) {
+  auto f = [](double v) { return std::isfinite(v) ? FormatArcsec(v) : std::string("?"); };
+  if (!std::isfinite(lo) && !std::isfinite(hi)) return "-";
+  return f(lo) + " - " + f(hi);
+}
+
+std::string SolverTitle(const std::string& solver) {
+  if (solver == "multi") return "intersection of the lines of sight, refined with Ceres";
+  if (solver == "single_ceres") return "one image on the ellipsoid, Ceres";
+  if (solver == "single_fuzzy") return "one image on the ellipsoid, eqs. (4)-(5), fuzzy observer";
+  return solver;
+}
+
+// The geo-referencing tables: one per solver, the sd and the |mean| per axis as the
+// range over the objects, beside the paper's.
+void GeorefMarkdown(const ExperimentReport& r, std::ostringstream& md) {
+  std::vector<std::string> solvers;
+  for (const RowSummary& s : r.summaries)
+    for (const ObjectSeries& o : s.objects)
+      if (std::find(solvers.begin(), solvers.end(), o.solver) == solvers.end())
+        solvers.push_back(o.solver);
+  if (solvers.empty()) return;
+  md << "## " << r.title << ": geo-referencing errors of the objects, m\n\n"
+     << r.runs << " runs per row, seed " << r.seed << ", error sources: " << r.error_source
+     << ". Each cell: smallest - largest over the objects of the per-object statistic of "
+        "its WGS84 geocentric X, Y, Z error (estimate - truth) over the runs. The "
+        "calibration before is the fuzzy observer with the row's N_L on the row's "
+        "calibration set (same seed and run: same camera).\n\n";
+  for (const std::string& solver : solvers) {
+    for (int what = 0; what < 2; ++what) {
+      md << "### " << (what == 0 ? "sd" : "|mean|") << ": " << SolverTitle(solver) << " ("
+         << solver << ")\n\n| row | N_L | paper X | X | paper Y | Y | paper Z | Z | runs "
+         << "ok/failed |\n|---|---|---|---|---|---|---|---|---|\n";
+      for (size_t k = 0; k < r.row_names.size(); ++k) {
+        const RowSummary& s = r.summaries[k];
+        const ObjectSeries* o = nullptr;
+        for (const ObjectSeries& x : s.objects)
+          if (x.solver == solver) o = &x;
+        if (o == nullptr) continue;
+        const std::optional<PaperRow>& p = r.paper[k];
+        const bool paper = p && p->georef && r.error_source == "all";
+        md << "| " << r.row_names[k] << " | " << r.n_l[k];
+        for (int i = 0; i < 3; ++i) {
+          std::string paper_cell = "-", ours;
+          if (what == 0) {
+            if (paper) paper_cell = Range(p->sd_min_m[i], p->sd_max_m[i]);
+            ours = Range(o->sd_min_m[i], o->sd_max_m[i]);
+          } else {
+            if (paper && p->abs_mean_min_m)
+              paper_cell = Range((*p->abs_mean_min_m)[i], (*p->abs_mean_max_m)[i]);
+            ours = Range(o->abs_mean_min_m[i], o->abs_mean_max_m[i]);
+          }
+          md << " | " << paper_cell << " | " << ours;
+        }
+        md << " | " << s.n << "/" << s.failed << " |\n";
+      }
+      md << "\n";
+    }
+  }
+  md << "Per-object values: objects_summary.csv; every run's errors: objects.csv.\n\n";
+}
+
+}  // namespace
+
+std::string ObjectSummaryCsv(const ExperimentReport& report) {
+  std::vector<std::string> columns = {"row", "n_l", "solver", "object", "n"};
+  for (const char* a : kXyz) columns.push_back(std::string("mean_") + a + "_m");
+  for (const char* a : kXyz) columns.push_back(std::string("sd_") + a + "_m");
+  CsvWriter out("objects_summary.csv", columns);
+  for (size_t k = 0; k < report.row_names.size(); ++k)
+    for (const ObjectSeries& o : report.summaries[k].objects)
+      for (size_t j = 0; j < o.n.size(); ++j) {
+        out.Id(report.row_names[k]);
+        out.Integer(report.n_l[k]);
+        out.Id(o.solver);
+        out.Integer(static_cast<int>(j) + 1);
+        out.Integer(o.n[j]);
+        for (int i = 0; i < 3; ++i)
+          out.OptionalNumber(o.n[j] > 0 ? Finite(o.mean_m[j][i]) : std::nullopt);
+        for (int i = 0; i < 3; ++i) out.OptionalNumber(Finite(o.sd_m[j][i]));
+        out.EndRow();
+      }
+  return out.content();
+}
+
 std::string MarkdownTable(const ExperimentReport& r) {
   std::ostringstream md;
   const bool budget = Budget(r);
+  GeorefMarkdown(r, md);
   md << "## " << r.title << ": residual boresight angles after calibration, arcsec\n\n";
   md << r.runs << " runs per row, seed " << r.seed << ", error sources: " << r.error_source
      << ". Each cell: sd of t1 / t2 / t3 over the runs (sample sd). Residual = "
@@ -284,7 +509,8 @@ std::string MarkdownTable(const ExperimentReport& r) {
     const RowSummary& s = r.summaries[k];
     std::string paper = "-";
     if (budget && r.paper_budget_sd_arcsec) paper = FormatTriple(*r.paper_budget_sd_arcsec);
-    else if (!budget && r.paper[k]) paper = FormatTriple(r.paper[k]->sd_arcsec);
+    else if (!budget && r.paper[k] && !r.paper[k]->georef)
+      paper = FormatTriple(r.paper[k]->sd_arcsec);
     md << "| " << r.row_names[k] << " | " << r.n_l[k] << " | " << paper << " | "
        << FormatTriple(s.fuzzy.sd_rad * kRadToArcsec) << " | "
        << FormatTriple(s.iterated.sd_rad * kRadToArcsec) << " | "
@@ -406,7 +632,8 @@ std::string ExperimentJson(const ExperimentReport& r,
     j << (k ? ",\n    {" : "\n    {") << "\"row\": " << JsonString(r.row_names[k])
       << ", \"n_l\": " << r.n_l[k] << ", \"flags\": " << JsonString(r.row_flags[k])
       << ", \"n\": " << s.n << ", \"failed\": " << s.failed;
-    if (r.paper[k]) j << ", \"paper_sd_arcsec\": " << JsonVector(r.paper[k]->sd_arcsec, 1.0);
+    if (r.paper[k] && !r.paper[k]->georef)
+      j << ", \"paper_sd_arcsec\": " << JsonVector(r.paper[k]->sd_arcsec, 1.0);
     j << ", \"fuzzy\": " << JsonSolver(s.fuzzy) << ", \"iterated\": " << JsonSolver(s.iterated)
       << ", \"ceres\": " << JsonSolver(s.ceres);
     if (s.has_crlb)
@@ -415,7 +642,20 @@ std::string ExperimentJson(const ExperimentReport& r,
     j << ", \"nees_mean\": " << JsonNumber(s.nees_mean) << ", \"nees_interval\": ["
       << JsonNumber(s.nees_lo) << ", " << JsonNumber(s.nees_hi) << "]"
       << ", \"flagged\": " << (s.flagged ? "true" : "false")
-      << ", \"reason\": " << JsonString(s.reason) << "}";
+      << ", \"reason\": " << JsonString(s.reason);
+    if (!s.objects.empty()) {
+      j << ", \"georef\": [";
+      for (size_t g = 0; g < s.objects.size(); ++g) {
+        const ObjectSeries& o = s.objects[g];
+        j << (g ? ", " : "") << "{\"solver\": " << JsonString(o.solver)
+          << ", \"sd_min_m\": " << JsonVector(o.sd_min_m, 1.0)
+          << ", \"sd_max_m\": " << JsonVector(o.sd_max_m, 1.0)
+          << ", \"abs_mean_min_m\": " << JsonVector(o.abs_mean_min_m, 1.0)
+          << ", \"abs_mean_max_m\": " << JsonVector(o.abs_mean_max_m, 1.0) << "}";
+      }
+      j << "]";
+    }
+    j << "}";
   }
   j << "\n  ]\n}\n";
   return j.str();
@@ -429,7 +669,7 @@ std::string PlotData(const ExperimentReport& r) {
   for (size_t k = 0; k < r.row_names.size(); ++k) {
     const RowSummary& s = r.summaries[k];
     const double paper = Budget(r) ? (r.paper_budget_sd_arcsec ? (*r.paper_budget_sd_arcsec)[2] : NAN)
-                                   : (r.paper[k] ? r.paper[k]->sd_arcsec[2] : NAN);
+                                   : (r.paper[k] && !r.paper[k]->georef ? r.paper[k]->sd_arcsec[2] : NAN);
     d << k + 1 << " " << r.row_names[k] << " " << r.n_l[k] << " " << v(paper) << " "
       << v(s.fuzzy.sd_rad[2] * kRadToArcsec) << " " << v(s.iterated.sd_rad[2] * kRadToArcsec)
       << " " << v(s.ceres.sd_rad[2] * kRadToArcsec) << " "

@@ -27,12 +27,19 @@ struct RowSpec {
 };
 bool ReadRowsFile(const std::string& path, std::vector<RowSpec>* rows, std::string* error);
 
-// The paper's values of one row, arcsec (data/paper/table1.csv, table2.csv: columns
-// row, n_l, sigma1..3_arcsec and, for Table 2, m1..3_arcsec).
+// The paper's values of one row. Calibration tables, arcsec (data/paper/table1.csv,
+// table2.csv: columns row, n_l, sigma1..3_arcsec and, for Table 2, m1..3_arcsec).
+// Geo-referencing tables, m (table3.csv, table4.csv: row, sx|sy|sz_min|max_m and, for
+// Table 4, mx|my|mz_min|max_m): the range over the 16 objects; NaN where the paper's
+// cell is unreadable.
 struct PaperRow {
   std::optional<int> n_l;
   Eigen::Vector3d sd_arcsec = Eigen::Vector3d::Zero();
   std::optional<Eigen::Vector3d> mean_arcsec;
+  bool georef = false;  // a geo-referencing table: the fields below, not the ones above
+  Eigen::Vector3d sd_min_m = Eigen::Vector3d::Constant(NAN);
+  Eigen::Vector3d sd_max_m = Eigen::Vector3d::Constant(NAN);
+  std::optional<Eigen::Vector3d> abs_mean_min_m, abs_mean_max_m;
 };
 bool ReadPaperTable(const std::string& path, std::map<std::string, PaperRow>* rows,
                     std::string* error);
@@ -40,8 +47,18 @@ bool ReadPaperTable(const std::string& path, std::map<std::string, PaperRow>* ro
 // runs.csv: one line per (row, run); row names are written, read back to their index.
 std::string RunsCsv(const std::vector<std::string>& row_names,
                     const std::vector<RunRecord>& records);
+// Reads runs.csv and, when the same folder has objects.csv, the runs' object errors.
 bool ReadRunsCsv(const std::string& path, const std::vector<std::string>& row_names,
                  std::vector<RunRecord>* records, std::string* error);
+
+// objects.csv: one line per (row, run, georef solver, object) of the ok runs of
+// geo-referencing rows: the object's ECEF error, m (empty: not located). Header only for
+// a calibration table, so every experiment folder has the same files.
+std::string ObjectsCsv(const std::vector<std::string>& row_names,
+                       const std::vector<RunRecord>& records);
+// Attaches the errors of `path` to *records (matched by row and run).
+bool ReadObjectsCsv(const std::string& path, const std::vector<std::string>& row_names,
+                    std::vector<RunRecord>* records, std::string* error);
 
 // Everything a report shows, in report units at the boundary only.
 struct ExperimentReport {
@@ -59,6 +76,9 @@ struct ExperimentReport {
 };
 
 std::string SummaryCsv(const ExperimentReport& report);
+// objects_summary.csv: per geo-referencing row, solver and object: n, mean and sd of the
+// X, Y, Z errors, m.
+std::string ObjectSummaryCsv(const ExperimentReport& report);
 std::string MarkdownTable(const ExperimentReport& report);
 // `flags`: (name, value) of every flag of the command; `extra`: more (key, JSON value).
 std::string ExperimentJson(const ExperimentReport& report,

@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 
 #include "ba/calib/sightings.h"
+#include "ba/georef/adjust.h"
 #include "ba/geometry/rotation.h"
 #include "ba/sim/simulator.h"
 #include "ba/stats/chi_square.h"
@@ -81,7 +82,12 @@ bool SeriesOptions::IsValid(std::string* why) const {
     *why = "shard must be K/N with 1 <= K <= N";
     return false;
   }
-  return fuzzy.IsValid(why) && iterated.IsValid(why) && ceres.IsValid(why);
+  if (georef_fuzzy_passes < 0) {
+    *why = "georef_fuzzy_passes must be >= 0";
+    return false;
+  }
+  return fuzzy.IsValid(why) && iterated.IsValid(why) && ceres.IsValid(why) &&
+         georef.IsValid(why);
 }
 
 namespace {
@@ -95,17 +101,81 @@ struct Group {
   std::vector<int> rows;  // indices into the rows, in row order
 };
 
+// Locates the objects of `set` with `calibration` applied, by every georef solver that
+// applies to the set (series.h), and returns their errors against the truth.
+bool GeorefErrors(const ImageSet& set, const SimulationReport& report,
+                  const CalibrationResult& calibration, const SeriesOptions& options,
+                  std::vector<RunRecord::ObjectErrors>* out, std::string* why) {
+  out->clear();
+  GeorefContext context;
+  if (!MakeGeorefContext(set, CalibrationInputs(set, calibration), &context, why))
+    return false;
+  GeorefOptions base = options.georef;
+  base.locate.compute_covariance = false;  // the series' scatter is the accuracy
+  std::vector<std::pair<std::string, GeorefOptions>> solvers;
+  if (set.images.size() >= 2) {
+    base.method = GeorefMethod::kMulti;
+    solvers.emplace_back("multi", base);
+  } else {
+    base.method = GeorefMethod::kSingle;
+    base.height.kind = HeightSourceKind::kEllipsoid;
+    base.single_solver = SingleSolver::kCeres;
+    solvers.emplace_back("single_ceres", base);
+    if (options.georef_fuzzy_passes > 0) {
+      base.single_solver = SingleSolver::kFuzzy;
+      base.fuzzy.passes = options.georef_fuzzy_passes;
+      solvers.emplace_back("single_fuzzy", base);
+    }
+  }
+  for (const auto& [name, georef_options] : solvers) {
+    GeorefResult result;
+    if (!RunGeoref(context, georef_options, &result, why)) {
+      *why = name + ": " + *why;
+      return false;
+    }
+    RunRecord::ObjectErrors errors;
+    errors.solver = name;
+    for (const LocatedPoint& p : result.points) {
+      if (set.points[p.point].role != PointRole::kObject) continue;
+      errors.error_m.push_back(p.located
+                                   ? Eigen::Vector3d(p.position_m -
+                                                     report.truth.point_position_j[p.point])
+                                   : Eigen::Vector3d::Constant(NAN));
+    }
+    out->push_back(std::move(errors));
+  }
+  return true;
+}
+
 // One run of one scenario group: its records, one per row of the group. False with
 // *error only when the scenario cannot be simulated.
 bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
              const SeriesOptions& options, std::vector<RunRecord>* out, std::string* error) {
-  const ScenarioOptions& scenario = rows[group.rows.front()].scenario;
-  ImageSet set;
-  SimulationReport report;
+  const SeriesRow& first = rows[group.rows.front()];
+  // A georef row calibrates on its calibration scenario; the same (seed, run) gives the
+  // geo-referencing set the same camera truth.
+  const ScenarioOptions& scenario = first.calibration ? *first.calibration : first.scenario;
+  ImageSet set, georef_set;
+  SimulationReport report, georef_report;
   std::string why;
   if (!Simulate(scenario, options.seed, run, &set, &why, &report)) {
-    *error = "row " + rows[group.rows.front()].name + " run " + std::to_string(run) +
-             ": cannot simulate: " + why;
+    *error = "row " + first.name + " run " + std::to_string(run) +
+             ": cannot simulate" + (first.calibration ? " the calibration: " : ": ") + why;
+    return false;
+  }
+  if (first.calibration &&
+      !Simulate(first.scenario, options.seed, run, &georef_set, &why, &georef_report)) {
+    *error = "row " + first.name + " run " + std::to_string(run) + ": cannot simulate: " + why;
+    return false;
+  }
+  // A calibration describes the camera it was computed for: another model focal length
+  // (e.g. another resolution) means another camera, and the result would not apply.
+  if (first.calibration &&
+      (set.cameras.size() != georef_set.cameras.size() ||
+       std::abs(set.cameras[0].focal_m - georef_set.cameras[0].focal_m) >
+           1e-9 * set.cameras[0].focal_m)) {
+    *error = "row " + first.name + ": the calibration set's camera is not the geo-referencing "
+             "set's (model focal length or number of cameras differs)";
     return false;
   }
   std::vector<RunRecord> records(group.rows.size());
@@ -166,6 +236,13 @@ bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
     }
     r.fuzzy_rad = ResidualAngles(truth, fuzzy);
     r.iterated_rad = ResidualAngles(truth, iterated);
+    // The paper geo-references with its own calibration: the fuzzy observer at N_L.
+    if (row.calibration &&
+        !GeorefErrors(georef_set, georef_report, fuzzy, options, &r.georef, &why)) {
+      r.failure = "georef: " + why;
+      r.georef.clear();
+      continue;
+    }
     r.ok = true;
   }
   *out = std::move(records);
@@ -258,6 +335,50 @@ SolverStats Stats(const std::vector<Eigen::Vector3d>& x) {
   return s;
 }
 
+// Per-object statistics of every georef solver of a row's successful runs (the solvers
+// are those of its first successful run; every run of a row has the same ones).
+std::vector<ObjectSeries> SummariseObjects(const std::vector<RunRecord>& records) {
+  std::vector<ObjectSeries> out;
+  const RunRecord* first = nullptr;
+  for (const RunRecord& r : records)
+    if (r.ok && !r.georef.empty()) {
+      first = &r;
+      break;
+    }
+  if (first == nullptr) return out;
+  for (size_t s = 0; s < first->georef.size(); ++s) {
+    ObjectSeries series;
+    series.solver = first->georef[s].solver;
+    const size_t n_objects = first->georef[s].error_m.size();
+    series.n.assign(n_objects, 0);
+    series.mean_m.assign(n_objects, Eigen::Vector3d::Zero());
+    series.sd_m.assign(n_objects, Eigen::Vector3d::Constant(NAN));
+    for (size_t j = 0; j < n_objects; ++j) {
+      std::vector<Eigen::Vector3d> x;
+      for (const RunRecord& r : records)
+        if (r.ok && s < r.georef.size() && j < r.georef[s].error_m.size() &&
+            r.georef[s].error_m[j].allFinite())
+          x.push_back(r.georef[s].error_m[j]);
+      const SolverStats st = Stats(x);
+      series.n[j] = static_cast<int>(x.size());
+      series.mean_m[j] = st.mean_rad;  // Stats is unit-free: metres here
+      if (x.size() >= 2) series.sd_m[j] = st.sd_rad;
+      for (int a = 0; a < 3; ++a) {
+        if (x.size() < 2) continue;
+        const double sd = series.sd_m[j][a], m = std::abs(series.mean_m[j][a]);
+        auto lower = [](double* v, double x) { *v = std::isnan(*v) ? x : std::min(*v, x); };
+        auto upper = [](double* v, double x) { *v = std::isnan(*v) ? x : std::max(*v, x); };
+        lower(&series.sd_min_m[a], sd);
+        upper(&series.sd_max_m[a], sd);
+        lower(&series.abs_mean_min_m[a], m);
+        upper(&series.abs_mean_max_m[a], m);
+      }
+    }
+    out.push_back(std::move(series));
+  }
+  return out;
+}
+
 }  // namespace
 
 RowSummary SummariseRow(const std::vector<RunRecord>& records, double tolerance) {
@@ -285,6 +406,7 @@ RowSummary SummariseRow(const std::vector<RunRecord>& records, double tolerance)
     }
   }
   s.n = static_cast<int>(ceres.size());
+  s.objects = SummariseObjects(records);
   s.fuzzy = Stats(fuzzy);
   s.iterated = Stats(iterated);
   s.ceres = Stats(ceres);

@@ -1,7 +1,9 @@
 // Monte-Carlo series of the paper's tables: for each row (a named scenario variant with
 // its N_L), R runs of simulate -> calibrate with the fuzzy observer and the iterated
 // least squares at that N_L, Ceres full least squares, and the Cramer-Rao bound at the
-// run's truth. Run k of every row uses the streams (seed, k) (common random numbers: rows
+// run's truth. Geo-referencing rows (Tables 3-4) calibrate on their calibration
+// scenario, then simulate the row's scenario with the same (seed, k) -- the same camera
+// truth -- and locate its objects with the fuzzy observer's calibration. Run k of every row uses the streams (seed, k) (common random numbers: rows
 // that differ only in N_L see the same image sets), and results are collected by k, so
 // they do not depend on the thread count or on sharding (run k is in shard k mod N).
 #ifndef BORESIGHT_BA_STATS_SERIES_H_
@@ -10,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +21,7 @@
 #include "ba/calib/ceres_calibration.h"
 #include "ba/calib/fuzzy_observer.h"
 #include "ba/calib/reference_solvers.h"
+#include "ba/georef/georef.h"
 #include "ba/sim/scenario.h"
 
 namespace boresight {
@@ -26,6 +30,10 @@ struct SeriesRow {
   std::string name;  // the paper's row label, e.g. "60A"
   int n_l = 1;       // N_L of the fuzzy observer and the iterated least squares (>= 1)
   ScenarioOptions scenario;
+  // Geo-referencing rows: the scenario calibrated before `scenario` is geo-referenced
+  // (the paper calibrates as in Table 1 or 2, then images the objects). Without it the
+  // row is a calibration row and `scenario` is what is calibrated.
+  std::optional<ScenarioOptions> calibration;
   // Rows with the same key promise the same scenario: each run is simulated, solved
   // with Ceres and bounded once for all of them (only N_L differs).
   std::string scenario_key;
@@ -52,6 +60,13 @@ struct SeriesOptions {
   FuzzyOptions fuzzy;          // passes set per row
   IteratedOptions iterated;    // iterations set per row
   CeresCalibrationOptions ceres;  // num_threads forced to 1 (runs are the parallel unit)
+  // Geo-referencing rows: lines of sight of 2+ images are intersected and refined with
+  // Ceres ("multi"); a one-image set is located on the ellipsoid with Ceres
+  // ("single_ceres") and, when georef_fuzzy_passes > 0, with the paper's eqs. (4)-(5)
+  // and the fuzzy observer ("single_fuzzy"). No point covariance is computed: the
+  // series' scatter is the accuracy.
+  GeorefOptions georef;
+  int georef_fuzzy_passes = 0;
   // Called from the calling thread about 5 times a second and once at the end.
   std::function<void(int done, int total)> progress;
 
@@ -74,6 +89,13 @@ struct RunRecord {
   double ceres_nees = NAN;
   // The Cramer-Rao bound's variances (rad^2); NaN when not computed or singular.
   Eigen::Vector3d crlb_var_rad2 = Eigen::Vector3d::Constant(NAN);
+  // Geo-referencing rows: per georef solver, the ECEF error (estimate - truth, m) of
+  // each object in set order; NaN for an object the solver did not locate.
+  struct ObjectErrors {
+    std::string solver;  // "multi", "single_ceres", "single_fuzzy"
+    std::vector<Eigen::Vector3d> error_m;
+  };
+  std::vector<ObjectErrors> georef;
 };
 
 // Runs the shard's runs of every row; *records sorted by (row, run). False with *error
@@ -85,6 +107,19 @@ bool RunSeries(const std::vector<SeriesRow>& rows, const SeriesOptions& options,
 struct SolverStats {
   Eigen::Vector3d mean_rad = Eigen::Vector3d::Zero();
   Eigen::Vector3d sd_rad = Eigen::Vector3d::Zero();  // sample sd (n - 1)
+};
+
+// One georef solver's statistics over a row's runs: per object (set order) the mean and
+// sample sd of the ECEF X, Y, Z errors, and over the objects the smallest and largest sd
+// and |mean| per axis (the cells of the paper's Tables 3-4).
+struct ObjectSeries {
+  std::string solver;
+  std::vector<int> n;  // runs that located the object
+  std::vector<Eigen::Vector3d> mean_m, sd_m;
+  Eigen::Vector3d sd_min_m = Eigen::Vector3d::Constant(NAN);
+  Eigen::Vector3d sd_max_m = Eigen::Vector3d::Constant(NAN);
+  Eigen::Vector3d abs_mean_min_m = Eigen::Vector3d::Constant(NAN);
+  Eigen::Vector3d abs_mean_max_m = Eigen::Vector3d::Constant(NAN);
 };
 
 // The statistics and the consistency checks of one row.
@@ -111,6 +146,7 @@ struct RowSummary {
   // Ceres sd not within `tolerance` of the bound on some axis, and why if known.
   bool flagged = false;
   std::string reason;
+  std::vector<ObjectSeries> objects;  // geo-referencing rows: one per georef solver
 };
 
 // `records`: the runs of one row, sorted by run. Sums run in that order, so a merged
