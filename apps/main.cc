@@ -88,7 +88,9 @@ int CheckFlags(const Command& command, int argc, char** argv) {
     arg = arg.substr(arg.rfind("--", 0) == 0 ? 2 : 1);
     std::string name = arg.substr(0, arg.find('='));
     gflags::CommandLineFlagInfo info;
-    if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info) && name.rfind("no", 0) == 0)
+    // --noNAME negates a bool NAME; any other unknown name is reported as written.
+    if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info) && name.rfind("no", 0) == 0 &&
+        gflags::GetCommandLineFlagInfo(name.substr(2).c_str(), &info) && info.type == "bool")
       name = name.substr(2);
     if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) {
       return UsageError(command.name, "unknown flag --" + name + " (see boresight " +
@@ -98,6 +100,16 @@ int CheckFlags(const Command& command, int argc, char** argv) {
       return UsageError(command.name, "flag --" + name + " does not apply to '" +
                                           command.name + "' (see boresight " +
                                           command.name + " --help)");
+    }
+    // gflags would reject a bad number itself, but with exit 1 and its own wording.
+    // Setting the value now is harmless (the parse sets it again); strings are skipped
+    // because --flagfile=F would read F here.
+    const size_t eq = arg.find('=');
+    if (eq != std::string::npos && info.type != "string" &&
+        gflags::SetCommandLineOption(name.c_str(), arg.substr(eq + 1).c_str()).empty()) {
+      return UsageError(command.name, "--" + name + ": expected " +
+                                          (info.type[0] == 'i' ? "an " : "a ") + info.type +
+                                          " value, found '" + arg.substr(eq + 1) + "'");
     }
   }
   return kExitOk;
@@ -124,8 +136,8 @@ int main(int argc, char** argv) {
   for (const Command& c : Commands())
     if (c.name == name) command = &c;
   if (command == nullptr) {
-    std::cerr << "boresight: unknown command '" << name << "'\n";
-    PrintCommands(std::cerr);
+    // One line, as for every usage error; the list is one --help away.
+    std::cerr << "boresight: unknown command '" << name << "' (see boresight --help)\n";
     return kExitUsage;
   }
   // argv without the command name, for gflags.

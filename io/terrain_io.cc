@@ -77,7 +77,16 @@ bool ReadTerrainGrid(const std::string& path, TerrainGrid* grid, std::string* er
     return false;
   const int n_lat = static_cast<int>(lat_axis.size()),
             n_lon = static_cast<int>(lon_axis.size());
-  std::vector<int> line_of(static_cast<size_t>(n_lat) * n_lon, 0);
+  // A few rows can span a huge rectangle (N rows on a diagonal: N x N nodes); refuse
+  // before allocating it, or a 300 kB file exhausts memory.
+  const size_t n_nodes = static_cast<size_t>(n_lat) * n_lon;
+  if (n_nodes > 16 * nodes.size()) {
+    *error = path + ": expected the " + std::to_string(n_lat) + " x " +
+             std::to_string(n_lon) + " = " + std::to_string(n_nodes) +
+             " nodes of a regular grid, found " + std::to_string(nodes.size()) + " rows";
+    return false;
+  }
+  std::vector<int> line_of(n_nodes, 0);
   TerrainGrid g;
   g.n_lat = n_lat;
   g.n_lon = n_lon;
