@@ -75,4 +75,11 @@ bool PixelResidual(const CalibrationData& data, const Sighting& s,
 PinholeCamera PinholeOf(const Camera& camera) { return ToPinhole(camera); }
 MeasuredPose PoseOf(const Sighting& sighting) { return ToPose(sighting); }
 
+MeasuredPose PoseOf(const Exposure& exposure) {
+  MeasuredPose pose;
+  pose.c_je_measured = exposure.c_je;
+  pose.position_m = exposure.position_m;
+  return pose;
+}
+
 }  // namespace boresight

@@ -42,6 +42,7 @@ bool PixelResidual(const CalibrationData& data, const Sighting& sighting,
 // The residuals' view of a camera and of a sighting's measured pose.
 PinholeCamera PinholeOf(const Camera& camera);
 MeasuredPose PoseOf(const Sighting& sighting);
+MeasuredPose PoseOf(const Exposure& exposure);
 
 }  // namespace boresight
 

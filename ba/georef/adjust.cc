@@ -11,6 +11,7 @@
 #include <set>
 
 #include "ba/calib/covariance.h"
+#include "ba/calib/problem_terms.h"
 #include "ba/calib/sightings.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/stats/chi_square.h"
@@ -56,23 +57,6 @@ namespace {
 
 using Block3 = std::array<double, 3>;
 Eigen::Vector3d V(const Block3& b) { return Eigen::Vector3d(b[0], b[1], b[2]); }
-
-PinholeCamera Pinhole(const Camera& camera) {
-  PinholeCamera p;
-  p.c_ek_model = camera.CekModel();
-  p.focal_m = camera.focal_m;
-  p.pixel_m = camera.pixel_m;
-  p.cx_px = camera.cx_px;
-  p.cy_px = camera.cy_px;
-  return p;
-}
-
-MeasuredPose Pose(const Exposure& x) {
-  MeasuredPose pose;
-  pose.c_je_measured = x.c_je;
-  pose.position_m = x.position_m;
-  return pose;
-}
 
 }  // namespace
 
@@ -151,7 +135,7 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     if (p.role == PointRole::kControl && !p.has_position) continue;
     const int c = set.images[o.image].camera;
     problem.AddResidualBlock(
-        new CollinearityResidual(Pinhole(set.cameras[c]), Pose(exposures[o.image]),
+        new CollinearityResidual(PinholeOf(set.cameras[c]), PoseOf(exposures[o.image]),
                                  {o.col_px, o.row_px, o.sigma_px}),
         nullptr, theta[c].data(), &focal[c], attitude[o.image].data(),
         position[o.image].data(), point[o.point].data());
@@ -310,7 +294,7 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     if (!point_used[o.point] || set.points[o.point].role == PointRole::kCheck) continue;
     const int c = set.images[o.image].camera;
     Eigen::Vector2d pixel;
-    if (!ProjectPoint(Pinhole(set.cameras[c]), Pose(exposures[o.image]), V(theta[c]),
+    if (!ProjectPoint(PinholeOf(set.cameras[c]), PoseOf(exposures[o.image]), V(theta[c]),
                       focal[c], V(attitude[o.image]), V(position[o.image]),
                       V(point[o.point]), &pixel))
       continue;

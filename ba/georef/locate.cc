@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "ba/calib/covariance.h"
+#include "ba/calib/problem_terms.h"
 #include "residuals/collinearity_residual.h"
 #include "residuals/gaussian_prior_residual.h"
 #include "residuals/height_residual.h"
@@ -34,13 +35,10 @@ namespace {
 
 using Block3 = std::array<double, 3>;
 
+// The camera with the calibration's focal length in place of the model one.
 PinholeCamera CalibratedPinhole(const Camera& camera, const CameraCalibrationInput& cal) {
-  PinholeCamera p;
-  p.c_ek_model = camera.CekModel();
+  PinholeCamera p = PinholeOf(camera);
   p.focal_m = cal.focal_m;
-  p.pixel_m = camera.pixel_m;
-  p.cx_px = camera.cx_px;
-  p.cy_px = camera.cy_px;
   return p;
 }
 
