@@ -14,7 +14,9 @@ namespace boresight {
 namespace {
 
 double ProbabilityInside(double s1, double s2, double r) {
-  constexpr int kSteps = 2000;  // Simpson, even
+  // Simpson, even: the integrand is smooth and vanishes at both ends, so 256 panels are
+  // exact to ~1e-12 (checked against the Rayleigh closed form in the tests).
+  constexpr int kSteps = 256;
   const double h = M_PI / kSteps;
   double sum = 0.0;
   for (int i = 0; i <= kSteps; ++i) {
@@ -34,7 +36,9 @@ double CircularErrorRadius(double var1, double var2, double p) {
   const double s1 = std::sqrt(std::max(var1, var2)), s2 = std::sqrt(std::min(var1, var2));
   if (!(s1 > 0.0)) return 0.0;
   double lo = 0.0, hi = 10.0 * s1;
-  for (int i = 0; i < 100; ++i) {
+  // 1e-10 relative is ~37 halvings: far below any accuracy figure's meaning, and CE90 is
+  // computed for every located point of million-observation adjustments.
+  while (hi - lo > 1e-10 * hi) {
     const double mid = 0.5 * (lo + hi);
     (ProbabilityInside(s1, s2, mid) < p ? lo : hi) = mid;
   }
