@@ -38,6 +38,18 @@ bool SparseMarginals(ceres::Problem* problem, const std::vector<const double*>& 
                      std::vector<Eigen::MatrixXd>* covariances, std::string* error) {
   using Sparse = Eigen::SparseMatrix<double>;
   const int n = jacobian.num_cols;
+  int wanted_columns = 0;
+  for (const double* b : blocks) {
+    auto it = column_of.find(b);
+    if (it != column_of.end()) wanted_columns += it->second.second;
+  }
+  if (wanted_columns > options.max_sparse_wanted_columns) {
+    *error = "covariance: not computed for " + std::to_string(wanted_columns) +
+             " requested columns of a " + std::to_string(n) +
+             "-parameter problem (sparse limit " +
+             std::to_string(options.max_sparse_wanted_columns) + ")";
+    return false;
+  }
   const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor>> j(
       jacobian.num_rows, n, static_cast<int>(jacobian.values.size()), jacobian.rows.data(),
       jacobian.cols.data(), jacobian.values.data());

@@ -23,6 +23,10 @@ struct CovarianceOptions {
   // solves only for the requested blocks' columns, so a million-observation adjustment
   // still gets the covariance of its angles.
   int max_dense_columns = 4000;
+  // The sparse path's cost is one solve per requested column: above this many it
+  // refuses (with the figure) rather than run for an hour. A Schur-complement marginal
+  // (points eliminated once) is the way to many point covariances at scale.
+  int max_sparse_wanted_columns = 200;
 };
 
 // The marginal covariance of each block in `blocks` (tangent space of each block; a

@@ -252,7 +252,9 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     cal.chi2_p_value = 2.0 * std::min(cdf, 1.0 - cdf);
   }
 
-  // Marginal covariances: per camera theta and focal, then every adjusted point.
+  // Marginal covariances: per camera theta and focal, then every adjusted point, in two
+  // calls: at scale the sparse path serves a few columns (the angles) but refuses
+  // thousands (the points), and the angles' covariance must not be lost with them.
   std::vector<const double*> wanted;
   std::vector<int> point_slot(np, -1);
   for (size_t c = 0; c < nc; ++c)
@@ -260,17 +262,22 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
       wanted.push_back(theta[c].data());
       wanted.push_back(&focal[c]);
     }
-  const size_t camera_slots = wanted.size();
+  std::vector<const double*> wanted_points;
   for (size_t k = 0; k < np; ++k)
     if (point_used[k] && !problem.IsParameterBlockConstant(point[k].data())) {
-      point_slot[k] = static_cast<int>(wanted.size());
-      wanted.push_back(point[k].data());
+      point_slot[k] = static_cast<int>(wanted_points.size());
+      wanted_points.push_back(point[k].data());
     }
-  std::vector<Eigen::MatrixXd> cov;
+  std::vector<Eigen::MatrixXd> cov, point_cov;
   std::string why;
   const bool have_cov =
       MarginalCovariances(&problem, wanted, CovarianceOptions{}, &cov, &why);
   if (!have_cov) result->warnings.push_back("no covariance: " + why);
+  const bool have_point_cov =
+      have_cov && !wanted_points.empty() &&
+      MarginalCovariances(&problem, wanted_points, CovarianceOptions{}, &point_cov, &why);
+  if (have_cov && !wanted_points.empty() && !have_point_cov)
+    result->warnings.push_back("no point covariances: " + why);
 
   size_t slot = 0;
   for (size_t c = 0; c < nc; ++c) {
@@ -288,7 +295,6 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     slot += 2;
     cal.cameras.push_back(cc);
   }
-  (void)camera_slots;
   for (size_t i = 0; i < set.observations.size(); ++i) {
     const Observation& o = set.observations[i];
     if (!point_used[o.point] || set.points[o.point].role == PointRole::kCheck) continue;
@@ -339,7 +345,7 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
         lp.height_used_m = height_of[k]->height_m;
         lp.height_sigma_m = height_of[k]->sigma_m;
       }
-      if (have_cov) lp.covariance_m2 = Eigen::Matrix3d(cov[point_slot[k]]);
+      if (have_point_cov) lp.covariance_m2 = Eigen::Matrix3d(point_cov[point_slot[k]]);
       std::vector<LineOfSight> lines;
       for (int o : obs_of_point[k])
         lines.push_back(MakeLineOfSight(set, exposures, CalibrationInputs(set, cal), o));
