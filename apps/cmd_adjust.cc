@@ -121,15 +121,7 @@ int RunAdjustCommand() {
     }
     std::cout << "\n";
   }
-  if (result.checks.n > 0) {
-    char buf[160];
-    std::snprintf(
-        buf, sizeof(buf),
-        "check points: %d, RMSE E/N/U %.3f/%.3f/%.3f m, CE90 %.3f m, LE90 %.3f m\n",
-        result.checks.n, result.checks.rmse_enu_m.x(), result.checks.rmse_enu_m.y(),
-        result.checks.rmse_enu_m.z(), result.checks.ce90_m, result.checks.le90_m);
-    std::cout << buf;
-  }
+  if (result.checks.n > 0) std::cout << io::CheckPointLine(result.checks) << "\n";
   std::cout << "wrote " << FLAGS_out
             << "/{calibration.csv,points.csv,objects.csv,residuals.csv,report.md}\n";
   return kExitOk;

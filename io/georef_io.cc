@@ -1,5 +1,6 @@
 #include "io/georef_io.h"
 
+#include <cstdio>
 #include <set>
 
 #include "io/csv_writer.h"
@@ -156,6 +157,15 @@ std::vector<PointEstimate> PointEstimatesOf(const ImageSet& set,
     out[p.point].covariance_m2 = p.covariance_m2;
   }
   return out;
+}
+
+std::string CheckPointLine(const CheckPointStats& checks) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf),
+                "check points: %d, RMSE E/N/U %.3f/%.3f/%.3f m, CE90 %.3f m, LE90 %.3f m",
+                checks.n, checks.rmse_enu_m.x(), checks.rmse_enu_m.y(), checks.rmse_enu_m.z(),
+                checks.ce90_m, checks.le90_m);
+  return buf;
 }
 
 }  // namespace boresight::io

@@ -27,6 +27,9 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
 // cov_yy_m2, cov_yz_m2, cov_zz_m2, sd_e_m, sd_n_m, sd_u_m, ce90_m, le90_m,
 // convergence_deg, near_parallel, height_source, height_used_m, height_sigma_m,
 // iterations, err_e_m, err_n_m, err_u_m, note. Empty fields where not applicable.
+// "check points: n, RMSE E/N/U a/b/c m, CE90 x m, LE90 y m" for stdout and reports.
+std::string CheckPointLine(const CheckPointStats& checks);
+
 bool WriteObjectsCsv(const ImageSet& set, const std::vector<LocatedPoint>& points,
                      const std::string& height_source, const std::string& path,
                      std::string* error);
