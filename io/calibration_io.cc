@@ -1,3 +1,5 @@
+// calibration.csv, residuals.csv and points.csv of calibrate (and adjust): CsvWriter for
+// output (exact numbers), CsvTable for reading a calibration back (georef).
 #include "io/calibration_io.h"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// Typed readers of image-set fields (quaternions, times, roles, sigmas) on top of the
+// strict CSV layer; each error names the column and what was found.
 #include "io/field_readers.h"
 
 #include <cmath>

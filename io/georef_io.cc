@@ -1,3 +1,5 @@
+// georef/adjust files: calibration inputs from calibration.csv records, objects.csv,
+// and the check-point summary line.
 #include "io/georef_io.h"
 
 #include <cstdio>

@@ -1,3 +1,5 @@
+// The registry of open temporary output directories and the sigwait watcher thread
+// that removes them on SIGINT/SIGTERM/SIGHUP.
 #include "io/interrupt_cleanup.h"
 
 #include <signal.h>

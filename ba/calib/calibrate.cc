@@ -1,3 +1,5 @@
+// One calibration run: checks of the sightings, the observability decision (refuse or
+// hold), every requested solver on the same data, then the small-angle check.
 #include "ba/calib/calibrate.h"
 
 #include <cstdio>

@@ -1,3 +1,5 @@
+// Equation (1) for the reference solvers through DirectionResidual (no second copy of
+// the model), and the expected direction noise that weights it.
 #include "ba/calib/direction_equations.h"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// Conversion of calibration data into the residuals' plain inputs, and the cost
+// functions and pixel residuals built from them.
 #include "ba/calib/problem_terms.h"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// Collects the control-point observations with their measured exposure geometry; check
+// and object points are left out here, once, for every solver.
 #include "ba/calib/sightings.h"
 
 namespace boresight {

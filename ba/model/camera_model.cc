@@ -1,3 +1,5 @@
+// Pinhole projection of DATASET.md: direction in K ~ [u, -v, -f]; a point is in front
+// only when d3 < 0 (k3 points from the scene to the camera).
 #include "ba/model/camera_model.h"
 
 namespace boresight {

@@ -1,3 +1,5 @@
+// C_JE of each image: the file's Earth-fixed attitude, or C_JI(t) C_IE with the EOP
+// table's UT1-UTC and polar motion at the image time.
 #include "ba/model/exposure.h"
 
 namespace boresight {

@@ -1,3 +1,5 @@
+// Regularised lower incomplete gamma P(dof/2, x/2): series below a+1, Lentz continued
+// fraction above (Numerical Recipes 6.2); quantiles by bisection.
 #include "ba/stats/chi_square.h"
 
 #include <cmath>

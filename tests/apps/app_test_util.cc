@@ -1,3 +1,4 @@
+// Runs the real executable through /bin/sh with stdout and stderr captured in files.
 #include "app_test_util.h"
 
 #include <sys/wait.h>

@@ -1,3 +1,5 @@
+// The paper's Table 1 and Table 2 scenarios and their noise-free variants for the
+// calibration tests.
 #include "calib_test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,5 @@
+// Simulated calibration and geo-referencing sets sharing one camera, for the georef
+// tests.
 #include "tests/georef/georef_test_util.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// Paths of the test data sets and scratch directories for the io tests.
 #include "tests/io/test_dirs.h"
 
 #include <gtest/gtest.h>
