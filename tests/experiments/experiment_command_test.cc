@@ -62,10 +62,14 @@ TEST(ExperimentCommandTest, ThreadCountDoesNotChangeResults) {
 
 TEST(ExperimentCommandTest, MergedShardsEqualTheUnshardedRun) {
   ASSERT_EQ(RunBoresight(Experiment("--threads=2 --out=" + Dir("whole"))), 0);
-  for (int k = 1; k <= 3; ++k)
-    ASSERT_EQ(RunBoresight(Experiment("--threads=1 --shard=" + std::to_string(k) + "/3 --out=" +
-                             Dir("s" + std::to_string(k)))),
-              0);
+  for (int k = 1; k <= 3; ++k) {
+    // Built with +=, not "s" + to_string(k): GCC 12 reports a -Wrestrict false positive.
+    std::string shard_dir = "s";
+    shard_dir += std::to_string(k);
+    std::string args = "--threads=1 --shard=";
+    args += std::to_string(k) + "/3 --out=" + Dir(shard_dir);
+    ASSERT_EQ(RunBoresight(Experiment(args)), 0);
+  }
   ASSERT_EQ(RunBoresight("merge --inputs=" + Dir("s3") + "," + Dir("s1") + "," + Dir("s2") +
                 " --out=" + Dir("merged")),
             0);
