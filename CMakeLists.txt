@@ -19,6 +19,10 @@ if(BORESIGHT_SANITIZE)
   add_compile_options(-fsanitize=${BORESIGHT_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${BORESIGHT_SANITIZE})
+  # Eigen switches to its hand-made aligned allocator under ASan; libceres (built without
+  # it) allocates Eigen matrices that our code frees (e.g. GradientChecker::ProbeResults),
+  # so both sides must agree: glibc's and ASan's malloc are 16-byte aligned on x86_64.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
