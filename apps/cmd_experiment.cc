@@ -24,6 +24,7 @@
 #include <sstream>
 #include <thread>
 
+#include "apps/calibration_flags.h"
 #include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/scenario_flags.h"
@@ -52,18 +53,6 @@ DEFINE_int32(georef_fuzzy_passes, 0,
 DEFINE_string(progress, "auto",
               "progress line on stderr: auto (when stderr is a terminal) | never");
 
-// Solver options shared with `boresight calibrate` (defined in cmd_calibrate.cc).
-DECLARE_string(fuzzy_gain);
-DECLARE_string(fuzzy_order);
-DECLARE_double(fuzzy_s0_arcmin);
-DECLARE_double(fuzzy_r_rad);
-DECLARE_double(fuzzy_lambda);
-DECLARE_double(fuzzy_eps);
-DECLARE_bool(estimate_points);
-DECLARE_bool(estimate_attitudes);
-DECLARE_bool(estimate_positions);
-DECLARE_bool(estimate_focal);
-DECLARE_int32(max_iterations);
 
 namespace boresight::app {
 
@@ -196,27 +185,8 @@ bool SolverOptionsFromFlags(SeriesOptions* o, std::string* why) {
       return false;
     }
   }
-  if (FLAGS_fuzzy_gain == "kalman") o->fuzzy.gain = FuzzyGain::kKalman;
-  else if (FLAGS_fuzzy_gain == "projection") o->fuzzy.gain = FuzzyGain::kProjection;
-  else {
-    *why = "--fuzzy_gain: expected kalman|projection, found '" + FLAGS_fuzzy_gain + "'";
-    return false;
-  }
-  if (FLAGS_fuzzy_order == "image") o->fuzzy.loop_order = FuzzyLoopOrder::kImage;
-  else if (FLAGS_fuzzy_order == "sweep") o->fuzzy.loop_order = FuzzyLoopOrder::kSweep;
-  else {
-    *why = "--fuzzy_order: expected image|sweep, found '" + FLAGS_fuzzy_order + "'";
-    return false;
-  }
-  o->fuzzy.s0_rad = FLAGS_fuzzy_s0_arcmin * kArcminToRad;
-  o->fuzzy.r_rad = FLAGS_fuzzy_r_rad;
-  o->fuzzy.lambda = FLAGS_fuzzy_lambda;
-  o->fuzzy.eps = FLAGS_fuzzy_eps;
-  o->ceres.estimate_points = FLAGS_estimate_points;
-  o->ceres.estimate_attitudes = FLAGS_estimate_attitudes;
-  o->ceres.estimate_positions = FLAGS_estimate_positions;
-  o->ceres.estimate_focal = FLAGS_estimate_focal;
-  o->ceres.max_iterations = FLAGS_max_iterations;
+  if (!FuzzyOptionsFromFlags(&o->fuzzy, why)) return false;
+  NuisanceFromFlags(&o->ceres);
   return true;
 }
 
@@ -508,7 +478,7 @@ const Registrar kRegistrar({
     .summary = "Monte-Carlo series of a paper table: fuzzy, iterated LS, Ceres, CRLB per row",
     .usage = "boresight experiment --flagfile=data/experiments/tableN.flags --out=DIR "
              "[--runs=100] [--threads=0] [--shard=K/N] [--error_source=all|only:SOURCE]",
-    .flag_files = {"apps/cmd_experiment.cc", "apps/scenario_flags.cc", "apps/cmd_calibrate.cc"},
+    .flag_files = {"apps/cmd_experiment.cc", "apps/scenario_flags.cc", "apps/calibration_flags.cc"},
     .common_flags = {"out", "seed", "threads"},
     .run = RunExperiment,
 });
