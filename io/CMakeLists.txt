@@ -16,3 +16,4 @@ target_sources(boresight_io PRIVATE georef_io.cc terrain_io.cc georef_report.cc 
 if(TARGET ba_georef)
   target_link_libraries(boresight_io PUBLIC ba_georef)
 endif()
+target_sources(boresight_io PRIVATE point_fields.cc)

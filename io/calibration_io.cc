@@ -8,6 +8,7 @@
 #include "ba/stats/accuracy.h"
 #include "io/csv_table.h"
 #include "io/csv_writer.h"
+#include "io/point_fields.h"
 #include "io/text_file.h"
 
 namespace boresight::io {
@@ -88,27 +89,15 @@ bool WriteResidualsCsv(const ImageSet& set, const CalibrationResult& result,
 
 bool WritePointsCsv(const ImageSet& set, const std::vector<PointEstimate>& estimates,
                     const std::string& path, std::string* error) {
-  CsvWriter out(path, {"point_id", "role", "lat_deg", "lon_deg", "h_m", "sigma_e_m",
-                       "sigma_n_m", "sigma_u_m", "x_m", "y_m", "z_m", "sd_e_m", "sd_n_m",
-                       "sd_u_m", "ce90_m", "le90_m", "n_images", "err_e_m", "err_n_m",
-                       "err_u_m"});
+  std::vector<std::string> columns = PointInputColumns();
+  for (const char* c : {"x_m", "y_m", "z_m", "sd_e_m", "sd_n_m", "sd_u_m", "ce90_m", "le90_m",
+                        "n_images", "err_e_m", "err_n_m", "err_u_m"})
+    columns.push_back(c);
+  CsvWriter out(path, columns);
   for (size_t k = 0; k < set.points.size(); ++k) {
     const Point& p = set.points[k];
     const PointEstimate& e = estimates.at(k);
-    out.Id(p.id);
-    out.Text(PointRoleName(p.role));
-    if (p.has_position) {
-      out.Number(p.lat_deg);
-      out.Number(p.lon_deg);
-      out.Number(p.h_m);
-    } else {
-      out.Empty();
-      out.Empty();
-      out.Empty();
-    }
-    out.OptionalNumber(p.sigma_e_m);
-    out.OptionalNumber(p.sigma_n_m);
-    out.OptionalNumber(p.sigma_u_m);
+    WritePointInputFields(p, &out);
     if (e.position_m) {
       out.Number(e.position_m->x());
       out.Number(e.position_m->y());

@@ -11,6 +11,7 @@
 #include "ba/geometry/utc_time.h"
 #include "io/csv_table.h"
 #include "io/csv_writer.h"
+#include "io/point_fields.h"
 #include "io/eop_io.h"
 #include "io/image_set_io.h"
 #include "io/text_file.h"
@@ -83,23 +84,9 @@ bool WriteImages(const ImageSet& set, const std::string& path, std::string* erro
 }
 
 bool WritePoints(const ImageSet& set, const std::string& path, std::string* error) {
-  CsvWriter out(path, {"point_id", "role", "lat_deg", "lon_deg", "h_m", "sigma_e_m",
-                       "sigma_n_m", "sigma_u_m"});
+  CsvWriter out(path, PointInputColumns());
   for (const Point& p : set.points) {
-    out.Id(p.id);
-    out.Text(PointRoleName(p.role));
-    if (p.has_position) {
-      out.Number(p.lat_deg);
-      out.Number(p.lon_deg);
-      out.Number(p.h_m);
-    } else {
-      out.Empty();
-      out.Empty();
-      out.Empty();
-    }
-    out.OptionalNumber(p.sigma_e_m);
-    out.OptionalNumber(p.sigma_n_m);
-    out.OptionalNumber(p.sigma_u_m);
+    WritePointInputFields(p, &out);
     out.EndRow();
   }
   return Finish(out, path, error);

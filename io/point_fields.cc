@@ -1,0 +1,28 @@
+// Empty position fields for objects without an initial approximation; sigmas as read.
+#include "io/point_fields.h"
+
+namespace boresight::io {
+
+std::vector<std::string> PointInputColumns() {
+  return {"point_id", "role", "lat_deg", "lon_deg", "h_m", "sigma_e_m", "sigma_n_m",
+          "sigma_u_m"};
+}
+
+void WritePointInputFields(const Point& p, CsvWriter* out) {
+  out->Id(p.id);
+  out->Text(PointRoleName(p.role));
+  if (p.has_position) {
+    out->Number(p.lat_deg);
+    out->Number(p.lon_deg);
+    out->Number(p.h_m);
+  } else {
+    out->Empty();
+    out->Empty();
+    out->Empty();
+  }
+  out->OptionalNumber(p.sigma_e_m);
+  out->OptionalNumber(p.sigma_n_m);
+  out->OptionalNumber(p.sigma_u_m);
+}
+
+}  // namespace boresight::io
