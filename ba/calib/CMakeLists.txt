@@ -2,6 +2,7 @@
 # iterated and fuzzy-observer reference solvers) and the observability check.
 add_library(ba_calib sightings.cc direction_equations.cc problem_terms.cc
             reference_solvers.cc fuzzy_observer.cc ceres_calibration.cc covariance.cc
+            schur_covariance.cc
             calibration_problem.cc
             observability.cc calibrate.cc)
 target_link_libraries(ba_calib PUBLIC ba_model residuals ba_stats Ceres::ceres)

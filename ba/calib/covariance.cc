@@ -14,14 +14,9 @@
 #include <Eigen/SparseCore>
 
 namespace boresight {
-namespace {
 
-using ColumnMap = std::map<const double*, std::pair<int, int>>;
-
-// Maps a tangent-space covariance back through the block's manifold (a selection matrix
-// for SubsetManifold: held coordinates get zeros).
-Eigen::MatrixXd ToAmbient(ceres::Problem* problem, const double* b,
-                          const Eigen::MatrixXd& tangent_cov) {
+Eigen::MatrixXd TangentToAmbientCovariance(ceres::Problem* problem, const double* b,
+                                           const Eigen::MatrixXd& tangent_cov) {
   const int ambient = problem->ParameterBlockSize(b);
   const int tangent = static_cast<int>(tangent_cov.rows());
   if (tangent == ambient) return tangent_cov;
@@ -31,6 +26,10 @@ Eigen::MatrixXd ToAmbient(ceres::Problem* problem, const double* b,
   manifold->PlusJacobian(b, plus.data());
   return plus * tangent_cov * plus.transpose();
 }
+
+namespace {
+
+using ColumnMap = std::map<const double*, std::pair<int, int>>;
 
 bool SparseMarginals(ceres::Problem* problem, const std::vector<const double*>& blocks,
                      const ColumnMap& column_of, const ceres::CRSMatrix& jacobian,
@@ -95,7 +94,7 @@ bool SparseMarginals(ceres::Problem* problem, const std::vector<const double*>& 
     Eigen::MatrixXd cov = x.middleRows(first, tangent);
     cov = scale.segment(first, tangent).asDiagonal() * cov *
           scale.segment(first, tangent).asDiagonal();
-    covariances->push_back(ToAmbient(problem, b, 0.5 * (cov + cov.transpose())));
+    covariances->push_back(TangentToAmbientCovariance(problem, b, 0.5 * (cov + cov.transpose())));
   }
   return true;
 }
@@ -165,7 +164,7 @@ bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double
       continue;
     }
     const auto [first, tangent] = it->second;
-    covariances->push_back(ToAmbient(problem, b, inv.block(first, first, tangent, tangent)));
+    covariances->push_back(TangentToAmbientCovariance(problem, b, inv.block(first, first, tangent, tangent)));
   }
   return true;
 }

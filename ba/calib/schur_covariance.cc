@@ -1,0 +1,298 @@
+// Two passes over the Jacobian rows grouped by eliminated block: the first forms the
+// reduced information S = C - sum_k B_k W_k^-1 B_k^T, the second each point's marginal
+// from S^-1. Nothing is kept per point between the passes (a point's rows are re-read),
+// so memory is the Jacobian plus one dense S. Each point works on the compact list of
+// the reduced columns its rows touch; when that is every column (every point in every
+// image, as in a campaign), S is updated without index look-ups.
+#include "ba/calib/schur_covariance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <unordered_map>
+
+#include <ceres/crs_matrix.h>
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+
+namespace boresight {
+namespace {
+
+constexpr int kMaxBlock = 6;
+using SmallMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBlock, kMaxBlock>;
+
+std::string Figure(const char* format, double value) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), format, value);
+  return buf;
+}
+
+// One eliminated block's scaled W_k and B_k (reduced columns `touched`, ascending).
+struct PointSystem {
+  SmallMatrix w;
+  Eigen::MatrixXd b;  // touched x e
+  std::vector<int> touched;
+};
+
+class SchurWorker {
+ public:
+  SchurWorker(const ceres::CRSMatrix& j, int n_eliminated_columns,
+              const std::vector<int>& block_of_column, const std::vector<int>& first_column,
+              const std::vector<int>& size, const Eigen::VectorXd& scale)
+      : j_(j),
+        ne_(n_eliminated_columns),
+        block_of_column_(block_of_column),
+        first_(first_column),
+        size_(size),
+        scale_(scale),
+        local_(j.num_cols - n_eliminated_columns, -1) {}
+
+  // Rows grouped by the eliminated block they touch (-1: none). False if a row touches
+  // two eliminated blocks (*row is then that row).
+  bool GroupRows(int* row) {
+    const int nb = static_cast<int>(first_.size());
+    std::vector<int> block_of_row(j_.num_rows, -1), count(nb + 1, 0);
+    for (int r = 0; r < j_.num_rows; ++r) {
+      for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i) {
+        if (j_.cols[i] >= ne_) continue;
+        const int k = block_of_column_[j_.cols[i]];
+        if (block_of_row[r] >= 0 && block_of_row[r] != k) {
+          *row = r;
+          return false;
+        }
+        block_of_row[r] = k;
+      }
+      if (block_of_row[r] >= 0) ++count[block_of_row[r] + 1];
+    }
+    for (int k = 0; k < nb; ++k) count[k + 1] += count[k];
+    row_start_ = count;
+    rows_.assign(row_start_[nb], 0);
+    for (int r = 0; r < j_.num_rows; ++r)
+      if (block_of_row[r] >= 0) rows_[count[block_of_row[r]]++] = r;
+    return true;
+  }
+
+  // Adds every row's reduced-column outer product (scaled) to s.
+  void AddReducedInformation(Eigen::MatrixXd* s) const {
+    std::vector<std::pair<int, double>> f;
+    for (int r = 0; r < j_.num_rows; ++r) {
+      f.clear();
+      for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i)
+        if (j_.cols[i] >= ne_) f.emplace_back(j_.cols[i] - ne_, j_.values[i] * scale_[j_.cols[i]]);
+      for (const auto& [a, va] : f)
+        for (const auto& [b, vb] : f) (*s)(a, b) += va * vb;
+    }
+  }
+
+  void Build(int k, PointSystem* p) {
+    const int e = size_[k], first = first_[k];
+    p->touched.clear();
+    for (int q = row_start_[k]; q < row_start_[k + 1]; ++q) {
+      const int r = rows_[q];
+      for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i) {
+        const int c = j_.cols[i] - ne_;
+        if (c >= 0 && local_[c] < 0) {
+          local_[c] = 0;
+          p->touched.push_back(c);
+        }
+      }
+    }
+    std::sort(p->touched.begin(), p->touched.end());
+    for (size_t t = 0; t < p->touched.size(); ++t) local_[p->touched[t]] = static_cast<int>(t);
+    p->w = SmallMatrix::Zero(e, e);
+    p->b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p->touched.size()), e);
+    double ev[kMaxBlock];
+    for (int q = row_start_[k]; q < row_start_[k + 1]; ++q) {
+      const int r = rows_[q];
+      std::fill(ev, ev + e, 0.0);
+      for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i)
+        if (j_.cols[i] < ne_) ev[j_.cols[i] - first] = j_.values[i] * scale_[j_.cols[i]];
+      for (int a = 0; a < e; ++a)
+        for (int b = 0; b < e; ++b) p->w(a, b) += ev[a] * ev[b];
+      for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i) {
+        if (j_.cols[i] < ne_) continue;
+        const double v = j_.values[i] * scale_[j_.cols[i]];
+        const int t = local_[j_.cols[i] - ne_];
+        for (int a = 0; a < e; ++a) p->b(t, a) += v * ev[a];
+      }
+    }
+    for (int c : p->touched) local_[c] = -1;
+  }
+
+  int blocks() const { return static_cast<int>(first_.size()); }
+
+ private:
+  const ceres::CRSMatrix& j_;
+  const int ne_;
+  const std::vector<int>& block_of_column_;
+  const std::vector<int>& first_;
+  const std::vector<int>& size_;
+  const Eigen::VectorXd& scale_;
+  std::vector<int> local_;  // reduced column -> index in the current point's list
+  std::vector<int> row_start_, rows_;  // rows of block k: rows_[row_start_[k]...]
+};
+
+// W^-1 of a scaled point block, or false with its condition number.
+bool InvertPoint(const SmallMatrix& w, double max_condition, SmallMatrix* inv,
+                 double* condition) {
+  Eigen::SelfAdjointEigenSolver<SmallMatrix> eig(w);
+  const double lo = eig.eigenvalues()[0], hi = eig.eigenvalues()[w.rows() - 1];
+  *condition = lo > 0.0 ? hi / lo : INFINITY;
+  if (!(lo > 0.0) || *condition > max_condition) return false;
+  *inv = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
+         eig.eigenvectors().transpose();
+  return true;
+}
+
+}  // namespace
+
+bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInput& input,
+                              const CovarianceOptions& options, SchurCovariances* out,
+                              std::string* error) {
+  *out = SchurCovariances{};
+  const auto name = [&](size_t k) {
+    return k < input.eliminated_names.size() ? input.eliminated_names[k]
+                                             : "block #" + std::to_string(k);
+  };
+  std::unordered_map<const double*, int> eliminated_index;
+  ceres::Problem::EvaluateOptions eval;
+  std::vector<int> first, size, block_of_column;
+  for (size_t k = 0; k < input.eliminated.size(); ++k) {
+    double* b = const_cast<double*>(input.eliminated[k]);
+    if (!problem->HasParameterBlock(b) || problem->IsParameterBlockConstant(b)) {
+      *error = "covariance: " + name(k) + " is not a free parameter block of the problem";
+      return false;
+    }
+    const int tangent = problem->ParameterBlockTangentSize(b);
+    if (tangent > kMaxBlock || !eliminated_index.emplace(b, static_cast<int>(k)).second) {
+      *error = "covariance: " + name(k) + " is listed twice or has over 6 parameters";
+      return false;
+    }
+    first.push_back(static_cast<int>(block_of_column.size()));
+    size.push_back(tangent);
+    block_of_column.insert(block_of_column.end(), tangent, static_cast<int>(k));
+    eval.parameter_blocks.push_back(b);
+  }
+  const int ne = static_cast<int>(block_of_column.size());
+  std::unordered_map<const double*, std::pair<int, int>> reduced_column;  // first, size
+  std::vector<double*> all;
+  problem->GetParameterBlocks(&all);
+  int nf = 0;
+  for (double* b : all) {
+    if (problem->IsParameterBlockConstant(b) || eliminated_index.count(b)) continue;
+    const int tangent = problem->ParameterBlockTangentSize(b);
+    reduced_column[b] = {nf, tangent};
+    nf += tangent;
+    eval.parameter_blocks.push_back(b);
+  }
+  out->reduced_columns = nf;
+  if (nf > options.max_dense_columns) {
+    *error = "covariance: the reduced system has " + std::to_string(nf) +
+             " columns (dense limit " + std::to_string(options.max_dense_columns) + ")";
+    return false;
+  }
+  ceres::CRSMatrix j;
+  if (!problem->Evaluate(eval, nullptr, nullptr, nullptr, &j)) {
+    *error = "covariance: the problem cannot be evaluated at the solution";
+    return false;
+  }
+
+  // Jacobi scaling: every column to unit information (radians next to metres).
+  Eigen::VectorXd scale = Eigen::VectorXd::Zero(j.num_cols);
+  for (size_t i = 0; i < j.values.size(); ++i) scale[j.cols[i]] += j.values[i] * j.values[i];
+  for (int c = 0; c < j.num_cols; ++c) {
+    if (!(scale[c] > 0.0)) {
+      *error = "covariance: rank-deficient (" +
+               (c < ne ? name(block_of_column[c]) : std::string("a reduced parameter")) +
+               " has no information at all)";
+      return false;
+    }
+    scale[c] = 1.0 / std::sqrt(scale[c]);
+  }
+
+  SchurWorker worker(j, ne, block_of_column, first, size, scale);
+  int row = 0;
+  if (!worker.GroupRows(&row)) {
+    *error = "covariance: residual row " + std::to_string(row) +
+             " couples two eliminated blocks (no Schur elimination)";
+    return false;
+  }
+  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(nf, nf);
+  worker.AddReducedInformation(&s);
+  PointSystem p;
+  SmallMatrix w_inv;
+  Eigen::MatrixXd g, m;
+  double condition = 0.0;
+  for (int k = 0; k < worker.blocks(); ++k) {
+    worker.Build(k, &p);
+    if (!InvertPoint(p.w, options.max_condition, &w_inv, &condition)) {
+      *error = "covariance: rank-deficient information of " + name(k) +
+               Figure(" (condition number %.3g after scaling, limit ", condition) +
+               Figure("%.3g)", options.max_condition);
+      return false;
+    }
+    g.noalias() = p.b * w_inv;
+    m.noalias() = g * p.b.transpose();
+    const int t = static_cast<int>(p.touched.size());
+    if (t == nf) {
+      s -= m;
+    } else {
+      for (int a = 0; a < t; ++a)
+        for (int b = 0; b < t; ++b) s(p.touched[a], p.touched[b]) -= m(a, b);
+    }
+  }
+
+  Eigen::MatrixXd s_inv = Eigen::MatrixXd::Identity(nf, nf);
+  if (nf > 0) {
+    const Eigen::LLT<Eigen::MatrixXd> llt(0.5 * (s + s.transpose()));
+    const double rcond = llt.info() == Eigen::Success ? llt.rcond() : 0.0;
+    out->reduced_condition = rcond > 0.0 ? 1.0 / rcond : INFINITY;
+    if (!(rcond > 0.0) || out->reduced_condition > options.max_condition) {
+      *error = "covariance: rank-deficient reduced system of " + std::to_string(nf) +
+               Figure(" parameters (estimated condition number %.3g after scaling, ",
+                      out->reduced_condition) +
+               Figure("limit %.3g)", options.max_condition);
+      return false;
+    }
+    llt.solveInPlace(s_inv);
+  }
+
+  for (const double* b : input.wanted) {
+    auto it = reduced_column.find(b);
+    if (it == reduced_column.end()) {
+      const int ambient = problem->ParameterBlockSize(b);
+      out->wanted.push_back(Eigen::MatrixXd::Zero(ambient, ambient));
+      continue;
+    }
+    const auto [f0, tangent] = it->second;
+    const Eigen::VectorXd d = scale.segment(ne + f0, tangent);
+    const Eigen::MatrixXd c = d.asDiagonal() * s_inv.block(f0, f0, tangent, tangent) *
+                              d.asDiagonal();
+    out->wanted.push_back(TangentToAmbientCovariance(problem, b, c));
+  }
+
+  Eigen::MatrixXd s_tt;
+  for (int k = 0; k < worker.blocks(); ++k) {
+    worker.Build(k, &p);
+    InvertPoint(p.w, INFINITY, &w_inv, &condition);  // succeeded in the first pass
+    g.noalias() = p.b * w_inv;
+    const int t = static_cast<int>(p.touched.size());
+    Eigen::MatrixXd c;
+    if (t == nf) {
+      c = w_inv + g.transpose() * (s_inv * g);
+    } else {
+      s_tt.resize(t, t);
+      for (int a = 0; a < t; ++a)
+        for (int b = 0; b < t; ++b) s_tt(a, b) = s_inv(p.touched[a], p.touched[b]);
+      c = w_inv + g.transpose() * (s_tt * g);
+    }
+    const Eigen::VectorXd d = scale.segment(first[k], size[k]);
+    const Eigen::MatrixXd symmetric = 0.5 * (c + c.transpose());
+    out->eliminated.push_back(TangentToAmbientCovariance(
+        problem, input.eliminated[k], d.asDiagonal() * symmetric * d.asDiagonal()));
+  }
+  return true;
+}
+
+}  // namespace boresight
