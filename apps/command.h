@@ -20,7 +20,8 @@ struct Command {
   std::string usage;    // e.g. "boresight validate --dataset=DIR"
   // Files whose flags belong to this command (matched against gflags' filename).
   std::vector<std::string> flag_files;
-  // Names of the shared flags (apps/common_flags.h) this command accepts.
+  // Names of the shared flags (apps/common_flags.h) this command accepts. With "out",
+  // main.cc refuses an --out that exists or cannot be created before run() starts.
   std::vector<std::string> common_flags;
   std::function<int()> run;  // runs after flags are parsed and checked
 };

@@ -1,18 +1,29 @@
 // `boresight <command> [--flags]`: dispatches to a registered subcommand. Flags are
 // checked before gflags sees them so that an unknown flag, or a flag that belongs to
-// another command, is a usage error (exit 2) naming the flag, not gflags' exit 1.
+// another command, is a usage error (exit 2) naming the flag, not gflags' exit 1. Every
+// --flagfile=F is read here too and replaced by its flags, each checked the same way and
+// reported as F:LINE (gflags itself ignores unknown flags in a flagfile and dies on a bad
+// value with its own wording). A command that writes --out has it checked before it runs.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "apps/command.h"
+#include "apps/common_flags.h"
 #include "io/interrupt_cleanup.h"
+#include "io/output_dir.h"
+
+DECLARE_string(flagfile);  // gflags' own; set here after parsing, see ExpandFlags
 
 namespace boresight::app {
 
@@ -77,40 +88,234 @@ void PrintCommandHelp(const Command& command) {
   }
 }
 
-// Checks every --name[=value] of argv (not flagfile contents: gflags checks those).
-int CheckFlags(const Command& command, int argc, char** argv) {
+// Checks one flag as written (-name, --name, --name=value, --noNAME for a bool NAME) and
+// returns what is wrong with it, or "" when it is fine. A flag in a flagfile may belong to
+// another command (the table flagfiles are shared by simulate, experiment and plan; a
+// command ignores the flags it does not read), but it must exist and its value must parse.
+std::string CheckFlag(const Command& command, const std::string& written, bool in_flagfile) {
+  std::string arg = written.substr(written.rfind("--", 0) == 0 ? 2 : 1);
+  const size_t eq = arg.find('=');
+  std::string name = arg.substr(0, eq);
+  if (name.empty()) return "expected a flag --name=value, found '" + written + "'";
+  gflags::CommandLineFlagInfo info;
+  // --noNAME negates a bool NAME; any other unknown name is reported as written.
+  bool negated = false;
+  if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info) && name.rfind("no", 0) == 0 &&
+      gflags::GetCommandLineFlagInfo(name.substr(2).c_str(), &info) && info.type == "bool") {
+    name = name.substr(2);
+    negated = true;
+  }
+  if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) {
+    if (in_flagfile)
+      return "expected a flag of boresight (see boresight " + command.name +
+             " --help), found --" + name;
+    return "unknown flag --" + name + " (see boresight " + command.name + " --help)";
+  }
+  if (!in_flagfile && !IsCommonFlag(info) && !BelongsTo(command, info)) {
+    return "flag --" + name + " does not apply to '" + command.name + "' (see boresight " +
+           command.name + " --help)";
+  }
+  const std::string value = eq == std::string::npos ? "" : arg.substr(eq + 1);
+  if (negated && eq != std::string::npos)
+    return "--no" + name + ": expected no value (it means --" + name + "=false), found '" +
+           value + "'";
+  // gflags would take the next argument as the value (or, in a flagfile, skip the line).
+  if (eq == std::string::npos && info.type != "bool")
+    return "--" + name + ": expected --" + name + "=VALUE, found no value";
+  // gflags would reject a bad number itself, but with exit 1 and its own wording.
+  // Setting the value now is harmless (the parse sets every flag again, in order);
+  // strings are skipped because --flagfile=F or --fromenv=... would act here.
+  if (eq != std::string::npos && info.type != "string" &&
+      gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
+    return "--" + name + ": expected " + (info.type[0] == 'i' ? "an " : "a ") + info.type +
+           " value, found '" + value + "'";
+  }
+  return "";
+}
+
+// The value of --flagfile=VALUE (or -flagfile=VALUE) in `arg`; false for any other arg.
+bool FlagfileValue(const std::string& arg, std::string* value) {
+  for (const char* prefix : {"--flagfile=", "-flagfile="}) {
+    if (arg.rfind(prefix, 0) == 0) {
+      *value = arg.substr(std::strlen(prefix));
+      return true;
+    }
+  }
+  return false;
+}
+
+// Reading flagfiles: the flags found, in order, with nested flagfiles expanded in place;
+// `last` is the --flagfile value gflags would be left holding (the experiment command
+// finds its .rows file from it).
+struct FlagfileReader {
+  const Command& command;
+  std::vector<std::string> flags;
+  std::string last;
+  std::vector<std::string> open;  // the files being read, outermost first (cycles)
+
+  // Reads each file of the comma list `value` (as gflags does). `where` is "" on the
+  // command line, else "F:LINE" of the nested --flagfile; relative names in a flagfile
+  // are taken from that file's folder. False after printing the one-line error.
+  bool Read(const std::string& value, const std::string& where, const std::string& folder) {
+    last = value;
+    const std::string at = where.empty() ? "boresight " + command.name + ": " : where + ": ";
+    if (value.empty()) return true;  // gflags: --flagfile= reads nothing
+    std::vector<std::string> files;
+    size_t from = 0;
+    for (size_t comma; from <= value.size(); from = comma + 1) {
+      comma = value.find(',', from);
+      if (comma == std::string::npos) comma = value.size();
+      files.push_back(value.substr(from, comma - from));
+      if (files.back().empty() || files.back()[0] == '-') {
+        std::cerr << at << "--flagfile: expected a comma list of file names, found '" << value
+                  << "'\n";
+        return false;
+      }
+    }
+    std::vector<std::string> resolved;
+    for (const std::string& f : files)
+      resolved.push_back(folder.empty() || std::filesystem::path(f).is_absolute()
+                             ? f
+                             : (std::filesystem::path(folder) / f).string());
+    if (!where.empty()) {
+      // What gflags would hold, but naming the files as they were opened.
+      last.clear();
+      for (const std::string& f : resolved) last += (last.empty() ? "" : ",") + f;
+    }
+    for (const std::string& file : resolved)
+      if (!ReadFile(file, at)) return false;
+    return true;
+  }
+
+  bool ReadFile(const std::string& file, const std::string& at) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(file, ec);
+    const std::string key = ec ? file : canonical.string();
+    if (std::find(open.begin(), open.end(), key) != open.end()) {
+      std::cerr << at << "--flagfile: expected a flagfile not already being read, found "
+                << file << " again (a cycle)\n";
+      return false;
+    }
+    // A flagfile is a few kB; the cap keeps --flagfile=/dev/zero from eating memory.
+    constexpr size_t kMaxBytes = 1 << 20;
+    std::ifstream in(file, std::ios::binary);
+    if (fs::is_directory(file, ec) || !in) {
+      std::cerr << at << "--flagfile: expected a readable file, found "
+                << (fs::is_directory(file, ec) ? "a directory" : "nothing readable") << " at '"
+                << file << "'\n";
+      return false;
+    }
+    std::string text(kMaxBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxBytes) {
+      std::cerr << at << "--flagfile: expected a flagfile of at most 1 MiB, found more in '"
+                << file << "'\n";
+      return false;
+    }
+    open.push_back(key);
+    const std::string folder = fs::path(file).parent_path().string();
+    int line_number = 0;
+    for (size_t from = 0; from < text.size();) {
+      size_t end = text.find('\n', from);
+      if (end == std::string::npos) end = text.size();
+      std::string line = text.substr(from, end - from);
+      from = end + 1;
+      ++line_number;
+      const std::string here = file + ":" + std::to_string(line_number);
+      // Surrounding blanks (and a CRLF file's \r) are not part of the flag.
+      auto blank = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+      while (!line.empty() && blank(line.back())) line.pop_back();
+      size_t lead = 0;
+      while (lead < line.size() && blank(line[lead])) ++lead;
+      line.erase(0, lead);
+      if (line.empty() || line[0] == '#') continue;
+      for (char c : line) {
+        if (static_cast<unsigned char>(c) < 0x20 && c != '\t') {
+          std::cerr << here << ": expected a line of text, found control character "
+                    << static_cast<int>(static_cast<unsigned char>(c)) << "\n";
+          return false;
+        }
+      }
+      // gflags would take such a line as a list of program names whose flags follow, and
+      // silently skip those flags here: a typo would disable the rest of the file.
+      if (line[0] != '-') {
+        std::cerr << here << ": expected a flag --name=value or a # comment, found '" << line
+                  << "'\n";
+        return false;
+      }
+      std::string nested;
+      if (FlagfileValue(line, &nested)) {
+        if (!Read(nested, here, folder)) return false;
+        continue;
+      }
+      if (const std::string why = CheckFlag(command, line, /*in_flagfile=*/true);
+          !why.empty()) {
+        std::cerr << here << ": " << why << "\n";
+        return false;
+      }
+      flags.push_back(line);
+    }
+    open.pop_back();
+    return true;
+  }
+};
+
+// Checks every --name[=value] of argv and expands each --flagfile=F in place into F's
+// flags (so later flags override earlier ones exactly as with gflags' own reading).
+// `flags` gets the resulting arguments (without argv[0]), `flagfile` the value to leave in
+// FLAGS_flagfile, `has_flagfile` whether there was any.
+int ExpandFlags(const Command& command, int argc, char** argv, std::vector<std::string>* flags,
+                std::string* flagfile, bool* has_flagfile) {
+  FlagfileReader reader{command, {}, {}, {}};
+  *has_flagfile = false;
   for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    if (arg == "--") break;
+    const std::string arg = argv[i];
+    if (arg == "--") {
+      for (; i < argc; ++i) reader.flags.push_back(argv[i]);
+      break;
+    }
     if (arg.rfind("-", 0) != 0) {
       return UsageError(command.name, "expected a flag --name=value, found '" + arg + "'");
     }
-    arg = arg.substr(arg.rfind("--", 0) == 0 ? 2 : 1);
-    std::string name = arg.substr(0, arg.find('='));
-    gflags::CommandLineFlagInfo info;
-    // --noNAME negates a bool NAME; any other unknown name is reported as written.
-    if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info) && name.rfind("no", 0) == 0 &&
-        gflags::GetCommandLineFlagInfo(name.substr(2).c_str(), &info) && info.type == "bool")
-      name = name.substr(2);
-    if (!gflags::GetCommandLineFlagInfo(name.c_str(), &info)) {
-      return UsageError(command.name, "unknown flag --" + name + " (see boresight " +
-                                          command.name + " --help)");
+    std::string value;
+    if (FlagfileValue(arg, &value)) {
+      *has_flagfile = true;
+      if (!reader.Read(value, "", "")) return kExitUsage;
+      continue;
     }
-    if (!IsCommonFlag(info) && !BelongsTo(command, info)) {
-      return UsageError(command.name, "flag --" + name + " does not apply to '" +
-                                          command.name + "' (see boresight " +
-                                          command.name + " --help)");
-    }
-    // gflags would reject a bad number itself, but with exit 1 and its own wording.
-    // Setting the value now is harmless (the parse sets it again); strings are skipped
-    // because --flagfile=F would read F here.
-    const size_t eq = arg.find('=');
-    if (eq != std::string::npos && info.type != "string" &&
-        gflags::SetCommandLineOption(name.c_str(), arg.substr(eq + 1).c_str()).empty()) {
-      return UsageError(command.name, "--" + name + ": expected " +
-                                          (info.type[0] == 'i' ? "an " : "a ") + info.type +
-                                          " value, found '" + arg.substr(eq + 1) + "'");
-    }
+    if (const std::string why = CheckFlag(command, arg, /*in_flagfile=*/false); !why.empty())
+      return UsageError(command.name, why);
+    reader.flags.push_back(arg);
+  }
+  *flags = std::move(reader.flags);
+  *flagfile = reader.last;
+  return kExitOk;
+}
+
+bool WantsHelp(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "--helpfull" || a == "-h") return true;
+  return false;
+}
+
+// Whether --out can be created, checked before the command's work (a long solve or
+// Monte-Carlo series must not end in "cannot write"). OutputDir::Open checks again.
+int CheckOut(const Command& command) {
+  if (std::find(command.common_flags.begin(), command.common_flags.end(), "out") ==
+          command.common_flags.end() ||
+      FLAGS_out.empty())
+    return kExitOk;
+  std::error_code ec;
+  if (std::filesystem::symlink_status(FLAGS_out, ec).type() !=
+      std::filesystem::file_type::not_found)
+    return UsageError(command.name,
+                      "--out: expected a directory that does not exist yet, found " + FLAGS_out);
+  std::string error;
+  if (!io::OutputDir::CheckCreatable(FLAGS_out, &error)) {
+    std::cerr << "boresight " << command.name << ": " << error << "\n";
+    return kExitBadData;
   }
   return kExitOk;
 }
@@ -141,21 +346,34 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   // argv without the command name, for gflags.
-  std::vector<char*> args(argv, argv + argc);
-  args.erase(args.begin() + 1);
-  int n = static_cast<int>(args.size());
-  for (int i = 1; i < n; ++i) {
-    if (std::strcmp(args[i], "--help") == 0 || std::strcmp(args[i], "--helpfull") == 0 ||
-        std::strcmp(args[i], "-h") == 0) {
-      PrintCommandHelp(*command);
-      return kExitOk;
-    }
+  std::vector<std::string> given(argv + 2, argv + argc);
+  if (WantsHelp(given)) {
+    PrintCommandHelp(*command);
+    return kExitOk;
   }
-  if (int rc = CheckFlags(*command, n, args.data()); rc != kExitOk) return rc;
+  std::vector<char*> raw(argv, argv + argc);
+  raw.erase(raw.begin() + 1);
+  std::vector<std::string> flags;
+  std::string flagfile;
+  bool has_flagfile = false;
+  if (int rc = ExpandFlags(*command, static_cast<int>(raw.size()), raw.data(), &flags,
+                           &flagfile, &has_flagfile);
+      rc != kExitOk)
+    return rc;
+  if (WantsHelp(flags)) {  // --help inside a flagfile
+    PrintCommandHelp(*command);
+    return kExitOk;
+  }
+  std::vector<char*> args = {argv[0]};
+  for (std::string& f : flags) args.push_back(f.data());
+  int n = static_cast<int>(args.size());
   gflags::SetUsageMessage(command->usage);
   char** data = args.data();
   gflags::ParseCommandLineFlags(&n, &data, /*remove_flags=*/true);
+  // Set only now: gflags reads a FLAGS_flagfile set before parsing.
+  if (has_flagfile) FLAGS_flagfile = flagfile;
   if (n > 1) return UsageError(name, std::string("unexpected argument '") + data[1] + "'");
+  if (int rc = CheckOut(*command); rc != kExitOk) return rc;
   google::InitGoogleLogging(argv[0]);
   return command->run();
 }

@@ -47,8 +47,9 @@ bool OutputDir::Open(const std::string& final_dir, std::string* error) {
   fs::path parent = fs::path(clean).parent_path();
   if (parent.empty()) parent = ".";
   if (!fs::is_directory(parent, ec)) {
+    const bool exists = fs::exists(parent, ec);
     *error = clean + ": expected an existing parent directory " + parent.string() +
-             ", found none";
+             (exists ? ", found a file" : ", found none");
     return false;
   }
   const std::string temp = clean + ".tmp-" + std::to_string(::getpid());
@@ -68,6 +69,11 @@ bool OutputDir::Open(const std::string& final_dir, std::string* error) {
   temp_dir_ = temp;
   committed_ = false;
   return true;
+}
+
+bool OutputDir::CheckCreatable(const std::string& final_dir, std::string* error) {
+  OutputDir probe;  // its destructor removes the temporary again
+  return probe.Open(final_dir, error);
 }
 
 bool OutputDir::Commit(std::string* error) {

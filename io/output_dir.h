@@ -19,6 +19,11 @@ class OutputDir {
   // final_dir exists or its parent cannot be written.
   bool Open(const std::string& final_dir, std::string* error);
 
+  // Whether Open(final_dir) would succeed now, found by opening and removing the
+  // temporary: apps/main.cc calls it before a command runs, so that an --out that
+  // cannot be created fails at once rather than after a long solve. Errors as Open().
+  static bool CheckCreatable(const std::string& final_dir, std::string* error);
+
   // Where to write now (the temporary directory).
   const std::string& path() const { return temp_dir_; }
   const std::string& final_path() const { return final_dir_; }

@@ -1,2 +1,2 @@
-boresight_add_test(NAME test_apps SOURCES app_test_util.cc calibrate_app_test.cc determinism_test.cc hostile_cli_test.cc LIBS)
+boresight_add_test(NAME test_apps SOURCES app_test_util.cc calibrate_app_test.cc determinism_test.cc flagfile_test.cc hostile_cli_test.cc LIBS)
 add_dependencies(test_apps boresight)
