@@ -26,8 +26,9 @@ DEFINE_string(objects_height, "ellipsoid",
               "height prior for objects seen in one image: ellipsoid (h = 0) | points "
               "(points.csv h_m, sigma_u_m) | terrain:FILE");
 DEFINE_double(objects_height_sigma_m, 1.0, "sd of that height prior, m (> 0)");
-DEFINE_bool(adjust_focal, false,
-            "also estimate each camera's focal length (with its sigma_focal_rel prior)");
+DEFINE_bool(adjust_focal, true,
+            "estimate each camera's focal length where camera.csv gives sigma_focal_rel > 0 "
+            "(with that prior); --noadjust_focal holds it at the model value");
 DEFINE_int32(adjust_max_iterations, 100, "maximum Levenberg-Marquardt iterations (>= 1)");
 DEFINE_bool(compare, true, "also run calibrate-then-georef and compare in report.md");
 
@@ -122,6 +123,8 @@ int RunAdjustCommand() {
     std::cout << "\n";
   }
   if (result.checks.n > 0) std::cout << io::CheckPointLine(result.checks) << "\n";
+  // Timings go to stdout, not into the output files, which stay byte-identical.
+  std::cout << io::AdjustTimingLine(result) << "\n";
   std::cout << "wrote " << FLAGS_out
             << "/{calibration.csv,points.csv,objects.csv,residuals.csv,report.md}\n";
   return kExitOk;
@@ -132,7 +135,7 @@ const Registrar kRegistrar({
     .summary = "one bundle adjustment over everything (angles, points, per-image errors)",
     .usage =
         "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
-        "terrain:FILE] [--adjust_focal]",
+        "terrain:FILE] [--noadjust_focal]",
     .flag_files = {"apps/cmd_adjust.cc"},
     .common_flags = {"dataset", "out", "threads"},
     .run = RunAdjustCommand,

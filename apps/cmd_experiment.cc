@@ -378,7 +378,8 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.shard_index = shard_k - 1;
   options.shard_count = shard_n;
-  options.crlb = source == ErrorSource::kAll;
+  options.crlb = source != ErrorSource::kLinearisation;
+  options.bound_source = source;
   options.georef_fuzzy_passes = FLAGS_georef_fuzzy_passes;
   if (!SolverOptionsFromFlags(&options, &why)) return UsageError(command, why);
   if (!options.IsValid(&why)) return UsageError(command, "invalid options: " + why);

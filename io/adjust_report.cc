@@ -1,6 +1,7 @@
 // Markdown for people: numbers rounded for reading (the CSV files keep full precision).
 #include "io/adjust_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -44,6 +45,8 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
   std::ostringstream md;
   md << "# boresight adjust\n\n- dataset: `" << dataset << "`\n"
      << "- one Ceres problem (Levenberg-Marquardt, " << r.linear_solver
+     << " on a reduced system of " << r.reduced_columns << " columns, eliminator "
+     << (r.schur_structure.empty() ? std::string("-") : r.schur_structure)
      << ", points eliminated first by the Schur complement) over: boresight angles per "
         "camera, "
      << (options.estimate_points ? "control points with their catalogue priors, "
@@ -111,6 +114,25 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
   if (r.warnings.empty()) md << "None.\n";
   for (const std::string& w : r.warnings) md << "- " << w << "\n";
   return md.str();
+}
+
+std::string AdjustTimingLine(const AdjustResult& r) {
+  const AdjustTimings& t = r.timings;
+  std::vector<double> per = t.iteration_seconds;
+  std::sort(per.begin(), per.end());
+  const double median =
+      per.empty() ? 0.0
+                  : (per.size() % 2 ? per[per.size() / 2]
+                                    : 0.5 * (per[per.size() / 2 - 1] + per[per.size() / 2]));
+  std::ostringstream line;
+  line << "timing: solve " << F("%.3f", t.solve_seconds) << " s in " << per.size()
+       << " iterations (median " << F("%.4f", median) << " s per iteration; linear solver "
+       << F("%.3f", t.linear_solver_seconds) << " s, Jacobians "
+       << F("%.3f", t.jacobian_seconds) << " s, residuals " << F("%.3f", t.residual_seconds)
+       << " s), covariance " << F("%.3f", t.covariance_seconds) << " s; " << r.linear_solver
+       << " on " << r.reduced_columns << " reduced columns, eliminator "
+       << (r.schur_structure.empty() ? std::string("-") : r.schur_structure);
+  return line.str();
 }
 
 }  // namespace boresight::io

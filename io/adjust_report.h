@@ -15,6 +15,10 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
                                  const AdjustOptions& options,
                                  const AdjustResult& result);
 
+// One line of where the time went (solve, per iteration, linear solver, Jacobians,
+// covariance), for stdout: timings differ run to run, so they stay out of report.md.
+std::string AdjustTimingLine(const AdjustResult& result);
+
 }  // namespace boresight::io
 
 #endif  // BORESIGHT_IO_ADJUST_REPORT_H_

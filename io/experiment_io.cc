@@ -389,7 +389,7 @@ std::string SummaryCsv(const ExperimentReport& report) {
       out.Text(nees && s.flagged ? Sanitised(s.reason) : "");
       out.EndRow();
     };
-    const bool crlb = s.has_crlb && !Budget(report);
+    const bool crlb = s.has_crlb;
     auto eff = [&](const Eigen::Vector3d& e) {
       return crlb ? std::optional<Eigen::Vector3d>(e) : std::nullopt;
     };
@@ -515,14 +515,16 @@ std::string MarkdownTable(const ExperimentReport& r) {
        << FormatTriple(s.fuzzy.sd_rad * kRadToArcsec) << " | "
        << FormatTriple(s.iterated.sd_rad * kRadToArcsec) << " | "
        << FormatTriple(s.ceres.sd_rad * kRadToArcsec) << " | "
-       << (s.has_crlb && !budget ? FormatTriple(s.crlb_sd_rad * kRadToArcsec) : "-") << " | "
+       << (s.has_crlb ? FormatTriple(s.crlb_sd_rad * kRadToArcsec) : "-") << " | "
        << s.n << "/" << s.failed << " |\n";
   }
   if (budget) {
     md << "\nError budget: only the named source is on; the weights of every solver are "
           "those of the full scenario. The paper's column is its one budget figure for "
-          "Table 1 conditions (sd of t3 only where it gives only that); no bound is shown "
-          "because the bound describes all sources together.\n";
+          "Table 1 conditions (sd of t3 only where it gives only that). The CRLB column is "
+          "that source's share of the full bound, (P F_s P) with P the bound and F_s the "
+          "source's information: the shares of all sources add up to the bound "
+          "(linearisation has none).\n";
   }
   md << "\n### Means t1 / t2 / t3, arcsec\n\n| row | paper | fuzzy | iterated LS | Ceres |\n"
         "|---|---|---|---|---|\n";
@@ -673,7 +675,7 @@ std::string PlotData(const ExperimentReport& r) {
     d << k + 1 << " " << r.row_names[k] << " " << r.n_l[k] << " " << v(paper) << " "
       << v(s.fuzzy.sd_rad[2] * kRadToArcsec) << " " << v(s.iterated.sd_rad[2] * kRadToArcsec)
       << " " << v(s.ceres.sd_rad[2] * kRadToArcsec) << " "
-      << v(s.has_crlb && !Budget(r) ? s.crlb_sd_rad[2] * kRadToArcsec : NAN) << "\n";
+      << v(s.has_crlb ? s.crlb_sd_rad[2] * kRadToArcsec : NAN) << "\n";
   }
   return d.str();
 }

@@ -5,12 +5,11 @@
 
 #include <ceres/ceres.h>
 
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <set>
 
-#include "ba/calib/covariance.h"
+#include "ba/calib/schur_covariance.h"
 #include "ba/calib/problem_terms.h"
 #include "ba/calib/sightings.h"
 #include "ba/geometry/wgs84.h"
@@ -22,8 +21,8 @@
 namespace boresight {
 
 bool AdjustOptions::IsValid(std::string* why) const {
-  if (max_iterations < 1 || num_threads < 1 || sparse_threshold_blocks < 1) {
-    *why = "max_iterations, num_threads and sparse_threshold_blocks must be >= 1";
+  if (max_iterations < 1 || num_threads < 1 || dense_schur_max_columns < 0) {
+    *why = "max_iterations and num_threads must be >= 1, dense_schur_max_columns >= 0";
     return false;
   }
   if (!(height.sigma_m > 0.0)) {
@@ -55,8 +54,13 @@ std::vector<CameraCalibrationInput> CalibrationInputs(const ImageSet& set,
 
 namespace {
 
-using Block3 = std::array<double, 3>;
-Eigen::Vector3d V(const Block3& b) { return Eigen::Vector3d(b[0], b[1], b[2]); }
+// Consecutive 3-parameter blocks inside one buffer.
+struct Blocks3 {
+  double* first;
+  double* operator[](size_t k) const { return first + 3 * k; }
+};
+Eigen::Vector3d V(const double* b) { return Eigen::Vector3d(b[0], b[1], b[2]); }
+void Set3(double* b, const Eigen::Vector3d& v) { Eigen::Map<Eigen::Vector3d>(b, 3) = v; }
 
 }  // namespace
 
@@ -71,9 +75,13 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
   if (!ComputeExposures(set, &exposures, error)) return false;
 
   const size_t nc = set.cameras.size(), ni = set.images.size(), np = set.points.size();
-  std::vector<Block3> theta(nc, Block3{0, 0, 0}), attitude(ni, Block3{0, 0, 0}),
-      position(ni, Block3{0, 0, 0}), point(np, Block3{0, 0, 0});
-  std::vector<double> focal(nc, 0.0);
+  // Every block in one buffer: Ceres orders the blocks of an elimination group by
+  // address, so one buffer makes the order (and every sum) the same in every run.
+  std::vector<double> buffer(4 * nc + 6 * ni + 3 * np, 0.0);
+  double* const b0 = buffer.data();
+  Blocks3 theta{b0}, attitude{b0 + 4 * nc}, position{b0 + 4 * nc + 3 * ni},
+      point{b0 + 4 * nc + 6 * ni};
+  double* const focal = b0 + 3 * nc;
   std::vector<std::vector<int>> obs_of_point(np);
   for (size_t i = 0; i < set.observations.size(); ++i)
     obs_of_point[set.observations[i].point].push_back(static_cast<int>(i));
@@ -92,8 +100,7 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     n_images[k] = static_cast<int>(images.size());
     if (p.role != PointRole::kObject) {
       if (p.has_position) {
-        const Eigen::Vector3d x = p.EcefM();
-        point[k] = {x.x(), x.y(), x.z()};
+        Set3(point[k], p.EcefM());
       }
       continue;
     }
@@ -122,7 +129,7 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
       height_of[k] = HeightConstraint{*one.points.front().height_used_m,
                                       *one.points.front().height_sigma_m};
     }
-    point[k] = {x.x(), x.y(), x.z()};
+    Set3(point[k], x);
   }
 
   ceres::Problem problem;
@@ -137,8 +144,8 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     problem.AddResidualBlock(
         new CollinearityResidual(PinholeOf(set.cameras[c]), PoseOf(exposures[o.image]),
                                  {o.col_px, o.row_px, o.sigma_px}),
-        nullptr, theta[c].data(), &focal[c], attitude[o.image].data(),
-        position[o.image].data(), point[o.point].data());
+        nullptr, theta[c], &focal[c], attitude[o.image],
+        position[o.image], point[o.point]);
     residuals += 2;
     camera_used[c] = image_used[o.image] = point_used[o.point] = true;
   }
@@ -155,7 +162,7 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
       std::vector<int> constant;
       for (int i = 0; i < 3; ++i)
         if (held[i]) constant.push_back(i);
-      problem.SetManifold(theta[c].data(), new ceres::SubsetManifold(3, constant));
+      problem.SetManifold(theta[c], new ceres::SubsetManifold(3, constant));
     }
     const double sigma_rel = set.cameras[c].sigma_focal_rel;
     if (options.estimate_focal && sigma_rel > 0.0) {
@@ -170,19 +177,19 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     if (!image_used[i]) continue;
     if (options.estimate_attitudes) {
       problem.AddResidualBlock(new AttitudePriorResidual(set.images[i].SigmaStRad()),
-                               nullptr, attitude[i].data());
+                               nullptr, attitude[i]);
       residuals += 3;
       free_parameters += 3;
     } else {
-      problem.SetParameterBlockConstant(attitude[i].data());
+      problem.SetParameterBlockConstant(attitude[i]);
     }
     if (options.estimate_positions) {
       problem.AddResidualBlock(new PositionPriorResidual(set.images[i].sigma_pos_m),
-                               nullptr, position[i].data());
+                               nullptr, position[i]);
       residuals += 3;
       free_parameters += 3;
     } else {
-      problem.SetParameterBlockConstant(position[i].data());
+      problem.SetParameterBlockConstant(position[i]);
     }
   }
   ceres::ParameterBlockOrdering* ordering = new ceres::ParameterBlockOrdering;
@@ -196,11 +203,11 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
             new PointPriorResidual(
                 p.EcefM(), g.lat_rad, g.lon_rad,
                 Eigen::Vector3d(*p.sigma_e_m, *p.sigma_n_m, *p.sigma_u_m)),
-            nullptr, point[k].data());
+            nullptr, point[k]);
         residuals += 3;
         free_parameters += 3;
       } else {
-        problem.SetParameterBlockConstant(point[k].data());
+        problem.SetParameterBlockConstant(point[k]);
         continue;
       }
     } else {
@@ -208,22 +215,31 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
       if (height_of[k]) {
         problem.AddResidualBlock(
             new HeightResidual(height_of[k]->height_m, height_of[k]->sigma_m), nullptr,
-            point[k].data());
+            point[k]);
         residuals += 1;
       }
     }
-    ordering->AddElementToGroup(point[k].data(), 0);  // eliminated first (Schur)
+    ordering->AddElementToGroup(point[k], 0);  // eliminated first (Schur)
   }
   std::vector<double*> blocks;
   problem.GetParameterBlocks(&blocks);
   for (double* b : blocks)
     if (!ordering->IsMember(b)) ordering->AddElementToGroup(b, 1);
 
+  // The reduced camera system (everything but the points) is dense when the points are
+  // seen in many images, so its size, not the block count, picks the solver: DENSE_SCHUR
+  // factorises it as one matrix; SPARSE_SCHUR would store the same dense matrix as a map
+  // of 3x3 cells with a look-up and a lock per update (docs/performance.md).
+  int reduced_columns = 0;
+  for (double* b : blocks)
+    if (ordering->GroupId(b) == 1 && !problem.IsParameterBlockConstant(b))
+      reduced_columns += problem.ParameterBlockTangentSize(b);
+  result->reduced_columns = reduced_columns;
   ceres::Solver::Options so;
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   result->parameter_blocks = problem.NumParameterBlocks();
   result->residual_blocks = problem.NumResidualBlocks();
-  const bool sparse = result->parameter_blocks > options.sparse_threshold_blocks;
+  const bool sparse = reduced_columns > options.dense_schur_max_columns;
   so.linear_solver_type = sparse ? ceres::SPARSE_SCHUR : ceres::DENSE_SCHUR;
   result->linear_solver = sparse ? "SPARSE_SCHUR" : "DENSE_SCHUR";
   so.linear_solver_ordering.reset(ordering);
@@ -251,33 +267,41 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     const double cdf = ChiSquareCdf(chi2, cal.degrees_of_freedom);
     cal.chi2_p_value = 2.0 * std::min(cdf, 1.0 - cdf);
   }
+  AdjustTimings& time = result->timings;
+  for (size_t i = 1; i < summary.iterations.size(); ++i)
+    time.iteration_seconds.push_back(summary.iterations[i].iteration_time_in_seconds);
+  time.solve_seconds = summary.total_time_in_seconds;
+  time.linear_solver_seconds = summary.linear_solver_time_in_seconds;
+  time.jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
+  time.residual_seconds = summary.residual_evaluation_time_in_seconds;
+  result->schur_structure = summary.schur_structure_used;
 
-  // Marginal covariances: per camera theta and focal, then every adjusted point, in two
-  // calls: at scale the sparse path serves a few columns (the angles) but refuses
-  // thousands (the points), and the angles' covariance must not be lost with them.
-  std::vector<const double*> wanted;
+  // Marginal covariances by the Schur complement: the points eliminated once, the
+  // reduced system inverted once, then a 3x3 back-substitution per point, so every
+  // point of a million-observation adjustment gets its covariance.
+  const auto cov_start = std::chrono::steady_clock::now();
+  SchurCovarianceInput wanted;
   std::vector<int> point_slot(np, -1);
   for (size_t c = 0; c < nc; ++c)
     if (camera_used[c]) {
-      wanted.push_back(theta[c].data());
-      wanted.push_back(&focal[c]);
+      wanted.wanted.push_back(theta[c]);
+      wanted.wanted.push_back(&focal[c]);
     }
-  std::vector<const double*> wanted_points;
   for (size_t k = 0; k < np; ++k)
-    if (point_used[k] && !problem.IsParameterBlockConstant(point[k].data())) {
-      point_slot[k] = static_cast<int>(wanted_points.size());
-      wanted_points.push_back(point[k].data());
+    if (point_used[k] && !problem.IsParameterBlockConstant(point[k])) {
+      point_slot[k] = static_cast<int>(wanted.eliminated.size());
+      wanted.eliminated.push_back(point[k]);
+      wanted.eliminated_names.push_back("point " + set.points[k].id);
     }
-  std::vector<Eigen::MatrixXd> cov, point_cov;
+  SchurCovariances covariances;
   std::string why;
-  const bool have_cov =
-      MarginalCovariances(&problem, wanted, CovarianceOptions{}, &cov, &why);
+  const bool have_cov = SchurMarginalCovariances(&problem, wanted, CovarianceOptions{},
+                                                 &covariances, &why);
   if (!have_cov) result->warnings.push_back("no covariance: " + why);
-  const bool have_point_cov =
-      have_cov && !wanted_points.empty() &&
-      MarginalCovariances(&problem, wanted_points, CovarianceOptions{}, &point_cov, &why);
-  if (have_cov && !wanted_points.empty() && !have_point_cov)
-    result->warnings.push_back("no point covariances: " + why);
+  const std::vector<Eigen::MatrixXd>& cov = covariances.wanted;
+  const std::vector<Eigen::MatrixXd>& point_cov = covariances.eliminated;
+  time.covariance_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - cov_start).count();
 
   size_t slot = 0;
   for (size_t c = 0; c < nc; ++c) {
@@ -336,7 +360,7 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     if (p.role == PointRole::kCheck) {
       for (const LocatedPoint& c : checks.points)
         if (c.point == lp.point) lp = c;
-    } else if (point_used[k] && !problem.IsParameterBlockConstant(point[k].data())) {
+    } else if (point_used[k] && !problem.IsParameterBlockConstant(point[k])) {
       lp.located = true;
       lp.method = height_of[k] ? "single" : "multi";
       lp.solver = "adjust";
@@ -345,7 +369,7 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
         lp.height_used_m = height_of[k]->height_m;
         lp.height_sigma_m = height_of[k]->sigma_m;
       }
-      if (have_point_cov) lp.covariance_m2 = Eigen::Matrix3d(point_cov[point_slot[k]]);
+      if (have_cov) lp.covariance_m2 = Eigen::Matrix3d(point_cov[point_slot[k]]);
       std::vector<LineOfSight> lines;
       for (int o : obs_of_point[k])
         lines.push_back(MakeLineOfSight(set, exposures, CalibrationInputs(set, cal), o));

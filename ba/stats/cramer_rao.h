@@ -37,6 +37,21 @@ bool CramerRaoTheta(const CalibrationData& data, const CeresCalibrationOptions& 
                     const CalibrationTruth& truth, std::vector<Eigen::Matrix3d>* covariance,
                     std::string* error);
 
+// The bound split by error source. The efficient estimator's covariance P = F^-1, with
+// F = sum_s F_s over the residual groups s, is sum_s P F_s P: each term is what source s
+// alone contributes (every other source off, the same weights), so the shares add up to
+// the bound. This is the bound of the paper's error budget (experiment
+// --error_source=only:SOURCE).
+enum class BoundSource { kPixels, kStarTracker, kGps, kMarkers, kFocal };
+struct BoundShares {
+  Eigen::Matrix3d total;                   // P_theta, as CramerRaoTheta gives it
+  Eigen::Matrix3d share[5];                // (P F_s P)_theta, indexed by BoundSource
+};
+// Camera 0's theta only (the series' single-camera sets); dense, small problems.
+bool CramerRaoThetaShares(const CalibrationData& data, const CeresCalibrationOptions& model,
+                          const CalibrationTruth& truth, BoundShares* shares,
+                          std::string* error);
+
 }  // namespace boresight
 
 #endif  // BORESIGHT_BA_STATS_CRAMER_RAO_H_

@@ -53,6 +53,19 @@ std::string ErrorSourceName(ErrorSource source) {
   return "?";
 }
 
+std::optional<BoundSource> BoundSourceOf(ErrorSource source) {
+  switch (source) {
+    case ErrorSource::kStar: return BoundSource::kStarTracker;
+    case ErrorSource::kGps: return BoundSource::kGps;
+    case ErrorSource::kResolution: return BoundSource::kPixels;
+    case ErrorSource::kMarkers: return BoundSource::kMarkers;
+    case ErrorSource::kFocal: return BoundSource::kFocal;
+    case ErrorSource::kAll:
+    case ErrorSource::kLinearisation: break;
+  }
+  return std::nullopt;
+}
+
 void ApplyErrorSource(ErrorSource source, ScenarioOptions* o) {
   if (source == ErrorSource::kAll) return;
   const double sigma_px =
@@ -208,12 +221,18 @@ bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
     nees = ceres_error.dot(p.ldlt().solve(ceres_error));
   }
   Eigen::Vector3d crlb_var = Eigen::Vector3d::Constant(NAN);
-  if (options.crlb) {
+  const std::optional<BoundSource> share = BoundSourceOf(options.bound_source);
+  if (options.crlb && options.bound_source == ErrorSource::kAll) {
     std::vector<Eigen::Matrix3d> bound;
     if (CramerRaoTheta(data, ceres_options, TruthOfSimulation(data, report.truth), &bound,
                        &why) &&
         !bound.empty())
       crlb_var = bound[0].diagonal();
+  } else if (options.crlb && share) {
+    BoundShares shares;
+    if (CramerRaoThetaShares(data, ceres_options, TruthOfSimulation(data, report.truth),
+                             &shares, &why))
+      crlb_var = shares.share[static_cast<int>(*share)].diagonal();
   }
   for (RunRecord& r : records) {
     const SeriesRow& row = rows[r.row];

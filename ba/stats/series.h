@@ -23,6 +23,7 @@
 #include "ba/calib/reference_solvers.h"
 #include "ba/georef/georef.h"
 #include "ba/sim/scenario.h"
+#include "ba/stats/cramer_rao.h"
 
 namespace boresight {
 
@@ -49,6 +50,9 @@ std::string ErrorSourceName(ErrorSource source);  // inverse of ParseErrorSource
 // do not change: sigmas are written either way, and without rounding sigma_px is held at
 // the rounding's sqrt(1/12 + centroid^2) px instead of falling to its floor.
 void ApplyErrorSource(ErrorSource source, ScenarioOptions* scenario);
+// The residual group of the bound that a budget source's errors enter (none for kAll and
+// kLinearisation).
+std::optional<BoundSource> BoundSourceOf(ErrorSource source);
 
 struct SeriesOptions {
   int runs = 100;      // R >= 1: runs 0 .. R-1
@@ -57,6 +61,9 @@ struct SeriesOptions {
   int shard_index = 0;  // 0-based, < shard_count: this shard holds runs k = index mod count
   int shard_count = 1;
   bool crlb = true;     // compute the Cramer-Rao bound of each run
+  // Which bound: kAll, the whole bound; one source (the error budget), that source's
+  // share of it, (P F_s P)_theta (ba/stats/cramer_rao.h); kLinearisation has no share.
+  ErrorSource bound_source = ErrorSource::kAll;
   FuzzyOptions fuzzy;          // passes set per row
   IteratedOptions iterated;    // iterations set per row
   CeresCalibrationOptions ceres;  // num_threads forced to 1 (runs are the parallel unit)
