@@ -44,20 +44,25 @@ PinholeCamera CalibratedPinhole(const Camera& camera, const CameraCalibrationInp
 
 }  // namespace
 
-bool LocatePoint(const GeorefContext& context, const std::vector<int>& observations,
-                 const std::optional<HeightConstraint>& height,
-                 const Eigen::Vector3d& initial_m, const LocateOptions& options,
-                 PointSolution* solution, std::string* error) {
+bool BuildLocateProblem(const GeorefContext& context,
+                        const std::vector<int>& observations,
+                        const std::optional<HeightConstraint>& height,
+                        const Eigen::Vector3d& initial_m, const LocateOptions& options,
+                        LocateProblem* out, std::string* error) {
   if (!options.IsValid(error)) return false;
   const ImageSet& set = *context.set;
-  *solution = PointSolution{};
-  // Blocks keyed by camera / image index; std::map keeps their addresses stable.
-  std::map<int, Block3> theta;
-  std::map<int, double> focal;
-  std::map<int, Block3> attitude, position;
-  Block3 point = {initial_m.x(), initial_m.y(), initial_m.z()};
-
-  ceres::Problem problem;
+  std::map<int, Block3>& theta = out->theta;
+  std::map<int, double>& focal = out->focal;
+  std::map<int, Block3>& attitude = out->attitude;
+  std::map<int, Block3>& position = out->position;
+  theta.clear();
+  focal.clear();
+  attitude.clear();
+  position.clear();
+  out->point = {initial_m.x(), initial_m.y(), initial_m.z()};
+  out->theta_propagated = out->focal_propagated = false;
+  out->problem = std::make_unique<ceres::Problem>();
+  ceres::Problem& problem = *out->problem;
   for (int k : observations) {
     const Observation& o = set.observations[k];
     const Image& image = set.images[o.image];
@@ -81,7 +86,7 @@ bool LocatePoint(const GeorefContext& context, const std::vector<int>& observati
     }
     problem.AddResidualBlock(
         new CollinearityResidual(pinhole, pose, {o.col_px, o.row_px, o.sigma_px}),
-        nullptr, t->second.data(), df, delta, dr, point.data());
+        nullptr, t->second.data(), df, delta, dr, out->point.data());
   }
   for (auto& [c, t] : theta) {
     const CameraCalibrationInput& cal = context.calibration[c];
@@ -96,14 +101,14 @@ bool LocatePoint(const GeorefContext& context, const std::vector<int>& observati
           if (cal.held[i]) constant.push_back(i);
         problem.SetManifold(t.data(), new ceres::SubsetManifold(3, constant));
       }
-      solution->theta_propagated = true;
+      out->theta_propagated = true;
     } else {
       problem.SetParameterBlockConstant(t.data());
     }
     if (options.propagate_focal && cal.sd_focal_m && *cal.sd_focal_m > 0.0) {
       problem.AddResidualBlock(new FocalPriorResidual(*cal.sd_focal_m / cal.focal_m),
                                nullptr, &focal[c]);
-      solution->focal_propagated = true;
+      out->focal_propagated = true;
     } else {
       problem.SetParameterBlockConstant(&focal[c]);
     }
@@ -124,7 +129,28 @@ bool LocatePoint(const GeorefContext& context, const std::vector<int>& observati
   }
   if (height)
     problem.AddResidualBlock(new HeightResidual(height->height_m, height->sigma_m),
-                             nullptr, point.data());
+                             nullptr, out->point.data());
+  return true;
+}
+
+bool LocatePoint(const GeorefContext& context, const std::vector<int>& observations,
+                 const std::optional<HeightConstraint>& height,
+                 const Eigen::Vector3d& initial_m, const LocateOptions& options,
+                 PointSolution* solution, std::string* error) {
+  *solution = PointSolution{};
+  LocateProblem built;
+  if (!BuildLocateProblem(context, observations, height, initial_m, options, &built,
+                          error))
+    return false;
+  const ImageSet& set = *context.set;
+  ceres::Problem& problem = *built.problem;
+  std::map<int, Block3>& theta = built.theta;
+  std::map<int, double>& focal = built.focal;
+  std::map<int, Block3>& attitude = built.attitude;
+  std::map<int, Block3>& position = built.position;
+  Block3& point = built.point;
+  solution->theta_propagated = built.theta_propagated;
+  solution->focal_propagated = built.focal_propagated;
 
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;

@@ -7,7 +7,12 @@
 #ifndef BORESIGHT_BA_GEOREF_LOCATE_H_
 #define BORESIGHT_BA_GEOREF_LOCATE_H_
 
+#include <ceres/problem.h>
 #include <Eigen/Core>
+
+#include <array>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +63,36 @@ struct PointSolution {
   std::vector<ObservationResidual> residuals;  // per observation used, at the solution
   std::string covariance_warning;              // why there is no covariance
 };
+
+// The problem LocatePoint solves, built but not solved, every block at its starting value
+// (theta at the calibration, corrections 0, the point at initial_m). The Cramer-Rao bound
+// of an object (ba/stats/cramer_rao_objects.h) sets the blocks to the truth and takes the
+// point's marginal covariance of this same problem. Not copyable: the problem holds the
+// blocks' addresses (std::map nodes and `point` never move).
+struct LocateProblem {
+  LocateProblem() = default;
+  LocateProblem(const LocateProblem&) = delete;
+  LocateProblem& operator=(const LocateProblem&) = delete;
+
+  // Keyed by camera index: theta (rad) and df, the relative correction of the
+  // calibrated focal length (f = f_cal (1 + df)).
+  std::map<int, std::array<double, 3>> theta;
+  std::map<int, double> focal;
+  // Keyed by image index: delta (rad, C_JE = C_JE* Exp(delta)), dR (m, O = R* + dR).
+  std::map<int, std::array<double, 3>> attitude, position;
+  std::array<double, 3> point = {0, 0, 0};  // ECEF, m
+  std::unique_ptr<ceres::Problem> problem;
+  bool theta_propagated = false;  // a theta prior is in the problem (else theta constant)
+  bool focal_propagated = false;
+};
+
+// Builds the problem of one point (see LocatePoint). False with *error when the options
+// are invalid or initial_m is not in front of a camera.
+bool BuildLocateProblem(const GeorefContext& context,
+                        const std::vector<int>& observations,
+                        const std::optional<HeightConstraint>& height,
+                        const Eigen::Vector3d& initial_m, const LocateOptions& options,
+                        LocateProblem* out, std::string* error);
 
 // Locates one point from `observations` (indices into the set), starting at initial_m
 // (which must be in front of every camera). False with *error when the start is not in
