@@ -3,8 +3,9 @@
 // paper table (ba/stats/series.h), one row per line of the rows file
 // (data/experiments/tableN.rows: NAME N_L [--scenario_flag=value ...]) beside the
 // paper's values. Writes table.md (also printed), summary.csv, runs.csv, objects.csv,
-// objects_summary.csv, experiment.json, config.flags, shard.txt and t3_sd.{dat,gp[,png]}
-// into --out, atomically.
+// objects_summary.csv, experiment.json, config.flags, shard.txt, t3_sd.{dat,gp[,png]}
+// and, with geo-referencing rows, the objects' error ellipses ellipses.{dat,gp} (+ one
+// ellipses_<row>_<solver>.png each) into --out, atomically.
 //
 // Geo-referencing rows (Tables 3-4) name the calibration before them in the rows file:
 // --calibration.flagfile=FILE (relative to the rows file's folder) is the calibration
@@ -29,7 +30,9 @@
 #include "apps/common_flags.h"
 #include "apps/scenario_flags.h"
 #include "ba/model/units.h"
+#include "ba/sim/simulator.h"
 #include "ba/stats/series.h"
+#include "io/ellipse_plot.h"
 #include "io/experiment_io.h"
 #include "io/output_dir.h"
 #include "io/text_file.h"
@@ -414,6 +417,24 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
     report.summaries.push_back(summary);
   }
 
+  // The objects' error ellipses of geo-referencing rows, placed at the objects' true
+  // positions, which run 0 of the row's scenario gives (the grid is the same in every run).
+  std::vector<io::ObjectEllipses> ellipses;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (!rows[k].calibration) continue;
+    ImageSet set;
+    SimulationReport sim;
+    if (!Simulate(rows[k].scenario, FLAGS_seed, 0, &set, &why, &sim)) {
+      std::cerr << "boresight " << command << ": row " << rows[k].name << ": " << why << "\n";
+      return kExitBadData;
+    }
+    std::vector<Eigen::Vector3d> objects;
+    for (size_t p = 0; p < set.points.size(); ++p)
+      if (set.points[p].role == PointRole::kObject)
+        objects.push_back(sim.truth.point_position_j[p]);
+    io::AddObjectEllipses(rows[k].name, by_row[k], objects, sim.track.origin_j, &ellipses);
+  }
+
   const std::string table = io::MarkdownTable(report);
   const bool gnuplot = GnuplotAvailable();
   io::OutputDir dir;
@@ -443,7 +464,11 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
                          &error) ||
       !io::WriteTextFile(dir.path() + "/shard.txt", shard_text, &error) ||
       !io::WriteTextFile(dir.path() + "/t3_sd.dat", io::PlotData(report), &error) ||
-      !io::WriteTextFile(dir.path() + "/t3_sd.gp", io::PlotScript(report), &error)) {
+      !io::WriteTextFile(dir.path() + "/t3_sd.gp", io::PlotScript(report), &error) ||
+      (!ellipses.empty() &&
+       (!io::WriteTextFile(dir.path() + "/ellipses.dat", io::EllipseData(ellipses), &error) ||
+        !io::WriteTextFile(dir.path() + "/ellipses.gp",
+                           io::EllipseScript(ellipses, report.title), &error)))) {
     std::cerr << "boresight " << command << ": " << error << "\n";
     return kExitBadData;
   }
@@ -454,6 +479,13 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
   } else {
     plot_note = "gnuplot not found: wrote t3_sd.dat and t3_sd.gp (gnuplot t3_sd.gp -> t3_sd.png)";
   }
+  if (!ellipses.empty()) {
+    const std::string cmd = "cd '" + dir.path() + "' && gnuplot ellipses.gp >/dev/null 2>&1";
+    plot_note += gnuplot ? (std::system(cmd.c_str()) == 0
+                                ? "; ellipses_<row>_<solver>.png"
+                                : "; ellipses_*.png failed (gnuplot error)")
+                         : "; wrote ellipses.dat and ellipses.gp (gnuplot ellipses.gp)";
+  }
   if (!dir.Commit(&error)) {
     std::cerr << "boresight " << command << ": " << error << "\n";
     return kExitBadData;
@@ -463,7 +495,8 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
   std::cout << "wrote " << FLAGS_out
             << "/{table.md,summary.csv,runs.csv,objects.csv,objects_summary.csv,experiment.json,"
                "config.flags,shard.txt,"
-               "t3_sd.dat,t3_sd.gp}; plot: "
+               "t3_sd.dat,t3_sd.gp"
+            << (ellipses.empty() ? "" : ",ellipses.dat,ellipses.gp") << "}; plot: "
             << plot_note << "\n";
   std::fprintf(stderr, "boresight %s: %zu records in %.2f s (%d threads)\n", command.c_str(),
                records.size(), seconds, options.threads);

@@ -1,0 +1,100 @@
+// Rows-file flags (see row_flags.h), with the same rules and messages as the experiment
+// command's reading of its rows.
+#include "apps/row_flags.h"
+
+#include <gflags/gflags.h>
+
+#include <filesystem>
+
+#include "apps/scenario_flags.h"
+
+namespace boresight::app {
+
+namespace {
+
+bool IsScenarioFlag(const std::string& name) {
+  gflags::CommandLineFlagInfo info;
+  const std::string suffix = "apps/scenario_flags.cc";
+  return gflags::GetCommandLineFlagInfo(name.c_str(), &info) &&
+         info.filename.size() >= suffix.size() &&
+         info.filename.compare(info.filename.size() - suffix.size(), suffix.size(),
+                               suffix) == 0;
+}
+
+}  // namespace
+
+bool SplitRowFlags(const io::RowSpec& spec, const std::string& rows_path, RowFlags* out,
+                   std::string* error) {
+  *out = RowFlags{};
+  out->where = rows_path + ":" + std::to_string(spec.line);
+  const std::string kPrefix = "--calibration.";
+  std::string flagfile;
+  for (const std::string& flag : spec.flags) {
+    if (flag.rfind(kPrefix, 0) != 0)
+      out->scenario.push_back(flag);
+    else if (flag.rfind(kPrefix + "flagfile=", 0) == 0)
+      flagfile = flag.substr(kPrefix.size() + 9);
+    else
+      out->calibration.push_back("--" + flag.substr(kPrefix.size()));
+  }
+  if (!out->calibration.empty() && flagfile.empty()) {
+    *error = out->where +
+             ": expected --calibration.flagfile=FILE with the --calibration.* "
+             "overrides, found none";
+    return false;
+  }
+  if (!flagfile.empty()) {
+    const std::filesystem::path file =
+        std::filesystem::path(flagfile).is_absolute()
+            ? std::filesystem::path(flagfile)
+            : std::filesystem::path(rows_path).parent_path() / flagfile;
+    out->calibration_flagfile = file.string();
+  }
+  return true;
+}
+
+bool SetScenarioFlags(const std::vector<std::string>& flags, const std::string& where,
+                      std::string* error) {
+  for (const std::string& flag : flags) {
+    const size_t eq = flag.find('=');
+    const std::string name = flag.substr(2, eq == std::string::npos ? eq : eq - 2);
+    const std::string value = eq == std::string::npos ? "" : flag.substr(eq + 1);
+    if (!IsScenarioFlag(name)) {
+      *error = where +
+               ": expected a scenario flag (boresight simulate --help), found '--" +
+               name + "'";
+      return false;
+    }
+    if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
+      *error =
+          where + ": expected a valid value of --" + name + ", found '" + value + "'";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool CalibrationScenarioOf(const RowFlags& row, ScenarioOptions* out,
+                           std::string* error) {
+  gflags::FlagSaver saver;  // the calibration's flags apply to it only
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(row.calibration_flagfile, ec) ||
+      !gflags::ReadFromFlagsFile(row.calibration_flagfile, "boresight",
+                                 /*errors_are_fatal=*/false)) {
+    *error = row.where +
+             ": expected a readable flagfile of scenario flags for "
+             "--calibration.flagfile, found '" +
+             row.calibration_flagfile + "'";
+    return false;
+  }
+  if (!SetScenarioFlags(row.calibration, row.where, error)) return false;
+  std::string why;
+  bool bad_data = false;
+  if (!ScenarioFromFlags(out, &why, &bad_data)) {
+    *error = row.where + ": calibration: " + why;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace boresight::app
