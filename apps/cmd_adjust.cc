@@ -9,7 +9,6 @@
 
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
@@ -64,11 +63,6 @@ int RunAdjustCommand() {
   options.estimate_focal = FLAGS_adjust_focal;
   options.max_iterations = FLAGS_adjust_max_iterations;
   options.compare_two_step = FLAGS_compare;
-  if (FLAGS_threads < 0) return UsageError(kName, "--threads: expected >= 0");
-  options.num_threads =
-      FLAGS_threads == 0
-          ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
-          : FLAGS_threads;
   std::string error;
   if (!options.IsValid(&error)) return UsageError(kName, "invalid options: " + error);
 
@@ -137,7 +131,7 @@ const Registrar kRegistrar({
         "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
         "terrain:FILE] [--noadjust_focal]",
     .flag_files = {"apps/cmd_adjust.cc"},
-    .common_flags = {"dataset", "out", "threads"},
+    .common_flags = {"dataset", "out"},
     .run = RunAdjustCommand,
 });
 

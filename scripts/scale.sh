@@ -1,21 +1,18 @@
 #!/usr/bin/env bash
 # Large-campaign scale runs of `boresight adjust` (docs/performance.md): 100 images from
 # +25 to -25 deg, 20 markers and an N x N object grid all seen in every image, so
-# observations = 100 * (20 + N^2): N = 10, 32, 100 give ~12k, ~104k, ~1.0M. Each size is
-# adjusted twice under /usr/bin/time -v, to convergence and with one Levenberg-Marquardt
-# iteration; time per iteration = (T_full - T_one) / (iterations - 1), which removes
-# reading, set-up, covariance and writing (AdjustResult has no per-iteration timings).
-# REPS=k (default 1) repeats each pair and takes the median wall times (peak memory: max).
-# N = 34 (117,600 observations) is the first grid above the dense covariance's 4000
-# free parameters, where that O(n^3) step and the per-point CE90 drop out of the wall.
-# Usage: [REPS=k] [THREADS=n] scripts/scale.sh [BUILD_DIR] [OUT_DIR] [GRIDS...]
+# observations = 100 * (20 + N^2): N = 10, 34, 100 give 12,000, 117,600 and 1,002,000.
+# Each size is adjusted under /usr/bin/time -v (wall time, peak memory); the time per
+# Levenberg-Marquardt iteration, the linear solver's and the covariance's time come from
+# adjust's own "timing:" line (Ceres' clocks). REPS=k (default 1) repeats each adjustment
+# and takes the median wall time (peak memory: the largest). adjust solves on one thread.
+# Usage: [REPS=k] scripts/scale.sh [BUILD_DIR] [OUT_DIR] [GRIDS...]
 set -euo pipefail
 build=${1:-build}
 out=${2:-out/scale}
 shift $(( $# > 2 ? 2 : $# ))
 grids=("$@")
-[ ${#grids[@]} -eq 0 ] && grids=(10 32 100)
-threads=${THREADS:-0}
+[ ${#grids[@]} -eq 0 ] && grids=(10 34 100)
 bin="$build/boresight"
 [ -x "$bin" ] || { echo "scale.sh: no $bin (build the boresight target)" >&2; exit 2; }
 mkdir -p "$out"
@@ -26,9 +23,15 @@ field() {  # field FILE "label": the value after "label: " in /usr/bin/time -v o
 seconds() {  # h:mm:ss or m:ss.ss -> seconds
   awk -F: '{ s = 0; for (i = 1; i <= NF; ++i) s = s * 60 + $i; print s }'
 }
+median() {
+  sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}
+timing() {  # timing FILE REGEX: the number captured by REGEX in adjust's timing line
+  sed -n "s/^timing: .*$2.*/\1/p" "$1"
+}
 
-printf "| grid | images | observations | simulate s | adjust wall s | iterations | s / iteration | peak RSS GiB | one-iteration wall s | one-iteration peak GiB |\n"
-printf "|---|---|---|---|---|---|---|---|---|---|\n"
+printf "| grid | observations | simulate s | adjust wall s | CPU s | iterations | s / iteration (median) | linear solver s | covariance s | solver | eliminator | peak RSS GiB |\n"
+printf "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
 for n in "${grids[@]}"; do
   dir="$out/grid$n"
   rm -rf "$dir"
@@ -37,29 +40,26 @@ for n in "${grids[@]}"; do
     --pitch_to_deg=-25 --n_markers=20 --marker_separation_m=300 --object_grid="$n" \
     --object_grid_side_m=6000 --out="$dir/set" >"$dir/simulate.out" 2>"$dir/simulate.time"
   obs=$(($(wc -l <"$dir/set/observations.csv") - 1))
-  images=$(($(wc -l <"$dir/set/images.csv") - 1))
   for rep in $(seq 1 "${REPS:-1}"); do
-    for mode in full one; do
-      extra=()
-      [ "$mode" = one ] && extra=(--adjust_max_iterations=1)
-      rm -rf "$dir/adjust-$mode"
-      /usr/bin/time -v "$bin" adjust --dataset="$dir/set" --out="$dir/adjust-$mode" \
-        --compare=false --threads="$threads" "${extra[@]}" \
-        >"$dir/adjust-$mode.out" 2>"$dir/adjust-$mode.time.$rep"
-    done
+    rm -rf "$dir/adjust"
+    /usr/bin/time -v "$bin" adjust --dataset="$dir/set" --out="$dir/adjust" \
+      --compare=false >"$dir/adjust.out.$rep" 2>"$dir/adjust.time.$rep"
   done
   wall="Elapsed (wall clock) time (h:mm:ss or m:ss)"
   sim_s=$(field "$dir/simulate.time" "$wall" | seconds)
-  median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-  full_s=$(for f in "$dir"/adjust-full.time.*; do field "$f" "$wall" | seconds; done | median)
-  one_s=$(for f in "$dir"/adjust-one.time.*; do field "$f" "$wall" | seconds; done | median)
-  rss="Maximum resident set size (kbytes)"
-  full_kb=$(for f in "$dir"/adjust-full.time.*; do field "$f" "$rss"; done | sort -g | tail -1)
-  one_kb=$(for f in "$dir"/adjust-one.time.*; do field "$f" "$rss"; done | sort -g | tail -1)
-  iters=$(sed -n 's/^- \([0-9]*\) iterations.*/\1/p' "$dir/adjust-full/report.md" | head -1)
-  per_iter=$(awk -v f="$full_s" -v o="$one_s" -v k="$iters" \
-    'BEGIN { if (k > 1) printf "%.3f", (f - o) / (k - 1); else print "n/a" }')
-  printf "| %s | %s | %s | %s | %s | %s | %s | %.2f | %s | %.2f |\n" "$n" "$images" "$obs" \
-    "$sim_s" "$full_s" "$iters" "$per_iter" "$(echo "$full_kb / 1048576" | bc -l)" \
-    "$one_s" "$(echo "$one_kb / 1048576" | bc -l)"
+  full_s=$(for f in "$dir"/adjust.time.*; do field "$f" "$wall" | seconds; done | median)
+  cpu_s=$(for f in "$dir"/adjust.time.*; do
+    awk -F': ' '/User time|System time/ { s += $2 } END { print s }' "$f"; done | median)
+  kb=$(for f in "$dir"/adjust.time.*; do field "$f" "Maximum resident set size (kbytes)"; done |
+    sort -g | tail -1)
+  o="$dir/adjust.out.1"
+  iters=$(timing "$o" ' in \([0-9]*\) iterations')
+  per=$(for f in "$dir"/adjust.out.*; do timing "$f" '(median \([0-9.]*\) s per'; done | median)
+  lin=$(timing "$o" 'linear solver \([0-9.]*\) s')
+  cov=$(timing "$o" 'covariance \([0-9.]*\) s')
+  solver=$(timing "$o" '; \([A-Z_]*\) on ')
+  elim=$(timing "$o" 'eliminator \([^ ]*\)')
+  printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.2f |\n" "$n" "$obs" \
+    "$sim_s" "$full_s" "$cpu_s" "$iters" "$per" "$lin" "$cov" "$solver" "$elim" \
+    "$(echo "$kb / 1048576" | bc -l)"
 done

@@ -21,8 +21,8 @@
 namespace boresight {
 
 bool AdjustOptions::IsValid(std::string* why) const {
-  if (max_iterations < 1 || num_threads < 1 || dense_schur_max_columns < 0) {
-    *why = "max_iterations and num_threads must be >= 1, dense_schur_max_columns >= 0";
+  if (max_iterations < 1 || dense_schur_max_columns < 0) {
+    *why = "max_iterations must be >= 1, dense_schur_max_columns >= 0";
     return false;
   }
   if (!(height.sigma_m > 0.0)) {
@@ -247,7 +247,11 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
   so.function_tolerance = 1e-14;
   so.parameter_tolerance = 1e-14;
   so.gradient_tolerance = 1e-16;
-  so.num_threads = options.num_threads;
+  // One thread: Ceres sums residual blocks and Schur cells in a thread-dependent order,
+  // so a multi-threaded solve differs in its last digits from run to run, and at 117,600
+  // observations two threads were no faster (11.21 s vs 11.32 s wall,
+  // docs/performance.md). The outputs are byte-identical instead.
+  so.num_threads = 1;
   so.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
@@ -388,7 +392,6 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     CalibrationData data;
     CalibrateOptions co;
     co.hold_unobservable = true;
-    co.ceres.num_threads = options.num_threads;
     std::string e2;
     GeorefContext tc;
     GeorefOptions go;

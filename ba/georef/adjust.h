@@ -36,7 +36,6 @@ struct AdjustOptions {
   // above: SPARSE_SCHUR (SuiteSparse). The system is dense when points are seen in many
   // images; 2000 columns factorise in about a second.
   int dense_schur_max_columns = 2000;
-  int num_threads = 1;
   // Also run calibrate-then-georef on the same set for the report's comparison.
   bool compare_two_step = true;
   bool IsValid(std::string* why) const;

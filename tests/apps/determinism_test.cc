@@ -1,6 +1,6 @@
 // Determinism: the same flags and seed give byte-identical files, run after run (DESIGN
 // rule 7: run k uses the stream (seed, k); no wall times in files). Thread-count
-// invariance of series is tested in tests/experiments.
+// invariance of series is tested in tests/experiments; adjust has no --threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,6 +41,23 @@ TEST(DeterminismTest, SimulateAndCalibrateAreByteIdenticalRunAfterRun) {
     outputs.push_back(Files(out));
   }
   ASSERT_EQ(outputs[0].size(), 4u);
+  for (size_t i = 1; i < outputs.size(); ++i) EXPECT_EQ(outputs[i], outputs[0]) << "run " << i;
+  fs::remove_all(dir);
+}
+
+// adjust solves on one thread, so its files do not depend on scheduling (Ceres'
+// multi-threaded sums do); timings go to stdout only.
+TEST(DeterminismTest, AdjustIsByteIdenticalRunAfterRun) {
+  const std::string dir = MakeTempDir("det-adjust");
+  std::vector<std::vector<std::pair<std::string, std::string>>> outputs;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    const std::string out = dir + "/adj" + std::to_string(repeat);
+    const CommandResult r = RunBoresight("adjust --dataset=" + kSource +
+                                         "/data/examples/campaign --out=" + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    outputs.push_back(Files(out));
+  }
+  ASSERT_EQ(outputs[0].size(), 5u);
   for (size_t i = 1; i < outputs.size(); ++i) EXPECT_EQ(outputs[i], outputs[0]) << "run " << i;
   fs::remove_all(dir);
 }
