@@ -104,6 +104,10 @@ DEFINE_double(sigma_px_floor, 1e-3,
               "sigma_px written when there is no rounding and no noise, px");
 DEFINE_double(outlier_fraction, 0.0, "share of observations made gross outliers, 0..0.5");
 DEFINE_double(outlier_px, 20.0, "outlier displacement, px (random direction)");
+DEFINE_uint64(error_pass, 0,
+              "independent measurement errors (pointing, star tracker, GPS, catalogue, "
+              "image) for the same --seed/--run and camera truth: e.g. a geo-referencing "
+              "set after calibrating on pass 0");
 
 namespace boresight::app {
 namespace {
@@ -270,6 +274,7 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
   o->sigma_px_floor = FLAGS_sigma_px_floor;
   o->outlier_fraction = FLAGS_outlier_fraction;
   o->outlier_px = FLAGS_outlier_px;
+  o->error_pass = FLAGS_error_pass;
   return o->IsValid(why);
 }
 

@@ -2,15 +2,22 @@
 #include "ba/sim/random.h"
 
 #include <cmath>
+#include <vector>
 
 namespace boresight {
 
-RandomStream::RandomStream(uint64_t seed, uint64_t run, StreamPurpose purpose) {
+RandomStream::RandomStream(uint64_t seed, uint64_t run, StreamPurpose purpose,
+                           uint64_t pass) {
   // seed_seq takes 32-bit words: split every 64-bit input so no bits are lost.
   const uint64_t p = static_cast<uint64_t>(purpose);
-  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32),
-                    static_cast<uint32_t>(run),  static_cast<uint32_t>(run >> 32),
-                    static_cast<uint32_t>(p),    static_cast<uint32_t>(p >> 32)};
+  std::vector<uint32_t> words = {static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32),
+                                 static_cast<uint32_t>(run),  static_cast<uint32_t>(run >> 32),
+                                 static_cast<uint32_t>(p),    static_cast<uint32_t>(p >> 32)};
+  if (pass > 0) {
+    words.push_back(static_cast<uint32_t>(pass));
+    words.push_back(static_cast<uint32_t>(pass >> 32));
+  }
+  std::seed_seq seq(words.begin(), words.end());
   engine_.seed(seq);
 }
 

@@ -23,7 +23,9 @@ enum class StreamPurpose : uint64_t {
 
 class RandomStream {
  public:
-  RandomStream(uint64_t seed, uint64_t run, StreamPurpose purpose);
+  // pass > 0 names an independent set of draws for the same (seed, run, purpose); pass 0
+  // is the stream of earlier versions, unchanged.
+  RandomStream(uint64_t seed, uint64_t run, StreamPurpose purpose, uint64_t pass = 0);
 
   // Uniform in [0, 1) with 53 random bits.
   double Uniform();

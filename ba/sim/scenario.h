@@ -114,6 +114,10 @@ struct ScenarioOptions {
   // (the format requires sigma_px > 0).
   double sigma_px_floor = 1e-3;
   double outlier_fraction = 0.0;  // share of observations made gross outliers
+  // Measurement errors (pointing, star tracker, GPS, catalogue, image noise) of pass k
+  // are independent of pass 0's for the same (seed, run), while the camera truth (theta,
+  // focal) is the same: a geo-referencing set imaged after calibrating on pass 0.
+  uint64_t error_pass = 0;
   double outlier_px = 20.0;       // their displacement (random direction), px
 
   // True if the options describe a scenario the simulator can build; otherwise false

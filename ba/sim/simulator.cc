@@ -234,7 +234,7 @@ class Simulation {
   }
 
   bool MakeImages(std::string*) {
-    RandomStream rng(seed_, run_, StreamPurpose::kImages);
+    RandomStream rng(seed_, run_, StreamPurpose::kImages, o_.error_pass);
     const Geodetic aim = GeodeticFromEcef(r_->aim_point_j);
     const Eigen::Matrix3d enu = EcefFromEnu(aim.lat_rad, aim.lon_rad);
     SimTruth& t = r_->truth;
@@ -280,7 +280,7 @@ class Simulation {
   }
 
   bool MakePoints() {
-    RandomStream rng(seed_, run_, StreamPurpose::kPoints);
+    RandomStream rng(seed_, run_, StreamPurpose::kPoints, o_.error_pass);
     SimTruth& t = r_->truth;
     for (size_t j = 0; j < scene_.size(); ++j) {
       const ScenePoint& sp = scene_[j];
@@ -313,7 +313,7 @@ class Simulation {
   }
 
   bool MakeObservations() {
-    RandomStream rng(seed_, run_, StreamPurpose::kObservations);
+    RandomStream rng(seed_, run_, StreamPurpose::kObservations, o_.error_pass);
     const Camera& camera = out_->cameras[0];
     const SimTruth& t = r_->truth;
     const double c = o_.centroid_sigma_px;

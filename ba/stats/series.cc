@@ -110,6 +110,14 @@ Eigen::Vector3d ResidualAngles(const Eigen::Vector3d& truth, const CalibrationRe
   return -LogRotation(ExpRotation(-truth) * ExpRotation(estimate));
 }
 
+// d(residual angles) / d(theta estimate) at the truth, up to sign: Exp(-t) Exp(t + e) =
+// Exp(J_r(t) e) with J_r(t) = Exp(-t) J_l(t). A covariance of theta (Ceres', the bound)
+// describes the residual angles as J P J^T: with theta ~ 10' the cross term t x e moves
+// ~0.2" of a 100" t3 error into t1 and t2, which P alone would not show.
+Eigen::Matrix3d ResidualJacobian(const Eigen::Vector3d& truth) {
+  return ExpRotation(-truth) * LeftJacobian(truth);
+}
+
 struct Group {
   std::vector<int> rows;  // indices into the rows, in row order
 };
@@ -176,8 +184,14 @@ bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
              ": cannot simulate" + (first.calibration ? " the calibration: " : ": ") + why;
     return false;
   }
+  // Its measurement errors must be its own: same (seed, run) and same error pass would
+  // repeat the calibration images' star-tracker, GPS and pointing draws, image for image,
+  // and the calibration would then cancel them (errors below the bound).
+  ScenarioOptions georef_scenario = first.scenario;
+  if (first.calibration && georef_scenario.error_pass == scenario.error_pass)
+    georef_scenario.error_pass = scenario.error_pass + 1;
   if (first.calibration &&
-      !Simulate(first.scenario, options.seed, run, &georef_set, &why, &georef_report)) {
+      !Simulate(georef_scenario, options.seed, run, &georef_set, &why, &georef_report)) {
     *error = "row " + first.name + " run " + std::to_string(run) + ": cannot simulate: " + why;
     return false;
   }
@@ -213,10 +227,12 @@ bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
   CalibrationResult ceres;
   if (!SolveCeres(data, ceres_options, &ceres, &why)) return fail_all("ceres: " + why);
   const Eigen::Vector3d ceres_error = ResidualAngles(truth, ceres);
+  const Eigen::Matrix3d to_residual = ResidualJacobian(truth);
   Eigen::Vector3d ceres_var = Eigen::Vector3d::Constant(NAN);
   double nees = NAN;
   if (ceres.cameras.at(0).covariance_rad2) {
-    const Eigen::Matrix3d& p = *ceres.cameras[0].covariance_rad2;
+    const Eigen::Matrix3d p =
+        to_residual * *ceres.cameras[0].covariance_rad2 * to_residual.transpose();
     ceres_var = p.diagonal();
     nees = ceres_error.dot(p.ldlt().solve(ceres_error));
   }
@@ -227,12 +243,14 @@ bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
     if (CramerRaoTheta(data, ceres_options, TruthOfSimulation(data, report.truth), &bound,
                        &why) &&
         !bound.empty())
-      crlb_var = bound[0].diagonal();
+      crlb_var = (to_residual * bound[0] * to_residual.transpose()).diagonal();
   } else if (options.crlb && share) {
     BoundShares shares;
     if (CramerRaoThetaShares(data, ceres_options, TruthOfSimulation(data, report.truth),
                              &shares, &why))
-      crlb_var = shares.share[static_cast<int>(*share)].diagonal();
+      crlb_var = (to_residual * shares.share[static_cast<int>(*share)] *
+                  to_residual.transpose())
+                     .diagonal();
   }
   for (RunRecord& r : records) {
     const SeriesRow& row = rows[r.row];

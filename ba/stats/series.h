@@ -92,6 +92,7 @@ struct RunRecord {
   Eigen::Vector3d iterated_rad = Eigen::Vector3d::Zero();
   Eigen::Vector3d ceres_rad = Eigen::Vector3d::Zero();
   // Ceres' reported variances (rad^2) and NEES e^T P^-1 e; NaN without a covariance.
+  // These and the bound are of the residual angles: P mapped by J_r(theta_true).
   Eigen::Vector3d ceres_var_rad2 = Eigen::Vector3d::Constant(NAN);
   double ceres_nees = NAN;
   // The Cramer-Rao bound's variances (rad^2); NaN when not computed or singular.

@@ -262,6 +262,24 @@ TEST(SimulatorTest, CameraTruthSharedAcrossScenariosOfOneSeedAndRun) {
   EXPECT_EQ(a.report.truth.focal_m, b.report.truth.focal_m);
 }
 
+TEST(SimulatorTest, AnotherErrorPassKeepsTheCameraAndRedrawsTheErrors) {
+  // Calibrating on pass 0 and geo-referencing a Table 1-geometry set of pass 1: same
+  // camera, but no image repeats the calibration images' star-tracker or GPS draws
+  // (with the same draws the calibration would cancel them).
+  ScenarioOptions second = Table1();
+  second.error_pass = 1;
+  const SimRun a = Simulated(Table1(), 9, 3), b = Simulated(second, 9, 3);
+  EXPECT_EQ(a.report.truth.theta_rad, b.report.truth.theta_rad);
+  EXPECT_EQ(a.report.truth.focal_m, b.report.truth.focal_m);
+  ASSERT_EQ(a.report.truth.star_tracker_error_rad.size(),
+            b.report.truth.star_tracker_error_rad.size());
+  for (size_t i = 0; i < a.report.truth.star_tracker_error_rad.size(); ++i) {
+    EXPECT_NE(a.report.truth.star_tracker_error_rad[i], b.report.truth.star_tracker_error_rad[i]);
+    EXPECT_NE(a.report.truth.gps_error_m[i], b.report.truth.gps_error_m[i]);
+    EXPECT_NE(a.report.truth.pointing_error_en_m[i], b.report.truth.pointing_error_en_m[i]);
+  }
+}
+
 TEST(SimulatorTest, SwitchingASourceOffLeavesTheOthersDrawsAlone) {
   ScenarioOptions o = Table1();
   o.gps_error = false;

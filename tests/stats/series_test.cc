@@ -93,5 +93,29 @@ TEST(SeriesTest, ErrorSourceNamesRoundTrip) {
   EXPECT_NEAR(o.sigma_px_floor, std::sqrt(1.0 / 12.0), 1e-15);  // weights unchanged
 }
 
+// The efficiency criterion on the base scenario of Table 1 (table1.flags as is:
+// +-1200 m pointing error, so the rounding errors scatter): over 1000 runs Ceres' sd of
+// every residual angle is within 10 % of the bound (mapped to residual angles) and the
+// NEES of its covariance lies in its 95 % interval.
+TEST(SeriesTest, CeresIsWithinTenPercentOfTheBoundOnTableOneBase) {
+  SeriesRow row;
+  row.name = "base";
+  row.n_l = 1;  // the fuzzy and iterated columns are not judged here
+  SeriesOptions options;
+  options.runs = 1000;
+  options.threads = 2;
+  std::vector<RunRecord> records;
+  std::string error;
+  ASSERT_TRUE(RunSeries({row}, options, &records, &error)) << error;
+  const RowSummary s = SummariseRow(records);
+  ASSERT_EQ(s.n, 1000);
+  ASSERT_TRUE(s.has_crlb);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(s.ceres.sd_rad[i] / s.crlb_sd_rad[i], 1.0, 0.10) << "t" << i + 1;
+  EXPECT_FALSE(s.flagged) << s.reason;
+  EXPECT_TRUE(s.nees_consistent) << s.nees_mean << " not in [" << s.nees_lo << ", "
+                                 << s.nees_hi << "]";
+}
+
 }  // namespace
 }  // namespace boresight
