@@ -307,12 +307,10 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
           std::filesystem::path(calibration_flagfile).is_absolute()
               ? std::filesystem::path(calibration_flagfile)
               : std::filesystem::path(rows_path).parent_path() / calibration_flagfile;
-      std::error_code exists_ec;
-      if (!std::filesystem::is_regular_file(file, exists_ec) ||
-          !gflags::ReadFromFlagsFile(file.string(), "boresight", /*errors_are_fatal=*/false)) {
-        std::cerr << rows_path << ":" << spec.line << ": expected a readable flagfile of "
-                  << "scenario flags for --calibration.flagfile, found '" << file.string()
-                  << "'\n";
+      std::string flagfile_error;
+      if (!ApplyFlagfile(command, file.string(), rows_path + ":" + std::to_string(spec.line),
+                         &flagfile_error)) {
+        std::cerr << flagfile_error << "\n";
         return kExitBadData;
       }
       if (!set_flags(calibration_flags)) return kExitBadData;

@@ -35,6 +35,14 @@ struct Registrar {
 // Prints "boresight <cmd>: <message>" on stderr and returns kExitUsage.
 int UsageError(const std::string& command, const std::string& message);
 
+// Reads the flagfile `path` exactly as --flagfile=path is read for `command` (nested
+// flagfiles, every line checked; main.cc) and sets its flags in file order: callers hold
+// a gflags::FlagSaver when the flags are for one part only (a rows file's
+// --calibration.flagfile). False with *error = "F:LINE: expected ..., found ..." (or
+// "where: ..." for the file itself).
+bool ApplyFlagfile(const std::string& command, const std::string& path,
+                   const std::string& where, std::string* error);
+
 }  // namespace boresight::app
 
 #endif  // BORESIGHT_APPS_COMMAND_H_

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -152,10 +153,11 @@ struct FlagfileReader {
   std::vector<std::string> flags;
   std::string last;
   std::vector<std::string> open;  // the files being read, outermost first (cycles)
+  std::ostringstream error;       // the one-line message when a Read returns false
 
   // Reads each file of the comma list `value` (as gflags does). `where` is "" on the
   // command line, else "F:LINE" of the nested --flagfile; relative names in a flagfile
-  // are taken from that file's folder. False after printing the one-line error.
+  // are taken from that file's folder. False with the one-line message in `error`.
   bool Read(const std::string& value, const std::string& where, const std::string& folder) {
     last = value;
     const std::string at = where.empty() ? "boresight " + command.name + ": " : where + ": ";
@@ -167,8 +169,8 @@ struct FlagfileReader {
       if (comma == std::string::npos) comma = value.size();
       files.push_back(value.substr(from, comma - from));
       if (files.back().empty() || files.back()[0] == '-') {
-        std::cerr << at << "--flagfile: expected a comma list of file names, found '" << value
-                  << "'\n";
+        error << at << "--flagfile: expected a comma list of file names, found '" << value
+                  << "'";
         return false;
       }
     }
@@ -193,25 +195,25 @@ struct FlagfileReader {
     const fs::path canonical = fs::weakly_canonical(file, ec);
     const std::string key = ec ? file : canonical.string();
     if (std::find(open.begin(), open.end(), key) != open.end()) {
-      std::cerr << at << "--flagfile: expected a flagfile not already being read, found "
-                << file << " again (a cycle)\n";
+      error << at << "--flagfile: expected a flagfile not already being read, found "
+                << file << " again (a cycle)";
       return false;
     }
     // A flagfile is a few kB; the cap keeps --flagfile=/dev/zero from eating memory.
     constexpr size_t kMaxBytes = 1 << 20;
     std::ifstream in(file, std::ios::binary);
     if (fs::is_directory(file, ec) || !in) {
-      std::cerr << at << "--flagfile: expected a readable file, found "
+      error << at << "--flagfile: expected a readable file, found "
                 << (fs::is_directory(file, ec) ? "a directory" : "nothing readable") << " at '"
-                << file << "'\n";
+                << file << "'";
       return false;
     }
     std::string text(kMaxBytes + 1, '\0');
     in.read(text.data(), static_cast<std::streamsize>(text.size()));
     text.resize(static_cast<size_t>(in.gcount()));
     if (text.size() > kMaxBytes) {
-      std::cerr << at << "--flagfile: expected a flagfile of at most 1 MiB, found more in '"
-                << file << "'\n";
+      error << at << "--flagfile: expected a flagfile of at most 1 MiB, found more in '"
+                << file << "'";
       return false;
     }
     open.push_back(key);
@@ -233,16 +235,16 @@ struct FlagfileReader {
       if (line.empty() || line[0] == '#') continue;
       for (char c : line) {
         if (static_cast<unsigned char>(c) < 0x20 && c != '\t') {
-          std::cerr << here << ": expected a line of text, found control character "
-                    << static_cast<int>(static_cast<unsigned char>(c)) << "\n";
+          error << here << ": expected a line of text, found control character "
+                    << static_cast<int>(static_cast<unsigned char>(c));
           return false;
         }
       }
       // gflags would take such a line as a list of program names whose flags follow, and
       // silently skip those flags here: a typo would disable the rest of the file.
       if (line[0] != '-') {
-        std::cerr << here << ": expected a flag --name=value or a # comment, found '" << line
-                  << "'\n";
+        error << here << ": expected a flag --name=value or a # comment, found '" << line
+                  << "'";
         return false;
       }
       std::string nested;
@@ -252,7 +254,7 @@ struct FlagfileReader {
       }
       if (const std::string why = CheckFlag(command, line, /*in_flagfile=*/true);
           !why.empty()) {
-        std::cerr << here << ": " << why << "\n";
+        error << here << ": " << why;
         return false;
       }
       flags.push_back(line);
@@ -268,7 +270,7 @@ struct FlagfileReader {
 // FLAGS_flagfile, `has_flagfile` whether there was any.
 int ExpandFlags(const Command& command, int argc, char** argv, std::vector<std::string>* flags,
                 std::string* flagfile, bool* has_flagfile) {
-  FlagfileReader reader{command, {}, {}, {}};
+  FlagfileReader reader{command, {}, {}, {}, {}};
   *has_flagfile = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -282,7 +284,10 @@ int ExpandFlags(const Command& command, int argc, char** argv, std::vector<std::
     std::string value;
     if (FlagfileValue(arg, &value)) {
       *has_flagfile = true;
-      if (!reader.Read(value, "", "")) return kExitUsage;
+      if (!reader.Read(value, "", "")) {
+        std::cerr << reader.error.str() << "\n";
+        return kExitUsage;
+      }
       continue;
     }
     if (const std::string why = CheckFlag(command, arg, /*in_flagfile=*/false); !why.empty())
@@ -293,6 +298,44 @@ int ExpandFlags(const Command& command, int argc, char** argv, std::vector<std::
   *flagfile = reader.last;
   return kExitOk;
 }
+
+}  // namespace
+
+bool ApplyFlagfile(const std::string& command_name, const std::string& path,
+                   const std::string& where, std::string* error) {
+  const Command* command = nullptr;
+  for (const Command& c : Commands())
+    if (c.name == command_name) command = &c;
+  if (command == nullptr) {
+    *error = where + ": no command '" + command_name + "'";
+    return false;
+  }
+  FlagfileReader reader{*command, {}, {}, {}, {}};
+  if (!reader.Read(path, where, "")) {
+    *error = reader.error.str();
+    return false;
+  }
+  // Every flag was checked (its name exists, its value parses); set them in file order.
+  for (const std::string& written : reader.flags) {
+    std::string arg = written.substr(written.rfind("--", 0) == 0 ? 2 : 1);
+    const size_t eq = arg.find('=');
+    std::string name = arg.substr(0, eq), value = "true";
+    if (eq != std::string::npos) {
+      value = arg.substr(eq + 1);
+    } else if (gflags::CommandLineFlagInfo info;
+               !gflags::GetCommandLineFlagInfo(name.c_str(), &info)) {
+      name = name.substr(2);  // --noNAME of a bool NAME
+      value = "false";
+    }
+    if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
+      *error = where + ": --" + name + ": expected a valid value, found '" + value + "'";
+      return false;
+    }
+  }
+  return true;
+}
+
+namespace {
 
 bool WantsHelp(const std::vector<std::string>& args) {
   for (const std::string& a : args)

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "apps/command.h"
 #include "apps/scenario_flags.h"
 
 namespace boresight::app {
@@ -77,16 +78,7 @@ bool SetScenarioFlags(const std::vector<std::string>& flags, const std::string& 
 bool CalibrationScenarioOf(const RowFlags& row, ScenarioOptions* out,
                            std::string* error) {
   gflags::FlagSaver saver;  // the calibration's flags apply to it only
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(row.calibration_flagfile, ec) ||
-      !gflags::ReadFromFlagsFile(row.calibration_flagfile, "boresight",
-                                 /*errors_are_fatal=*/false)) {
-    *error = row.where +
-             ": expected a readable flagfile of scenario flags for "
-             "--calibration.flagfile, found '" +
-             row.calibration_flagfile + "'";
-    return false;
-  }
+  if (!ApplyFlagfile("plan", row.calibration_flagfile, row.where, error)) return false;
   if (!SetScenarioFlags(row.calibration, row.where, error)) return false;
   std::string why;
   bool bad_data = false;
