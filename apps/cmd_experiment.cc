@@ -33,6 +33,7 @@
 #include "ba/sim/simulator.h"
 #include "ba/stats/series.h"
 #include "io/ellipse_plot.h"
+#include "io/gnuplot_runner.h"
 #include "io/experiment_io.h"
 #include "io/output_dir.h"
 #include "io/text_file.h"
@@ -193,7 +194,6 @@ bool SolverOptionsFromFlags(SeriesOptions* o, std::string* why) {
   return true;
 }
 
-bool GnuplotAvailable() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 }  // namespace
 
@@ -434,7 +434,7 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
   }
 
   const std::string table = io::MarkdownTable(report);
-  const bool gnuplot = GnuplotAvailable();
+  const bool gnuplot = io::GnuplotAvailable();
   io::OutputDir dir;
   char shard_text[32];
   std::snprintf(shard_text, sizeof(shard_text), "%d/%d\n", shard_k, shard_n);
@@ -472,14 +472,13 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
   }
   std::string plot_note;
   if (gnuplot) {
-    const std::string cmd = "cd '" + dir.path() + "' && gnuplot t3_sd.gp >/dev/null 2>&1";
-    plot_note = std::system(cmd.c_str()) == 0 ? "t3_sd.png" : "t3_sd.png failed (gnuplot error)";
+    plot_note = io::RunGnuplot(dir.path(), "t3_sd.gp") ? "t3_sd.png"
+                                                        : "t3_sd.png failed (gnuplot error)";
   } else {
     plot_note = "gnuplot not found: wrote t3_sd.dat and t3_sd.gp (gnuplot t3_sd.gp -> t3_sd.png)";
   }
   if (!ellipses.empty()) {
-    const std::string cmd = "cd '" + dir.path() + "' && gnuplot ellipses.gp >/dev/null 2>&1";
-    plot_note += gnuplot ? (std::system(cmd.c_str()) == 0
+    plot_note += gnuplot ? (io::RunGnuplot(dir.path(), "ellipses.gp")
                                 ? "; ellipses_<row>_<solver>.png"
                                 : "; ellipses_*.png failed (gnuplot error)")
                          : "; wrote ellipses.dat and ellipses.gp (gnuplot ellipses.gp)";

@@ -34,6 +34,7 @@
 #include "ba/stats/cramer_rao_objects.h"
 #include "io/experiment_io.h"
 #include "io/output_dir.h"
+#include "io/gnuplot_runner.h"
 #include "io/plan_io.h"
 #include "io/text_file.h"
 
@@ -338,7 +339,6 @@ bool ParseEnums(ObjectPlan* plan, std::string* why) {
   return true;
 }
 
-bool GnuplotAvailable() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 // The plan's table: printed as it is computed (a long sweep shows its lines one by one)
 // and kept for --out.
@@ -578,10 +578,8 @@ int RunPlan() {
                io::PlanObjectPlotScript(title, flag.empty() ? "scenario" : "--" + flag,
                                         FLAGS_target_sd_m),
                &error);
-      if (ok && GnuplotAvailable()) {
-        const std::string cmd =
-            "cd '" + dir.path() + "' && gnuplot object_sd.gp >/dev/null 2>&1";
-        plot_note = std::system(cmd.c_str()) == 0
+      if (ok && io::GnuplotAvailable()) {
+        plot_note = io::RunGnuplot(dir.path(), "object_sd.gp")
                         ? "object_sd.png"
                         : "object_sd.png failed (gnuplot error)";
       } else if (ok) {

@@ -154,6 +154,8 @@ struct FlagfileReader {
   std::string last;
   std::vector<std::string> open;  // the files being read, outermost first (cycles)
   std::ostringstream error;       // the one-line message when a Read returns false
+  uintmax_t total_bytes = 0;      // read so far, over every file
+  int files_read = 0;
 
   // Reads each file of the comma list `value` (as gflags does). `where` is "" on the
   // command line, else "F:LINE" of the nested --flagfile; relative names in a flagfile
@@ -199,23 +201,50 @@ struct FlagfileReader {
                 << file << " again (a cycle)";
       return false;
     }
-    // A flagfile is a few kB; the cap keeps --flagfile=/dev/zero from eating memory.
-    constexpr size_t kMaxBytes = 1 << 20;
-    std::ifstream in(file, std::ios::binary);
-    if (fs::is_directory(file, ec) || !in) {
-      error << at << "--flagfile: expected a readable file, found "
-                << (fs::is_directory(file, ec) ? "a directory" : "nothing readable") << " at '"
-                << file << "'";
+    // Nesting and total size are bounded so that files naming each other many times
+    // over (no cycle, but exponential) end with a message, not after hours.
+    constexpr size_t kMaxDepth = 16, kMaxBytes = 1 << 20, kMaxTotalBytes = 16 << 20;
+    constexpr int kMaxFiles = 10000;
+    if (++files_read > kMaxFiles) {
+      error << at << "--flagfile: expected at most " << kMaxFiles
+            << " flagfiles read in all, found more at '" << file << "'";
       return false;
     }
-    std::string text(kMaxBytes + 1, '\0');
+    if (open.size() >= kMaxDepth) {
+      error << at << "--flagfile: expected flagfiles nested at most " << kMaxDepth
+            << " deep, found deeper at '" << file << "'";
+      return false;
+    }
+    // Only a regular file: opening a FIFO (or a terminal) would wait for a writer.
+    const fs::file_status status = fs::status(file, ec);
+    if (ec || status.type() != fs::file_type::regular) {
+      const char* found = ec || status.type() == fs::file_type::not_found ? "nothing readable"
+                          : status.type() == fs::file_type::directory     ? "a directory"
+                          : status.type() == fs::file_type::fifo          ? "a FIFO"
+                                                                          : "a special file";
+      error << at << "--flagfile: expected a readable file, found " << found << " at '"
+            << file << "'";
+      return false;
+    }
+    std::ifstream in(file, std::ios::binary);
+    const uintmax_t size = fs::file_size(file, ec);
+    if (!in || ec) {
+      error << at << "--flagfile: expected a readable file, found nothing readable at '"
+            << file << "'";
+      return false;
+    }
+    // A flagfile is a few kB; the caps keep a huge file from eating memory.
+    if (size > kMaxBytes || total_bytes + size > kMaxTotalBytes) {
+      error << at << "--flagfile: expected a flagfile of at most 1 MiB (16 MiB in all), "
+            << "found more in '" << file << "'";
+      return false;
+    }
+    total_bytes += size;
+    std::string text(static_cast<size_t>(size), '\0');
     in.read(text.data(), static_cast<std::streamsize>(text.size()));
     text.resize(static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxBytes) {
-      error << at << "--flagfile: expected a flagfile of at most 1 MiB, found more in '"
-                << file << "'";
-      return false;
-    }
+    // A UTF-8 byte-order mark is not part of the first flag.
+    if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
     open.push_back(key);
     const std::string folder = fs::path(file).parent_path().string();
     int line_number = 0;
@@ -235,16 +264,23 @@ struct FlagfileReader {
       if (line.empty() || line[0] == '#') continue;
       for (char c : line) {
         if (static_cast<unsigned char>(c) < 0x20 && c != '\t') {
-          error << here << ": expected a line of text, found control character "
-                    << static_cast<int>(static_cast<unsigned char>(c));
+          // The line is shown with '?' for its control characters, to stay one line.
+          std::string shown = line.size() > 80 ? line.substr(0, 77) + "..." : line;
+          for (char& s : shown)
+            if (static_cast<unsigned char>(s) < 0x20) s = '?';
+          error << here << ": expected a line of text, found "
+                << (c == '\r' ? std::string("a carriage return (CR-only line ends?)")
+                               : "control character " +
+                                     std::to_string(static_cast<unsigned char>(c)))
+                << " in '" << shown << "'";
           return false;
         }
       }
       // gflags would take such a line as a list of program names whose flags follow, and
       // silently skip those flags here: a typo would disable the rest of the file.
       if (line[0] != '-') {
-        error << here << ": expected a flag --name=value or a # comment, found '" << line
-                  << "'";
+        error << here << ": expected a flag --name=value or a # comment, found '"
+              << (line.size() > 80 ? line.substr(0, 77) + "..." : line) << "'";
         return false;
       }
       std::string nested;

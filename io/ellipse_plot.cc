@@ -7,6 +7,7 @@
 
 #include "ba/geometry/wgs84.h"
 #include "ba/model/units.h"
+#include "io/gnuplot_runner.h"
 #include "io/number_format.h"
 
 namespace boresight::io {
@@ -106,8 +107,8 @@ std::string EllipsePngName(const ObjectEllipses& set) {
 std::string EllipseScript(const std::vector<ObjectEllipses>& sets,
                           const std::string& title) {
   std::ostringstream g;
-  g << "# gnuplot script: the objects' 95 % horizontal error ellipses of " << title
-    << ", one PNG per row and solver (run: gnuplot ellipses.gp)\n"
+  g << "# gnuplot script: the objects' 95 % horizontal error ellipses of "
+    << GnuplotString(title) << ", one PNG per row and solver (run: gnuplot ellipses.gp)\n"
     << "set terminal png size 900,820 noenhanced\nset datafile missing '?'\nset grid\n"
     << "set size ratio -1\nset style ellipse units xy\nset key below\n"
     << "set xlabel 'east of the target, m'\nset ylabel 'north of the target, m'\n"
@@ -116,8 +117,10 @@ std::string EllipseScript(const std::vector<ObjectEllipses>& sets,
     const ObjectEllipses& s = sets[b];
     const std::string m = FormatNumber(s.magnification);
     g << "\nset output '" << EllipsePngName(s) << "'\n"
-      << "set title \"" << title << ", row " << s.row << ", " << s.solver
-      << ": 95 % ellipses of the horizontal error, magnified x" << m << "\"\n"
+      << "set title "
+      << GnuplotString(title + ", row " + s.row + ", " + s.solver +
+                       ": 95 % ellipses of the horizontal error, magnified x" + m)
+      << "\n"
       << "plot 'ellipses.dat' index " << b << " using ($2+" << m << "*$5):($3+" << m
       << "*$6):(2*" << m << "*$13):(2*" << m << "*$14):12 with ellipses lw 2 lc 1 "
       << "title '95 % ellipse about the mean error (x" << m << ")', \\\n"

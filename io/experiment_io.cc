@@ -12,6 +12,7 @@
 #include "ba/model/units.h"
 #include "io/csv_table.h"
 #include "io/csv_writer.h"
+#include "io/gnuplot_runner.h"
 #include "io/number_format.h"
 
 namespace boresight::io {
@@ -682,11 +683,14 @@ std::string PlotData(const ExperimentReport& r) {
 
 std::string PlotScript(const ExperimentReport& r) {
   std::ostringstream g;
-  g << "# gnuplot script: sd of t3 per row of " << r.title << " (run: gnuplot t3_sd.gp)\n"
+  g << "# gnuplot script: sd of t3 per row of " << GnuplotString(r.title)
+    << " (run: gnuplot t3_sd.gp)\n"
     << "set terminal png size 960,560\nset output 't3_sd.png'\n"
     << "set datafile missing '?'\nset logscale y\nset grid\nset key outside right\n"
-    << "set title '" << r.title << ": sd of t3 after calibration (" << r.runs
-    << " runs, errors " << r.error_source << ")'\n"
+    << "set title "
+    << GnuplotString(r.title + ": sd of t3 after calibration (" + std::to_string(r.runs) +
+                     " runs, errors " + r.error_source + ")")
+    << "\n"
     << "set xlabel 'row (N_L)'\nset ylabel 'sd of t3, arcsec'\nset xrange [0.5:"
     << r.row_names.size() + 0.5 << "]\n"
     << "plot 't3_sd.dat' using 1:4:xtic(stringcolumn(2).' ('.stringcolumn(3).')') with "

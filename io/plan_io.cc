@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/csv_writer.h"
+#include "io/gnuplot_runner.h"
 #include "io/number_format.h"
 
 namespace boresight::io {
@@ -84,10 +85,7 @@ std::string PlanObjectPlotData(const std::vector<PlanObjectLine>& lines) {
 
 std::string PlanObjectPlotScript(const std::string& title, const std::string& xlabel,
                                  double target_sd_m) {
-  auto quoted = [](std::string s) {
-    std::replace(s.begin(), s.end(), '\'', '"');
-    return "'" + s + "'";
-  };
+  auto quoted = [](const std::string& s) { return GnuplotString(s); };
   std::ostringstream g;
   g << "# gnuplot script: the bound of the objects' sd against the swept value (run: "
        "gnuplot "
