@@ -29,15 +29,15 @@ struct CovarianceOptions {
   int max_sparse_wanted_columns = 200;
 };
 
-// The marginal covariance of each block in `blocks` (tangent space of each block; a
-// held angle of a SubsetManifold block gets a zero row and column). All non-constant
-// blocks of the problem are marginalised. Returns false with *error when the
-// information is singular or too ill-conditioned.
 // A tangent-space covariance of block b mapped back through its manifold (a selection
 // matrix for SubsetManifold: held coordinates get zero rows and columns).
 Eigen::MatrixXd TangentToAmbientCovariance(ceres::Problem* problem, const double* b,
                                            const Eigen::MatrixXd& tangent_cov);
 
+// The marginal covariance of each block in `blocks` (tangent space of each block; a
+// held angle of a SubsetManifold block gets a zero row and column). All non-constant
+// blocks of the problem are marginalised. Returns false with *error when the
+// information is singular or too ill-conditioned.
 bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double*>& blocks,
                          const CovarianceOptions& options,
                          std::vector<Eigen::MatrixXd>* covariances, std::string* error);

@@ -1,7 +1,8 @@
 // Two passes over the Jacobian rows grouped by eliminated block: the first forms the
 // reduced information S = C - sum_k B_k W_k^-1 B_k^T, the second each point's marginal
 // from S^-1. Nothing is kept per point between the passes (a point's rows are re-read),
-// so memory is the Jacobian plus one dense S. Each point works on the compact list of
+// so memory is the Jacobian plus two dense reduced-size matrices at a time (S and its
+// factor, then the factor and S^-1). Each point works on the compact list of
 // the reduced columns its rows touch; when that is every column (every point in every
 // image, as in a campaign), S is updated without index look-ups.
 #include "ba/calib/schur_covariance.h"
@@ -82,6 +83,20 @@ class SchurWorker {
         if (j_.cols[i] >= ne_) f.emplace_back(j_.cols[i] - ne_, j_.values[i] * scale_[j_.cols[i]]);
       for (const auto& [a, va] : f)
         for (const auto& [b, vb] : f) (*s)(a, b) += va * vb;
+    }
+  }
+
+  // Takes the reduced-column outer products of block k's rows out of s again (the rows
+  // of a dropped block).
+  void RemoveRowsInformation(int k, Eigen::MatrixXd* s) const {
+    std::vector<std::pair<int, double>> f;
+    for (int q = row_start_[k]; q < row_start_[k + 1]; ++q) {
+      const int r = rows_[q];
+      f.clear();
+      for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i)
+        if (j_.cols[i] >= ne_) f.emplace_back(j_.cols[i] - ne_, j_.values[i] * scale_[j_.cols[i]]);
+      for (const auto& [a, va] : f)
+        for (const auto& [b, vb] : f) (*s)(a, b) -= va * vb;
     }
   }
 
@@ -202,6 +217,10 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
   Eigen::VectorXd scale = Eigen::VectorXd::Zero(j.num_cols);
   for (size_t i = 0; i < j.values.size(); ++i) scale[j.cols[i]] += j.values[i] * j.values[i];
   for (int c = 0; c < j.num_cols; ++c) {
+    if (!(scale[c] > 0.0) && c < ne && input.drop_singular) {
+      scale[c] = 1.0;  // its W_k is singular: the block is dropped below
+      continue;
+    }
     if (!(scale[c] > 0.0)) {
       *error = "covariance: rank-deficient (" +
                (c < ne ? name(block_of_column[c]) : std::string("a reduced parameter")) +
@@ -224,28 +243,38 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
   SmallMatrix w_inv;
   Eigen::MatrixXd g, m;
   double condition = 0.0;
+  std::vector<bool> dropped(input.eliminated.size(), false);
   for (int k = 0; k < worker.blocks(); ++k) {
     worker.Build(k, &p);
     if (!InvertPoint(p.w, options.max_condition, &w_inv, &condition)) {
-      *error = "covariance: rank-deficient information of " + name(k) +
-               Figure(" (condition number %.3g after scaling, limit ", condition) +
-               Figure("%.3g)", options.max_condition);
-      return false;
+      if (!input.drop_singular) {
+        *error = "covariance: rank-deficient information of " + name(k) +
+                 Figure(" (condition number %.3g after scaling, limit ", condition) +
+                 Figure("%.3g)", options.max_condition);
+        return false;
+      }
+      dropped[k] = true;
+      out->dropped.emplace_back(k, condition);
+      worker.RemoveRowsInformation(k, &s);
+      continue;
     }
     g.noalias() = p.b * w_inv;
-    m.noalias() = g * p.b.transpose();
     const int t = static_cast<int>(p.touched.size());
     if (t == nf) {
-      s -= m;
+      s.noalias() -= g * p.b.transpose();
     } else {
+      m.noalias() = g * p.b.transpose();
       for (int a = 0; a < t; ++a)
         for (int b = 0; b < t; ++b) s(p.touched[a], p.touched[b]) -= m(a, b);
     }
   }
+  m.resize(0, 0);
 
   Eigen::MatrixXd s_inv = Eigen::MatrixXd::Identity(nf, nf);
   if (nf > 0) {
-    const Eigen::LLT<Eigen::MatrixXd> llt(0.5 * (s + s.transpose()));
+    s = 0.5 * (s + s.transpose());
+    const Eigen::LLT<Eigen::MatrixXd> llt(s);
+    s.resize(0, 0);  // the factor holds its own copy
     const double rcond = llt.info() == Eigen::Success ? llt.rcond() : 0.0;
     out->reduced_condition = rcond > 0.0 ? 1.0 / rcond : INFINITY;
     if (!(rcond > 0.0) || out->reduced_condition > options.max_condition) {
@@ -259,6 +288,10 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
   }
 
   for (const double* b : input.wanted) {
+    if (!problem->HasParameterBlock(const_cast<double*>(b)) || eliminated_index.count(b)) {
+      *error = "covariance: a wanted block is not a reduced-system block of the problem";
+      return false;
+    }
     auto it = reduced_column.find(b);
     if (it == reduced_column.end()) {
       const int ambient = problem->ParameterBlockSize(b);
@@ -274,6 +307,10 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
 
   Eigen::MatrixXd s_tt;
   for (int k = 0; k < worker.blocks(); ++k) {
+    if (dropped[k]) {
+      out->eliminated.emplace_back();
+      continue;
+    }
     worker.Build(k, &p);
     InvertPoint(p.w, INFINITY, &w_inv, &condition);  // succeeded in the first pass
     g.noalias() = p.b * w_inv;

@@ -28,11 +28,17 @@ struct SchurCovarianceInput {
   std::vector<std::string> eliminated_names;
   // Blocks of the reduced system whose covariance is wanted (constant ones get zeros).
   std::vector<const double*> wanted;
+  // An eliminated block whose own information W_k is rank-deficient (a point seen along
+  // one line only, without a height prior): false, the whole call fails; true, the block
+  // is dropped with its rows (the rest is then conditioned on fewer observations, never
+  // on a point taken as known) and listed in SchurCovariances::dropped.
+  bool drop_singular = false;
 };
 
 struct SchurCovariances {
   std::vector<Eigen::MatrixXd> wanted;      // ambient space, in SchurCovarianceInput order
-  std::vector<Eigen::MatrixXd> eliminated;  // ambient space, in SchurCovarianceInput order
+  std::vector<Eigen::MatrixXd> eliminated;  // ambient space, in input order; 0x0 if dropped
+  std::vector<std::pair<int, double>> dropped;  // eliminated index, condition of its W_k
   int reduced_columns = 0;                  // tangent size of the reduced system
   double reduced_condition = 0.0;           // estimated (L1) condition of scaled S
 };

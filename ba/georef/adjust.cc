@@ -7,8 +7,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
+#include "ba/calib/covariance.h"
 #include "ba/calib/schur_covariance.h"
 #include "ba/calib/problem_terms.h"
 #include "ba/calib/sightings.h"
@@ -297,11 +299,29 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
       wanted.eliminated.push_back(point[k]);
       wanted.eliminated_names.push_back("point " + set.points[k].id);
     }
+  wanted.drop_singular = true;  // a point seen along one line loses only its own
   SchurCovariances covariances;
   std::string why;
-  const bool have_cov = SchurMarginalCovariances(&problem, wanted, CovarianceOptions{},
-                                                 &covariances, &why);
-  if (!have_cov) result->warnings.push_back("no covariance: " + why);
+  bool have_cov = SchurMarginalCovariances(&problem, wanted, CovarianceOptions{},
+                                           &covariances, &why);
+  bool have_point_cov = have_cov;
+  if (!have_cov) {
+    // The angles' covariance must not be lost with the points': MarginalCovariances
+    // serves a few columns of any size of problem (sparse LDL^T above 4000 columns).
+    result->warnings.push_back("no point covariances: " + why);
+    have_cov = MarginalCovariances(&problem, wanted.wanted, CovarianceOptions{},
+                                   &covariances.wanted, &why);
+    if (!have_cov) result->warnings.push_back("no covariance of the angles: " + why);
+  }
+  if (!covariances.dropped.empty()) {
+    char figure[64];
+    std::snprintf(figure, sizeof(figure), "%.3g", covariances.dropped.front().second);
+    result->warnings.push_back(
+        "no covariance for " + std::to_string(covariances.dropped.size()) +
+        " points whose own information is rank-deficient (dropped from the others' "
+        "covariance; first: " + wanted.eliminated_names[covariances.dropped.front().first] +
+        ", condition number " + figure + ")");
+  }
   const std::vector<Eigen::MatrixXd>& cov = covariances.wanted;
   const std::vector<Eigen::MatrixXd>& point_cov = covariances.eliminated;
   time.covariance_seconds =
@@ -373,7 +393,8 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
         lp.height_used_m = height_of[k]->height_m;
         lp.height_sigma_m = height_of[k]->sigma_m;
       }
-      if (have_cov) lp.covariance_m2 = Eigen::Matrix3d(point_cov[point_slot[k]]);
+      if (have_point_cov && point_cov[point_slot[k]].size() == 9)
+        lp.covariance_m2 = Eigen::Matrix3d(point_cov[point_slot[k]]);
       std::vector<LineOfSight> lines;
       for (int o : obs_of_point[k])
         lines.push_back(MakeLineOfSight(set, exposures, CalibrationInputs(set, cal), o));

@@ -1,11 +1,17 @@
 // The Schur-complement marginals against the dense inverse of the whole information
-// (MarginalCovariances) on the same solved problems, and their refusals: a point block
-// without full information, named, and a residual that couples two eliminated blocks.
+// (MarginalCovariances) on the same solved problems: Table 2 (every marker in every
+// image: the dense update path) and a toy network whose points each see two of three
+// cameras (the scattered path), with a held coordinate on a point and with no reduced
+// system at all; and their refusals: a point block without full information, named (or
+// dropped on request), and a residual that couples two eliminated blocks.
 #include "ba/calib/schur_covariance.h"
 
 #include <gtest/gtest.h>
 
 #include <ceres/ceres.h>
+
+#include <algorithm>
+#include <random>
 
 #include "ba/calib/calibration_problem.h"
 #include "calib_test_util.h"
@@ -83,6 +89,143 @@ TEST(SchurCovarianceTest, EqualsTheDenseInverseWithAHeldAngle) {
   CeresCalibrationOptions options;
   options.held = {Eigen::Vector3i(0, 0, 1)};  // t3 held: a SubsetManifold on theta
   ExpectSchurEqualsDense(options);
+}
+
+// r = A x_camera + B x_point - y (2 rows), and a prior r = (x - x0) / sigma (3 rows).
+class Linear final : public ceres::SizedCostFunction<2, 3, 3> {
+ public:
+  explicit Linear(std::mt19937_64* rng) {
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (int i = 0; i < 6; ++i) a_(i / 3, i % 3) = n(*rng), b_(i / 3, i % 3) = n(*rng);
+    y_ = Eigen::Vector2d(n(*rng), n(*rng));
+  }
+  bool Evaluate(double const* const* x, double* r, double** j) const override {
+    const Eigen::Map<const Eigen::Vector3d> camera(x[0]), point(x[1]);
+    Eigen::Map<Eigen::Vector2d> residual(r);
+    residual = a_ * camera + b_ * point - y_;
+    using Row2x3 = Eigen::Matrix<double, 2, 3, Eigen::RowMajor>;
+    if (j && j[0]) Eigen::Map<Row2x3>{j[0]} = a_;
+    if (j && j[1]) Eigen::Map<Row2x3>{j[1]} = b_;
+    return true;
+  }
+
+ private:
+  Eigen::Matrix<double, 2, 3> a_, b_;
+  Eigen::Vector2d y_;
+};
+class Prior final : public ceres::SizedCostFunction<3, 3> {
+ public:
+  explicit Prior(double sigma) : sigma_(sigma) {}
+  bool Evaluate(double const* const* x, double* r, double** j) const override {
+    for (int i = 0; i < 3; ++i) r[i] = x[0][i] / sigma_;
+    if (j && j[0])
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{j[0]} =
+          Eigen::Matrix3d::Identity() / sigma_;
+    return true;
+  }
+
+ private:
+  double sigma_;
+};
+
+// Three cameras with priors and `n_points` points; point k is seen by cameras k % 3 and
+// (k + 1) % 3, twice each (4 rows); a point in `once` is seen by one camera, one row pair
+// (rank 2 of 3). With cameras_constant the reduced system is empty and each point needs
+// its own prior.
+struct Network {
+  double cameras[3][3] = {};
+  double points[8][3] = {};
+  ceres::Problem problem;
+  Network(int n_points, const std::vector<int>& once, bool cameras_constant) {
+    std::mt19937_64 rng(5);
+    for (auto& c : cameras) problem.AddResidualBlock(new Prior(0.5), nullptr, c);
+    for (int k = 0; k < n_points; ++k) {
+      const bool single = std::find(once.begin(), once.end(), k) != once.end();
+      for (int v = 0; v < (single ? 1 : 4); ++v)
+        problem.AddResidualBlock(new Linear(&rng), nullptr, cameras[(k + v / 2) % 3],
+                                 points[k]);
+      if (cameras_constant) problem.AddResidualBlock(new Prior(2.0), nullptr, points[k]);
+    }
+    if (cameras_constant)
+      for (auto& c : cameras) problem.SetParameterBlockConstant(c);
+  }
+};
+
+void ExpectSchurEqualsDenseOn(Network* net, int n_points) {
+  SchurCovarianceInput input;
+  for (int k = 0; k < n_points; ++k) input.eliminated.push_back(net->points[k]);
+  for (auto& c : net->cameras)
+    if (!net->problem.IsParameterBlockConstant(c)) input.wanted.push_back(c);
+  SchurCovariances schur;
+  std::string error;
+  ASSERT_TRUE(SchurMarginalCovariances(&net->problem, input, CovarianceOptions{}, &schur,
+                                       &error))
+      << error;
+  std::vector<const double*> blocks = input.wanted;
+  blocks.insert(blocks.end(), input.eliminated.begin(), input.eliminated.end());
+  std::vector<Eigen::MatrixXd> dense;
+  ASSERT_TRUE(
+      MarginalCovariances(&net->problem, blocks, CovarianceOptions{}, &dense, &error))
+      << error;
+  std::vector<Eigen::MatrixXd> got = schur.wanted;
+  got.insert(got.end(), schur.eliminated.begin(), schur.eliminated.end());
+  ASSERT_EQ(got.size(), dense.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    // A well-conditioned 33-parameter system: two factorisations agree to 1e-10.
+    ASSERT_EQ(got[i].rows(), dense[i].rows());
+    EXPECT_LT((got[i] - dense[i]).norm(), 1e-10 * dense[i].norm())
+        << "block " << i << "\n" << got[i] << "\n" << dense[i];
+  }
+}
+
+TEST(SchurCovarianceTest, EqualsTheDenseInverseWhenPointsSeeSomeCameras) {
+  Network net(8, {}, false);
+  ExpectSchurEqualsDenseOn(&net, 8);
+}
+
+TEST(SchurCovarianceTest, EqualsTheDenseInverseWithAHeldPointCoordinate) {
+  Network net(8, {}, false);
+  net.problem.SetManifold(net.points[2], new ceres::SubsetManifold(3, {2}));
+  ExpectSchurEqualsDenseOn(&net, 8);
+}
+
+TEST(SchurCovarianceTest, EqualsTheDenseInverseWithoutAReducedSystem) {
+  Network net(8, {}, true);
+  ExpectSchurEqualsDenseOn(&net, 8);
+}
+
+// Point 7 is seen once (rank 2): on request it is dropped with its rows, and the others'
+// covariances equal those of the network without point 7.
+TEST(SchurCovarianceTest, DropsAPointWithoutFullInformationAsIfItWereAbsent) {
+  Network with(8, {7}, false), without(7, {}, false);
+  SchurCovarianceInput input;
+  for (int k = 0; k < 8; ++k) input.eliminated.push_back(with.points[k]);
+  for (auto& c : with.cameras) input.wanted.push_back(c);
+  input.drop_singular = true;
+  SchurCovariances got;
+  std::string error;
+  ASSERT_TRUE(
+      SchurMarginalCovariances(&with.problem, input, CovarianceOptions{}, &got, &error))
+      << error;
+  ASSERT_EQ(got.dropped.size(), 1u);
+  EXPECT_EQ(got.dropped[0].first, 7);
+  EXPECT_EQ(got.eliminated[7].size(), 0);
+  SchurCovarianceInput input7;
+  for (int k = 0; k < 7; ++k) input7.eliminated.push_back(without.points[k]);
+  for (auto& c : without.cameras) input7.wanted.push_back(c);
+  SchurCovariances expected;
+  ASSERT_TRUE(SchurMarginalCovariances(&without.problem, input7, CovarianceOptions{},
+                                       &expected, &error))
+      << error;
+  // The same random draws for points 0-6 (point 7's come last): equal up to rounding.
+  for (int c = 0; c < 3; ++c)
+    EXPECT_LT((got.wanted[c] - expected.wanted[c]).norm(), 1e-12 * expected.wanted[c].norm());
+  for (int k = 0; k < 7; ++k)
+    EXPECT_LT((got.eliminated[k] - expected.eliminated[k]).norm(),
+              1e-12 * expected.eliminated[k].norm());
+  input.drop_singular = false;
+  EXPECT_FALSE(SchurMarginalCovariances(&with.problem, input, CovarianceOptions{}, &got,
+                                        &error));
 }
 
 TEST(SchurCovarianceTest, NamesThePointWithoutFullInformation) {
