@@ -32,6 +32,7 @@
 #include "ba/sim/simulator.h"
 #include "ba/stats/cramer_rao.h"
 #include "ba/stats/cramer_rao_objects.h"
+#include "ba/stats/series.h"
 #include "io/experiment_io.h"
 #include "io/output_dir.h"
 #include "io/gnuplot_runner.h"
@@ -170,7 +171,11 @@ bool ObjectBoundOf(const ScenarioOptions& scenario, const ObjectPlan& plan,
     const std::string draw = "draw " + std::to_string(k) + ": ";
     ImageSet set, calibration_set;
     SimulationReport report, calibration_report;
-    if (!Simulate(scenario, FLAGS_seed, k, &set, error, &report)) {
+    // With a calibration before, the geo-referencing set draws its own errors, as the
+    // experiment simulates it.
+    const ScenarioOptions georef =
+        plan.calibration ? GeorefScenarioOf(*plan.calibration, scenario) : scenario;
+    if (!Simulate(georef, FLAGS_seed, k, &set, error, &report)) {
       *error = draw + *error;
       return false;
     }

@@ -53,6 +53,14 @@ std::string ErrorSourceName(ErrorSource source) {
   return "?";
 }
 
+ScenarioOptions GeorefScenarioOf(const ScenarioOptions& calibration,
+                                 ScenarioOptions georef) {
+  // Same (seed, run) and same error pass would repeat the calibration images'
+  // star-tracker, GPS and pointing draws (errors below the bound in Tables 3-4).
+  if (georef.error_pass == calibration.error_pass) georef.error_pass = calibration.error_pass + 1;
+  return georef;
+}
+
 std::optional<BoundSource> BoundSourceOf(ErrorSource source) {
   switch (source) {
     case ErrorSource::kStar: return BoundSource::kStarTracker;
@@ -184,12 +192,7 @@ bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
              ": cannot simulate" + (first.calibration ? " the calibration: " : ": ") + why;
     return false;
   }
-  // Its measurement errors must be its own: same (seed, run) and same error pass would
-  // repeat the calibration images' star-tracker, GPS and pointing draws, image for image,
-  // and the calibration would then cancel them (errors below the bound).
-  ScenarioOptions georef_scenario = first.scenario;
-  if (first.calibration && georef_scenario.error_pass == scenario.error_pass)
-    georef_scenario.error_pass = scenario.error_pass + 1;
+  const ScenarioOptions georef_scenario = GeorefScenarioOf(scenario, first.scenario);
   if (first.calibration &&
       !Simulate(georef_scenario, options.seed, run, &georef_set, &why, &georef_report)) {
     *error = "row " + first.name + " run " + std::to_string(run) + ": cannot simulate: " + why;

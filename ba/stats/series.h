@@ -50,6 +50,12 @@ std::string ErrorSourceName(ErrorSource source);  // inverse of ParseErrorSource
 // do not change: sigmas are written either way, and without rounding sigma_px is held at
 // the rounding's sqrt(1/12 + centroid^2) px instead of falling to its floor.
 void ApplyErrorSource(ErrorSource source, ScenarioOptions* scenario);
+// The geo-referencing scenario of a row as the series simulates it after calibrating on
+// `calibration`: the same camera truth, its own measurement errors (the next error pass
+// when both would draw the same: the calibration would cancel them image for image).
+ScenarioOptions GeorefScenarioOf(const ScenarioOptions& calibration,
+                                 ScenarioOptions georef);
+
 // The residual group of the bound that a budget source's errors enter (none for kAll and
 // kLinearisation).
 std::optional<BoundSource> BoundSourceOf(ErrorSource source);
