@@ -33,7 +33,9 @@ TEST(BoundSharesTest, SharesAddUpToTheBound) {
   ASSERT_TRUE(CramerRaoTheta(data, CeresCalibrationOptions{}, truth, &bound, &error));
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
   for (const Eigen::Matrix3d& s : shares.share) sum += s;
-  // Two factorisations of one 22-parameter information: 1e-8 relative.
+  // Two factorisations of one 22-parameter information: 1e-8 relative. (The sum equals
+  // the bound for any split of the residuals; that each residual is in the right group
+  // is what EachShareIsTheScatterOfThatSourceAlone checks.)
   EXPECT_LT((shares.total - bound[0]).norm(), 1e-8 * bound[0].norm());
   EXPECT_LT((sum - bound[0]).norm(), 1e-8 * bound[0].norm());
 }
@@ -105,7 +107,8 @@ TEST(BoundSharesTest, EachShareIsTheScatterOfThatSourceAlone) {
   }
 }
 
-// Rounding to the pixel grid is NOT the bound's independent p^2/12 noise: both markers
+// A characterisation of the simulation, not of a solver: rounding to the pixel grid is
+// NOT the bound's independent p^2/12 noise: both markers
 // lie on the ground track 933.3 px apart, so in each image their sub-pixel offsets, and
 // hence their rounding errors, are tied to one another (same column; rows a fixed
 // fraction apart). The scatter of t3 then exceeds the pixels' share by ~45 % in

@@ -96,7 +96,9 @@ TEST(SeriesTest, ErrorSourceNamesRoundTrip) {
 // The efficiency criterion on the base scenario of Table 1 (table1.flags as is:
 // +-1200 m pointing error, so the rounding errors scatter): over 1000 runs Ceres' sd of
 // every residual angle is within 10 % of the bound (mapped to residual angles) and the
-// NEES of its covariance lies in its 95 % interval.
+// NEES of its covariance lies in its 95 % interval. The sd ratio of 1000 runs scatters by
+// about 1 / sqrt(2 x 999) = 2.2 %, so 10 % is ~4.5 sigma of sampling (plus the rounding
+// excess on t3, 0.96 here; docs/reproducing.md).
 TEST(SeriesTest, CeresIsWithinTenPercentOfTheBoundOnTableOneBase) {
   SeriesRow row;
   row.name = "base";
