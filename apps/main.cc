@@ -373,9 +373,15 @@ bool ApplyFlagfile(const std::string& command_name, const std::string& path,
 
 namespace {
 
+// Every spelling gflags would answer with its own help of every library's flags (and
+// exit 1): --help, -help, --help=true, --helpshort, --helpfull, -h.
 bool WantsHelp(const std::vector<std::string>& args) {
-  for (const std::string& a : args)
-    if (a == "--help" || a == "--helpfull" || a == "-h") return true;
+  for (const std::string& a : args) {
+    if (a == "-h") return true;
+    const std::string name = a.substr(a.rfind("--", 0) == 0 ? 2 : a.rfind("-", 0) == 0 ? 1 : 0);
+    for (const char* h : {"help", "helpfull", "helpshort"})
+      if (name == h || name == std::string(h) + "=true") return true;
+  }
   return false;
 }
 

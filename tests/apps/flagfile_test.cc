@@ -76,5 +76,15 @@ TEST_F(FlagfileTest, ExperimentFindsTheRowsOfTheNestedTableFlagfile) {
   EXPECT_TRUE(fs::exists(dir_ + "/e/table.md"));
 }
 
+// Every spelling of help gets the command's own help on stdout and exit 0, not gflags'
+// list of every library's flags with exit 1.
+TEST(HelpTest, EverySpellingGivesTheCommandsHelp) {
+  for (const char* h : {"--help", "-help", "--help=true", "--helpshort", "--helpfull", "-h"}) {
+    const CommandResult r = RunBoresight(std::string("simulate ") + h);
+    EXPECT_EQ(r.exit_code, 0) << h << ": " << r.err;
+    EXPECT_EQ(r.out.rfind("usage: boresight simulate", 0), 0u) << h << ": " << r.out;
+  }
+}
+
 }  // namespace
 }  // namespace boresight::testing
