@@ -34,13 +34,10 @@ CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& 
   return t;
 }
 
-namespace {
-
-// The calibration problem as the solver builds it (robust loss off), every block at the
-// truth.
-bool BuildAtTruth(const CalibrationData& data, const CeresCalibrationOptions& model,
-                  const CalibrationTruth& truth, CalibrationProblem* built,
-                  std::string* error) {
+bool BuildCalibrationProblemAtTruth(const CalibrationData& data,
+                                    const CeresCalibrationOptions& model,
+                                    const CalibrationTruth& truth, CalibrationProblem* built,
+                                    std::string* error) {
   CeresCalibrationOptions options = model;
   options.robust = RobustLoss::kNone;
   if (!BuildCalibrationProblem(data, options, built, error)) return false;
@@ -60,6 +57,8 @@ bool BuildAtTruth(const CalibrationData& data, const CeresCalibrationOptions& mo
   return true;
 }
 
+namespace {
+
 BoundSource SourceOf(const ceres::CostFunction* f) {
   if (dynamic_cast<const AttitudePriorResidual*>(f)) return BoundSource::kStarTracker;
   if (dynamic_cast<const PositionPriorResidual*>(f)) return BoundSource::kGps;
@@ -74,7 +73,7 @@ bool CramerRaoTheta(const CalibrationData& data, const CeresCalibrationOptions& 
                     const CalibrationTruth& truth, std::vector<Eigen::Matrix3d>* covariance,
                     std::string* error) {
   CalibrationProblem built;
-  if (!BuildAtTruth(data, model, truth, &built, error)) return false;
+  if (!BuildCalibrationProblemAtTruth(data, model, truth, &built, error)) return false;
   CalibrationParameters& p = built.params;
   std::vector<const double*> wanted;
   for (size_t c = 0; c < p.theta.size(); ++c)
@@ -91,7 +90,7 @@ bool CramerRaoThetaShares(const CalibrationData& data, const CeresCalibrationOpt
                           const CalibrationTruth& truth, BoundShares* shares,
                           std::string* error) {
   CalibrationProblem built;
-  if (!BuildAtTruth(data, model, truth, &built, error)) return false;
+  if (!BuildCalibrationProblemAtTruth(data, model, truth, &built, error)) return false;
   ceres::Problem& problem = *built.problem;
   double* const theta = built.params.theta[0].data();
   if (!built.camera_used.at(0) || problem.IsParameterBlockConstant(theta)) {

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "ba/calib/calibration_problem.h"
 #include "ba/calib/ceres_calibration.h"
 #include "ba/calib/sightings.h"
 #include "ba/sim/simulator.h"
@@ -28,6 +29,13 @@ struct CalibrationTruth {
 
 // The truth of a simulated set in the problem's terms (the set holds one camera).
 CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& truth);
+
+// The calibration problem as the solver builds it (robust loss off) with every block at
+// the truth: its J^T J there is the Fisher information the bounds invert.
+bool BuildCalibrationProblemAtTruth(const CalibrationData& data,
+                                    const CeresCalibrationOptions& model,
+                                    const CalibrationTruth& truth, CalibrationProblem* built,
+                                    std::string* error);
 
 // Per camera that has control sightings, in camera order: the bound on the covariance
 // of theta (rad^2), for the nuisance switches of `model` (estimate_* on: the nuisance is

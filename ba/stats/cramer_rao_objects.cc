@@ -27,21 +27,9 @@ void Set3(std::array<double, 3>* b, const Eigen::Vector3d& v) {
 bool CramerRaoCameras(const CalibrationData& data, const CeresCalibrationOptions& model,
                       const CalibrationTruth& truth, std::vector<CameraBound>* bounds,
                       std::string* error) {
-  CeresCalibrationOptions options = model;
-  options.robust = RobustLoss::kNone;
   CalibrationProblem built;
-  if (!BuildCalibrationProblem(data, options, &built, error)) return false;
+  if (!BuildCalibrationProblemAtTruth(data, model, truth, &built, error)) return false;
   CalibrationParameters& p = built.params;
-  for (size_t c = 0; c < p.theta.size(); ++c) {
-    Set3(&p.theta[c], truth.theta_rad.at(c));
-    p.focal[c] = truth.focal_rel.at(c);
-  }
-  for (size_t i = 0; i < p.attitude.size(); ++i) {
-    Set3(&p.attitude[i], truth.attitude_rad.at(i));
-    Set3(&p.position[i], truth.position_m.at(i));
-  }
-  for (size_t k = 0; k < p.point.size(); ++k)
-    if (built.point_used[k]) Set3(&p.point[k], truth.point_m.at(k));
   std::vector<const double*> wanted;
   std::vector<CameraBound> out;
   for (size_t c = 0; c < p.theta.size(); ++c) {

@@ -42,6 +42,29 @@ struct Difference {
   }
 };
 
+// The Schur marginals of `input` against MarginalCovariances' dense inverse of the
+// whole information, block by block, within `relative`.
+void ExpectEqualsDenseInverse(ceres::Problem* problem, const SchurCovarianceInput& input,
+                              double relative) {
+  SchurCovariances schur;
+  std::string error;
+  ASSERT_TRUE(SchurMarginalCovariances(problem, input, CovarianceOptions{}, &schur, &error))
+      << error;
+  std::vector<const double*> blocks = input.wanted;
+  blocks.insert(blocks.end(), input.eliminated.begin(), input.eliminated.end());
+  std::vector<Eigen::MatrixXd> dense;
+  ASSERT_TRUE(MarginalCovariances(problem, blocks, CovarianceOptions{}, &dense, &error))
+      << error;
+  std::vector<Eigen::MatrixXd> got = schur.wanted;
+  got.insert(got.end(), schur.eliminated.begin(), schur.eliminated.end());
+  ASSERT_EQ(got.size(), dense.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    ASSERT_EQ(got[i].rows(), dense[i].rows());
+    EXPECT_LT((got[i] - dense[i]).norm(), relative * dense[i].norm())
+        << "block " << i << "\n" << got[i] << "\n" << dense[i];
+  }
+}
+
 void ExpectSchurEqualsDense(const CeresCalibrationOptions& options) {
   const auto c = testing::Simulated(testing::Table2(), 12, 0);
   CalibrationProblem built;
@@ -60,25 +83,8 @@ void ExpectSchurEqualsDense(const CeresCalibrationOptions& options) {
   ASSERT_GE(input.eliminated.size(), 2u);
   input.wanted = {built.params.theta[0].data(), built.params.attitude[3].data(),
                   built.params.position[0].data()};
-  SchurCovariances schur;
-  ASSERT_TRUE(SchurMarginalCovariances(built.problem.get(), input, CovarianceOptions{},
-                                       &schur, &error))
-      << error;
-  std::vector<const double*> blocks = input.wanted;
-  blocks.insert(blocks.end(), input.eliminated.begin(), input.eliminated.end());
-  std::vector<Eigen::MatrixXd> dense;
-  ASSERT_TRUE(MarginalCovariances(built.problem.get(), blocks, CovarianceOptions{}, &dense,
-                                  &error))
-      << error;
-  std::vector<Eigen::MatrixXd> got = schur.wanted;
-  got.insert(got.end(), schur.eliminated.begin(), schur.eliminated.end());
-  ASSERT_EQ(got.size(), dense.size());
-  for (size_t i = 0; i < got.size(); ++i) {
-    // Two factorisations of one matrix whose scaled condition is ~1e5: 1e-8 relative.
-    ASSERT_EQ(got[i].rows(), dense[i].rows());
-    EXPECT_LT((got[i] - dense[i]).norm(), 1e-8 * dense[i].norm())
-        << "block " << i << "\n" << got[i] << "\n" << dense[i];
-  }
+  // Two factorisations of one matrix whose scaled condition is ~1e5: 1e-8 relative.
+  ExpectEqualsDenseInverse(built.problem.get(), input, 1e-8);
 }
 
 TEST(SchurCovarianceTest, EqualsTheDenseInverseOnTable2) {
@@ -156,26 +162,8 @@ void ExpectSchurEqualsDenseOn(Network* net, int n_points) {
   for (int k = 0; k < n_points; ++k) input.eliminated.push_back(net->points[k]);
   for (auto& c : net->cameras)
     if (!net->problem.IsParameterBlockConstant(c)) input.wanted.push_back(c);
-  SchurCovariances schur;
-  std::string error;
-  ASSERT_TRUE(SchurMarginalCovariances(&net->problem, input, CovarianceOptions{}, &schur,
-                                       &error))
-      << error;
-  std::vector<const double*> blocks = input.wanted;
-  blocks.insert(blocks.end(), input.eliminated.begin(), input.eliminated.end());
-  std::vector<Eigen::MatrixXd> dense;
-  ASSERT_TRUE(
-      MarginalCovariances(&net->problem, blocks, CovarianceOptions{}, &dense, &error))
-      << error;
-  std::vector<Eigen::MatrixXd> got = schur.wanted;
-  got.insert(got.end(), schur.eliminated.begin(), schur.eliminated.end());
-  ASSERT_EQ(got.size(), dense.size());
-  for (size_t i = 0; i < got.size(); ++i) {
-    // A well-conditioned 33-parameter system: two factorisations agree to 1e-10.
-    ASSERT_EQ(got[i].rows(), dense[i].rows());
-    EXPECT_LT((got[i] - dense[i]).norm(), 1e-10 * dense[i].norm())
-        << "block " << i << "\n" << got[i] << "\n" << dense[i];
-  }
+  // A well-conditioned 33-parameter system: two factorisations agree to 1e-10.
+  ExpectEqualsDenseInverse(&net->problem, input, 1e-10);
 }
 
 TEST(SchurCovarianceTest, EqualsTheDenseInverseWhenPointsSeeSomeCameras) {
