@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "ba/geometry/wgs84.h"
@@ -24,10 +25,21 @@ double Nice(double x) {
   return p;
 }
 
-std::string Safe(std::string s) {
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-  return s;
+// A row name as a file-name part, one to one: letters, digits and '-' as they are, any
+// other byte (the separator '_' too) as _XX in hex, so two rows never share a PNG.
+std::string Safe(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '-') {
+      out += c;
+    } else {
+      char hex[4];
+      std::snprintf(hex, sizeof(hex), "_%02X", u);
+      out += hex;
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -101,7 +113,8 @@ std::string EllipseData(const std::vector<ObjectEllipses>& sets) {
 }
 
 std::string EllipsePngName(const ObjectEllipses& set) {
-  return "ellipses_" + Safe(set.row) + "_" + Safe(set.solver) + ".png";
+  // The solver is one of georef's fixed names (multi, single_ceres, single_fuzzy).
+  return "ellipses_" + Safe(set.row) + "_" + set.solver + ".png";
 }
 
 std::string EllipseScript(const std::vector<ObjectEllipses>& sets,

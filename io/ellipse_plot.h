@@ -41,7 +41,8 @@ std::string EllipseData(const std::vector<ObjectEllipses>& sets);
 // ellipses.gp: one PNG per block, ellipses_<row>_<solver>.png.
 std::string EllipseScript(const std::vector<ObjectEllipses>& sets,
                           const std::string& title);
-// The PNG of one block (row and solver with characters outside [A-Za-z0-9_-] as '_').
+// The PNG of one block: the row with characters outside [A-Za-z0-9-] as _XX (hex), so
+// that different rows never share a file, then the solver's fixed name.
 std::string EllipsePngName(const ObjectEllipses& set);
 
 }  // namespace boresight::io
