@@ -1,8 +1,9 @@
 # End-to-end tests of the experiment, merge and plan commands (they run build/boresight).
-boresight_add_test(NAME test_experiments SOURCES experiment_command_test.cc LIBS)
+boresight_add_test(NAME test_experiments SOURCES command_test_util.cc experiment_command_test.cc
+  LIBS)
 add_dependencies(test_experiments boresight)
 # The geo-referencing tables (3-4): threads, shards and merge, the paper's object tables,
 # the bound of the objects (plan) and the objects' error ellipses.
-boresight_add_test(NAME test_georef_experiments SOURCES georef_experiment_test.cc
-  plan_georef_test.cc LIBS)
+boresight_add_test(NAME test_georef_experiments SOURCES command_test_util.cc
+  georef_experiment_test.cc plan_georef_test.cc LIBS)
 add_dependencies(test_georef_experiments boresight)

@@ -12,37 +12,22 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "command_test_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 std::string Dir(const std::string& name) {
-  static const std::string root = [] {
-    const std::string r = ::testing::TempDir() + "/experiment_test_" + std::to_string(::getpid());
-    fs::remove_all(r);
-    fs::create_directories(r);
-    return r;
-  }();
-  return root + "/" + name;
+  return boresight::testing::ScratchPath("experiment_test", name);
 }
-
-int RunBoresight(const std::string& args) {
-  const std::string cmd = std::string(BORESIGHT_BINARY) + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using boresight::testing::RunBoresight;
+std::string Read(const std::string& path) { return boresight::testing::ReadWhole(path); }
 
 std::string Experiment(const std::string& extra) {
   return std::string("experiment --flagfile=") + BORESIGHT_SOURCE_DIR +
          "/data/experiments/table1.flags --runs=7 --only_rows=1,60A,60A-p1200 "
          "--progress=never " + extra;
-}
-
-std::string Read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 void ExpectSameResults(const std::string& a, const std::string& b) {

@@ -13,26 +13,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "command_test_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 std::string Dir(const std::string& name) {
-  static const std::string root = [] {
-    const std::string r = ::testing::TempDir() + "/georef_experiment_test_" +
-                          std::to_string(::getpid());
-    fs::remove_all(r);
-    fs::create_directories(r);
-    return r;
-  }();
-  return root + "/" + name;
+  return boresight::testing::ScratchPath("georef_experiment_test", name);
 }
-
-int RunBoresight(const std::string& args) {
-  const std::string cmd = std::string(BORESIGHT_BINARY) + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using boresight::testing::RunBoresight;
+std::string Read(const std::string& path) { return boresight::testing::ReadWhole(path); }
 
 // Few runs and rows, and few fuzzy passes, to keep the test to seconds.
 std::string Table3(const std::string& extra) {
@@ -43,13 +34,6 @@ std::string Table4(const std::string& extra) {
   return std::string("experiment --flagfile=") + BORESIGHT_SOURCE_DIR +
          "/data/experiments/table4.flags --runs=4 --only_rows=1,4 --georef_fuzzy_passes=300 "
          "--progress=never " + extra;
-}
-
-std::string Read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 void ExpectSameResults(const std::string& a, const std::string& b) {

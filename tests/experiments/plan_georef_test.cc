@@ -4,6 +4,7 @@
 // objects.csv, equal after a merge of shards). gnuplot may or may not be installed: the
 // PNGs are checked only when it is.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,33 +16,17 @@
 #include <string>
 #include <vector>
 
+#include "command_test_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 std::string Dir(const std::string& name) {
-  static const std::string root = [] {
-    const std::string r =
-        ::testing::TempDir() + "/plan_georef_test_" + std::to_string(::getpid());
-    fs::remove_all(r);
-    fs::create_directories(r);
-    return r;
-  }();
-  return root + "/" + name;
+  return boresight::testing::ScratchPath("plan_georef_test", name);
 }
-
-int RunBoresight(const std::string& args) {
-  const std::string cmd = std::string(BORESIGHT_BINARY) + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string Read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using boresight::testing::RunBoresight;
+std::string Read(const std::string& path) { return boresight::testing::ReadWhole(path); }
 
 // The non-comment, non-empty lines of a gnuplot data block file, split on whitespace.
 std::vector<std::vector<std::string>> DataLines(const std::string& text) {
