@@ -11,8 +11,8 @@
 #include <set>
 
 #include "ba/calib/covariance.h"
-#include "ba/calib/schur_covariance.h"
 #include "ba/calib/problem_terms.h"
+#include "ba/calib/schur_covariance.h"
 #include "ba/calib/sightings.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/stats/chi_square.h"
