@@ -10,21 +10,16 @@
 
 #include "ba/calib/calibrate.h"
 #include "ba/calib/sightings.h"
+#include "ba/sim/paper_scenarios.h"
 #include "ba/sim/scenario.h"
 #include "ba/sim/simulator.h"
 
 namespace boresight {
 namespace {
 
-// The paper's scenarios as tests/calib/calib_test_util.cc defines them.
-ScenarioOptions Table1() { return ScenarioOptions{}; }
-ScenarioOptions Table2() {
-  ScenarioOptions o;
-  o.pitches_rad.clear();
-  for (int i = 0; i < 12; ++i)
-    o.pitches_rad.push_back((25.0 - 50.0 * i / 11.0) * kDegToRad);
-  return o;
-}
+// The paper's scenarios (ba/sim/paper_scenarios.h), as the tests use them.
+ScenarioOptions Table1() { return PaperTable1(); }
+ScenarioOptions Table2() { return PaperTable2(); }
 
 struct Case {
   ImageSet set;

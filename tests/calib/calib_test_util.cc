@@ -4,16 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "ba/sim/paper_scenarios.h"
+
 namespace boresight::testing {
 
-ScenarioOptions Table1() { return ScenarioOptions{}; }
+ScenarioOptions Table1() { return PaperTable1(); }
 
-ScenarioOptions Table2() {
-  ScenarioOptions o;
-  o.pitches_rad.clear();
-  for (int i = 0; i < 12; ++i) o.pitches_rad.push_back((25.0 - 50.0 * i / 11.0) * kDegToRad);
-  return o;
-}
+ScenarioOptions Table2() { return PaperTable2(); }
 
 ScenarioOptions NoiseFree(ScenarioOptions o) {
   o.star_tracker_error = false;

@@ -4,24 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "ba/sim/paper_scenarios.h"
+
 namespace boresight::testing {
 
-ScenarioOptions Table3() {
-  ScenarioOptions o;
-  o.n_markers = 0;
-  o.object_grid_n = 4;
-  o.object_grid_side_m = 2000.0;
-  o.aim = AimMode::kObject;
-  o.aim_object = 7;
-  o.pitches_rad = {2.5 * kDegToRad, -2.5 * kDegToRad};
-  return o;
-}
+ScenarioOptions Table3() { return PaperTable3(); }
 
-ScenarioOptions Table4() {
-  ScenarioOptions o = Table3();
-  o.pitches_rad = {2.5 * kDegToRad};
-  return o;
-}
+ScenarioOptions Table4() { return PaperTable4(); }
 
 ScenarioOptions NoiseFree(ScenarioOptions o) {
   o.star_tracker_error = false;

@@ -2,6 +2,7 @@
 // observations reproject from the truth within the rounding, noise-free observations are
 // exact projections of the measured data, pitches and the scene geometry are as asked,
 // and the same (seed, run) gives the same set bit for bit.
+#include "ba/sim/paper_scenarios.h"
 #include "ba/sim/simulator.h"
 
 #include <gtest/gtest.h>
@@ -17,15 +18,9 @@
 namespace boresight {
 namespace {
 
-ScenarioOptions Table1() { return ScenarioOptions{}; }
+ScenarioOptions Table1() { return PaperTable1(); }
 
-ScenarioOptions Table2() {
-  ScenarioOptions o;
-  o.pitches_rad.clear();
-  for (int k = 0; k < 12; ++k)
-    o.pitches_rad.push_back((25.0 - 50.0 * k / 11.0) * kDegToRad);
-  return o;
-}
+ScenarioOptions Table2() { return PaperTable2(); }
 
 ScenarioOptions Table3() {
   ScenarioOptions o;

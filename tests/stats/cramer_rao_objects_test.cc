@@ -20,6 +20,7 @@
 #include "ba/calib/sightings.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/model/units.h"
+#include "ba/sim/paper_scenarios.h"
 #include "ba/sim/simulator.h"
 #include "ba/stats/chi_square.h"
 #include "ba/stats/cramer_rao.h"
@@ -28,22 +29,10 @@
 namespace boresight {
 namespace {
 
-// Table 3 row 1: no markers, the 4 x 4 object grid, two images at +-2.5 deg aimed at O7.
-ScenarioOptions Table3() {
-  ScenarioOptions o;
-  o.n_markers = 0;
-  o.object_grid_n = 4;
-  o.object_grid_side_m = 2000.0;
-  o.aim = AimMode::kObject;
-  o.aim_object = 7;
-  o.pitches_rad = {2.5 * kDegToRad, -2.5 * kDegToRad};
-  return o;
-}
-ScenarioOptions Table4() {
-  ScenarioOptions o = Table3();
-  o.pitches_rad = {2.5 * kDegToRad};
-  return o;
-}
+// Table 3 row 1: no markers, the 4 x 4 object grid, two images at +-2.5 deg aimed at O7;
+// Table 4: one image.
+ScenarioOptions Table3() { return PaperTable3(); }
+ScenarioOptions Table4() { return PaperTable4(); }
 
 struct Case {
   ImageSet set;
