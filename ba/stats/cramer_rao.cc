@@ -14,6 +14,18 @@
 
 namespace boresight {
 
+void TrueImageCorrections(const std::vector<Exposure>& exposures, const SimTruth& truth,
+                          std::vector<Eigen::Vector3d>* attitude_rad,
+                          std::vector<Eigen::Vector3d>* position_m) {
+  attitude_rad->resize(exposures.size());
+  position_m->resize(exposures.size());
+  for (size_t i = 0; i < exposures.size(); ++i) {
+    const Exposure& e = exposures[i];
+    (*attitude_rad)[i] = LogRotation(e.c_je.transpose() * truth.image_c_je[i]);
+    (*position_m)[i] = truth.image_position_j[i] - e.position_m;
+  }
+}
+
 CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& truth) {
   const ImageSet& set = *data.set;
   CalibrationTruth t;
@@ -21,15 +33,7 @@ CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& 
   t.focal_rel.resize(set.cameras.size());
   for (size_t c = 0; c < set.cameras.size(); ++c)
     t.focal_rel[c] = truth.focal_m / set.cameras[c].focal_m - 1.0;
-  t.attitude_rad.resize(set.images.size());
-  t.position_m.resize(set.images.size());
-  for (size_t i = 0; i < set.images.size(); ++i) {
-    // From the measured values as the problem sees them, so the corrected pose is the
-    // true one whatever rounding the files carried.
-    const Exposure& e = data.exposures[i];
-    t.attitude_rad[i] = LogRotation(e.c_je.transpose() * truth.image_c_je[i]);
-    t.position_m[i] = truth.image_position_j[i] - e.position_m;
-  }
+  TrueImageCorrections(data.exposures, truth, &t.attitude_rad, &t.position_m);
   t.point_m = truth.point_position_j;
   return t;
 }

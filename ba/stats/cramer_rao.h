@@ -27,6 +27,13 @@ struct CalibrationTruth {
   std::vector<Eigen::Vector3d> point_m;       // per point, true ECEF
 };
 
+// Per image, the true corrections to the measured pose of `exposures` (delta: C_JE =
+// C_JE* Exp(delta); dR = O_true - R*), from the measured values as a problem sees them,
+// so the corrected pose is the true one whatever rounding the files carried.
+void TrueImageCorrections(const std::vector<Exposure>& exposures, const SimTruth& truth,
+                          std::vector<Eigen::Vector3d>* attitude_rad,
+                          std::vector<Eigen::Vector3d>* position_m);
+
 // The truth of a simulated set in the problem's terms (the set holds one camera).
 CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& truth);
 

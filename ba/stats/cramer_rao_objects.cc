@@ -9,7 +9,6 @@
 
 #include "ba/calib/calibration_problem.h"
 #include "ba/calib/covariance.h"
-#include "ba/geometry/rotation.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/georef/line_of_sight.h"
 #include "ba/georef/locate.h"
@@ -62,13 +61,7 @@ GeorefTruth GeorefTruthOfSimulation(const GeorefContext& context, const SimTruth
   GeorefTruth t;
   t.theta_rad.assign(set.cameras.size(), truth.theta_rad);
   t.focal_m.assign(set.cameras.size(), truth.focal_m);
-  t.attitude_rad.resize(set.images.size());
-  t.position_m.resize(set.images.size());
-  for (size_t i = 0; i < set.images.size(); ++i) {
-    const Exposure& e = context.exposures[i];
-    t.attitude_rad[i] = LogRotation(e.c_je.transpose() * truth.image_c_je[i]);
-    t.position_m[i] = truth.image_position_j[i] - e.position_m;
-  }
+  TrueImageCorrections(context.exposures, truth, &t.attitude_rad, &t.position_m);
   t.point_m = truth.point_position_j;
   return t;
 }

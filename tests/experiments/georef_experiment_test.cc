@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -45,6 +46,22 @@ void ExpectSameResults(const std::string& a, const std::string& b) {
   }
 }
 
+// `make(extra)` run as two shards of `prefix` and merged (inputs in `order`): the merged
+// directory must equal `whole`.
+void ExpectShardsMergeTo(const std::function<std::string(const std::string&)>& make,
+                         const std::string& prefix, const std::string& order,
+                         const std::string& whole) {
+  for (int k = 1; k <= 2; ++k)
+    ASSERT_EQ(RunBoresight(make("--threads=2 --shard=" + std::to_string(k) + "/2 --out=" +
+                                Dir(prefix + "-s" + std::to_string(k)))),
+              0);
+  const std::string first = order == "21" ? "2" : "1", second = order == "21" ? "1" : "2";
+  ASSERT_EQ(RunBoresight("merge --inputs=" + Dir(prefix + "-s" + first) + "," +
+                         Dir(prefix + "-s" + second) + " --out=" + Dir(prefix + "-merged")),
+            0);
+  ExpectSameResults(whole, Dir(prefix + "-merged"));
+}
+
 size_t Lines(const std::string& text) {
   size_t n = 0;
   for (char c : text) n += c == '\n';
@@ -61,14 +78,7 @@ TEST(GeorefExperimentTest, Table3ThreadsAndShards) {
   EXPECT_NE(md.find("geo-referencing errors of the objects"), std::string::npos);
   EXPECT_NE(md.find("19.9 - 23.5"), std::string::npos) << "the paper's row 1, sd X";
   EXPECT_NE(md.find("38.8 - ?"), std::string::npos) << "the paper's cut-off cell";
-  for (int k = 1; k <= 2; ++k)
-    ASSERT_EQ(RunBoresight(Table3("--threads=1 --shard=" + std::to_string(k) + "/2 --out=" +
-                                  Dir("t3-s" + std::to_string(k)))),
-              0);
-  ASSERT_EQ(RunBoresight("merge --inputs=" + Dir("t3-s2") + "," + Dir("t3-s1") +
-                         " --out=" + Dir("t3-merged")),
-            0);
-  ExpectSameResults(Dir("t3-1"), Dir("t3-merged"));
+  ExpectShardsMergeTo(Table3, "t3", "21", Dir("t3-1"));  // shards given out of order
 }
 
 TEST(GeorefExperimentTest, Table4ThreadsAndShards) {
@@ -78,14 +88,7 @@ TEST(GeorefExperimentTest, Table4ThreadsAndShards) {
   // Two single-image solvers: Ceres and the fuzzy observer.
   EXPECT_EQ(Lines(Read(Dir("t4-1") + "/objects.csv")), 1u + 2 * 4 * 16 * 2);
   EXPECT_NE(Read(Dir("t4-1") + "/table.md").find("single_fuzzy"), std::string::npos);
-  for (int k = 1; k <= 2; ++k)
-    ASSERT_EQ(RunBoresight(Table4("--threads=2 --shard=" + std::to_string(k) + "/2 --out=" +
-                                  Dir("t4-s" + std::to_string(k)))),
-              0);
-  ASSERT_EQ(RunBoresight("merge --inputs=" + Dir("t4-s1") + "," + Dir("t4-s2") +
-                         " --out=" + Dir("t4-merged")),
-            0);
-  ExpectSameResults(Dir("t4-1"), Dir("t4-merged"));
+  ExpectShardsMergeTo(Table4, "t4", "12", Dir("t4-1"));
 }
 
 TEST(GeorefExperimentTest, CalibrationOfAnotherCameraIsRefused) {
