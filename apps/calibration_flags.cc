@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "apps/robust_flags.h"
 #include "ba/model/units.h"
 
 DEFINE_string(solver, "ceres",
@@ -28,11 +29,6 @@ DEFINE_bool(estimate_attitudes, true,
 DEFINE_bool(estimate_positions, true, "ceres: estimate each image's GPS error with its prior");
 DEFINE_bool(estimate_focal, true,
             "ceres: estimate the focal length where camera.csv gives sigma_focal_rel > 0");
-DEFINE_string(robust, "none", "ceres robust loss: none | huber | cauchy");
-DEFINE_double(robust_scale_px, 3.0, "ceres robust loss scale, pixels (> 0)");
-DEFINE_double(reject_sigma, 0.0,
-              "ceres: drop observations with |residual| / sigma_px above this and solve "
-              "again until none is added (0 = off; >= 2; e.g. 5 with --robust=cauchy)");
 DEFINE_int32(max_iterations, 100, "ceres: maximum Levenberg-Marquardt iterations (>= 1)");
 DEFINE_string(hold, "", "angles to hold at the model value for every camera: any of t1,t2,t3");
 DEFINE_bool(hold_unobservable, false,
@@ -74,7 +70,7 @@ void NuisanceFromFlags(CeresCalibrationOptions* c) {
   c->estimate_attitudes = FLAGS_estimate_attitudes;
   c->estimate_positions = FLAGS_estimate_positions;
   c->estimate_focal = FLAGS_estimate_focal;
-  c->max_iterations = FLAGS_max_iterations;
+  c->solver.max_iterations = FLAGS_max_iterations;
 }
 
 bool CalibrateOptionsFromFlags(CalibrateOptions* o, std::string* why) {
@@ -88,27 +84,19 @@ bool CalibrateOptionsFromFlags(CalibrateOptions* o, std::string* why) {
   if (!FuzzyOptionsFromFlags(&o->fuzzy, why)) return false;
   o->fuzzy.trace = FLAGS_trace;
   CeresCalibrationOptions& c = o->ceres;
-  if (FLAGS_model == "collinearity") c.model = CalibrationModel::kCollinearity;
-  else if (FLAGS_model == "direction") c.model = CalibrationModel::kDirection;
+  if (FLAGS_model == "collinearity") c.model = MeasurementModel::kCollinearity;
+  else if (FLAGS_model == "direction") c.model = MeasurementModel::kDirection;
   else {
     *why = "--model: expected collinearity|direction, found '" + FLAGS_model + "'";
     return false;
   }
   NuisanceFromFlags(&c);
-  if (FLAGS_robust == "none") c.robust = RobustLoss::kNone;
-  else if (FLAGS_robust == "huber") c.robust = RobustLoss::kHuber;
-  else if (FLAGS_robust == "cauchy") c.robust = RobustLoss::kCauchy;
-  else {
-    *why = "--robust: expected none|huber|cauchy, found '" + FLAGS_robust + "'";
-    return false;
-  }
-  c.robust_scale_px = FLAGS_robust_scale_px;
-  c.reject_sigma = FLAGS_reject_sigma;
+  if (!RobustFromFlags(&c.robust, &c.robust_scale_px, &c.reject_sigma, why)) return false;
   c.trace = FLAGS_trace;
   // One thread: Ceres' multi-threaded evaluation and Schur elimination sum in an order
   // that depends on the thread count, and calibrate's files must be byte-identical for
   // the same inputs. Calibration problems are small; series parallelise over runs.
-  c.num_threads = 1;
+  c.solver.num_threads = 1;
   Eigen::Vector3i hold = Eigen::Vector3i::Zero();
   if (!FLAGS_hold.empty()) {
     std::stringstream in(FLAGS_hold);

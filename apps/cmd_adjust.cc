@@ -9,10 +9,13 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/robust_flags.h"
 #include "ba/georef/adjust.h"
+#include "ba/georef/two_step.h"
 #include "io/adjust_report.h"
 #include "io/calibration_io.h"
 #include "io/georef_io.h"
@@ -61,9 +64,11 @@ int RunAdjustCommand() {
   }
   options.height.sigma_m = FLAGS_objects_height_sigma_m;
   options.estimate_focal = FLAGS_adjust_focal;
-  options.max_iterations = FLAGS_adjust_max_iterations;
-  options.compare_two_step = FLAGS_compare;
+  options.solver.max_iterations = FLAGS_adjust_max_iterations;
   std::string error;
+  if (!RobustFromFlags(&options.robust, &options.robust_scale_px, &options.reject_sigma,
+                       &error))
+    return UsageError(kName, error);
   if (!options.IsValid(&error)) return UsageError(kName, "invalid options: " + error);
 
   ImageSet set;
@@ -81,13 +86,16 @@ int RunAdjustCommand() {
   }
   LOG(INFO) << "adjusted " << result.parameter_blocks << " parameter blocks in "
             << result.calibration.iterations << " iterations";
+  std::optional<TwoStepComparison> two_step;
+  if (FLAGS_compare) two_step = RunTwoStep(set, options.height);
   CalibrationRun run;
   run.results.push_back(result.calibration);
   for (const CameraCalibration& c : result.calibration.cameras)
     run.held.push_back(c.held);
   io::OutputDir dir;
   const std::string report =
-      io::AdjustReportMarkdown(FLAGS_dataset, set, options, result);
+      io::AdjustReportMarkdown(FLAGS_dataset, set, options, result,
+                               two_step ? &*two_step : nullptr);
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteCalibrationCsv(set, run, dir.path() + "/calibration.csv", &error) ||
       !io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),
@@ -117,6 +125,10 @@ int RunAdjustCommand() {
     std::cout << "\n";
   }
   if (result.checks.n > 0) std::cout << io::CheckPointLine(result.checks) << "\n";
+  // What makes the numbers untrustworthy (no convergence, a rejected chi-square test,
+  // rejected observations, points without covariance) is said on stderr too.
+  for (const std::string& w : result.warnings)
+    std::cerr << "boresight adjust: warning: " << w << "\n";
   // Timings go to stdout, not into the output files, which stay byte-identical.
   std::cout << io::AdjustTimingLine(result) << "\n";
   std::cout << "wrote " << FLAGS_out
@@ -129,8 +141,9 @@ const Registrar kRegistrar({
     .summary = "one bundle adjustment over everything (angles, points, per-image errors)",
     .usage =
         "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
-        "terrain:FILE] [--noadjust_focal]",
-    .flag_files = {"apps/cmd_adjust.cc"},
+        "terrain:FILE] [--noadjust_focal] [--robust=none|huber|cauchy] "
+        "[--robust_scale_px=PX] [--reject_sigma=K]",
+    .flag_files = {"apps/cmd_adjust.cc", "apps/robust_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunAdjustCommand,
 });

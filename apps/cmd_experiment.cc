@@ -509,7 +509,8 @@ const Registrar kRegistrar({
     .summary = "Monte-Carlo series of a paper table: fuzzy, iterated LS, Ceres, CRLB per row",
     .usage = "boresight experiment --flagfile=data/experiments/tableN.flags --out=DIR "
              "[--runs=100] [--threads=0] [--shard=K/N] [--error_source=all|only:SOURCE]",
-    .flag_files = {"apps/cmd_experiment.cc", "apps/scenario_flags.cc", "apps/calibration_flags.cc"},
+    .flag_files = {"apps/cmd_experiment.cc", "apps/scenario_flags.cc", "apps/calibration_flags.cc",
+                   "apps/robust_flags.cc"},
     .common_flags = {"out", "seed", "threads"},
     .run = RunExperiment,
 });

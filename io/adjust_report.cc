@@ -40,7 +40,8 @@ std::string Angles(const CameraCalibration& c) {
 }  // namespace
 
 std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set,
-                                 const AdjustOptions& options, const AdjustResult& r) {
+                                 const AdjustOptions& options, const AdjustResult& r,
+                                 const TwoStepComparison* two_step) {
   const CalibrationResult& cal = r.calibration;
   std::ostringstream md;
   md << "# boresight adjust\n\n- dataset: `" << dataset << "`\n"
@@ -63,7 +64,17 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
         "calibration and compared with their catalogue\n"
      << "- size: " << r.parameter_blocks << " parameter blocks, " << r.residual_blocks
      << " residual blocks\n- " << cal.iterations << " iterations, final cost "
-     << F("%.6g", cal.final_cost) << ", " << cal.termination << "\n";
+     << F("%.6g", cal.final_cost) << ", " << cal.termination << "\n"
+     << "- robust loss: " << RobustLossName(options.robust);
+  if (options.robust != RobustLoss::kNone)
+    md << " (scale " << F("%g", options.robust_scale_px) << " px)";
+  md << "; outlier rejection: ";
+  if (options.reject_sigma > 0.0)
+    md << "|residual| / sigma_px > " << F("%g", options.reject_sigma) << ", "
+       << cal.rejected_observations << " observations rejected in " << r.reject_rounds
+       << " solves (residuals.csv: outlier = 1)\n";
+  else
+    md << "off\n";
   if (cal.sigma0)
     md << "- sigma0 " << F("%.4f", *cal.sigma0) << " with " << cal.degrees_of_freedom
        << " degrees of freedom (chi-square p = "
@@ -77,11 +88,12 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
      << TruthSection(set, r.points);
 
   md << "\n## Compared with calibrate-then-georef on the same set\n\n";
-  if (!r.two_step_done) {
-    md << "Not available: " << (r.two_step_error.empty() ? "not run" : r.two_step_error)
+  if (two_step == nullptr || !two_step->done) {
+    md << "Not available: "
+       << (two_step == nullptr ? std::string("not run (--nocompare)") : two_step->error)
        << "\n";
   } else {
-    const CalibrationResult& two = r.two_step_calibration.results.front();
+    const CalibrationResult& two = two_step->calibration.results.front();
     md << "Two steps: `calibrate` (Ceres, control points only, unobservable angles held) "
           "then "
           "`georef` (auto) with that calibration and its covariance.\n\n";
@@ -92,7 +104,7 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
           "|---|---|---|---|\n";
     for (const LocatedPoint& j : r.points) {
       if (!j.located || set.points[j.point].role != PointRole::kObject) continue;
-      for (const LocatedPoint& t : r.two_step_georef.points) {
+      for (const LocatedPoint& t : two_step->georef.points) {
         if (t.point != j.point || !t.located) continue;
         md << "| " << set.points[j.point].id << " | "
            << F("%.3f", (j.position_m - t.position_m).norm()) << " | ";
@@ -108,7 +120,7 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
     md << "\nThe two-step object sds treat the per-image corrections of each point "
           "independently; the joint sds account for the corrections shared by all "
           "points.\n";
-    md << TruthSection(set, r.two_step_georef.points);
+    md << TruthSection(set, two_step->georef.points);
   }
   md << "\n## Warnings\n\n";
   if (r.warnings.empty()) md << "None.\n";

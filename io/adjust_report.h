@@ -8,12 +8,14 @@
 #include <string>
 
 #include "ba/georef/adjust.h"
+#include "ba/georef/two_step.h"
 
 namespace boresight::io {
 
+// two_step: the calibrate-then-georef comparison, or nullptr when it was not run.
 std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set,
-                                 const AdjustOptions& options,
-                                 const AdjustResult& result);
+                                 const AdjustOptions& options, const AdjustResult& result,
+                                 const TwoStepComparison* two_step);
 
 // One line of where the time went (solve, per iteration, linear solver, Jacobians,
 // covariance), for stdout: timings differ run to run, so they stay out of report.md.

@@ -35,7 +35,7 @@ std::string DescribeSolver(const CalibrationResult& r, const CalibrateOptions& o
                              : std::string(c.robust == RobustLoss::kHuber ? "huber" : "cauchy") +
                                    " (scale " + F("%g", c.robust_scale_px) + " px)";
     return std::string("full nonlinear least squares (Ceres, Levenberg-Marquardt), ") +
-           (c.model == CalibrationModel::kCollinearity ? "collinearity residuals in pixels"
+           (c.model == MeasurementModel::kCollinearity ? "collinearity residuals in pixels"
                                                        : "the paper's direction residual") +
            "; robust loss " + robust;
   }

@@ -1,8 +1,6 @@
 # ba_calib: boresight calibration solvers (Ceres full least squares; the paper's linear,
 # iterated and fuzzy-observer reference solvers) and the observability check.
 add_library(ba_calib sightings.cc direction_equations.cc problem_terms.cc
-            reference_solvers.cc fuzzy_observer.cc ceres_calibration.cc covariance.cc
-            schur_covariance.cc
-            calibration_problem.cc
+            reference_solvers.cc fuzzy_observer.cc ceres_calibration.cc calibration_spec.cc
             observability.cc calibrate.cc)
-target_link_libraries(ba_calib PUBLIC ba_model residuals ba_stats Ceres::ceres)
+target_link_libraries(ba_calib PUBLIC ba_estimation ba_model residuals ba_stats Ceres::ceres)

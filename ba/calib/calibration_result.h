@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "ba/estimation/estimation_problem.h"  // ObservationResidual
+
 namespace boresight {
 
 struct CameraCalibration {
@@ -33,14 +35,6 @@ struct PassTrace {
 inline Eigen::Vector3i HeldAngles(const std::vector<Eigen::Vector3i>& held, int camera) {
   return camera < static_cast<int>(held.size()) ? held[camera] : Eigen::Vector3i::Zero();
 }
-
-// The adjusted residual of one observation, pixels (predicted - measured).
-struct ObservationResidual {
-  int observation = -1;
-  double res_col_px = 0.0, res_row_px = 0.0;
-  double norm_res = 0.0;  // |res| / sigma_px
-  bool outlier = false;
-};
 
 struct CalibrationResult {
   std::string solver;  // "ceres", "iterated", "linear", "fuzzy"

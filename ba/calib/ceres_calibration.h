@@ -11,17 +11,13 @@
 
 #include "ba/calib/calibration_result.h"
 #include "ba/calib/sightings.h"
+#include "ba/estimation/problem_spec.h"
+#include "ba/estimation/solve.h"
 
 namespace boresight {
 
-enum class RobustLoss { kNone, kHuber, kCauchy };
-enum class CalibrationModel {
-  kCollinearity,  // image residuals in pixels (the production model)
-  kDirection,     // the paper's e_J* - e_J (for comparison with the reference solvers)
-};
-
 struct CeresCalibrationOptions {
-  CalibrationModel model = CalibrationModel::kCollinearity;
+  MeasurementModel model = MeasurementModel::kCollinearity;
   // Nuisance blocks, each estimated with its prior when on (and the set gives a sigma).
   bool estimate_points = true;     // marker coordinates (ENU sigmas of points.csv)
   bool estimate_attitudes = true;  // per-image star-tracker error (sigma_st*)
@@ -32,13 +28,8 @@ struct CeresCalibrationOptions {
   // Per camera (empty = none held): angles (t1, t2, t3) held at 0, set by the
   // observability check or by the user.
   std::vector<Eigen::Vector3i> held;
-  int max_iterations = 100;
-  double function_tolerance = 1e-14;
-  double parameter_tolerance = 1e-14;
-  double gradient_tolerance = 1e-16;
-  // Above this many parameter blocks SPARSE_SCHUR (SuiteSparse), else DENSE_SCHUR.
-  int sparse_threshold_blocks = 400;
-  int num_threads = 1;
+  // Iterations, tolerances, threads and the linear-solver rule (ba/estimation/solve.h).
+  SolverSettings solver;
   bool compute_covariance = true;
   // Iterative rejection of gross errors (mis-identified markers): after a solve, every
   // sighting whose |residual| / sigma_px exceeds reject_sigma is dropped and the problem

@@ -1,43 +1,16 @@
-// Assembly of the joint problem. Initial values: theta 0 (the model mounting), objects
-// from the lines of sight with theta 0 (or the height source when seen once): the
-// boresight error of ~10' moves them by ~2 km, well inside Ceres' reach.
+// The joint adjustment in named steps: starting values and spec (adjust_spec.cc), one
+// build-and-solve of the core (with rejection rounds when asked), the Schur-complement
+// covariances, then the per-camera, per-point and check-point results.
 #include "ba/georef/adjust.h"
 
-#include <ceres/ceres.h>
-
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <set>
 
-#include "ba/calib/covariance.h"
-#include "ba/calib/problem_terms.h"
-#include "ba/calib/schur_covariance.h"
-#include "ba/calib/sightings.h"
-#include "ba/geometry/wgs84.h"
-#include "ba/stats/chi_square.h"
-#include "residuals/collinearity_residual.h"
-#include "residuals/height_residual.h"
-#include "residuals/prior_residuals.h"
+#include "ba/estimation/covariance.h"
+#include "ba/estimation/fit_statistics.h"
+#include "ba/estimation/outlier_rejection.h"
 
 namespace boresight {
-
-bool AdjustOptions::IsValid(std::string* why) const {
-  if (max_iterations < 1 || dense_schur_max_columns < 0) {
-    *why = "max_iterations must be >= 1, dense_schur_max_columns >= 0";
-    return false;
-  }
-  if (!(height.sigma_m > 0.0)) {
-    *why = "the height sigma must be > 0";
-    return false;
-  }
-  for (const Eigen::Vector3i& h : held)
-    if (h.sum() == 3) {
-      *why = "all three angles of a camera are held: nothing to estimate";
-      return false;
-    }
-  return true;
-}
 
 std::vector<CameraCalibrationInput> CalibrationInputs(const ImageSet& set,
                                                       const CalibrationResult& result) {
@@ -56,378 +29,201 @@ std::vector<CameraCalibrationInput> CalibrationInputs(const ImageSet& set,
 
 namespace {
 
-// Consecutive 3-parameter blocks inside one buffer.
-struct Blocks3 {
-  double* first;
-  double* operator[](size_t k) const { return first + 3 * k; }
-};
-Eigen::Vector3d V(const double* b) { return Eigen::Vector3d(b[0], b[1], b[2]); }
-void Set3(double* b, const Eigen::Vector3d& v) { Eigen::Map<Eigen::Vector3d>(b, 3) = v; }
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void RecordSolve(const EstimationProblem& p, const SolveReport& report,
+                 const RejectionReport& rejection, AdjustResult* result) {
+  CalibrationResult& cal = result->calibration;
+  cal.iterations = report.iterations;
+  cal.final_cost = report.final_cost;
+  cal.converged = report.converged;
+  cal.termination = report.termination;
+  const FitStatistics fit =
+      FitStatisticsOf(report.final_cost, p.residual_count(), p.free_parameters());
+  cal.degrees_of_freedom = fit.degrees_of_freedom;
+  cal.sigma0 = fit.sigma0;
+  cal.chi2_p_value = fit.chi2_p_value;
+  if (!report.converged)
+    result->warnings.push_back("the adjustment did not converge (" + report.termination +
+                               "): its numbers are not a solution");
+  const std::string verdict = ChiSquareVerdict(fit);
+  if (!verdict.empty()) result->warnings.push_back(verdict);
+  cal.rejected_observations = rejection.rejected;
+  result->reject_rounds = rejection.rounds;
+  result->linear_solver = report.linear_solver;
+  result->schur_structure = report.schur_structure;
+  result->reduced_columns = report.reduced_columns;
+  AdjustTimings& t = result->timings;
+  t.iteration_seconds = report.timings.iteration_seconds;
+  t.solve_seconds = report.timings.solve_seconds;
+  t.linear_solver_seconds = report.timings.linear_solver_seconds;
+  t.jacobian_seconds = report.timings.jacobian_seconds;
+  t.residual_seconds = report.timings.residual_seconds;
+}
+
+// Marginal covariances by the Schur complement: the points eliminated once, the reduced
+// system inverted once, then a 3x3 back-substitution per point. A point seen along one
+// line loses only its own; when the Schur method fails, the angles' covariance still
+// comes from the dense/sparse method.
+bool AdjustCovariances(const ImageSet& set, EstimationProblem* p, AdjustResult* result,
+                       CovarianceResult* covariance, std::vector<int>* point_slot) {
+  const auto start = std::chrono::steady_clock::now();
+  CovarianceRequest request;
+  for (size_t c = 0; c < set.cameras.size(); ++c)
+    if (p->camera_used(c)) {
+      request.blocks.push_back(p->theta(c));
+      request.blocks.push_back(p->focal(c));
+    }
+  point_slot->assign(set.points.size(), -1);
+  for (size_t k = 0; k < set.points.size(); ++k)
+    if (p->point_used(k) && p->IsFree(p->point(k))) {
+      (*point_slot)[k] = static_cast<int>(request.eliminated.size());
+      request.eliminated.push_back(p->point(k));
+      request.eliminated_names.push_back("point " + set.points[k].id);
+    }
+  request.drop_singular = true;
+  std::string why;
+  const bool ok =
+      ComputeCovariances(p->problem(), request, CovarianceOptions{}, covariance, &why);
+  if (!covariance->eliminated_failure.empty())
+    result->warnings.push_back("no point covariances: " + covariance->eliminated_failure);
+  if (!ok) result->warnings.push_back("no covariance of the angles: " + why);
+  if (!covariance->dropped.empty()) {
+    char figure[64];
+    std::snprintf(figure, sizeof(figure), "%.3g", covariance->dropped.front().second);
+    result->warnings.push_back(
+        "no covariance for " + std::to_string(covariance->dropped.size()) +
+        " points whose own information is rank-deficient (dropped from the others' "
+        "covariance; first: " + request.eliminated_names[covariance->dropped.front().first] +
+        ", condition number " + figure + ")");
+  }
+  result->timings.covariance_seconds = SecondsSince(start);
+  return ok;
+}
+
+void RecordCameras(const ImageSet& set, const AdjustOptions& options,
+                   const EstimationProblem& p, const CovarianceResult* covariance,
+                   CalibrationResult* cal) {
+  size_t slot = 0;
+  for (size_t c = 0; c < set.cameras.size(); ++c) {
+    if (!p.camera_used(c)) continue;
+    CameraCalibration cc;
+    cc.camera = static_cast<int>(c);
+    cc.theta_rad = p.Theta(c);
+    cc.held = HeldAngles(options.held, static_cast<int>(c));
+    cc.focal_m = set.cameras[c].focal_m * (1.0 + p.Focal(c));
+    if (covariance != nullptr) {
+      cc.covariance_rad2 = Eigen::Matrix3d(covariance->blocks[slot]);
+      if (p.spec().cameras[c].focal_sigma_rel)
+        cc.sd_focal_m = set.cameras[c].focal_m * std::sqrt(covariance->blocks[slot + 1](0, 0));
+    }
+    slot += 2;
+    cal->cameras.push_back(cc);
+  }
+}
+
+// Every point of the set in set order: the adjusted objects and estimated markers, the
+// check points located with the adjusted calibration (`checks`), the rest with a note.
+void RecordPoints(const ImageSet& set, const std::vector<Exposure>& exposures,
+                  const AdjustmentStart& start, EstimationProblem& p,
+                  const CovarianceResult* covariance, const std::vector<int>& point_slot,
+                  const GeorefResult& checks, AdjustResult* result) {
+  const std::vector<CameraCalibrationInput> adjusted =
+      CalibrationInputs(set, result->calibration);
+  for (size_t k = 0; k < set.points.size(); ++k) {
+    LocatedPoint lp;
+    lp.point = static_cast<int>(k);
+    lp.n_images = start.n_images[k];
+    lp.n_observations = static_cast<int>(start.observations[k].size());
+    if (set.points[k].role == PointRole::kCheck) {
+      for (const LocatedPoint& c : checks.points)
+        if (c.point == lp.point) lp = c;
+    } else if (p.point_used(k) && p.IsFree(p.point(k))) {
+      lp.located = true;
+      lp.method = start.height[k] ? "single" : "multi";
+      lp.solver = "adjust";
+      lp.position_m = p.Point(k);
+      if (start.height[k]) {
+        lp.height_used_m = start.height[k]->height_m;
+        lp.height_sigma_m = start.height[k]->sigma_m;
+      }
+      if (covariance != nullptr && !covariance->eliminated.empty() &&
+          covariance->eliminated[point_slot[k]].size() == 9)
+        lp.covariance_m2 = Eigen::Matrix3d(covariance->eliminated[point_slot[k]]);
+      std::vector<LineOfSight> lines;
+      for (int o : start.observations[k])
+        lines.push_back(MakeLineOfSight(set, exposures, adjusted, o));
+      lp.convergence_rad = LargestConvergenceAngle(lines);
+      lp.iterations = result->calibration.iterations;
+      FinishLocatedPoint(set, &lp);
+    } else {
+      lp.note = p.point_used(k) ? "held at the catalogue" : "not observed";
+    }
+    result->points.push_back(lp);
+  }
+}
 
 }  // namespace
 
 bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
                    AdjustResult* result, std::string* error) {
   if (!options.IsValid(error)) return false;
-  const auto start = std::chrono::steady_clock::now();
+  const auto start_time = std::chrono::steady_clock::now();
   *result = AdjustResult{};
-  CalibrationResult& cal = result->calibration;
-  cal.solver = "adjust";
+  result->calibration.solver = "adjust";
   std::vector<Exposure> exposures;
-  if (!ComputeExposures(set, &exposures, error)) return false;
-
-  const size_t nc = set.cameras.size(), ni = set.images.size(), np = set.points.size();
-  // Every block in one buffer: Ceres orders the blocks of an elimination group by
-  // address, so one buffer makes the order (and every sum) the same in every run.
-  std::vector<double> buffer(4 * nc + 6 * ni + 3 * np, 0.0);
-  double* const b0 = buffer.data();
-  Blocks3 theta{b0}, attitude{b0 + 4 * nc}, position{b0 + 4 * nc + 3 * ni},
-      point{b0 + 4 * nc + 6 * ni};
-  double* const focal = b0 + 3 * nc;
-  std::vector<std::vector<int>> obs_of_point(np);
-  for (size_t i = 0; i < set.observations.size(); ++i)
-    obs_of_point[set.observations[i].point].push_back(static_cast<int>(i));
-
-  // Initial object positions with the model mounting (theta = 0), as georef would.
-  GeorefContext context;
-  std::vector<CameraCalibrationInput> model_cal(nc);
-  for (size_t c = 0; c < nc; ++c) model_cal[c].focal_m = set.cameras[c].focal_m;
-  if (!MakeGeorefContext(set, model_cal, &context, error)) return false;
-  std::vector<std::optional<HeightConstraint>> height_of(np);
-  std::vector<int> n_images(np, 0);
-  for (size_t k = 0; k < np; ++k) {
-    const Point& p = set.points[k];
-    std::set<int> images;
-    for (int o : obs_of_point[k]) images.insert(set.observations[o].image);
-    n_images[k] = static_cast<int>(images.size());
-    if (p.role != PointRole::kObject) {
-      if (p.has_position) {
-        Set3(point[k], p.EcefM());
-      }
-      continue;
-    }
-    if (obs_of_point[k].empty()) continue;
-    std::vector<LineOfSight> lines;
-    for (int o : obs_of_point[k])
-      lines.push_back(MakeLineOfSight(set, exposures, model_cal, o));
-    Eigen::Vector3d x;
-    std::string why;
-    if (n_images[k] < 2 || !IntersectLines(lines, &x, &why)) {
-      // One image (or parallel lines): the height source fixes the object.
-      GeorefOptions go;
-      go.method = GeorefMethod::kSingle;
-      go.single_solver = SingleSolver::kClosedForm;
-      go.height = options.height;
-      go.locate.compute_covariance = false;
-      GeorefResult one;
-      ImageSet single = set;  // only this point as an object: run the single locator
-      for (size_t j = 0; j < np; ++j)
-        if (j != k && single.points[j].role != PointRole::kControl)
-          single.points[j].role = PointRole::kControl;
-      GeorefContext sc = context;
-      sc.set = &single;
-      if (!RunGeoref(sc, go, &one, error)) return false;
-      x = one.points.front().position_m;
-      height_of[k] = HeightConstraint{*one.points.front().height_used_m,
-                                      *one.points.front().height_sigma_m};
-    }
-    Set3(point[k], x);
-  }
-
-  ceres::Problem problem;
-  std::vector<bool> camera_used(nc), image_used(ni), point_used(np);
-  int residuals = 0;
-  for (size_t i = 0; i < set.observations.size(); ++i) {
-    const Observation& o = set.observations[i];
-    const Point& p = set.points[o.point];
-    if (p.role == PointRole::kCheck) continue;  // never in the adjustment
-    if (p.role == PointRole::kControl && !p.has_position) continue;
-    const int c = set.images[o.image].camera;
-    problem.AddResidualBlock(
-        new CollinearityResidual(PinholeOf(set.cameras[c]), PoseOf(exposures[o.image]),
-                                 {o.col_px, o.row_px, o.sigma_px}),
-        nullptr, theta[c], &focal[c], attitude[o.image],
-        position[o.image], point[o.point]);
-    residuals += 2;
-    camera_used[c] = image_used[o.image] = point_used[o.point] = true;
-  }
-  if (residuals == 0) {
+  AdjustmentStart start;
+  if (!ComputeExposures(set, &exposures, error) ||
+      !AdjustmentStartOf(set, exposures, options.height, &start, error))
+    return false;
+  ProblemSpec spec = AdjustmentSpec(set, exposures, options, start);
+  if (spec.measurements.empty()) {
     *error = "no observation of a control or object point to adjust";
     return false;
   }
-  int free_parameters = 0;
-  for (size_t c = 0; c < nc; ++c) {
-    if (!camera_used[c]) continue;
-    const Eigen::Vector3i held = HeldAngles(options.held, static_cast<int>(c));
-    free_parameters += 3 - held.sum();
-    if (held.sum() > 0) {
-      std::vector<int> constant;
-      for (int i = 0; i < 3; ++i)
-        if (held[i]) constant.push_back(i);
-      problem.SetManifold(theta[c], new ceres::SubsetManifold(3, constant));
-    }
-    const double sigma_rel = set.cameras[c].sigma_focal_rel;
-    if (options.estimate_focal && sigma_rel > 0.0) {
-      problem.AddResidualBlock(new FocalPriorResidual(sigma_rel), nullptr, &focal[c]);
-      residuals += 1;
-      free_parameters += 1;
-    } else {
-      problem.SetParameterBlockConstant(&focal[c]);
-    }
-  }
-  for (size_t i = 0; i < ni; ++i) {
-    if (!image_used[i]) continue;
-    if (options.estimate_attitudes) {
-      problem.AddResidualBlock(new AttitudePriorResidual(set.images[i].SigmaStRad()),
-                               nullptr, attitude[i]);
-      residuals += 3;
-      free_parameters += 3;
-    } else {
-      problem.SetParameterBlockConstant(attitude[i]);
-    }
-    if (options.estimate_positions) {
-      problem.AddResidualBlock(new PositionPriorResidual(set.images[i].sigma_pos_m),
-                               nullptr, position[i]);
-      residuals += 3;
-      free_parameters += 3;
-    } else {
-      problem.SetParameterBlockConstant(position[i]);
-    }
-  }
-  ceres::ParameterBlockOrdering* ordering = new ceres::ParameterBlockOrdering;
-  for (size_t k = 0; k < np; ++k) {
-    if (!point_used[k]) continue;
-    const Point& p = set.points[k];
-    if (p.role == PointRole::kControl) {
-      if (options.estimate_points && p.sigma_e_m && p.sigma_n_m && p.sigma_u_m) {
-        const Geodetic g = p.GeodeticRad();
-        problem.AddResidualBlock(
-            new PointPriorResidual(
-                p.EcefM(), g.lat_rad, g.lon_rad,
-                Eigen::Vector3d(*p.sigma_e_m, *p.sigma_n_m, *p.sigma_u_m)),
-            nullptr, point[k]);
-        residuals += 3;
-        free_parameters += 3;
-      } else {
-        problem.SetParameterBlockConstant(point[k]);
-        continue;
-      }
-    } else {
-      free_parameters += 3;
-      if (height_of[k]) {
-        problem.AddResidualBlock(
-            new HeightResidual(height_of[k]->height_m, height_of[k]->sigma_m), nullptr,
-            point[k]);
-        residuals += 1;
-      }
-    }
-    ordering->AddElementToGroup(point[k], 0);  // eliminated first (Schur)
-  }
-  std::vector<double*> blocks;
-  problem.GetParameterBlocks(&blocks);
-  for (double* b : blocks)
-    if (!ordering->IsMember(b)) ordering->AddElementToGroup(b, 1);
-
-  // The reduced camera system (everything but the points) is dense when the points are
-  // seen in many images, so its size, not the block count, picks the solver: DENSE_SCHUR
-  // factorises it as one matrix; SPARSE_SCHUR would store the same dense matrix as a map
-  // of 3x3 cells with a look-up and a lock per update (docs/performance.md).
-  int reduced_columns = 0;
-  for (double* b : blocks)
-    if (ordering->GroupId(b) == 1 && !problem.IsParameterBlockConstant(b))
-      reduced_columns += problem.ParameterBlockTangentSize(b);
-  result->reduced_columns = reduced_columns;
-  ceres::Solver::Options so;
-  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  result->parameter_blocks = problem.NumParameterBlocks();
-  result->residual_blocks = problem.NumResidualBlocks();
-  const bool sparse = reduced_columns > options.dense_schur_max_columns;
-  so.linear_solver_type = sparse ? ceres::SPARSE_SCHUR : ceres::DENSE_SCHUR;
-  result->linear_solver = sparse ? "SPARSE_SCHUR" : "DENSE_SCHUR";
-  so.linear_solver_ordering.reset(ordering);
-  so.max_num_iterations = options.max_iterations;
-  so.function_tolerance = 1e-14;
-  so.parameter_tolerance = 1e-14;
-  so.gradient_tolerance = 1e-16;
-  // One thread: Ceres sums residual blocks and Schur cells in a thread-dependent order,
-  // so a multi-threaded solve differs in its last digits from run to run, and at 117,600
-  // observations two threads were no faster (11.21 s vs 11.32 s wall,
-  // docs/performance.md). The outputs are byte-identical instead.
-  so.num_threads = 1;
-  so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
-  if (summary.termination_type == ceres::FAILURE) {
-    *error = "ceres failed: " + summary.message;
+  EstimationProblem p;
+  SolveReport report;
+  RejectionReport rejection;
+  if (!BuildAndSolve(std::move(spec), options.solver,
+                     RejectionSettings{options.reject_sigma, options.max_reject_rounds}, {},
+                     &p, &report, &rejection, error))
     return false;
-  }
-  cal.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  cal.final_cost = summary.final_cost;
-  cal.converged = summary.termination_type == ceres::CONVERGENCE;
-  cal.termination = ceres::TerminationTypeToString(summary.termination_type) +
-                    std::string(": ") + summary.message;
-  cal.degrees_of_freedom = residuals - free_parameters;
-  if (cal.degrees_of_freedom > 0) {
-    const double chi2 = 2.0 * summary.final_cost;
-    cal.sigma0 = std::sqrt(chi2 / cal.degrees_of_freedom);
-    const double cdf = ChiSquareCdf(chi2, cal.degrees_of_freedom);
-    cal.chi2_p_value = 2.0 * std::min(cdf, 1.0 - cdf);
-  }
-  AdjustTimings& time = result->timings;
-  for (size_t i = 1; i < summary.iterations.size(); ++i)
-    time.iteration_seconds.push_back(summary.iterations[i].iteration_time_in_seconds);
-  time.solve_seconds = summary.total_time_in_seconds;
-  time.linear_solver_seconds = summary.linear_solver_time_in_seconds;
-  time.jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
-  time.residual_seconds = summary.residual_evaluation_time_in_seconds;
-  result->schur_structure = summary.schur_structure_used;
+  result->parameter_blocks = p.problem()->NumParameterBlocks();
+  result->residual_blocks = p.problem()->NumResidualBlocks();
+  RecordSolve(p, report, rejection, result);
 
-  // Marginal covariances by the Schur complement: the points eliminated once, the
-  // reduced system inverted once, then a 3x3 back-substitution per point, so every
-  // point of a million-observation adjustment gets its covariance.
-  const auto cov_start = std::chrono::steady_clock::now();
-  SchurCovarianceInput wanted;
-  std::vector<int> point_slot(np, -1);
-  for (size_t c = 0; c < nc; ++c)
-    if (camera_used[c]) {
-      wanted.wanted.push_back(theta[c]);
-      wanted.wanted.push_back(&focal[c]);
-    }
-  for (size_t k = 0; k < np; ++k)
-    if (point_used[k] && !problem.IsParameterBlockConstant(point[k])) {
-      point_slot[k] = static_cast<int>(wanted.eliminated.size());
-      wanted.eliminated.push_back(point[k]);
-      wanted.eliminated_names.push_back("point " + set.points[k].id);
-    }
-  wanted.drop_singular = true;  // a point seen along one line loses only its own
-  SchurCovariances covariances;
-  std::string why;
-  bool have_cov = SchurMarginalCovariances(&problem, wanted, CovarianceOptions{},
-                                           &covariances, &why);
-  bool have_point_cov = have_cov;
-  if (!have_cov) {
-    // The angles' covariance must not be lost with the points': MarginalCovariances
-    // serves a few columns of any size of problem (sparse LDL^T above 4000 columns).
-    result->warnings.push_back("no point covariances: " + why);
-    have_cov = MarginalCovariances(&problem, wanted.wanted, CovarianceOptions{},
-                                   &covariances.wanted, &why);
-    if (!have_cov) result->warnings.push_back("no covariance of the angles: " + why);
-  }
-  if (!covariances.dropped.empty()) {
-    char figure[64];
-    std::snprintf(figure, sizeof(figure), "%.3g", covariances.dropped.front().second);
-    result->warnings.push_back(
-        "no covariance for " + std::to_string(covariances.dropped.size()) +
-        " points whose own information is rank-deficient (dropped from the others' "
-        "covariance; first: " + wanted.eliminated_names[covariances.dropped.front().first] +
-        ", condition number " + figure + ")");
-  }
-  const std::vector<Eigen::MatrixXd>& cov = covariances.wanted;
-  const std::vector<Eigen::MatrixXd>& point_cov = covariances.eliminated;
-  time.covariance_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - cov_start).count();
-
-  size_t slot = 0;
-  for (size_t c = 0; c < nc; ++c) {
-    if (!camera_used[c]) continue;
-    CameraCalibration cc;
-    cc.camera = static_cast<int>(c);
-    cc.theta_rad = V(theta[c]);
-    cc.held = HeldAngles(options.held, static_cast<int>(c));
-    cc.focal_m = set.cameras[c].focal_m * (1.0 + focal[c]);
-    if (have_cov) {
-      cc.covariance_rad2 = Eigen::Matrix3d(cov[slot]);
-      if (!problem.IsParameterBlockConstant(&focal[c]))
-        cc.sd_focal_m = set.cameras[c].focal_m * std::sqrt(cov[slot + 1](0, 0));
-    }
-    slot += 2;
-    cal.cameras.push_back(cc);
-  }
-  for (size_t i = 0; i < set.observations.size(); ++i) {
-    const Observation& o = set.observations[i];
-    if (!point_used[o.point] || set.points[o.point].role == PointRole::kCheck) continue;
-    const int c = set.images[o.image].camera;
-    Eigen::Vector2d pixel;
-    if (!ProjectPoint(PinholeOf(set.cameras[c]), PoseOf(exposures[o.image]), V(theta[c]),
-                      focal[c], V(attitude[o.image]), V(position[o.image]),
-                      V(point[o.point]), &pixel))
-      continue;
-    ObservationResidual r;
-    r.observation = static_cast<int>(i);
-    r.res_col_px = pixel.x() - o.col_px;
-    r.res_row_px = pixel.y() - o.row_px;
-    r.norm_res = std::hypot(r.res_col_px, r.res_row_px) / o.sigma_px;
-    cal.residuals.push_back(r);
+  CovarianceResult covariance;
+  std::vector<int> point_slot;
+  const bool have_cov = AdjustCovariances(set, &p, result, &covariance, &point_slot);
+  RecordCameras(set, options, p, have_cov ? &covariance : nullptr, &result->calibration);
+  result->calibration.residuals = p.PixelResiduals();
+  if (rejection.rejected > 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf),
+                  "rejected %d of %zu observations with |residual| / sigma_px > %g (%d "
+                  "solves); residuals.csv marks them outlier = 1",
+                  rejection.rejected, p.spec().measurements.size(), options.reject_sigma,
+                  rejection.rounds);
+    result->warnings.push_back(buf);
   }
 
   // Check points, located with the adjusted calibration: georef over the checks only.
   GeorefResult checks;
-  {
-    GeorefContext cc;
-    ImageSet only_checks = set;
-    for (Point& p : only_checks.points)
-      if (p.role == PointRole::kObject) p.role = PointRole::kControl;
-    GeorefOptions go;
-    go.height = options.height;
-    if (!MakeGeorefContext(only_checks, CalibrationInputs(set, cal), &cc, error) ||
-        !RunGeoref(cc, go, &checks, error))
-      return false;
-    for (const std::string& w : checks.warnings) result->warnings.push_back(w);
-  }
+  GeorefContext context;
+  GeorefOptions go;
+  go.height = options.height;
+  go.only_checks = true;
+  if (!MakeGeorefContext(set, CalibrationInputs(set, result->calibration), &context,
+                         error) ||
+      !RunGeoref(context, go, &checks, error))
+    return false;
+  for (const std::string& w : checks.warnings) result->warnings.push_back(w);
   result->checks = checks.checks;
-  for (size_t k = 0; k < np; ++k) {
-    const Point& p = set.points[k];
-    LocatedPoint lp;
-    lp.point = static_cast<int>(k);
-    lp.n_images = n_images[k];
-    lp.n_observations = static_cast<int>(obs_of_point[k].size());
-    if (p.role == PointRole::kCheck) {
-      for (const LocatedPoint& c : checks.points)
-        if (c.point == lp.point) lp = c;
-    } else if (point_used[k] && !problem.IsParameterBlockConstant(point[k])) {
-      lp.located = true;
-      lp.method = height_of[k] ? "single" : "multi";
-      lp.solver = "adjust";
-      lp.position_m = V(point[k]);
-      if (height_of[k]) {
-        lp.height_used_m = height_of[k]->height_m;
-        lp.height_sigma_m = height_of[k]->sigma_m;
-      }
-      if (have_point_cov && point_cov[point_slot[k]].size() == 9)
-        lp.covariance_m2 = Eigen::Matrix3d(point_cov[point_slot[k]]);
-      std::vector<LineOfSight> lines;
-      for (int o : obs_of_point[k])
-        lines.push_back(MakeLineOfSight(set, exposures, CalibrationInputs(set, cal), o));
-      lp.convergence_rad = LargestConvergenceAngle(lines);
-      lp.iterations = cal.iterations;
-      FinishLocatedPoint(set, &lp);
-    } else {
-      lp.note = point_used[k] ? "held at the catalogue" : "not observed";
-    }
-    result->points.push_back(lp);
-  }
-  cal.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  if (options.compare_two_step) {
-    CalibrationData data;
-    CalibrateOptions co;
-    co.hold_unobservable = true;
-    std::string e2;
-    GeorefContext tc;
-    GeorefOptions go;
-    go.height = options.height;
-    if (BuildCalibrationData(set, &data, &e2) &&
-        RunCalibration(data, co, &result->two_step_calibration, &e2) &&
-        MakeGeorefContext(
-            set, CalibrationInputs(set, result->two_step_calibration.results.front()),
-            &tc, &e2) &&
-        RunGeoref(tc, go, &result->two_step_georef, &e2)) {
-      result->two_step_done = true;
-    } else {
-      result->two_step_error = e2;
-    }
-  }
+  RecordPoints(set, exposures, start, p, have_cov ? &covariance : nullptr, point_slot,
+               checks, result);
+  result->calibration.seconds = SecondsSince(start_time);
   return true;
 }
 

@@ -127,14 +127,12 @@ std::string Deg(double rad) {
   return buf;
 }
 
-// The height of the source at the point (and its sd); for the terrain, iterated with
-// the closed-form intersection until the height at the intersection is the one used.
-bool SurfacePoint(const GeorefContext& context, const GeorefOptions& options, int k,
+}  // namespace
+
+bool SurfacePoint(const ImageSet& set, const HeightSource& hs, int k,
                   const LineOfSight& line, Eigen::Vector3d* surface_m, double* height_m,
                   double* sigma_m, std::string* error) {
-  const ImageSet& set = *context.set;
   const Point& point = set.points[k];
-  const HeightSource& hs = options.height;
   *sigma_m = hs.sigma_m;
   *height_m = 0.0;
   if (hs.kind == HeightSourceKind::kPoints) {
@@ -171,8 +169,6 @@ bool SurfacePoint(const GeorefContext& context, const GeorefOptions& options, in
   return false;
 }
 
-}  // namespace
-
 bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
                GeorefResult* result, std::string* error) {
   if (!options.IsValid(error)) return false;
@@ -186,6 +182,7 @@ bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
   for (size_t k = 0; k < set.points.size(); ++k) {
     const Point& point = set.points[k];
     if (point.role == PointRole::kControl) continue;
+    if (options.only_checks && point.role != PointRole::kCheck) continue;
     LocatedPoint lp;
     lp.point = static_cast<int>(k);
     const std::vector<int>& obs = obs_of_point[k];
@@ -248,7 +245,7 @@ bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
       }
     } else {
       double h = 0.0, sigma = 0.0;
-      if (!SurfacePoint(context, options, static_cast<int>(k), lines.front(),
+      if (!SurfacePoint(set, options.height, static_cast<int>(k), lines.front(),
                         &lp.initial_m, &h, &sigma, error))
         return false;
       height = HeightConstraint{h, sigma};

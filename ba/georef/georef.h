@@ -56,6 +56,8 @@ struct GeorefOptions {
   HeightSource height;
   LocateOptions locate;
   FuzzySingleOptions fuzzy;
+  // Locate the check points only (the adjustment's checks, after its solve).
+  bool only_checks = false;
   bool IsValid(std::string* why) const;
 };
 
@@ -114,6 +116,14 @@ bool MakeGeorefContext(const ImageSet& set,
 // without h_m for kPoints, a point outside the terrain grid).
 bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
                GeorefResult* result, std::string* error);
+
+// The point where the line of sight of point k meets the height source, the source's
+// height there and its sd; for the terrain, iterated with the closed-form intersection
+// until the height at the intersection is the one used. False with *error naming the
+// point (no h_m for kPoints, off the terrain grid, a line that misses the surface).
+bool SurfacePoint(const ImageSet& set, const HeightSource& source, int point,
+                  const LineOfSight& line, Eigen::Vector3d* surface_m, double* height_m,
+                  double* sigma_m, std::string* error);
 
 // Fills geodetic, accuracy and (for check points) the error of a located point.
 void FinishLocatedPoint(const ImageSet& set, LocatedPoint* p);

@@ -1,23 +1,22 @@
-// The Ceres refinement of one point: collinearity residuals of its observations with
+// The Ceres refinement of one point, a specification of the estimation core:
+// collinearity residuals of its observations with
 // the boresight angles held at the calibration (or, when the calibration gives their
 // covariance, a block with that Gaussian prior, marginalised), the calibrated focal
 // length (likewise), each image's star-tracker and GPS corrections with their priors,
 // and optionally a HeightResidual (the single-image surface). The point's covariance is
-// the marginal of the same problem (ba/calib/covariance.h), so it carries every prior.
+// the marginal of the same problem (ba/estimation/covariance.h), so it carries every prior.
 #ifndef BORESIGHT_BA_GEOREF_LOCATE_H_
 #define BORESIGHT_BA_GEOREF_LOCATE_H_
 
-#include <ceres/problem.h>
 #include <Eigen/Core>
 
-#include <array>
-#include <map>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "ba/calib/calibration_result.h"
+#include "ba/estimation/problem_spec.h"
+#include "ba/estimation/solve.h"
 #include "ba/georef/line_of_sight.h"
 #include "ba/model/exposure.h"
 #include "ba/model/image_set.h"
@@ -31,25 +30,31 @@ struct GeorefContext {
   std::vector<CameraCalibrationInput> calibration;  // per camera
 };
 
-// A height prior h(P) = height_m +- sigma_m (m; sigma > 0).
-struct HeightConstraint {
-  double height_m = 0.0;
-  double sigma_m = 1.0;
-};
-
 struct LocateOptions {
   bool estimate_attitudes = true;  // per-image star-tracker correction with its prior
   bool estimate_positions = true;  // per-image GPS correction with its prior
   bool propagate_theta = true;     // theta as a block with the calibration's covariance
   bool propagate_focal = true;     // focal as a block with the calibration's sd
-  int max_iterations = 50;         // Levenberg-Marquardt, >= 1
-  // Initial trust region: large, so that from a start 100 km off the first steps are
-  // Gauss-Newton steps and not crawls.
-  double initial_trust_region_radius = 1e12;
+  // Levenberg-Marquardt: 50 iterations; a large initial trust region, so that from a
+  // start 100 km off the first steps are Gauss-Newton steps and not crawls; DENSE_QR.
+  SolverSettings solver = LocateSolverSettings();
   bool compute_covariance = true;
   // false: no solve, only the covariance at the initial position (closed form, fuzzy).
   bool solve = true;
-  bool IsValid(std::string* why) const;
+  bool IsValid(std::string* why) const { return solver.IsValid(why); }
+
+  static SolverSettings LocateSolverSettings() {
+    SolverSettings s;
+    s.max_iterations = 50;
+    s.function_tolerance = 1e-12;
+    s.parameter_tolerance = 1e-12;
+    s.gradient_tolerance = 1e-14;
+    s.initial_trust_region_radius = 1e12;
+    // One point's problem (its images' corrections, theta, focal) is small: QR of the
+    // whole, the most accurate factorisation, as long as it stays small.
+    s.dense_qr_max_columns = 200;
+    return s;
+  }
 };
 
 struct PointSolution {
@@ -64,35 +69,15 @@ struct PointSolution {
   std::string covariance_warning;              // why there is no covariance
 };
 
-// The problem LocatePoint solves, built but not solved, every block at its starting value
-// (theta at the calibration, corrections 0, the point at initial_m). The Cramer-Rao bound
-// of an object (ba/stats/cramer_rao_objects.h) sets the blocks to the truth and takes the
-// point's marginal covariance of this same problem. Not copyable: the problem holds the
-// blocks' addresses (std::map nodes and `point` never move).
-struct LocateProblem {
-  LocateProblem() = default;
-  LocateProblem(const LocateProblem&) = delete;
-  LocateProblem& operator=(const LocateProblem&) = delete;
-
-  // Keyed by camera index: theta (rad) and df, the relative correction of the
-  // calibrated focal length (f = f_cal (1 + df)).
-  std::map<int, std::array<double, 3>> theta;
-  std::map<int, double> focal;
-  // Keyed by image index: delta (rad, C_JE = C_JE* Exp(delta)), dR (m, O = R* + dR).
-  std::map<int, std::array<double, 3>> attitude, position;
-  std::array<double, 3> point = {0, 0, 0};  // ECEF, m
-  std::unique_ptr<ceres::Problem> problem;
-  bool theta_propagated = false;  // a theta prior is in the problem (else theta constant)
-  bool focal_propagated = false;
-};
-
-// Builds the problem of one point (see LocatePoint). False with *error when the options
-// are invalid or initial_m is not in front of a camera.
-bool BuildLocateProblem(const GeorefContext& context,
-                        const std::vector<int>& observations,
-                        const std::optional<HeightConstraint>& height,
-                        const Eigen::Vector3d& initial_m, const LocateOptions& options,
-                        LocateProblem* out, std::string* error);
+// The specification of one point's location (see LocatePoint), every block at its
+// starting value (theta at the calibration, corrections 0, the point at initial_m). Its
+// cameras and images are those of `observations`, in index order (`source` is the set's
+// index); the point is the spec's point 0. The Cramer-Rao bound of an object
+// (ba/stats/cramer_rao_objects.h) sets the starting values to the truth and asks the
+// point's marginal covariance of this same specification.
+ProblemSpec LocateSpec(const GeorefContext& context, const std::vector<int>& observations,
+                       const std::optional<HeightConstraint>& height,
+                       const Eigen::Vector3d& initial_m, const LocateOptions& options);
 
 // Locates one point from `observations` (indices into the set), starting at initial_m
 // (which must be in front of every camera). False with *error when the start is not in

@@ -1,14 +1,15 @@
-// Cramer-Rao bound (see cramer_rao.h): the calibration problem is built exactly as the
-// solver builds it, its blocks are set to the truth, and MarginalCovariances gives the
-// inverse of J^T J there. For Gaussian residuals J^T J is the Fisher information.
+// Cramer-Rao bound (see cramer_rao.h): the calibration spec is the solver's, its blocks
+// start at the truth, and the core's covariance entry point gives the inverse of J^T J
+// there. For Gaussian residuals J^T J is the Fisher information.
 #include "ba/stats/cramer_rao.h"
 
 #include <ceres/ceres.h>
 #include <ceres/crs_matrix.h>
 #include <Eigen/Dense>
 
-#include "ba/calib/calibration_problem.h"
-#include "ba/calib/covariance.h"
+#include "ba/calib/calibration_spec.h"
+#include "ba/estimation/covariance.h"
+#include "ba/estimation/estimation_problem.h"
 #include "ba/geometry/rotation.h"
 #include "residuals/prior_residuals.h"
 
@@ -38,27 +39,24 @@ CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& 
   return t;
 }
 
-bool BuildCalibrationProblemAtTruth(const CalibrationData& data,
-                                    const CeresCalibrationOptions& model,
-                                    const CalibrationTruth& truth, CalibrationProblem* built,
-                                    std::string* error) {
+ProblemSpec CalibrationSpecAtTruth(const CalibrationData& data,
+                                   const CeresCalibrationOptions& model,
+                                   const CalibrationTruth& truth) {
   CeresCalibrationOptions options = model;
   options.robust = RobustLoss::kNone;
-  if (!BuildCalibrationProblem(data, options, built, error)) return false;
-  CalibrationParameters& p = built->params;
-  auto set3 = [](Block3* b, const Eigen::Vector3d& v) { *b = {v.x(), v.y(), v.z()}; };
-  for (size_t c = 0; c < p.theta.size(); ++c) {
-    set3(&p.theta[c], truth.theta_rad.at(c));
-    p.focal[c] = truth.focal_rel.at(c);
+  options.excluded_sightings.clear();
+  ProblemSpec spec = CalibrationSpec(data, options);
+  for (size_t c = 0; c < spec.cameras.size(); ++c) {
+    spec.cameras[c].theta_rad = truth.theta_rad.at(c);
+    spec.cameras[c].focal_rel = truth.focal_rel.at(c);
   }
-  for (size_t i = 0; i < p.attitude.size(); ++i) {
-    set3(&p.attitude[i], truth.attitude_rad.at(i));
-    set3(&p.position[i], truth.position_m.at(i));
+  for (size_t i = 0; i < spec.images.size(); ++i) {
+    spec.images[i].attitude_rad = truth.attitude_rad.at(i);
+    spec.images[i].position_m = truth.position_m.at(i);
   }
-  // Objects (no prior) are not in the problem; their blocks are never touched.
-  for (size_t k = 0; k < p.point.size(); ++k)
-    if (built->point_used[k]) set3(&p.point[k], truth.point_m.at(k));
-  return true;
+  for (size_t k = 0; k < spec.points.size() && k < truth.point_m.size(); ++k)
+    spec.points[k].position_m = truth.point_m[k];
+  return spec;
 }
 
 namespace {
@@ -76,43 +74,28 @@ BoundSource SourceOf(const ceres::CostFunction* f) {
 bool CramerRaoTheta(const CalibrationData& data, const CeresCalibrationOptions& model,
                     const CalibrationTruth& truth, std::vector<Eigen::Matrix3d>* covariance,
                     std::string* error) {
-  CalibrationProblem built;
-  if (!BuildCalibrationProblemAtTruth(data, model, truth, &built, error)) return false;
-  CalibrationParameters& p = built.params;
-  std::vector<const double*> wanted;
-  for (size_t c = 0; c < p.theta.size(); ++c)
-    if (built.camera_used[c]) wanted.push_back(p.theta[c].data());
-  std::vector<Eigen::MatrixXd> blocks;
-  if (!MarginalCovariances(built.problem.get(), wanted, CovarianceOptions{}, &blocks, error))
+  EstimationProblem p;
+  if (!BuildProblem(CalibrationSpecAtTruth(data, model, truth), &p, error)) return false;
+  CovarianceRequest request;
+  for (size_t c = 0; c < p.spec().cameras.size(); ++c)
+    if (p.camera_used(c)) request.blocks.push_back(p.theta(c));
+  CovarianceResult result;
+  if (!ComputeCovariances(p.problem(), request, CovarianceOptions{}, &result, error))
     return false;
   covariance->clear();
-  for (const Eigen::MatrixXd& b : blocks) covariance->push_back(Eigen::Matrix3d(b));
+  for (const Eigen::MatrixXd& b : result.blocks) covariance->push_back(Eigen::Matrix3d(b));
   return true;
 }
 
 bool CramerRaoThetaShares(const CalibrationData& data, const CeresCalibrationOptions& model,
                           const CalibrationTruth& truth, BoundShares* shares,
                           std::string* error) {
-  CalibrationProblem built;
-  if (!BuildCalibrationProblemAtTruth(data, model, truth, &built, error)) return false;
-  ceres::Problem& problem = *built.problem;
-  double* const theta = built.params.theta[0].data();
-  if (!built.camera_used.at(0) || problem.IsParameterBlockConstant(theta)) {
+  EstimationProblem p;
+  if (!BuildProblem(CalibrationSpecAtTruth(data, model, truth), &p, error)) return false;
+  ceres::Problem& problem = *p.problem();
+  double* const theta = p.theta(0);
+  if (!p.camera_used(0) || !p.IsFree(theta)) {
     *error = "bound: camera 0 has no free angle";
-    return false;
-  }
-  ceres::Problem::EvaluateOptions eval;
-  std::vector<double*> all;
-  problem.GetParameterBlocks(&all);
-  int n = 0, theta_first = -1;
-  for (double* b : all) {
-    if (problem.IsParameterBlockConstant(b)) continue;
-    if (b == theta) theta_first = n;
-    eval.parameter_blocks.push_back(b);
-    n += problem.ParameterBlockTangentSize(b);
-  }
-  if (n > CovarianceOptions{}.max_dense_columns) {
-    *error = "bound: " + std::to_string(n) + " parameters, too many for the dense split";
     return false;
   }
   std::vector<ceres::ResidualBlockId> ids;
@@ -121,47 +104,34 @@ bool CramerRaoThetaShares(const CalibrationData& data, const CeresCalibrationOpt
   for (ceres::ResidualBlockId id : ids)
     group[static_cast<int>(SourceOf(problem.GetCostFunctionForResidualBlock(id)))]
         .push_back(id);
+  std::vector<std::pair<const double*, int>> first_column;
+  Eigen::MatrixXd total;
+  if (!DenseInformation(&problem, ids, &total, &first_column, error)) return false;
+  const int n = static_cast<int>(total.rows());
+  if (n > CovarianceOptions{}.max_dense_columns) {
+    *error = "bound: " + std::to_string(n) + " parameters, too many for the dense split";
+    return false;
+  }
   std::vector<Eigen::MatrixXd> f(5, Eigen::MatrixXd::Zero(n, n));
   for (int s = 0; s < 5; ++s) {
     if (group[s].empty()) continue;
-    eval.residual_blocks = group[s];
-    ceres::CRSMatrix j;
-    if (!problem.Evaluate(eval, nullptr, nullptr, nullptr, &j)) {
-      *error = "bound: the problem cannot be evaluated at the truth";
-      return false;
-    }
-    for (int r = 0; r < j.num_rows; ++r)
-      for (int a = j.rows[r]; a < j.rows[r + 1]; ++a)
-        for (int b = j.rows[r]; b < j.rows[r + 1]; ++b)
-          f[s](j.cols[a], j.cols[b]) += j.values[a] * j.values[b];
+    if (!DenseInformation(&problem, group[s], &f[s], &first_column, error)) return false;
   }
-  Eigen::MatrixXd total = Eigen::MatrixXd::Zero(n, n);
-  for (const Eigen::MatrixXd& fs : f) total += fs;
   // Jacobi-scaled inverse, as the covariance is computed (radians beside metres).
-  Eigen::VectorXd scale(n);
-  for (int i = 0; i < n; ++i) {
-    if (!(total(i, i) > 0.0)) {
-      *error = "bound: rank-deficient information (a parameter has no information)";
-      return false;
-    }
-    scale[i] = 1.0 / std::sqrt(total(i, i));
-  }
-  const Eigen::MatrixXd scaled = scale.asDiagonal() * total * scale.asDiagonal();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(scaled);
-  const double lo = eig.eigenvalues()[0], hi = eig.eigenvalues()[n - 1];
-  if (!(lo > 0.0) || hi / lo > CovarianceOptions{}.max_condition) {
-    *error = "bound: rank-deficient information";
+  Eigen::MatrixXd inverse;
+  if (!InvertInformation(total, CovarianceOptions{}, &inverse, error)) {
+    *error = "bound: " + *error;
     return false;
   }
-  const Eigen::MatrixXd p = scale.asDiagonal() * eig.eigenvectors() *
-                            eig.eigenvalues().cwiseInverse().asDiagonal() *
-                            eig.eigenvectors().transpose() * scale.asDiagonal();
+  int theta_first = -1;
+  for (const auto& [block, first] : first_column)
+    if (block == theta) theta_first = first;
   const int t = problem.ParameterBlockTangentSize(theta);
-  const Eigen::MatrixXd rows = p.middleRows(theta_first, t);  // P_theta,:
+  const Eigen::MatrixXd rows = inverse.middleRows(theta_first, t);  // P_theta,:
   auto ambient = [&](const Eigen::MatrixXd& m) {
     return Eigen::Matrix3d(TangentToAmbientCovariance(&problem, theta, m));
   };
-  shares->total = ambient(p.block(theta_first, theta_first, t, t));
+  shares->total = ambient(inverse.block(theta_first, theta_first, t, t));
   for (int s = 0; s < 5; ++s) shares->share[s] = ambient(rows * f[s] * rows.transpose());
   return true;
 }

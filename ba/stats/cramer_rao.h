@@ -1,5 +1,5 @@
 // The Cramer-Rao bound of the boresight angles: the inverse Fisher information of the
-// calibration problem's own residuals and priors (ba/calib/calibration_problem.h),
+// calibration spec's own residuals and priors (ba/calib/calibration_spec.h),
 // evaluated with every parameter block at its TRUE value, theta's block marginalised
 // over all nuisance blocks. Measurement model it assumes: every whitened residual is
 // N(0, 1); pixel rounding enters as a Gaussian of variance p^2/12 (sigma_px of the set).
@@ -11,8 +11,8 @@
 
 #include <Eigen/Core>
 
-#include "ba/calib/calibration_problem.h"
 #include "ba/calib/ceres_calibration.h"
+#include "ba/estimation/problem_spec.h"
 #include "ba/calib/sightings.h"
 #include "ba/sim/simulator.h"
 
@@ -37,12 +37,12 @@ void TrueImageCorrections(const std::vector<Exposure>& exposures, const SimTruth
 // The truth of a simulated set in the problem's terms (the set holds one camera).
 CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& truth);
 
-// The calibration problem as the solver builds it (robust loss off) with every block at
-// the truth: its J^T J there is the Fisher information the bounds invert.
-bool BuildCalibrationProblemAtTruth(const CalibrationData& data,
-                                    const CeresCalibrationOptions& model,
-                                    const CalibrationTruth& truth, CalibrationProblem* built,
-                                    std::string* error);
+// The calibration spec as the solver builds it (robust loss off, nothing excluded) with
+// every block starting at the truth: its J^T J there is the Fisher information the
+// bounds invert.
+ProblemSpec CalibrationSpecAtTruth(const CalibrationData& data,
+                                   const CeresCalibrationOptions& model,
+                                   const CalibrationTruth& truth);
 
 // Per camera that has control sightings, in camera order: the bound on the covariance
 // of theta (rad^2), for the nuisance switches of `model` (estimate_* on: the nuisance is

@@ -1,56 +1,45 @@
 // Cramer-Rao bounds of the calibration's camera (theta and focal) and of geo-referenced
 // objects (see cramer_rao_objects.h). Both mirror CramerRaoTheta (cramer_rao.cc): the
-// problem is built by the code the solver uses (BuildCalibrationProblem,
-// BuildLocateProblem), its blocks are set to the truth, and MarginalCovariances inverts
-// J^T J there, which for Gaussian residuals is the Fisher information.
+// spec is the one the solver uses (CalibrationSpec, LocateSpec), its blocks start at the
+// truth, and the core's covariance entry point inverts J^T J there, which for Gaussian
+// residuals is the Fisher information.
 #include "ba/stats/cramer_rao_objects.h"
 
 #include <set>
 
-#include "ba/calib/calibration_problem.h"
-#include "ba/calib/covariance.h"
+#include "ba/estimation/covariance.h"
+#include "ba/estimation/estimation_problem.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/georef/line_of_sight.h"
 #include "ba/georef/locate.h"
 
 namespace boresight {
 
-namespace {
-
-void Set3(std::array<double, 3>* b, const Eigen::Vector3d& v) {
-  *b = {v.x(), v.y(), v.z()};
-}
-
-}  // namespace
-
 bool CramerRaoCameras(const CalibrationData& data, const CeresCalibrationOptions& model,
                       const CalibrationTruth& truth, std::vector<CameraBound>* bounds,
                       std::string* error) {
-  CalibrationProblem built;
-  if (!BuildCalibrationProblemAtTruth(data, model, truth, &built, error)) return false;
-  CalibrationParameters& p = built.params;
-  std::vector<const double*> wanted;
+  EstimationProblem p;
+  if (!BuildProblem(CalibrationSpecAtTruth(data, model, truth), &p, error)) return false;
+  CovarianceRequest request;
   std::vector<CameraBound> out;
-  for (size_t c = 0; c < p.theta.size(); ++c) {
-    if (!built.camera_used[c]) continue;
+  for (size_t c = 0; c < p.spec().cameras.size(); ++c) {
+    if (!p.camera_used(c)) continue;
     CameraBound b;
     b.camera = static_cast<int>(c);
-    wanted.push_back(p.theta[c].data());
-    if (built.problem->HasParameterBlock(&p.focal[c]) &&
-        !built.problem->IsParameterBlockConstant(&p.focal[c])) {
-      wanted.push_back(&p.focal[c]);
+    request.blocks.push_back(p.theta(c));
+    if (p.IsFree(p.focal(c))) {
+      request.blocks.push_back(p.focal(c));
       b.sd_focal_rel = 0.0;  // filled below
     }
     out.push_back(b);
   }
-  std::vector<Eigen::MatrixXd> blocks;
-  if (!MarginalCovariances(built.problem.get(), wanted, CovarianceOptions{}, &blocks,
-                           error))
+  CovarianceResult result;
+  if (!ComputeCovariances(p.problem(), request, CovarianceOptions{}, &result, error))
     return false;
   size_t next = 0;
   for (CameraBound& b : out) {
-    b.theta_covariance_rad2 = Eigen::Matrix3d(blocks.at(next++));
-    if (b.sd_focal_rel) b.sd_focal_rel = std::sqrt(blocks.at(next++)(0, 0));
+    b.theta_covariance_rad2 = Eigen::Matrix3d(result.blocks.at(next++));
+    if (b.sd_focal_rel) b.sd_focal_rel = std::sqrt(result.blocks.at(next++)(0, 0));
   }
   *bounds = std::move(out);
   return true;
@@ -116,24 +105,28 @@ bool CramerRaoObjects(const GeorefContext& context, const GeorefOptions& options
       // Centred on the true height: only the prior's sd enters the information.
       height = HeightConstraint{g.h_m, sigma};
     }
-    LocateProblem problem;
-    if (!BuildLocateProblem(context, obs, height, truth_m, options.locate, &problem,
-                            error)) {
+    ProblemSpec spec = LocateSpec(context, obs, height, truth_m, options.locate);
+    for (CameraSpec& c : spec.cameras) {
+      c.theta_rad = truth.theta_rad.at(c.source);
+      c.focal_rel = truth.focal_m.at(c.source) / context.calibration.at(c.source).focal_m - 1.0;
+    }
+    for (ImageSpec& i : spec.images) {
+      i.attitude_rad = truth.attitude_rad.at(i.source);
+      i.position_m = truth.position_m.at(i.source);
+    }
+    EstimationProblem problem;
+    CovarianceResult cov;
+    bool ok = BuildProblem(std::move(spec), &problem, error);
+    if (ok) {
+      CovarianceRequest request;
+      request.blocks = {problem.point(0)};
+      ok = ComputeCovariances(problem.problem(), request, CovarianceOptions{}, &cov, error);
+    }
+    if (!ok) {
       *error = "object '" + point.id + "': " + *error;
       return false;
     }
-    for (auto& [c, t] : problem.theta) Set3(&t, truth.theta_rad.at(c));
-    for (auto& [c, df] : problem.focal)
-      df = truth.focal_m.at(c) / context.calibration.at(c).focal_m - 1.0;
-    for (auto& [i, d] : problem.attitude) Set3(&d, truth.attitude_rad.at(i));
-    for (auto& [i, d] : problem.position) Set3(&d, truth.position_m.at(i));
-    std::vector<Eigen::MatrixXd> cov;
-    if (!MarginalCovariances(problem.problem.get(), {problem.point.data()},
-                             CovarianceOptions{}, &cov, error)) {
-      *error = "object '" + point.id + "': " + *error;
-      return false;
-    }
-    b.covariance_m2 = Eigen::Matrix3d(cov[0]);
+    b.covariance_m2 = Eigen::Matrix3d(cov.blocks[0]);
     const Eigen::Matrix3d r = EcefFromEnu(g.lat_rad, g.lon_rad);
     b.covariance_enu_m2 = r.transpose() * b.covariance_m2 * r;
     bounds->push_back(b);

@@ -226,7 +226,7 @@ bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
   const Eigen::Vector3d truth = report.truth.theta_rad;
 
   CeresCalibrationOptions ceres_options = options.ceres;
-  ceres_options.num_threads = 1;
+  ceres_options.solver.num_threads = 1;
   CalibrationResult ceres;
   if (!SolveCeres(data, ceres_options, &ceres, &why)) return fail_all("ceres: " + why);
   const Eigen::Vector3d ceres_error = ResidualAngles(truth, ceres);

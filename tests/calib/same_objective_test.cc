@@ -15,12 +15,12 @@ TEST(SameObjectiveTest, CeresDirectionModelEqualsIteratedLeastSquares) {
     const auto c = testing::Simulated(testing::Table1(), 3, run);
     std::string error;
     CeresCalibrationOptions options;
-    options.model = CalibrationModel::kDirection;
+    options.model = MeasurementModel::kDirection;
     options.estimate_points = options.estimate_attitudes = options.estimate_positions =
         options.estimate_focal = false;
-    options.function_tolerance = 0.0;
-    options.gradient_tolerance = 0.0;
-    options.parameter_tolerance = 1e-15;
+    options.solver.function_tolerance = 0.0;
+    options.solver.gradient_tolerance = 0.0;
+    options.solver.parameter_tolerance = 1e-15;
     CalibrationResult ceres_result, iterated;
     ASSERT_TRUE(SolveCeres(c->data, options, &ceres_result, &error)) << error;
     IteratedOptions it;

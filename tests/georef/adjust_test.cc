@@ -2,6 +2,7 @@
 // theta and objects, check points that change nothing, the two-step comparison, and the
 // honesty of the Schur-complement covariances of theta and the objects over 200 runs.
 #include "ba/georef/adjust.h"
+#include "ba/georef/two_step.h"
 
 #include <gtest/gtest.h>
 
@@ -45,7 +46,8 @@ TEST(AdjustTest, NoiseFreeRecoversThetaAndObjectsWithinOneMillimetre) {
   }
   EXPECT_EQ(objects, 16);
   EXPECT_EQ(r.linear_solver, "DENSE_SCHUR");
-  EXPECT_TRUE(r.two_step_done) << r.two_step_error;
+  const TwoStepComparison two_step = RunTwoStep(c->set, options.height);
+  EXPECT_TRUE(two_step.done) << two_step.error;
 }
 
 TEST(AdjustTest, CheckPointsNeverEnterAndTheirErrorsAreReported) {
@@ -53,7 +55,6 @@ TEST(AdjustTest, CheckPointsNeverEnterAndTheirErrorsAreReported) {
   o.check_points = {{300.0, -200.0, 0.0}, {-500.0, 400.0, 0.0}};
   const auto c = SimulateGeoref(o, 22, 0);
   AdjustOptions options;
-  options.compare_two_step = false;
   AdjustResult with;
   std::string error;
   ASSERT_TRUE(RunAdjustment(c->set, options, &with, &error)) << error;
@@ -100,8 +101,7 @@ std::vector<double> NeesSums(bool estimate_focal, int runs) {
   for (int run = 0; run < runs; ++run) {
     const auto c = SimulateGeoref(o, 23, run);
     AdjustOptions options;
-    options.compare_two_step = false;
-    options.estimate_focal = estimate_focal;
+      options.estimate_focal = estimate_focal;
     AdjustResult r;
     std::string error;
     EXPECT_TRUE(RunAdjustment(c->set, options, &r, &error)) << error;

@@ -4,7 +4,7 @@
 // cameras (the scattered path), with a held coordinate on a point and with no reduced
 // system at all; and their refusals: a point block without full information, named (or
 // dropped on request), and a residual that couples two eliminated blocks.
-#include "ba/calib/schur_covariance.h"
+#include "ba/estimation/schur_covariance.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,10 @@
 #include <algorithm>
 #include <random>
 
-#include "ba/calib/calibration_problem.h"
-#include "calib_test_util.h"
+#include "ba/calib/calibration_spec.h"
+#include "ba/estimation/covariance.h"
+#include "ba/estimation/estimation_problem.h"
+#include "tests/calib/calib_test_util.h"
 
 namespace boresight {
 namespace {
@@ -67,24 +69,23 @@ void ExpectEqualsDenseInverse(ceres::Problem* problem, const SchurCovarianceInpu
 
 void ExpectSchurEqualsDense(const CeresCalibrationOptions& options) {
   const auto c = testing::Simulated(testing::Table2(), 12, 0);
-  CalibrationProblem built;
+  EstimationProblem built;
   std::string error;
-  ASSERT_TRUE(BuildCalibrationProblem(c->data, options, &built, &error)) << error;
+  ASSERT_TRUE(BuildProblem(CalibrationSpec(c->data, options), &built, &error)) << error;
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_QR;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver, built.problem.get(), &summary);
+  ceres::Solve(solver, built.problem(), &summary);
   ASSERT_EQ(summary.termination_type, ceres::CONVERGENCE);
 
   SchurCovarianceInput input;
-  for (const auto& p : built.params.point)
-    if (!built.problem->IsParameterBlockConstant(const_cast<double*>(p.data())))
-      input.eliminated.push_back(p.data());
+  for (size_t k = 0; k < built.spec().points.size(); ++k)
+    if (built.point_used(k) && built.IsFree(built.point(k)))
+      input.eliminated.push_back(built.point(k));
   ASSERT_GE(input.eliminated.size(), 2u);
-  input.wanted = {built.params.theta[0].data(), built.params.attitude[3].data(),
-                  built.params.position[0].data()};
+  input.wanted = {built.theta(0), built.attitude(3), built.position(0)};
   // Two factorisations of one matrix whose scaled condition is ~1e5: 1e-8 relative.
-  ExpectEqualsDenseInverse(built.problem.get(), input, 1e-8);
+  ExpectEqualsDenseInverse(built.problem(), input, 1e-8);
 }
 
 TEST(SchurCovarianceTest, EqualsTheDenseInverseOnTable2) {

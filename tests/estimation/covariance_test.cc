@@ -1,14 +1,15 @@
 // The sparse covariance path (LDL^T, one solve per wanted column) against the dense
 // eigen-decomposition on the same solved Table 2 problem, and both paths' refusal of an
 // information matrix with a direction the data do not see.
-#include "ba/calib/covariance.h"
+#include "ba/estimation/covariance.h"
 
 #include <gtest/gtest.h>
 
 #include <ceres/ceres.h>
 
-#include "ba/calib/calibration_problem.h"
-#include "calib_test_util.h"
+#include "ba/calib/calibration_spec.h"
+#include "ba/estimation/estimation_problem.h"
+#include "tests/calib/calib_test_util.h"
 
 namespace boresight {
 namespace {
@@ -24,23 +25,22 @@ struct Line {
 
 TEST(CovarianceTest, SparsePathEqualsDensePath) {
   const auto c = testing::Simulated(testing::Table2(), 12, 0);
-  CalibrationProblem built;
+  EstimationProblem built;
   std::string error;
-  ASSERT_TRUE(BuildCalibrationProblem(c->data, CeresCalibrationOptions{}, &built, &error))
+  ASSERT_TRUE(BuildProblem(CalibrationSpec(c->data, CeresCalibrationOptions{}), &built, &error))
       << error;
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_SCHUR;
   ceres::Solver::Summary summary;
-  ceres::Solve(solver, built.problem.get(), &summary);
+  ceres::Solve(solver, built.problem(), &summary);
   ASSERT_EQ(summary.termination_type, ceres::CONVERGENCE);
-  const std::vector<const double*> blocks = {built.params.theta[0].data(),
-                                             built.params.point[0].data(),
-                                             built.params.attitude[3].data()};
+  const std::vector<const double*> blocks = {built.theta(0), built.point(0),
+                                             built.attitude(3)};
   CovarianceOptions dense, sparse;
   sparse.max_dense_columns = 0;
   std::vector<Eigen::MatrixXd> a, b;
-  ASSERT_TRUE(MarginalCovariances(built.problem.get(), blocks, dense, &a, &error)) << error;
-  ASSERT_TRUE(MarginalCovariances(built.problem.get(), blocks, sparse, &b, &error)) << error;
+  ASSERT_TRUE(MarginalCovariances(built.problem(), blocks, dense, &a, &error)) << error;
+  ASSERT_TRUE(MarginalCovariances(built.problem(), blocks, sparse, &b, &error)) << error;
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) {
     // Two factorisations of one matrix (condition ~1e5 after scaling): 1e-9 relative.

@@ -5,7 +5,7 @@
 // factor, then the factor and S^-1). Each point works on the compact list of
 // the reduced columns its rows touch; when that is every column (every point in every
 // image, as in a campaign), S is updated without index look-ups.
-#include "ba/calib/schur_covariance.h"
+#include "ba/estimation/schur_covariance.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,8 +7,8 @@
 // O(points x reduced^2) instead of one sparse solve per wanted column, so every object
 // of a million-observation adjustment gets its covariance (MarginalCovariances refuses
 // more than a few hundred columns at that size).
-#ifndef BORESIGHT_BA_CALIB_SCHUR_COVARIANCE_H_
-#define BORESIGHT_BA_CALIB_SCHUR_COVARIANCE_H_
+#ifndef BORESIGHT_BA_ESTIMATION_SCHUR_COVARIANCE_H_
+#define BORESIGHT_BA_ESTIMATION_SCHUR_COVARIANCE_H_
 
 #include <string>
 #include <vector>
@@ -16,7 +16,7 @@
 #include <ceres/problem.h>
 #include <Eigen/Core>
 
-#include "ba/calib/covariance.h"
+#include "ba/estimation/covariance.h"
 
 namespace boresight {
 
@@ -54,4 +54,4 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
 
 }  // namespace boresight
 
-#endif  // BORESIGHT_BA_CALIB_SCHUR_COVARIANCE_H_
+#endif  // BORESIGHT_BA_ESTIMATION_SCHUR_COVARIANCE_H_

@@ -2,8 +2,10 @@
 // blocks of the full inverse information. Small problems: an eigen-decomposition of the
 // dense information (which also yields the condition number that decides
 // "rank-deficient"). Large ones: a sparse LDL^T and one solve per wanted column.
-#include "ba/calib/covariance.h"
+#include "ba/estimation/covariance.h"
 
+#include <climits>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -12,6 +14,8 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+
+#include "ba/estimation/schur_covariance.h"
 
 namespace boresight {
 
@@ -101,36 +105,9 @@ bool SparseMarginals(ceres::Problem* problem, const std::vector<const double*>& 
 
 }  // namespace
 
-bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double*>& blocks,
-                         const CovarianceOptions& options,
-                         std::vector<Eigen::MatrixXd>* covariances, std::string* error) {
-  std::vector<double*> all;
-  problem->GetParameterBlocks(&all);
-  ceres::Problem::EvaluateOptions eval;
-  ColumnMap column_of;  // block -> (first column, tangent size)
-  int columns = 0;
-  for (double* b : all) {
-    if (problem->IsParameterBlockConstant(b)) continue;
-    eval.parameter_blocks.push_back(b);
-    const int size = problem->ParameterBlockTangentSize(b);
-    column_of[b] = {columns, size};
-    columns += size;
-  }
-  ceres::CRSMatrix jacobian;
-  if (!problem->Evaluate(eval, nullptr, nullptr, nullptr, &jacobian)) {
-    *error = "covariance: the problem cannot be evaluated at the solution";
-    return false;
-  }
-  if (columns > options.max_dense_columns)
-    return SparseMarginals(problem, blocks, column_of, jacobian, options, covariances, error);
-  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(columns, columns);
-  for (int r = 0; r < jacobian.num_rows; ++r) {
-    for (int i = jacobian.rows[r]; i < jacobian.rows[r + 1]; ++i) {
-      for (int k = jacobian.rows[r]; k < jacobian.rows[r + 1]; ++k) {
-        h(jacobian.cols[i], jacobian.cols[k]) += jacobian.values[i] * jacobian.values[k];
-      }
-    }
-  }
+bool InvertInformation(const Eigen::MatrixXd& h, const CovarianceOptions& options,
+                       Eigen::MatrixXd* inverse, std::string* error) {
+  const int columns = static_cast<int>(h.rows());
   Eigen::VectorXd scale(columns);
   for (int i = 0; i < columns; ++i) {
     if (!(h(i, i) > 0.0)) {
@@ -154,7 +131,77 @@ bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double
   const Eigen::MatrixXd inv_scaled = eig.eigenvectors() *
                                      eig.eigenvalues().cwiseInverse().asDiagonal() *
                                      eig.eigenvectors().transpose();
-  const Eigen::MatrixXd inv = scale.asDiagonal() * inv_scaled * scale.asDiagonal();
+  *inverse = scale.asDiagonal() * inv_scaled * scale.asDiagonal();
+  return true;
+}
+
+namespace {
+
+// J^T J of a CRS Jacobian, dense.
+Eigen::MatrixXd Gram(const ceres::CRSMatrix& jacobian) {
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(jacobian.num_cols, jacobian.num_cols);
+  for (int r = 0; r < jacobian.num_rows; ++r) {
+    for (int i = jacobian.rows[r]; i < jacobian.rows[r + 1]; ++i) {
+      for (int k = jacobian.rows[r]; k < jacobian.rows[r + 1]; ++k) {
+        h(jacobian.cols[i], jacobian.cols[k]) += jacobian.values[i] * jacobian.values[k];
+      }
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+bool DenseInformation(ceres::Problem* problem,
+                      const std::vector<ceres::ResidualBlockId>& residual_blocks,
+                      Eigen::MatrixXd* information,
+                      std::vector<std::pair<const double*, int>>* first_column,
+                      std::string* error) {
+  std::vector<double*> all;
+  problem->GetParameterBlocks(&all);
+  ceres::Problem::EvaluateOptions eval;
+  eval.residual_blocks = residual_blocks;
+  first_column->clear();
+  int columns = 0;
+  for (double* b : all) {
+    if (problem->IsParameterBlockConstant(b)) continue;
+    eval.parameter_blocks.push_back(b);
+    first_column->push_back({b, columns});
+    columns += problem->ParameterBlockTangentSize(b);
+  }
+  ceres::CRSMatrix jacobian;
+  if (!problem->Evaluate(eval, nullptr, nullptr, nullptr, &jacobian)) {
+    *error = "covariance: the problem cannot be evaluated here";
+    return false;
+  }
+  *information = Gram(jacobian);
+  return true;
+}
+
+bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double*>& blocks,
+                         const CovarianceOptions& options,
+                         std::vector<Eigen::MatrixXd>* covariances, std::string* error) {
+  std::vector<double*> all;
+  problem->GetParameterBlocks(&all);
+  ceres::Problem::EvaluateOptions eval;
+  ColumnMap column_of;  // block -> (first column, tangent size)
+  int columns = 0;
+  for (double* b : all) {
+    if (problem->IsParameterBlockConstant(b)) continue;
+    eval.parameter_blocks.push_back(b);
+    const int size = problem->ParameterBlockTangentSize(b);
+    column_of[b] = {columns, size};
+    columns += size;
+  }
+  ceres::CRSMatrix jacobian;
+  if (!problem->Evaluate(eval, nullptr, nullptr, nullptr, &jacobian)) {
+    *error = "covariance: the problem cannot be evaluated at the solution";
+    return false;
+  }
+  if (columns > options.max_dense_columns)
+    return SparseMarginals(problem, blocks, column_of, jacobian, options, covariances, error);
+  Eigen::MatrixXd inv;
+  if (!InvertInformation(Gram(jacobian), options, &inv, error)) return false;
   covariances->clear();
   for (const double* b : blocks) {
     const int ambient = problem->ParameterBlockSize(b);
@@ -164,8 +211,63 @@ bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double
       continue;
     }
     const auto [first, tangent] = it->second;
-    covariances->push_back(TangentToAmbientCovariance(problem, b, inv.block(first, first, tangent, tangent)));
+    covariances->push_back(
+        TangentToAmbientCovariance(problem, b, inv.block(first, first, tangent, tangent)));
   }
+  return true;
+}
+
+const char* CovarianceMethodName(CovarianceMethod method) {
+  switch (method) {
+    case CovarianceMethod::kAuto: return "auto";
+    case CovarianceMethod::kDense: return "dense";
+    case CovarianceMethod::kSparse: return "sparse";
+    case CovarianceMethod::kSchur: return "schur";
+  }
+  return "?";
+}
+
+bool ComputeCovariances(ceres::Problem* problem, const CovarianceRequest& request,
+                        const CovarianceOptions& options, CovarianceResult* result,
+                        std::string* error) {
+  *result = CovarianceResult{};
+  CovarianceMethod method = request.method;
+  if (method == CovarianceMethod::kAuto && !request.eliminated.empty())
+    method = CovarianceMethod::kSchur;
+  if (method == CovarianceMethod::kSchur) {
+    SchurCovarianceInput input;
+    input.eliminated = request.eliminated;
+    input.eliminated_names = request.eliminated_names;
+    input.wanted = request.blocks;
+    input.drop_singular = request.drop_singular;
+    SchurCovariances schur;
+    std::string why;
+    if (SchurMarginalCovariances(problem, input, options, &schur, &why)) {
+      result->method = CovarianceMethod::kSchur;
+      result->blocks = std::move(schur.wanted);
+      result->eliminated = std::move(schur.eliminated);
+      result->dropped = std::move(schur.dropped);
+      return true;
+    }
+    if (request.method == CovarianceMethod::kSchur) {
+      *error = why;
+      return false;
+    }
+    // The dense or sparse method serves a few columns of any size of problem.
+    result->eliminated_failure = why;
+    result->method = CovarianceMethod::kAuto;  // dense or sparse, by size
+    return MarginalCovariances(problem, request.blocks, options, &result->blocks, error);
+  }
+  CovarianceOptions forced = options;
+  if (method == CovarianceMethod::kDense) forced.max_dense_columns = INT_MAX;
+  if (method == CovarianceMethod::kSparse) forced.max_dense_columns = -1;
+  std::vector<const double*> all = request.blocks;
+  all.insert(all.end(), request.eliminated.begin(), request.eliminated.end());
+  std::vector<Eigen::MatrixXd> covariances;
+  if (!MarginalCovariances(problem, all, forced, &covariances, error)) return false;
+  result->method = method;
+  result->blocks.assign(covariances.begin(), covariances.begin() + request.blocks.size());
+  result->eliminated.assign(covariances.begin() + request.blocks.size(), covariances.end());
   return true;
 }
 

@@ -1,0 +1,6 @@
+# ba_estimation: the one estimation core. A problem specification (what is variable,
+# constant or with a prior), the one builder of a Ceres problem, the solver rule, the
+# covariance entry point (dense, sparse, Schur) and sigma0 with its chi-square test.
+add_library(ba_estimation problem_spec.cc estimation_problem.cc solve.cc covariance.cc
+            schur_covariance.cc fit_statistics.cc outlier_rejection.cc)
+target_link_libraries(ba_estimation PUBLIC ba_model residuals ba_stats Ceres::ceres)

@@ -1,0 +1,208 @@
+// The builder (see estimation_problem.h). Blocks that are not estimated stay in the
+// problem as constants, so every measurement residual has its five blocks; held angles
+// are a SubsetManifold. The loss scale is whitened like the residuals (px / sigma_px).
+#include "ba/estimation/estimation_problem.h"
+
+#include <cmath>
+
+#include <ceres/ceres.h>
+
+#include "residuals/collinearity_residual.h"
+#include "residuals/direction_residual.h"
+#include "residuals/gaussian_prior_residual.h"
+#include "residuals/height_residual.h"
+#include "residuals/prior_residuals.h"
+
+namespace boresight {
+namespace {
+
+ceres::LossFunction* MakeLoss(const ProblemSpec& spec, double sigma_px) {
+  const double scale = spec.robust_scale_px / sigma_px;
+  switch (spec.robust) {
+    case RobustLoss::kNone: return nullptr;
+    case RobustLoss::kHuber: return new ceres::HuberLoss(scale);
+    case RobustLoss::kCauchy: return new ceres::CauchyLoss(scale);
+  }
+  return nullptr;
+}
+
+void Set3(double* b, const Eigen::Vector3d& v) { b[0] = v.x(), b[1] = v.y(), b[2] = v.z(); }
+
+std::vector<int> HeldIndices(const Eigen::Vector3i& held) {
+  std::vector<int> constant;
+  for (int i = 0; i < 3; ++i)
+    if (held[i]) constant.push_back(i);
+  return constant;
+}
+
+}  // namespace
+
+bool EstimationProblem::IsFree(const double* block) const {
+  double* b = const_cast<double*>(block);
+  return problem_->HasParameterBlock(b) && !problem_->IsParameterBlockConstant(b);
+}
+
+std::vector<double*> EstimationProblem::EliminatedBlocks() {
+  std::vector<double*> out;
+  for (size_t k = 0; k < spec_.points.size(); ++k)
+    if (point_used_[k] && IsFree(point(static_cast<int>(k))))
+      out.push_back(point(static_cast<int>(k)));
+  return out;
+}
+
+int EstimationProblem::ReducedColumns() const {
+  std::vector<double*> blocks;
+  problem_->GetParameterBlocks(&blocks);
+  const double* first_point = buffer_.data() + 4 * nc_ + 6 * ni_;
+  int columns = 0;
+  for (double* b : blocks)
+    if (b < first_point && !problem_->IsParameterBlockConstant(b))
+      columns += problem_->ParameterBlockTangentSize(b);
+  return columns;
+}
+
+std::vector<ObservationResidual> EstimationProblem::PixelResiduals() const {
+  std::vector<ObservationResidual> out;
+  out.reserve(spec_.measurements.size());
+  for (const MeasurementSpec& m : spec_.measurements) {
+    Eigen::Vector2d pixel;
+    if (!ProjectPoint(spec_.cameras[m.camera].pinhole, spec_.images[m.image].pose,
+                      Theta(m.camera), Focal(m.camera), Attitude(m.image),
+                      Position(m.image), Point(m.point), &pixel))
+      continue;
+    ObservationResidual r;
+    r.observation = m.observation;
+    r.res_col_px = pixel.x() - m.pixel.col_px;
+    r.res_row_px = pixel.y() - m.pixel.row_px;
+    r.norm_res = std::hypot(r.res_col_px, r.res_row_px) / m.pixel.sigma_px;
+    r.outlier = m.excluded;
+    out.push_back(r);
+  }
+  return out;
+}
+
+bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) {
+  if (!spec.IsValid(error)) return false;
+  EstimationProblem& p = *out;
+  p.spec_ = std::move(spec);
+  const ProblemSpec& s = p.spec_;
+  p.nc_ = s.cameras.size();
+  p.ni_ = s.images.size();
+  p.buffer_.assign(4 * p.nc_ + 6 * p.ni_ + 3 * s.points.size(), 0.0);
+  for (size_t c = 0; c < p.nc_; ++c) {
+    Set3(p.theta(c), s.cameras[c].theta_rad);
+    *p.focal(c) = s.cameras[c].focal_rel;
+  }
+  for (size_t i = 0; i < p.ni_; ++i) {
+    Set3(p.attitude(i), s.images[i].attitude_rad);
+    Set3(p.position(i), s.images[i].position_m);
+  }
+  for (size_t k = 0; k < s.points.size(); ++k) Set3(p.point(k), s.points[k].position_m);
+  p.problem_ = std::make_unique<ceres::Problem>();
+  ceres::Problem& problem = *p.problem_;
+  p.camera_used_.assign(p.nc_, false);
+  p.image_used_.assign(p.ni_, false);
+  p.point_used_.assign(s.points.size(), false);
+  int residuals = 0, free = 0;
+
+  for (const MeasurementSpec& m : s.measurements) {
+    if (m.excluded) continue;
+    const CameraSpec& camera = s.cameras[m.camera];
+    const ImageSpec& image = s.images[m.image];
+    ceres::CostFunction* cost = nullptr;
+    if (s.model == MeasurementModel::kCollinearity) {
+      Eigen::Vector2d pixel;
+      if (!ProjectPoint(camera.pinhole, image.pose, camera.theta_rad, camera.focal_rel,
+                        image.attitude_rad, image.position_m,
+                        s.points[m.point].position_m, &pixel)) {
+        *error = "the initial position of point '" + s.points[m.point].name +
+                 "' is not in front of the camera of image '" + image.name + "'";
+        return false;
+      }
+      cost = new CollinearityResidual(camera.pinhole, image.pose, m.pixel);
+    } else {
+      cost = new DirectionResidual(camera.pinhole, image.pose, m.pixel.col_px,
+                                   m.pixel.row_px, m.direction_sigma_rad);
+    }
+    problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
+                             p.focal(m.camera), p.attitude(m.image), p.position(m.image),
+                             p.point(m.point));
+    residuals += cost->num_residuals();
+    p.camera_used_[m.camera] = p.image_used_[m.image] = p.point_used_[m.point] = true;
+  }
+
+  for (size_t c = 0; c < p.nc_; ++c) {
+    if (!p.camera_used_[c]) continue;
+    const CameraSpec& camera = s.cameras[c];
+    if (camera.theta_constant) {
+      problem.SetParameterBlockConstant(p.theta(c));
+    } else {
+      free += 3 - camera.held.sum();
+      if (camera.theta_prior) {
+        problem.AddResidualBlock(new GaussianPriorResidual(camera.theta_prior->mean_rad,
+                                                           camera.theta_prior->sqrt_information),
+                                 nullptr, p.theta(c));
+        residuals += 3 - camera.held.sum();
+      }
+      if (camera.held.sum() > 0)
+        problem.SetManifold(p.theta(c), new ceres::SubsetManifold(3, HeldIndices(camera.held)));
+    }
+    if (camera.focal_sigma_rel) {
+      problem.AddResidualBlock(new FocalPriorResidual(*camera.focal_sigma_rel), nullptr,
+                               p.focal(c));
+      residuals += 1;
+      free += 1;
+    } else {
+      problem.SetParameterBlockConstant(p.focal(c));
+    }
+  }
+  for (size_t i = 0; i < p.ni_; ++i) {
+    if (!p.image_used_[i]) continue;
+    const ImageSpec& image = s.images[i];
+    if (image.attitude_sigma_rad) {
+      problem.AddResidualBlock(new AttitudePriorResidual(*image.attitude_sigma_rad), nullptr,
+                               p.attitude(i));
+      residuals += 3;
+      free += 3;
+    } else {
+      problem.SetParameterBlockConstant(p.attitude(i));
+    }
+    if (image.position_sigma_m) {
+      problem.AddResidualBlock(new PositionPriorResidual(*image.position_sigma_m), nullptr,
+                               p.position(i));
+      residuals += 3;
+      free += 3;
+    } else {
+      problem.SetParameterBlockConstant(p.position(i));
+    }
+  }
+  for (size_t k = 0; k < s.points.size(); ++k) {
+    if (!p.point_used_[k]) continue;
+    const PointSpec& point = s.points[k];
+    switch (point.kind) {
+      case PointSpec::Kind::kConstant:
+        problem.SetParameterBlockConstant(p.point(k));
+        continue;
+      case PointSpec::Kind::kPrior:
+        problem.AddResidualBlock(
+            new PointPriorResidual(point.prior_mean_m, point.prior_lat_rad,
+                                   point.prior_lon_rad, point.prior_sigma_enu_m),
+            nullptr, p.point(k));
+        residuals += 3;
+        break;
+      case PointSpec::Kind::kFree:
+        break;
+    }
+    free += 3;
+    if (point.height) {
+      problem.AddResidualBlock(new HeightResidual(point.height->height_m, point.height->sigma_m),
+                               nullptr, p.point(k));
+      residuals += 1;
+    }
+  }
+  p.residual_count_ = residuals;
+  p.free_parameters_ = free;
+  return true;
+}
+
+}  // namespace boresight

@@ -1,0 +1,92 @@
+// The one builder of a Ceres problem of the measurement model (the only place in ba/
+// where a ceres::Problem is made): from a ProblemSpec, every measurement residual, every
+// prior and every held block. All parameter blocks live in one buffer, in this layout:
+//   theta (3) per camera | df (1) per camera | delta (3) per image | dR (3) per image |
+//   P (3) per point.
+// Ceres orders the blocks of an elimination group, and the covariance walks them, by
+// address: one buffer makes that order, and so every floating-point sum, the same in
+// every run and every thread (separate allocations would order by heap address).
+#ifndef BORESIGHT_BA_ESTIMATION_ESTIMATION_PROBLEM_H_
+#define BORESIGHT_BA_ESTIMATION_ESTIMATION_PROBLEM_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ceres/problem.h>
+#include <Eigen/Core>
+
+#include "ba/estimation/problem_spec.h"
+
+namespace boresight {
+
+// The adjusted residual of one measurement, pixels (predicted - measured).
+struct ObservationResidual {
+  int observation = -1;
+  double res_col_px = 0.0, res_row_px = 0.0;
+  double norm_res = 0.0;  // |res| / sigma_px
+  bool outlier = false;   // excluded from the problem (rejected)
+};
+
+class EstimationProblem {
+ public:
+  EstimationProblem() = default;
+  EstimationProblem(const EstimationProblem&) = delete;  // the problem holds addresses
+  EstimationProblem& operator=(const EstimationProblem&) = delete;
+
+  double* theta(int c) { return buffer_.data() + 3 * c; }
+  double* focal(int c) { return buffer_.data() + 3 * nc_ + c; }
+  double* attitude(int i) { return buffer_.data() + 4 * nc_ + 3 * i; }
+  double* position(int i) { return buffer_.data() + 4 * nc_ + 3 * (ni_ + i); }
+  double* point(int k) { return buffer_.data() + 4 * nc_ + 6 * ni_ + 3 * k; }
+  Eigen::Vector3d Theta(int c) const { return V(3 * c); }
+  double Focal(int c) const { return buffer_[3 * nc_ + c]; }
+  Eigen::Vector3d Attitude(int i) const { return V(4 * nc_ + 3 * i); }
+  Eigen::Vector3d Position(int i) const { return V(4 * nc_ + 3 * (ni_ + i)); }
+  Eigen::Vector3d Point(int k) const { return V(4 * nc_ + 6 * ni_ + 3 * k); }
+
+  ceres::Problem* problem() { return problem_.get(); }
+  const ProblemSpec& spec() const { return spec_; }
+  // Whether a block takes part in the problem (a measurement uses it) and is estimated.
+  bool camera_used(int c) const { return camera_used_[c]; }
+  bool image_used(int i) const { return image_used_[i]; }
+  bool point_used(int k) const { return point_used_[k]; }
+  bool IsFree(const double* block) const;
+  // The free point blocks in point order: the blocks the Schur complement eliminates
+  // (each measurement touches one point).
+  std::vector<double*> EliminatedBlocks();
+  int residual_count() const { return residual_count_; }
+  int free_parameters() const { return free_parameters_; }
+  // Free tangent parameters of everything but the eliminated points.
+  int ReducedColumns() const;
+
+  // Pixel residuals of every measurement of the spec at the current values (excluded
+  // ones marked outlier; a point behind its camera is skipped).
+  std::vector<ObservationResidual> PixelResiduals() const;
+
+ private:
+  friend bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error);
+  Eigen::Vector3d V(size_t first) const {
+    return Eigen::Vector3d(buffer_[first], buffer_[first + 1], buffer_[first + 2]);
+  }
+
+  ProblemSpec spec_;
+  size_t nc_ = 0, ni_ = 0;
+  std::vector<double> buffer_;
+  std::unique_ptr<ceres::Problem> problem_;
+  std::vector<bool> camera_used_, image_used_, point_used_;
+  int residual_count_ = 0;
+  int free_parameters_ = 0;
+};
+
+// Builds the problem of `spec` with every block at the spec's starting value. Order of
+// the residual blocks: the measurements in spec order, then per camera the theta and
+// focal priors, per image the attitude and position priors, per point its catalogue or
+// height prior. A measurement whose point is not in front of its camera at the start
+// is refused (the residual could not be evaluated). False with *error when the spec is
+// invalid.
+bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error);
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_ESTIMATION_ESTIMATION_PROBLEM_H_

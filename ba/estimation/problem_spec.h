@@ -1,0 +1,105 @@
+// The one description of an estimation problem of the measurement model: per camera the
+// boresight angles theta and the focal correction df, per image the star-tracker and GPS
+// corrections, per point its ECEF position, each constant, free, or free with a Gaussian
+// prior, and the pixel measurements that tie them together. Calibration, single-point
+// location, the joint adjustment and every Cramer-Rao bound are such specifications,
+// handed to one builder (estimation_problem.h). Units: rad, m, px; frames as in
+// residuals/collinearity_residual.h (C_EK = Exp(-theta) C_EK*, C_JE = C_JE* Exp(delta)).
+#ifndef BORESIGHT_BA_ESTIMATION_PROBLEM_SPEC_H_
+#define BORESIGHT_BA_ESTIMATION_PROBLEM_SPEC_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "residuals/observation.h"
+
+namespace boresight {
+
+enum class RobustLoss { kNone, kHuber, kCauchy };
+enum class MeasurementModel {
+  kCollinearity,  // image residuals in pixels (the production model)
+  kDirection,     // the paper's e_J* - e_J (for comparison with the reference solvers)
+};
+
+// A height prior h(P) = height_m +- sigma_m (m above WGS 84; sigma > 0).
+struct HeightConstraint {
+  double height_m = 0.0;
+  double sigma_m = 1.0;
+};
+
+// A Gaussian prior N(mean, W^-1 W^-T) on theta, W the square-root information
+// (residuals/gaussian_prior_residual.h; zero rows for held components).
+struct ThetaPrior {
+  Eigen::Vector3d mean_rad = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d sqrt_information = Eigen::Matrix3d::Zero();
+};
+
+struct CameraSpec {
+  int source = -1;        // index of the camera in the caller's set (for truth, reports)
+  PinholeCamera pinhole;  // focal_m is the focal length df corrects (f = f (1 + df))
+  Eigen::Vector3d theta_rad = Eigen::Vector3d::Zero();  // starting value
+  bool theta_constant = false;                         // the whole block held
+  Eigen::Vector3i held = Eigen::Vector3i::Zero();      // components held at their start
+  std::optional<ThetaPrior> theta_prior;               // none: theta free without prior
+  double focal_rel = 0.0;                 // starting df
+  std::optional<double> focal_sigma_rel;  // prior sd of df (> 0); none: df held
+};
+
+struct ImageSpec {
+  int source = -1;
+  std::string name;   // the image's id, for messages
+  MeasuredPose pose;  // the measured values the corrections apply to
+  Eigen::Vector3d attitude_rad = Eigen::Vector3d::Zero();  // starting delta
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    // starting dR
+  std::optional<Eigen::Vector3d> attitude_sigma_rad;  // prior sd per E axis; none: held
+  std::optional<double> position_sigma_m;             // prior sd per axis; none: held
+};
+
+struct PointSpec {
+  int source = -1;
+  std::string name;  // the point's id, for messages
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // starting value, ECEF
+  enum class Kind {
+    kConstant,  // known (a marker taken as exact)
+    kFree,      // unknown, no prior (an object)
+    kPrior,     // unknown with the catalogue prior below (a marker with ENU sigmas)
+  };
+  Kind kind = Kind::kConstant;
+  Eigen::Vector3d prior_mean_m = Eigen::Vector3d::Zero();  // kPrior: catalogue, ECEF
+  double prior_lat_rad = 0.0, prior_lon_rad = 0.0;         // kPrior: its ENU frame
+  Eigen::Vector3d prior_sigma_enu_m = Eigen::Vector3d::Ones();
+  std::optional<HeightConstraint> height;  // kFree: a height prior (single image)
+};
+
+struct MeasurementSpec {
+  int camera = -1, image = -1, point = -1;  // indices into the spec's vectors
+  PixelObservation pixel;
+  int observation = -1;             // index into the caller's observations (reports)
+  double direction_sigma_rad = 0.0;  // MeasurementModel::kDirection only (> 0)
+  bool excluded = false;            // left out of the problem (rejected as an outlier)
+};
+
+struct ProblemSpec {
+  MeasurementModel model = MeasurementModel::kCollinearity;
+  std::vector<CameraSpec> cameras;
+  std::vector<ImageSpec> images;
+  std::vector<PointSpec> points;
+  std::vector<MeasurementSpec> measurements;
+  RobustLoss robust = RobustLoss::kNone;  // on the measurements only, never the priors
+  double robust_scale_px = 3.0;           // Huber/Cauchy scale in pixels (> 0)
+
+  // False with *why naming the first inconsistent entry (index out of range,
+  // a sigma that is not > 0, every angle of a camera held).
+  bool IsValid(std::string* why) const;
+};
+
+const char* RobustLossName(RobustLoss loss);  // "none", "huber", "cauchy"
+// "none|huber|cauchy" -> loss. False if unknown.
+bool ParseRobustLoss(const std::string& text, RobustLoss* loss);
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_ESTIMATION_PROBLEM_SPEC_H_
