@@ -25,12 +25,21 @@ TEST(GaugeSignTest, OneAxisAtATimeComesBackOnThatAxisWithItsSign) {
       ASSERT_TRUE(RunCalibration(c->data, options, &run, &error)) << error;
       for (const CalibrationResult& r : run.results) {
         const Eigen::Vector3d est = r.cameras[0].theta_rad * kRadToArcsec;
-        // Noise-free: the exact solvers recover 300" to 1e-4"; linear keeps a second-
-        // order error and the fuzzy observer a small remainder, both far below 150".
-        const double tol = (r.solver == "ceres" || r.solver == "iterated") ? 1e-4 : 150.0;
+        // Noise-free: the exact solvers recover 300" to 1e-4" (measured worst 4e-8").
+        // linear: one step from theta = 0 leaves the second-order term of the rotation,
+        // O(theta^2) (theta^2 / 2 = 0.22" at 300"); measured worst 0.0106" (component 3
+        // for a theta on axis 1 or 2, the same for both signs, as an even error is);
+        // 0.03" is ~3x that. fuzzy: the observer's remaining lag, which falls as 1/N_L
+        // (measured on axis 3: 0.0131" at 300 passes, 0.0065" at 600, 0.0033" at 1200;
+        // at most 1e-5" elsewhere); 0.02" is ~3x the 600-pass figure. Both are 1e-4 of
+        // the signal, so a sign, a swapped axis or a 1e-3 scale error (0.3") fails.
+        double tol = 1e-4;
+        if (r.solver == "linear") tol = 0.03;
+        if (r.solver == "fuzzy") tol = 0.02;
         for (int i = 0; i < 3; ++i)
           EXPECT_NEAR(est[i], theta[i] * kRadToArcsec, tol)
-              << r.solver << " axis " << axis + 1 << " sign " << sign << " component " << i + 1;
+              << r.solver << " axis " << axis + 1 << " sign " << sign << " component "
+              << i + 1;
         EXPECT_GT(sign * est[axis], 150.0) << r.solver;
       }
     }
