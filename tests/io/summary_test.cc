@@ -4,6 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ba/geometry/earth_orientation.h"
+#include "ba/geometry/utc_time.h"
 #include "ba/model/units.h"
 #include "io/image_set_io.h"
 #include "tests/io/test_dirs.h"
@@ -61,12 +68,52 @@ TEST(SummaryTest, GoodSet) {
   EXPECT_TRUE(s.truth_present);
 }
 
+// The off-nadir angles of tests/data/good_inertial, built here from its construction:
+// O at (0 N, 0 E), so the geodetic nadir is -x_J exactly; both cameras look along their
+// k3 (CAM2 is turned about k3 only), so the look is -C_JI C_IE k3, with C_IE k3 the third
+// column of the Hamilton matrix of each file quaternion; C_JI at the image time with the
+// EOP of tests/data/good/eop.csv interpolated by hand between 2026-06-21 and -22 (C_JI
+// itself is held to the SOFA cookbook in tests/geometry/earth_orientation_test.cc).
+std::vector<double> ExpectedInertialOffNadirRad() {
+  const double q[4][4] = {
+      {0.5107884560572351, 0.488973571022674, 0.488973571022674, 0.5107884560572351},
+      {0.5, 0.5, 0.5, 0.5},
+      {1, 0, 0, 0},
+      {0, 1, 0, 0}};
+  std::vector<double> angles;
+  for (int k = 0; k < 4; ++k) {
+    const double w = q[k][0], x = q[k][1], y = q[k][2], z = q[k][3];
+    const Eigen::Vector3d k3_in_i(2 * (x * z + w * y), 2 * (y * z - w * x),
+                                  1 - 2 * (x * x + y * y));
+    const double f = (10 * 3600 + 15 * 60 + 3.25 + 7 * k) / 86400.0;  // of 2026-06-21
+    EarthOrientation eop;
+    eop.ut1_utc_s = 0.0119871 + f * (0.0116012 - 0.0119871);
+    eop.xp_rad = (0.1551 + f * (0.1570 - 0.1551)) * kArcsecToRad;
+    eop.yp_rad = (0.4003 + f * (0.3995 - 0.4003)) * kArcsecToRad;
+    UtcTime t;
+    std::string error;
+    EXPECT_TRUE(ParseIsoUtc("2026-06-21T10:15:03.250000Z", &t, &error)) << error;
+    const Eigen::Vector3d look =
+        -(CelestialToTerrestrial(AddSeconds(t, 7.0 * k), eop) * k3_in_i);
+    const Eigen::Vector3d nadir = -Eigen::Vector3d::UnitX();
+    angles.push_back(std::atan2(look.cross(nadir).norm(), look.dot(nadir)));
+  }
+  return angles;
+}
+
 TEST(SummaryTest, InertialAttitudesGoThroughEarthOrientation) {
   const ImageSetSummary s = Summarize(ReadSet(io::testing::DataDir() + "/good_inertial"));
   EXPECT_EQ(s.num_inertial_attitude, 4);
   ASSERT_TRUE(s.off_nadir_error.empty()) << s.off_nadir_error;
   ASSERT_EQ(s.off_nadir_rad.size(), 4u);
-  for (double a : s.off_nadir_rad) EXPECT_TRUE(a >= 0.0 && a <= kPi) << a;
+  // The same rounded inputs enter both sides, so their rounding cancels and what is left
+  // is double rounding (~1e-15 rad). 1e-12 rad is below the finest step the files resolve
+  // (UT1-UTC to 0.1 us: 7.3e-12 rad of Earth rotation, seen 1:1 by I1 and I2, which look
+  // near the equator; polar motion to 0.1 mas: 4.8e-10 rad, seen through xp by I3 and I4,
+  // which look along the celestial pole), so ignoring the EOP or not interpolating them
+  // (1.2e-8 rad for I1), a transposed C_JI or the wrong image time fails.
+  const std::vector<double> expected = ExpectedInertialOffNadirRad();
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(s.off_nadir_rad[i], expected[i], 1e-12) << i;
 }
 
 TEST(SummaryTest, ReportsMissingEopAndTruncatesIdLists) {
