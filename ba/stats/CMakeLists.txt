@@ -5,5 +5,5 @@ target_link_libraries(ba_stats PUBLIC ba_geometry Eigen3::Eigen)
 # tables, the Cramer-Rao bounds of the calibration problem and of geo-referenced objects,
 # and the series' consistency checks. A library of its own because it needs ba_sim,
 # ba_calib and ba_georef, which use ba_stats.
-add_library(ba_series series.cc cramer_rao.cc cramer_rao_objects.cc)
+add_library(ba_series series.cc cramer_rao.cc cramer_rao_objects.cc cramer_rao_adjustment.cc)
 target_link_libraries(ba_series PUBLIC ba_sim ba_calib ba_georef ba_stats Threads::Threads)
