@@ -71,8 +71,8 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
   md << "; outlier rejection: ";
   if (options.reject_sigma > 0.0)
     md << "|residual| / sigma_px > " << F("%g", options.reject_sigma) << ", "
-       << cal.rejected_observations << " observations rejected in " << r.reject_rounds
-       << " solves (residuals.csv: outlier = 1)\n";
+       << cal.rejected_observations << " observations rejected (solves: " << r.reject_rounds
+       << "; residuals.csv: outlier = 1)\n";
   else
     md << "off\n";
   if (cal.sigma0)
