@@ -4,6 +4,7 @@
 // "rank-deficient"). Large ones: a sparse LDL^T and one solve per wanted column.
 #include "ba/estimation/covariance.h"
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstdio>
@@ -108,6 +109,10 @@ bool SparseMarginals(ceres::Problem* problem, const std::vector<const double*>& 
 bool InvertInformation(const Eigen::MatrixXd& h, const CovarianceOptions& options,
                        Eigen::MatrixXd* inverse, std::string* error) {
   const int columns = static_cast<int>(h.rows());
+  if (columns == 0) {  // nothing free: nothing to invert
+    inverse->resize(0, 0);
+    return true;
+  }
   Eigen::VectorXd scale(columns);
   for (int i = 0; i < columns; ++i) {
     if (!(h(i, i) > 0.0)) {
@@ -169,6 +174,10 @@ bool DenseInformation(ceres::Problem* problem,
     first_column->push_back({b, columns});
     columns += problem->ParameterBlockTangentSize(b);
   }
+  if (first_column->empty()) {  // Ceres would read an empty list as every block
+    information->resize(0, 0);
+    return true;
+  }
   ceres::CRSMatrix jacobian;
   if (!problem->Evaluate(eval, nullptr, nullptr, nullptr, &jacobian)) {
     *error = "covariance: the problem cannot be evaluated here";
@@ -192,6 +201,16 @@ bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double
     const int size = problem->ParameterBlockTangentSize(b);
     column_of[b] = {columns, size};
     columns += size;
+  }
+  if (columns == 0) {
+    // Ceres reads an empty block list as "every block": every requested block is
+    // constant, and its covariance is zero.
+    covariances->clear();
+    for (const double* b : blocks) {
+      const int ambient = problem->ParameterBlockSize(b);
+      covariances->push_back(Eigen::MatrixXd::Zero(ambient, ambient));
+    }
+    return true;
   }
   ceres::CRSMatrix jacobian;
   if (!problem->Evaluate(eval, nullptr, nullptr, nullptr, &jacobian)) {
@@ -231,6 +250,23 @@ bool ComputeCovariances(ceres::Problem* problem, const CovarianceRequest& reques
                         const CovarianceOptions& options, CovarianceResult* result,
                         std::string* error) {
   *result = CovarianceResult{};
+  std::vector<double*> blocks;
+  problem->GetParameterBlocks(&blocks);
+  if (std::all_of(blocks.begin(), blocks.end(),
+                  [&](double* b) { return problem->IsParameterBlockConstant(b); })) {
+    // Nothing is estimated: every requested block is known exactly.
+    auto zeros = [&](const std::vector<const double*>& blocks,
+                     std::vector<Eigen::MatrixXd>* out) {
+      for (const double* b : blocks) {
+        const int ambient = problem->ParameterBlockSize(b);
+        out->push_back(Eigen::MatrixXd::Zero(ambient, ambient));
+      }
+    };
+    zeros(request.blocks, &result->blocks);
+    zeros(request.eliminated, &result->eliminated);
+    result->method = request.method;
+    return true;
+  }
   CovarianceMethod method = request.method;
   if (method == CovarianceMethod::kAuto && !request.eliminated.empty())
     method = CovarianceMethod::kSchur;

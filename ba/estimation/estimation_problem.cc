@@ -3,6 +3,7 @@
 // are a SubsetManifold. The loss scale is whitened like the residuals (px / sigma_px).
 #include "ba/estimation/estimation_problem.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <ceres/ceres.h>
@@ -61,23 +62,27 @@ int EstimationProblem::ReducedColumns() const {
   return columns;
 }
 
+bool EstimationProblem::MeasurementResidual(size_t index, ObservationResidual* r) const {
+  const MeasurementSpec& m = spec_.measurements[index];
+  Eigen::Vector2d pixel;
+  if (!ProjectPoint(spec_.cameras[m.camera].pinhole, spec_.images[m.image].pose,
+                    Theta(m.camera), Focal(m.camera), Attitude(m.image), Position(m.image),
+                    Point(m.point), &pixel))
+    return false;
+  r->observation = m.observation;
+  r->res_col_px = pixel.x() - m.pixel.col_px;
+  r->res_row_px = pixel.y() - m.pixel.row_px;
+  r->norm_res = std::hypot(r->res_col_px, r->res_row_px) / m.pixel.sigma_px;
+  r->outlier = m.excluded;
+  return true;
+}
+
 std::vector<ObservationResidual> EstimationProblem::PixelResiduals() const {
   std::vector<ObservationResidual> out;
   out.reserve(spec_.measurements.size());
-  for (const MeasurementSpec& m : spec_.measurements) {
-    Eigen::Vector2d pixel;
-    if (!ProjectPoint(spec_.cameras[m.camera].pinhole, spec_.images[m.image].pose,
-                      Theta(m.camera), Focal(m.camera), Attitude(m.image),
-                      Position(m.image), Point(m.point), &pixel))
-      continue;
-    ObservationResidual r;
-    r.observation = m.observation;
-    r.res_col_px = pixel.x() - m.pixel.col_px;
-    r.res_row_px = pixel.y() - m.pixel.row_px;
-    r.norm_res = std::hypot(r.res_col_px, r.res_row_px) / m.pixel.sigma_px;
-    r.outlier = m.excluded;
-    out.push_back(r);
-  }
+  ObservationResidual r;
+  for (size_t m = 0; m < spec_.measurements.size(); ++m)
+    if (MeasurementResidual(m, &r)) out.push_back(r);
   return out;
 }
 
@@ -202,6 +207,12 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
   }
   p.residual_count_ = residuals;
   p.free_parameters_ = free;
+  if (std::none_of(s.measurements.begin(), s.measurements.end(),
+                   [](const MeasurementSpec& m) { return !m.excluded; })) {
+    *error = "no measurement left in the problem (" + std::to_string(s.measurements.size()) +
+             " given, all excluded or none)";
+    return false;
+  }
   return true;
 }
 

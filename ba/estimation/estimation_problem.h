@@ -63,6 +63,9 @@ class EstimationProblem {
   // Pixel residuals of every measurement of the spec at the current values (excluded
   // ones marked outlier; a point behind its camera is skipped).
   std::vector<ObservationResidual> PixelResiduals() const;
+  // The residual of measurement m (spec order). False when its point is behind its
+  // camera at the current values.
+  bool MeasurementResidual(size_t m, ObservationResidual* residual) const;
 
  private:
   friend bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error);

@@ -1,9 +1,10 @@
-// The rejection loop (see outlier_rejection.h). Measurements are matched to their
-// residuals by position in the spec: PixelResiduals skips a point behind its camera, so
-// the residual carries the measurement's observation index and is looked up by it.
+// The rejection loop (see outlier_rejection.h). Each measurement is judged by its own
+// residual, by its position in the spec (observation indices are the caller's and need
+// not be set). A round that would reject every measurement is refused: nothing would be
+// left to estimate, and the sigmas, not the observations, are the likely fault.
 #include "ba/estimation/outlier_rejection.h"
 
-#include <unordered_map>
+#include <cstdio>
 
 namespace boresight {
 
@@ -35,18 +36,29 @@ bool BuildAndSolve(ProblemSpec spec, const SolverSettings& settings,
     // The last round's solution is the answer: what it excluded is what is rejected.
     if (rejection.reject_sigma <= 0.0 || rejection_report->rounds >= rejection.max_rounds)
       return true;
-    std::unordered_map<int, double> norm_of;  // observation -> |res| / sigma
-    for (const ObservationResidual& r : problem->PixelResiduals())
-      norm_of[r.observation] = r.norm_res;
-    int added = 0;
-    for (MeasurementSpec& m : spec.measurements) {
-      auto it = norm_of.find(m.observation);
-      if (!m.excluded && it != norm_of.end() && it->second > rejection.reject_sigma) {
+    int added = 0, left = 0;
+    ObservationResidual r;
+    for (size_t k = 0; k < spec.measurements.size(); ++k) {
+      MeasurementSpec& m = spec.measurements[k];
+      if (m.excluded) continue;
+      if (problem->MeasurementResidual(k, &r) && r.norm_res > rejection.reject_sigma) {
         m.excluded = true;
         ++added;
+      } else {
+        ++left;
       }
     }
     if (added == 0) return true;
+    if (left == 0) {
+      char buf[200];
+      std::snprintf(buf, sizeof(buf),
+                    "outlier rejection would reject every one of the %d remaining "
+                    "measurements (|residual| / sigma_px > %g): the stated sigmas do not "
+                    "describe the data",
+                    added, rejection.reject_sigma);
+      *error = buf;
+      return false;
+    }
     rejection_report->rejected += added;
   }
 }

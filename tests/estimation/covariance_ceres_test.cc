@@ -385,16 +385,12 @@ struct Offset {
   }
 };
 
-// BUG (ba/estimation/covariance.cc MarginalCovariances, schur_covariance.cc
-// SchurMarginalCovariances): with no free block the Ceres::Problem::EvaluateOptions
-// parameter_blocks list is left empty, which Ceres reads as "every block", constant ones
-// included; their zero columns make every method fail with "rank-deficient (a parameter
-// has no information at all)", where covariance.h promises zeros for a constant block
-// and ceres::Covariance gives them. On a problem without any block the information is
-// 0x0 and InvertInformation reads eigenvalues()[0] of an empty vector: SIGSEGV (how
-// RunAdjustment dies when rejection empties the problem, tests/georef/
-// adjust_robust_test.cc). The crash runs in a child process.
-TEST(CovarianceCeresTest, DISABLED_AProblemWithoutFreeBlocksGivesZerosLikeCeres) {
+// With no free block every requested block is known exactly: zeros, as covariance.h
+// promises and ceres::Covariance gives (an empty parameter-block list would make Ceres
+// evaluate every block, constant ones included, and call them rank-deficient), and a
+// problem without any block is no crash (a 0x0 information used to read eigenvalues()[0]
+// of an empty vector). The empty problem runs in a child process.
+TEST(CovarianceCeresTest, AProblemWithoutFreeBlocksGivesZerosLikeCeres) {
   ceres::Problem problem;
   double x[1] = {1.0};
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Offset, 1, 1>(new Offset),

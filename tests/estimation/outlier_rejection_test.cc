@@ -173,13 +173,11 @@ TEST(OutlierRejectionTest, RefusesInvalidSettings) {
   EXPECT_NE(error.find("max_reject_rounds must be >= 1"), std::string::npos) << error;
 }
 
-// BUG (ba/estimation/outlier_rejection.cc): BuildAndSolve matches each measurement to its
-// residual by MeasurementSpec::observation, which ProblemSpec neither requires to be set
-// (default -1) nor to be unique; IsValid accepts such a spec. Without observation indices
-// every measurement is judged by the residual of the last one: all of them are excluded
-// when the last is an outlier, none otherwise. CalibrationSpec, AdjustmentSpec and
-// LocateSpec set unique indices, so no caller is affected today; a hand-made spec is.
-TEST(OutlierRejectionTest, DISABLED_RejectsByMeasurementWithoutObservationIndices) {
+// Each measurement is judged by its own residual, by its place in the spec:
+// MeasurementSpec::observation is the caller's index and need not be set (default -1)
+// or unique (it used to be the key, so every measurement was judged by the last one's
+// residual).
+TEST(OutlierRejectionTest, RejectsByMeasurementWithoutObservationIndices) {
   Case c = Corrupted();
   for (MeasurementSpec& m : c.spec.measurements) m.observation = -1;
   EstimationProblem p;

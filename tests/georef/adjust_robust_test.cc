@@ -205,7 +205,7 @@ TEST(AdjustRobustTest, TheCommandMarksAndCountsTheOutliers) {
   }
   const std::string report = ReadFile(dir + "/robust/report.md");
   EXPECT_NE(report.find("robust loss: cauchy (scale 3 px)"), std::string::npos) << report;
-  EXPECT_NE(report.find("5 observations rejected in"), std::string::npos) << report;
+  EXPECT_NE(report.find("5 observations rejected (solves: "), std::string::npos) << report;
   EXPECT_NE(WarningsSection(report).find("rejected 5 of 108 observations"),
             std::string::npos)
       << WarningsSection(report);
@@ -234,15 +234,12 @@ TEST(AdjustRobustTest, TheCommandMarksAndCountsTheOutliers) {
   fs::remove_all(dir);
 }
 
-// BUG (ba/estimation/outlier_rejection.cc, ba/estimation/covariance.cc): when a round
-// rejects every measurement (here sigma_px is stated 300x too small, so every residual
-// exceeds 5 "sigma"), BuildAndSolve goes on to solve the empty problem without a word,
-// and the covariance's dense method on a problem without a free parameter reads
-// eigenvalues()[0] of an empty vector (InvertInformation): RunAdjustment, and
-// `boresight adjust --reject_sigma=5`, die of SIGSEGV instead of failing with a message
-// (bad data: exit 1, DESIGN.md rule 6). Run in a child process, so the crash is a
+// A round that would reject every measurement (here sigma_px is stated 300x too small,
+// so every residual exceeds 5 "sigma") is refused with a message: RunAdjustment fails,
+// `boresight adjust --reject_sigma=5` exits 1 without output (it used to solve the empty
+// problem and die of SIGSEGV in the covariance). Run in a child process, so a crash is a
 // failure and not the end of the test binary.
-TEST(AdjustRobustTest, DISABLED_RejectingEveryObservationFailsWithAMessage) {
+TEST(AdjustRobustTest, RejectingEveryObservationFailsWithAMessage) {
   const CorruptedSet c = Corrupt(52);
   ImageSet set = c.clean->set;
   for (Observation& o : set.observations) o.sigma_px = 1e-3;
@@ -265,7 +262,8 @@ TEST(AdjustRobustTest, DISABLED_RejectingEveryObservationFailsWithAMessage) {
   ASSERT_TRUE(io::WriteImageSet(set, dir + "/set", &error)) << error;
   const CommandResult r = RunBoresight("adjust --dataset=" + dir + "/set --out=" + dir +
                                        "/out --reject_sigma=5 --nocompare");
-  EXPECT_EQ(r.exit_code, 1) << r.err;  // 139 today: the shell says SIGSEGV
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("would reject every one of the"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/out"));
   fs::remove_all(dir);
 }
