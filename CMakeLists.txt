@@ -1,6 +1,6 @@
 # boresight: in-flight boresight calibration of a spacecraft camera against its star
-# tracker, and geo-referencing from the calibrated images. One library per folder; the
-# `boresight` executable is built at build/boresight.
+# tracker, and geo-referencing from the calibrated images. One library per folder
+# (cmake/BoresightLibrary.cmake); the `boresight` executable is built at build/boresight.
 cmake_minimum_required(VERSION 3.25)
 project(boresight VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -11,6 +11,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
 add_compile_options(-Wall -Wextra)
 
 set(BORESIGHT_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined (empty: none)")
@@ -25,24 +27,26 @@ if(BORESIGHT_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Ceres 2.0 REQUIRED)
-find_package(gflags REQUIRED)
-find_package(glog REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
-pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
-find_package(Threads REQUIRED)
+# Every dependency, each missing one named with its Debian package (a configure error).
+option(BORESIGHT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(BORESIGHT_BUILD_BENCH "Build the Google Benchmark target boresight_bench" ON)
+include(BoresightDependencies)
+if(BORESIGHT_BUILD_TESTS)
+  boresight_find_package(GTest "libgtest-dev (or -DBORESIGHT_BUILD_TESTS=OFF)")
+endif()
+if(BORESIGHT_BUILD_BENCH)
+  boresight_find_package(benchmark "libbenchmark-dev (or -DBORESIGHT_BUILD_BENCH=OFF)")
+endif()
+if(BORESIGHT_MISSING)
+  list(JOIN BORESIGHT_MISSING "\n  " missing)
+  message(FATAL_ERROR "missing dependencies (scripts/install-deps.sh installs them all):\n"
+                      "  ${missing}")
+endif()
 
-# Sources include each other by path from the top: #include "ba/geometry/rotation.h".
-include_directories(${PROJECT_SOURCE_DIR})
-
+include(BoresightLibrary)
 add_subdirectory(ba)
-foreach(dir residuals io)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(residuals)
+add_subdirectory(io)
 add_subdirectory(apps)
 
 # libFuzzer targets per reader (fuzz/README.md); a separate clang build directory.
@@ -51,15 +55,11 @@ if(BORESIGHT_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-option(BORESIGHT_BUILD_TESTS "Build the GoogleTest suite" ON)
 if(BORESIGHT_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
 
-option(BORESIGHT_BUILD_BENCH "Build the Google Benchmark target boresight_bench" ON)
-if(BORESIGHT_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
-  find_package(benchmark REQUIRED)
+if(BORESIGHT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

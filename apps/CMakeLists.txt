@@ -3,10 +3,8 @@
 file(GLOB BORESIGHT_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
 add_executable(boresight main.cc common_flags.cc scenario_flags.cc calibration_flags.cc
   row_flags.cc ${BORESIGHT_COMMANDS})
-target_link_libraries(boresight PRIVATE ba_model gflags glog::glog)
-foreach(lib boresight_io residuals ba_sim ba_calib ba_georef ba_stats)
-  if(TARGET ${lib})
-    target_link_libraries(boresight PRIVATE ${lib})
-  endif()
-endforeach()
+# "apps/command.h" (the libraries bring the rest).
+target_include_directories(boresight PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(boresight PRIVATE ba_model gflags glog::glog boresight_io residuals
+                      ba_sim ba_calib ba_georef ba_stats)
 set_target_properties(boresight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

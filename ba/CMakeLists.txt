@@ -1,8 +1,8 @@
 # The core library, one target per concept folder; dependencies point downward only.
+# Each folder declares its libraries with boresight_add_library (cmake/BoresightLibrary.cmake).
 add_subdirectory(geometry)
 add_subdirectory(model)
-foreach(dir stats sim calib georef)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(stats)
+add_subdirectory(sim)
+add_subdirectory(calib)
+add_subdirectory(georef)

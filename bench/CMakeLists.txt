@@ -10,4 +10,6 @@ add_executable(boresight_bench
 target_link_libraries(boresight_bench PRIVATE
   ba_series ba_georef residuals ba_sim ba_calib ba_stats ba_model ba_geometry
   Ceres::ceres benchmark::benchmark glog::glog gflags)
+# It reuses the autodiff twin of tests/residuals ("tests/residuals/collinearity_twin.h").
+target_include_directories(boresight_bench PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(boresight_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

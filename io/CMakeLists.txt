@@ -1,6 +1,6 @@
 # boresight_io: strict CSV image sets (DATASET.md), eop.csv, atomic output directories
 # and checked text files. Uses ba_model's types; nothing in ba/ depends on it.
-add_library(boresight_io
+boresight_add_library(boresight_io SOURCES
   csv_table.cc number_format.cc csv_writer.cc field_readers.cc eop_io.cc truth_io.cc
   image_set_reader.cc image_set_writer.cc output_dir.cc text_file.cc)
 target_link_libraries(boresight_io PUBLIC ba_model PRIVATE PkgConfig::ERFA)
@@ -13,7 +13,5 @@ target_sources(boresight_io PRIVATE interrupt_cleanup.cc)
 target_link_libraries(boresight_io PRIVATE Threads::Threads)
 # Outputs of georef and adjust: objects.csv, the terrain grid reader, report.md.
 target_sources(boresight_io PRIVATE georef_io.cc terrain_io.cc georef_report.cc adjust_report.cc)
-if(TARGET ba_georef)
-  target_link_libraries(boresight_io PUBLIC ba_georef)
-endif()
+target_link_libraries(boresight_io PUBLIC ba_georef)
 target_sources(boresight_io PRIVATE point_fields.cc)

@@ -1,6 +1,6 @@
 # ba_calib: boresight calibration solvers (Ceres full least squares; the paper's linear,
 # iterated and fuzzy-observer reference solvers) and the observability check.
-add_library(ba_calib sightings.cc direction_equations.cc problem_terms.cc
+boresight_add_library(ba_calib SOURCES sightings.cc direction_equations.cc problem_terms.cc
             reference_solvers.cc fuzzy_observer.cc ceres_calibration.cc covariance.cc
             schur_covariance.cc
             calibration_problem.cc

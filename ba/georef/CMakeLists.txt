@@ -1,5 +1,5 @@
 # ba_georef: lines of sight (eq. 2), single-image surface intersection (closed form, the
 # paper's eqs. 4-5 with the fuzzy observer, Ceres with a height residual), terrain grids,
 # per-point geo-referencing and the joint adjustment of everything.
-add_library(ba_georef line_of_sight.cc terrain.cc locate.cc georef.cc adjust.cc)
+boresight_add_library(ba_georef SOURCES line_of_sight.cc terrain.cc locate.cc georef.cc adjust.cc)
 target_link_libraries(ba_georef PUBLIC ba_model ba_calib ba_stats residuals Ceres::ceres)

@@ -1,3 +1,3 @@
 # ba_model: the in-memory image set, the camera model, the measured exposure geometry.
-add_library(ba_model image_set.cc camera_model.cc exposure.cc summary.cc)
+boresight_add_library(ba_model SOURCES image_set.cc camera_model.cc exposure.cc summary.cc)
 target_link_libraries(ba_model PUBLIC ba_geometry Eigen3::Eigen)

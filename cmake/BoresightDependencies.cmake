@@ -1,0 +1,36 @@
+# The packages boresight's libraries need, each with the Debian 12 package that provides
+# it. Included by the top CMakeLists.txt. Every package missing adds a line "<name> not
+# found: apt-get install <debian package>" to BORESIGHT_MISSING; the includer stops with
+# all of them (a configure error).
+# Ceres finds glog and gflags itself (glog uses gflags); they are named here so that a
+# missing one is reported with its own package.
+
+# boresight_find_package(name debian_package [find_package arguments...])
+macro(boresight_find_package name debian)
+  find_package(${name} ${ARGN} QUIET)
+  if(NOT ${name}_FOUND)
+    list(APPEND BORESIGHT_MISSING "${name} not found: apt-get install ${debian}")
+  endif()
+endmacro()
+
+# boresight_pkg_check_module(PREFIX module debian_package): the imported target
+# PkgConfig::PREFIX of a pkg-config module.
+macro(boresight_pkg_check_module prefix module debian)
+  if(PKG_CONFIG_FOUND)
+    pkg_check_modules(${prefix} QUIET IMPORTED_TARGET ${module})
+  endif()
+  if(NOT ${prefix}_FOUND)
+    list(APPEND BORESIGHT_MISSING
+         "${module} (pkg-config module) not found: apt-get install ${debian}")
+  endif()
+endmacro()
+
+boresight_find_package(Eigen3 libeigen3-dev 3.3 NO_MODULE)
+boresight_find_package(gflags libgflags-dev)
+boresight_find_package(glog libgoogle-glog-dev)
+boresight_find_package(Ceres libceres-dev 2.0)
+boresight_find_package(Threads libc6-dev)
+boresight_find_package(PkgConfig pkg-config)
+# No CMake package for either (DESIGN.md, Build notes): their pkg-config files.
+boresight_pkg_check_module(ERFA erfa liberfa-dev)
+boresight_pkg_check_module(GEOGRAPHICLIB geographiclib libgeographiclib-dev)
