@@ -1,6 +1,8 @@
 # boresight: in-flight boresight calibration of a spacecraft camera against its star
 # tracker, and geo-referencing from the calibrated images. One library per folder
 # (cmake/BoresightLibrary.cmake); the `boresight` executable is built at build/boresight.
+# `cmake --install build --prefix P` installs the libraries, their headers, the executable
+# and the package find_package(boresight) reads (targets boresight::<library>).
 cmake_minimum_required(VERSION 3.25)
 project(boresight VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -48,6 +50,21 @@ add_subdirectory(ba)
 add_subdirectory(residuals)
 add_subdirectory(io)
 add_subdirectory(apps)
+
+# The package: boresightConfig.cmake, its version file (same major.minor: 0.x releases
+# may break the API), the exported targets and the dependency list they need.
+include(CMakePackageConfigHelpers)
+set(BORESIGHT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/boresight)
+install(EXPORT boresightTargets NAMESPACE boresight::
+        DESTINATION ${BORESIGHT_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/boresightConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/boresightConfig.cmake INSTALL_DESTINATION ${BORESIGHT_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/boresightConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/boresightConfig.cmake
+              ${PROJECT_BINARY_DIR}/boresightConfigVersion.cmake
+              cmake/BoresightDependencies.cmake
+        DESTINATION ${BORESIGHT_INSTALL_CMAKEDIR})
 
 # libFuzzer targets per reader (fuzz/README.md); a separate clang build directory.
 option(BORESIGHT_FUZZ "Build the libFuzzer targets under fuzz/ (clang only)" OFF)

@@ -1,5 +1,5 @@
-# The `boresight` executable, built at build/boresight. Each apps/cmd_<name>.cc is one
-# subcommand that registers itself (see command.h).
+# The `boresight` executable, built at build/boresight and installed into bin/. Each
+# apps/cmd_<name>.cc is one subcommand that registers itself (see command.h).
 file(GLOB BORESIGHT_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
 add_executable(boresight main.cc common_flags.cc scenario_flags.cc calibration_flags.cc
   row_flags.cc ${BORESIGHT_COMMANDS})
@@ -8,3 +8,4 @@ target_include_directories(boresight PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(boresight PRIVATE ba_model gflags glog::glog boresight_io residuals
                       ba_sim ba_calib ba_georef ba_stats)
 set_target_properties(boresight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS boresight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

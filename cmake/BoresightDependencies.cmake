@@ -1,7 +1,8 @@
 # The packages boresight's libraries need, each with the Debian 12 package that provides
-# it. Included by the top CMakeLists.txt. Every package missing adds a line "<name> not
-# found: apt-get install <debian package>" to BORESIGHT_MISSING; the includer stops with
-# all of them (a configure error).
+# it. Included by the top CMakeLists.txt and, installed beside boresightConfig.cmake, by a
+# user's find_package(boresight): both look for the same packages. Every package missing
+# adds a line "<name> not found: apt-get install <debian package>" to BORESIGHT_MISSING;
+# the includer stops with all of them (a configure error, or boresight not found).
 # Ceres finds glog and gflags itself (glog uses gflags); they are named here so that a
 # missing one is reported with its own package.
 
