@@ -4,6 +4,7 @@
 # `cmake --install build --prefix P` installs the libraries, their headers, the executable
 # and the package find_package(boresight) reads (targets boresight::<library>).
 cmake_minimum_required(VERSION 3.25)
+# The one version: `boresight --version`, experiment.json, boresightConfigVersion.cmake.
 project(boresight VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -45,6 +46,9 @@ if(BORESIGHT_MISSING)
                       "  ${missing}")
 endif()
 
+# build/generated/boresight/version.h, included as "boresight/version.h".
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/boresight/version.h @ONLY)
+
 include(BoresightLibrary)
 add_subdirectory(ba)
 add_subdirectory(residuals)
@@ -55,6 +59,8 @@ add_subdirectory(apps)
 # may break the API), the exported targets and the dependency list they need.
 include(CMakePackageConfigHelpers)
 set(BORESIGHT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/boresight)
+install(FILES ${PROJECT_BINARY_DIR}/generated/boresight/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/boresight)
 install(EXPORT boresightTargets NAMESPACE boresight::
         DESTINATION ${BORESIGHT_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/boresightConfig.cmake.in

@@ -32,6 +32,7 @@
 #include "ba/model/units.h"
 #include "ba/sim/simulator.h"
 #include "ba/stats/series.h"
+#include "boresight/version.h"
 #include "io/ellipse_plot.h"
 #include "io/gnuplot_runner.h"
 #include "io/experiment_io.h"
@@ -70,7 +71,8 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader);
 namespace {
 
 constexpr char kName[] = "experiment";
-constexpr char kVersion[] = "boresight 0.1.0";
+// experiment.json's "version": project(VERSION) of the build, as `boresight --version`.
+constexpr char kVersion[] = "boresight " BORESIGHT_VERSION;
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;

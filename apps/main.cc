@@ -4,6 +4,7 @@
 // --flagfile=F is read here too and replaced by its flags, each checked the same way and
 // reported as F:LINE (gflags itself ignores unknown flags in a flagfile and dies on a bad
 // value with its own wording). A command that writes --out has it checked before it runs.
+// `boresight --version` prints "boresight <project(VERSION)>" (boresight/version.h).
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
@@ -21,6 +22,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "boresight/version.h"
 #include "io/interrupt_cleanup.h"
 #include "io/output_dir.h"
 
@@ -47,7 +49,7 @@ void PrintCommands(std::ostream& out) {
   std::sort(commands.begin(), commands.end(),
             [](const Command& a, const Command& b) { return a.name < b.name; });
   out << "usage: boresight <command> [--flags]   (boresight <command> --help for its "
-         "flags)\n\ncommands:\n";
+         "flags)\n       boresight --version\n\ncommands:\n";
   for (const Command& c : commands) {
     out << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ')
         << c.summary << "\n";
@@ -385,6 +387,20 @@ bool WantsHelp(const std::vector<std::string>& args) {
   return false;
 }
 
+// --version, -version or --version=true. gflags' own --version would print the program
+// name without our version; `boresight <command> --version` answers as `boresight
+// --version` does.
+bool IsVersionFlag(const std::string& arg) {
+  return arg == "--version" || arg == "-version" || arg == "--version=true" ||
+         arg == "-version=true";
+}
+
+bool WantsVersion(const std::vector<std::string>& args) {
+  return std::any_of(args.begin(), args.end(), IsVersionFlag);
+}
+
+void PrintVersion() { std::cout << "boresight " BORESIGHT_VERSION "\n"; }
+
 // Whether --out can be created, checked before the command's work (a long solve or
 // Monte-Carlo series must not end in "cannot write"). OutputDir::Open checks again.
 int CheckOut(const Command& command) {
@@ -421,6 +437,10 @@ int main(int argc, char** argv) {
     PrintCommands(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? kExitUsage : kExitOk;
   }
+  if (IsVersionFlag(argv[1])) {
+    PrintVersion();
+    return kExitOk;
+  }
   const std::string name = argv[1];
   const Command* command = nullptr;
   for (const Command& c : Commands())
@@ -436,6 +456,10 @@ int main(int argc, char** argv) {
     PrintCommandHelp(*command);
     return kExitOk;
   }
+  if (WantsVersion(given)) {
+    PrintVersion();
+    return kExitOk;
+  }
   std::vector<char*> raw(argv, argv + argc);
   raw.erase(raw.begin() + 1);
   std::vector<std::string> flags;
@@ -447,6 +471,10 @@ int main(int argc, char** argv) {
     return rc;
   if (WantsHelp(flags)) {  // --help inside a flagfile
     PrintCommandHelp(*command);
+    return kExitOk;
+  }
+  if (WantsVersion(flags)) {
+    PrintVersion();
     return kExitOk;
   }
   std::vector<char*> args = {argv[0]};

@@ -2,8 +2,9 @@
 # folder's CMakeLists.txt declares it (dependencies follow with target_link_libraries):
 # - the target `name`, and the alias boresight::name, the name users of the installed
 #   package get from find_package(boresight);
-# - includes by path from the top ("ba/calib/calibrate.h") in the build tree, and from
-#   include/boresight once installed;
+# - includes by path from the top ("ba/calib/calibrate.h", "boresight/version.h") in the
+#   build tree, and from include/boresight (and include, for boresight/version.h) once
+#   installed;
 # - the install of the library into the export set boresightTargets, and of the folder's
 #   headers (*.h, once per folder: ba/stats holds two libraries) under
 #   include/boresight/<folder>/.
@@ -22,7 +23,9 @@ function(boresight_add_library name)
   add_library(boresight::${name} ALIAS ${name})
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-    $<INSTALL_INTERFACE:${BORESIGHT_INSTALL_INCLUDEDIR}>)
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:${BORESIGHT_INSTALL_INCLUDEDIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   install(TARGETS ${name} EXPORT boresightTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -7,7 +7,8 @@ function(boresight_add_test)
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   # Tests include their helpers by path from the top ("tests/calib/calib_test_util.h").
-  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}
+                             ${PROJECT_BINARY_DIR}/generated)
   target_compile_definitions(${T_NAME} PRIVATE
     BORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BORESIGHT_BINARY="$<TARGET_FILE:boresight>")

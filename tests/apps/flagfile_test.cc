@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app_test_util.h"
+#include "boresight/version.h"
 
 namespace boresight::testing {
 namespace {
@@ -83,6 +84,18 @@ TEST(HelpTest, EverySpellingGivesTheCommandsHelp) {
     const CommandResult r = RunBoresight(std::string("simulate ") + h);
     EXPECT_EQ(r.exit_code, 0) << h << ": " << r.err;
     EXPECT_EQ(r.out.rfind("usage: boresight simulate", 0), 0u) << h << ": " << r.out;
+  }
+}
+
+// `boresight --version`, and --version after a command: the project(VERSION) line on
+// stdout and exit 0, not gflags' own version text.
+TEST(VersionTest, PrintsTheProjectVersion) {
+  for (const char* args : {"--version", "-version", "simulate --version",
+                           "calibrate --version=true"}) {
+    const CommandResult r = RunBoresight(args);
+    EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
+    EXPECT_EQ(r.out, "boresight " BORESIGHT_VERSION "\n") << args;
+    EXPECT_EQ(r.err, "") << args;
   }
 }
 

@@ -12,6 +12,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "boresight/version.h"
 #include "command_test_util.h"
 
 namespace {
@@ -42,7 +43,11 @@ TEST(ExperimentCommandTest, ThreadCountDoesNotChangeResults) {
   ASSERT_EQ(RunBoresight(Experiment("--threads=1 --out=" + Dir("t1"))), 0);
   ASSERT_EQ(RunBoresight(Experiment("--threads=2 --out=" + Dir("t2"))), 0);
   ExpectSameResults(Dir("t1"), Dir("t2"));
-  EXPECT_NE(Read(Dir("t1") + "/experiment.json").find("\"seed\": 1"), std::string::npos);
+  const std::string json = Read(Dir("t1") + "/experiment.json");
+  EXPECT_NE(json.find("\"seed\": 1"), std::string::npos);
+  // The build's project(VERSION), as `boresight --version` prints it.
+  EXPECT_NE(json.find("\"version\": \"boresight " BORESIGHT_VERSION "\""), std::string::npos)
+      << json.substr(0, 300);
 }
 
 TEST(ExperimentCommandTest, MergedShardsEqualTheUnshardedRun) {
