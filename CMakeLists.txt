@@ -17,6 +17,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
 add_compile_options(-Wall -Wextra)
+option(BORESIGHT_WERROR "Treat compiler warnings as errors (CI: make test WERROR=1)" OFF)
+if(BORESIGHT_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 set(BORESIGHT_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined (empty: none)")
 if(BORESIGHT_SANITIZE)

@@ -1,6 +1,9 @@
 # The two README commands: `make run` (main job on bundled data) and `make test`.
 BUILD ?= build
 JOBS ?= $(shell nproc)
+# WERROR=1: compiler warnings are errors (-DBORESIGHT_WERROR=ON; CI sets it).
+WERROR ?= 0
+CMAKE_FLAGS = -DBORESIGHT_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF)
 
 .PHONY: deps configure build run test test-sanitize clean
 
@@ -8,7 +11,7 @@ deps:
 	@scripts/install-deps.sh
 
 configure: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
@@ -21,7 +24,7 @@ test: build
 
 # The unit tests again under AddressSanitizer and UndefinedBehaviorSanitizer (CI runs it).
 test-sanitize: deps
-	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo $(CMAKE_FLAGS) \
 	  -DBORESIGHT_SANITIZE=address,undefined -DBORESIGHT_BUILD_BENCH=OFF >/dev/null
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
