@@ -16,6 +16,17 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
+# ccache when installed, unless a launcher is given (-DCMAKE_CXX_COMPILER_LAUNCHER=...).
+option(BORESIGHT_CCACHE "Compile through ccache when it is installed" ON)
+if(BORESIGHT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER
+   AND NOT DEFINED ENV{CMAKE_CXX_COMPILER_LAUNCHER})
+  find_program(BORESIGHT_CCACHE_PROGRAM ccache)
+  if(BORESIGHT_CCACHE_PROGRAM)
+    set(CMAKE_C_COMPILER_LAUNCHER ${BORESIGHT_CCACHE_PROGRAM})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${BORESIGHT_CCACHE_PROGRAM})
+  endif()
+endif()
+
 add_compile_options(-Wall -Wextra)
 option(BORESIGHT_WERROR "Treat compiler warnings as errors (CI: make test WERROR=1)" OFF)
 if(BORESIGHT_WERROR)
