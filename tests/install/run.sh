@@ -47,7 +47,9 @@ step configure "$cmake" -S "$source/tests/install/consumer" -B "$tmp/consumer" \
   -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF "$@"
 found=$(sed -n 's/^boresight_DIR:PATH=//p' "$tmp/consumer/CMakeCache.txt")
 [[ "$found" == "$package" ]] || fail "find_package(boresight) found $found, not $package"
-step build "$cmake" --build "$tmp/consumer"
+# ccache (when it is the launcher) sees paths below $tmp as relative ones, the same in
+# every run: a rerun with unchanged installed headers is a cache hit.
+step build env CCACHE_BASEDIR="$tmp" "$cmake" --build "$tmp/consumer"
 step run "$tmp/consumer/consumer" "$source/data/examples/table1"
 cat "$tmp/run.log"
 echo "install test: ${times[*]}"
