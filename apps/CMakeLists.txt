@@ -4,7 +4,7 @@ file(GLOB BORESIGHT_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*
 add_executable(boresight main.cc common_flags.cc scenario_flags.cc calibration_flags.cc robust_flags.cc
   row_flags.cc ${BORESIGHT_COMMANDS})
 target_link_libraries(boresight PRIVATE ba_model gflags glog::glog)
-foreach(lib boresight_io residuals ba_sim ba_calib ba_georef ba_stats)
+foreach(lib boresight_io residuals ba_sim ba_calib ba_georef ba_experiment ba_stats)
   if(TARGET ${lib})
     target_link_libraries(boresight PRIVATE ${lib})
   endif()

@@ -1,6 +1,6 @@
 // `boresight experiment --flagfile=data/experiments/tableN.flags --out=DIR [--runs=100]
 // [--threads=0] [--shard=K/N] [--error_source=all|only:...]`: the Monte-Carlo series of a
-// paper table (ba/stats/series.h), one row per line of the rows file
+// paper table (ba/experiment/series.h), one row per line of the rows file
 // (data/experiments/tableN.rows: NAME N_L [--scenario_flag=value ...]) beside the
 // paper's values. Writes table.md (also printed), summary.csv, runs.csv, objects.csv,
 // objects_summary.csv, experiment.json, config.flags, shard.txt, t3_sd.{dat,gp[,png]}
@@ -29,12 +29,12 @@
 #include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/scenario_flags.h"
+#include "ba/experiment/series.h"
 #include "ba/model/units.h"
 #include "ba/sim/simulator.h"
-#include "ba/stats/series.h"
 #include "io/ellipse_plot.h"
-#include "io/gnuplot_runner.h"
 #include "io/experiment_io.h"
+#include "io/gnuplot_runner.h"
 #include "io/output_dir.h"
 #include "io/text_file.h"
 

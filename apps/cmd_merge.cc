@@ -15,7 +15,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
-#include "ba/stats/series.h"
+#include "ba/experiment/series.h"
 #include "io/experiment_io.h"
 
 DECLARE_string(shard);  // cmd_experiment.cc

@@ -1,9 +1,9 @@
 // `boresight plan --flagfile=F [--row=NAME] [--sweep=flag:v1,v2,...] [--draws=20]
 // [--out=DIR]`: Cramer-Rao bounds of a planned campaign without Monte Carlo, the Fisher
 // information of the estimator's own residuals and priors at the scenario's truth.
-// - A calibration scenario: the bound of the boresight angles (ba/stats/cramer_rao.h).
+// - A calibration scenario: the bound of the boresight angles (ba/experiment/cramer_rao.h).
 // - A geo-referencing scenario (objects, --object_grid): the bound of each object's
-//   position (ba/stats/cramer_rao_objects.h), theta and the focal length entering with
+//   position (ba/experiment/cramer_rao_objects.h), theta and the focal length entering with
 //   the covariance of the bound of the calibration before it (--row's
 //   --calibration.flagfile, or the same set when it has markers).
 // The truth includes the random pointing error and true angles, so bounds are averaged
@@ -27,15 +27,15 @@
 #include "apps/row_flags.h"
 #include "apps/scenario_flags.h"
 #include "ba/calib/sightings.h"
+#include "ba/experiment/cramer_rao.h"
+#include "ba/experiment/cramer_rao_objects.h"
+#include "ba/experiment/series.h"
 #include "ba/georef/georef.h"
 #include "ba/model/units.h"
 #include "ba/sim/simulator.h"
-#include "ba/stats/cramer_rao.h"
-#include "ba/stats/cramer_rao_objects.h"
-#include "ba/stats/series.h"
 #include "io/experiment_io.h"
-#include "io/output_dir.h"
 #include "io/gnuplot_runner.h"
+#include "io/output_dir.h"
 #include "io/plan_io.h"
 #include "io/text_file.h"
 
@@ -147,7 +147,7 @@ struct ObjectPlan {
   }
 };
 
-// The georef options the experiment uses for a set (ba/stats/series.cc): the
+// The georef options the experiment uses for a set (ba/experiment/series.cc): the
 // intersection for two or more images, the ellipsoid with a height prior for one.
 GeorefOptions GeorefOptionsFor(const ImageSet& set) {
   GeorefOptions o;

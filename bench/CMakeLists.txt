@@ -8,6 +8,6 @@ add_executable(boresight_bench
   georef_bench.cc
   series_bench.cc)
 target_link_libraries(boresight_bench PRIVATE
-  ba_series ba_georef residuals ba_sim ba_calib ba_stats ba_model ba_geometry
+  ba_experiment ba_georef residuals ba_sim ba_calib ba_stats ba_model ba_geometry
   Ceres::ceres benchmark::benchmark glog::glog gflags)
 set_target_properties(boresight_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

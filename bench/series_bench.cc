@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-#include "ba/stats/series.h"
+#include "ba/experiment/series.h"
 
 namespace boresight {
 namespace {

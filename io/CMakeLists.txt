@@ -8,7 +8,7 @@ target_link_libraries(boresight_io PUBLIC ba_model PRIVATE PkgConfig::ERFA)
 target_sources(boresight_io PRIVATE calibration_io.cc calibration_report.cc)
 target_link_libraries(boresight_io PUBLIC ba_calib ba_stats)
 target_sources(boresight_io PRIVATE experiment_io.cc plan_io.cc ellipse_plot.cc gnuplot_runner.cc)
-target_link_libraries(boresight_io PUBLIC ba_series)
+target_link_libraries(boresight_io PUBLIC ba_experiment)
 target_sources(boresight_io PRIVATE interrupt_cleanup.cc)
 target_link_libraries(boresight_io PRIVATE Threads::Threads)
 # Outputs of georef and adjust: objects.csv, the terrain grid reader, report.md.

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "ba/experiment/series.h"
 #include "ba/stats/error_ellipse.h"
-#include "ba/stats/series.h"
 
 namespace boresight::io {
 

@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "ba/stats/series.h"
+#include "ba/experiment/series.h"
 
 namespace boresight::io {
 

@@ -73,7 +73,7 @@ struct PointSolution {
 // starting value (theta at the calibration, corrections 0, the point at initial_m). Its
 // cameras and images are those of `observations`, in index order (`source` is the set's
 // index); the point is the spec's point 0. The Cramer-Rao bound of an object
-// (ba/stats/cramer_rao_objects.h) sets the starting values to the truth and asks the
+// (ba/experiment/cramer_rao_objects.h) sets the starting values to the truth and asks the
 // point's marginal covariance of this same specification.
 ProblemSpec LocateSpec(const GeorefContext& context, const std::vector<int>& observations,
                        const std::optional<HeightConstraint>& height,

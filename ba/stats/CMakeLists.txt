@@ -1,9 +1,5 @@
-# ba_stats: distributions, Monte-Carlo statistics, Cramer-Rao bounds.
+# ba_stats: leaf statistics (chi-square quantiles, CE90/LE90, error ellipses). Uses only
+# ba_geometry (WGS 84 for the local east/north/up frame of accuracy.h), so any folder of
+# ba/ may link it; the series and the bounds that need the solvers are in ba/experiment.
 add_library(ba_stats chi_square.cc accuracy.cc error_ellipse.cc)
 target_link_libraries(ba_stats PUBLIC ba_geometry Eigen3::Eigen)
-# ba_series: Monte-Carlo series of simulate -> calibrate (-> georef) for the paper's
-# tables, the Cramer-Rao bounds of the calibration problem and of geo-referenced objects,
-# and the series' consistency checks. A library of its own because it needs ba_sim,
-# ba_calib and ba_georef, which use ba_stats.
-add_library(ba_series series.cc cramer_rao.cc cramer_rao_objects.cc)
-target_link_libraries(ba_series PUBLIC ba_sim ba_calib ba_georef ba_stats Threads::Threads)

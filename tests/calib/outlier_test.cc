@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "ba/calib/ceres_calibration.h"
-#include "ba/stats/cramer_rao.h"
+#include "ba/experiment/cramer_rao.h"
 #include "calib_test_util.h"
 
 namespace boresight {

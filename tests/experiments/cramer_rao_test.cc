@@ -1,4 +1,4 @@
-// The Cramer-Rao bound of ba/stats/cramer_rao.h against two independent computations:
+// The Cramer-Rao bound of ba/experiment/cramer_rao.h against two independent computations:
 // (1) the inverse of J^T J with J from central differences of the same model written
 // out by hand (ProjectPoint and the priors' definitions), on a Table 1 run; (2) the
 // closed form of the star-tracker-only case, sigma_st / sqrt(n images), when every other
@@ -9,10 +9,10 @@
 
 #include "ba/calib/problem_terms.h"
 #include "ba/calib/sightings.h"
+#include "ba/experiment/cramer_rao.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/model/units.h"
 #include "ba/sim/simulator.h"
-#include "ba/stats/cramer_rao.h"
 #include "residuals/collinearity_residual.h"
 
 namespace boresight {

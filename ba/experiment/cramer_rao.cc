@@ -1,7 +1,7 @@
 // Cramer-Rao bound (see cramer_rao.h): the calibration spec is the solver's, its blocks
 // start at the truth, and the core's covariance entry point gives the inverse of J^T J
 // there. For Gaussian residuals J^T J is the Fisher information.
-#include "ba/stats/cramer_rao.h"
+#include "ba/experiment/cramer_rao.h"
 
 #include <ceres/ceres.h>
 #include <ceres/crs_matrix.h>

@@ -7,8 +7,8 @@
 // (pixel rounding as a Gaussian of variance p^2/12, the set's sigma_px). Each object is
 // bounded in its own problem, as georef locates it; a bias (an object off the height the
 // method assumes) is not a variance and is not in the bound.
-#ifndef BORESIGHT_BA_STATS_CRAMER_RAO_OBJECTS_H_
-#define BORESIGHT_BA_STATS_CRAMER_RAO_OBJECTS_H_
+#ifndef BORESIGHT_BA_EXPERIMENT_CRAMER_RAO_OBJECTS_H_
+#define BORESIGHT_BA_EXPERIMENT_CRAMER_RAO_OBJECTS_H_
 
 #include <Eigen/Core>
 #include <optional>
@@ -17,9 +17,9 @@
 
 #include "ba/calib/ceres_calibration.h"
 #include "ba/calib/sightings.h"
+#include "ba/experiment/cramer_rao.h"
 #include "ba/georef/georef.h"
 #include "ba/sim/simulator.h"
-#include "ba/stats/cramer_rao.h"
 
 namespace boresight {
 
@@ -72,4 +72,4 @@ bool CramerRaoObjects(const GeorefContext& context, const GeorefOptions& options
 
 }  // namespace boresight
 
-#endif  // BORESIGHT_BA_STATS_CRAMER_RAO_OBJECTS_H_
+#endif  // BORESIGHT_BA_EXPERIMENT_CRAMER_RAO_OBJECTS_H_

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "ba/experiment/series.h"
 #include "ba/stats/chi_square.h"
-#include "ba/stats/series.h"
 
 namespace boresight {
 namespace {

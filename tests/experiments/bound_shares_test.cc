@@ -9,11 +9,11 @@
 #include <cstdio>
 
 #include "ba/calib/ceres_calibration.h"
+#include "ba/experiment/cramer_rao.h"
+#include "ba/experiment/series.h"
 #include "ba/model/units.h"
 #include "ba/sim/simulator.h"
 #include "ba/stats/chi_square.h"
-#include "ba/stats/cramer_rao.h"
-#include "ba/stats/series.h"
 
 namespace boresight {
 namespace {

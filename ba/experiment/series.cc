@@ -2,7 +2,7 @@
 // workers take tasks from an atomic counter and write each task's records into its own
 // slot, so the result is the same for any number of threads. Reductions run over the
 // records sorted by (row, run).
-#include "ba/stats/series.h"
+#include "ba/experiment/series.h"
 
 #include <algorithm>
 #include <atomic>
@@ -13,11 +13,11 @@
 #include <Eigen/Dense>
 
 #include "ba/calib/sightings.h"
-#include "ba/georef/adjust.h"
+#include "ba/experiment/cramer_rao.h"
 #include "ba/geometry/rotation.h"
+#include "ba/georef/adjust.h"
 #include "ba/sim/simulator.h"
 #include "ba/stats/chi_square.h"
-#include "ba/stats/cramer_rao.h"
 
 namespace boresight {
 

@@ -1,4 +1,4 @@
-// The Cramer-Rao bound of geo-referenced objects (ba/stats/cramer_rao_objects.h) against
+// The Cramer-Rao bound of geo-referenced objects (ba/experiment/cramer_rao_objects.h) against
 // independent computations:
 // (1) the inverse of J^T J with J from central differences of the model written out by
 //     hand (ProjectPoint, the priors' definitions, the geodetic height), for an object in
@@ -9,7 +9,7 @@
 //     calibration drawn from the covariance it declares, within the chi-square interval
 //     of a sample variance;
 // and the camera bound of the calibration against CramerRaoTheta.
-#include "ba/stats/cramer_rao_objects.h"
+#include "ba/experiment/cramer_rao_objects.h"
 
 #include <gtest/gtest.h>
 
@@ -18,12 +18,12 @@
 
 #include "ba/calib/problem_terms.h"
 #include "ba/calib/sightings.h"
+#include "ba/experiment/cramer_rao.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/model/units.h"
 #include "ba/sim/paper_scenarios.h"
 #include "ba/sim/simulator.h"
 #include "ba/stats/chi_square.h"
-#include "ba/stats/cramer_rao.h"
 #include "residuals/collinearity_residual.h"
 
 namespace boresight {

@@ -3,7 +3,7 @@
 // spec is the one the solver uses (CalibrationSpec, LocateSpec), its blocks start at the
 // truth, and the core's covariance entry point inverts J^T J there, which for Gaussian
 // residuals is the Fisher information.
-#include "ba/stats/cramer_rao_objects.h"
+#include "ba/experiment/cramer_rao_objects.h"
 
 #include <set>
 

@@ -6,8 +6,8 @@
 // truth -- and locate its objects with the fuzzy observer's calibration. Run k of every row uses the streams (seed, k) (common random numbers: rows
 // that differ only in N_L see the same image sets), and results are collected by k, so
 // they do not depend on the thread count or on sharding (run k is in shard k mod N).
-#ifndef BORESIGHT_BA_STATS_SERIES_H_
-#define BORESIGHT_BA_STATS_SERIES_H_
+#ifndef BORESIGHT_BA_EXPERIMENT_SERIES_H_
+#define BORESIGHT_BA_EXPERIMENT_SERIES_H_
 
 #include <cmath>
 #include <cstdint>
@@ -21,9 +21,9 @@
 #include "ba/calib/ceres_calibration.h"
 #include "ba/calib/fuzzy_observer.h"
 #include "ba/calib/reference_solvers.h"
+#include "ba/experiment/cramer_rao.h"
 #include "ba/georef/georef.h"
 #include "ba/sim/scenario.h"
-#include "ba/stats/cramer_rao.h"
 
 namespace boresight {
 
@@ -68,7 +68,7 @@ struct SeriesOptions {
   int shard_count = 1;
   bool crlb = true;     // compute the Cramer-Rao bound of each run
   // Which bound: kAll, the whole bound; one source (the error budget), that source's
-  // share of it, (P F_s P)_theta (ba/stats/cramer_rao.h); kLinearisation has no share.
+  // share of it, (P F_s P)_theta (ba/experiment/cramer_rao.h); kLinearisation has no share.
   ErrorSource bound_source = ErrorSource::kAll;
   FuzzyOptions fuzzy;          // passes set per row
   IteratedOptions iterated;    // iterations set per row
@@ -173,4 +173,4 @@ void NeesInterval(int n, int d, double* lo, double* hi);
 
 }  // namespace boresight
 
-#endif  // BORESIGHT_BA_STATS_SERIES_H_
+#endif  // BORESIGHT_BA_EXPERIMENT_SERIES_H_

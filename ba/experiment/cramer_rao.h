@@ -3,8 +3,8 @@
 // evaluated with every parameter block at its TRUE value, theta's block marginalised
 // over all nuisance blocks. Measurement model it assumes: every whitened residual is
 // N(0, 1); pixel rounding enters as a Gaussian of variance p^2/12 (sigma_px of the set).
-#ifndef BORESIGHT_BA_STATS_CRAMER_RAO_H_
-#define BORESIGHT_BA_STATS_CRAMER_RAO_H_
+#ifndef BORESIGHT_BA_EXPERIMENT_CRAMER_RAO_H_
+#define BORESIGHT_BA_EXPERIMENT_CRAMER_RAO_H_
 
 #include <string>
 #include <vector>
@@ -12,8 +12,8 @@
 #include <Eigen/Core>
 
 #include "ba/calib/ceres_calibration.h"
-#include "ba/estimation/problem_spec.h"
 #include "ba/calib/sightings.h"
+#include "ba/estimation/problem_spec.h"
 #include "ba/sim/simulator.h"
 
 namespace boresight {
@@ -69,4 +69,4 @@ bool CramerRaoThetaShares(const CalibrationData& data, const CeresCalibrationOpt
 
 }  // namespace boresight
 
-#endif  // BORESIGHT_BA_STATS_CRAMER_RAO_H_
+#endif  // BORESIGHT_BA_EXPERIMENT_CRAMER_RAO_H_
