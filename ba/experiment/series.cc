@@ -21,75 +21,6 @@
 
 namespace boresight {
 
-namespace {
-
-const std::vector<std::pair<ErrorSource, std::string>>& SourceNames() {
-  static const std::vector<std::pair<ErrorSource, std::string>> names = {
-      {ErrorSource::kAll, "all"},
-      {ErrorSource::kStar, "only:star"},
-      {ErrorSource::kGps, "only:gps"},
-      {ErrorSource::kResolution, "only:resolution"},
-      {ErrorSource::kMarkers, "only:markers"},
-      {ErrorSource::kFocal, "only:focal"},
-      {ErrorSource::kLinearisation, "only:linearisation"},
-  };
-  return names;
-}
-
-}  // namespace
-
-bool ParseErrorSource(const std::string& text, ErrorSource* source) {
-  for (const auto& [s, name] : SourceNames())
-    if (name == text) {
-      *source = s;
-      return true;
-    }
-  return false;
-}
-
-std::string ErrorSourceName(ErrorSource source) {
-  for (const auto& [s, name] : SourceNames())
-    if (s == source) return name;
-  return "?";
-}
-
-ScenarioOptions GeorefScenarioOf(const ScenarioOptions& calibration,
-                                 ScenarioOptions georef) {
-  // Same (seed, run) and same error pass would repeat the calibration images'
-  // star-tracker, GPS and pointing draws (errors below the bound in Tables 3-4).
-  if (georef.error_pass == calibration.error_pass) georef.error_pass = calibration.error_pass + 1;
-  return georef;
-}
-
-std::optional<BoundSource> BoundSourceOf(ErrorSource source) {
-  switch (source) {
-    case ErrorSource::kStar: return BoundSource::kStarTracker;
-    case ErrorSource::kGps: return BoundSource::kGps;
-    case ErrorSource::kResolution: return BoundSource::kPixels;
-    case ErrorSource::kMarkers: return BoundSource::kMarkers;
-    case ErrorSource::kFocal: return BoundSource::kFocal;
-    case ErrorSource::kAll:
-    case ErrorSource::kLinearisation: break;
-  }
-  return std::nullopt;
-}
-
-void ApplyErrorSource(ErrorSource source, ScenarioOptions* o) {
-  if (source == ErrorSource::kAll) return;
-  const double sigma_px =
-      std::sqrt((o->rounding ? 1.0 / 12.0 : 0.0) + o->centroid_sigma_px * o->centroid_sigma_px);
-  o->star_tracker_error = source == ErrorSource::kStar;
-  o->gps_error = source == ErrorSource::kGps;
-  o->marker_error = source == ErrorSource::kMarkers;
-  o->focal_error = source == ErrorSource::kFocal;
-  if (source != ErrorSource::kResolution) {
-    o->rounding = false;
-    o->centroid_sigma_px = 0.0;
-    if (sigma_px > 0.0) o->sigma_px_floor = sigma_px;
-  }
-  o->outlier_fraction = 0.0;
-}
-
 bool SeriesOptions::IsValid(std::string* why) const {
   if (runs < 1) {
     *why = "runs must be >= 1";
@@ -198,14 +129,8 @@ bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
     *error = "row " + first.name + " run " + std::to_string(run) + ": cannot simulate: " + why;
     return false;
   }
-  // A calibration describes the camera it was computed for: another model focal length
-  // (e.g. another resolution) means another camera, and the result would not apply.
-  if (first.calibration &&
-      (set.cameras.size() != georef_set.cameras.size() ||
-       std::abs(set.cameras[0].focal_m - georef_set.cameras[0].focal_m) >
-           1e-9 * set.cameras[0].focal_m)) {
-    *error = "row " + first.name + ": the calibration set's camera is not the geo-referencing "
-             "set's (model focal length or number of cameras differs)";
+  if (first.calibration && !CalibrationFitsCamera(set, georef_set, &why)) {
+    *error = "row " + first.name + ": " + why;
     return false;
   }
   std::vector<RunRecord> records(group.rows.size());

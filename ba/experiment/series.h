@@ -21,7 +21,9 @@
 #include "ba/calib/ceres_calibration.h"
 #include "ba/calib/fuzzy_observer.h"
 #include "ba/calib/reference_solvers.h"
+#include "ba/experiment/calibration_before.h"
 #include "ba/experiment/cramer_rao.h"
+#include "ba/experiment/error_source.h"
 #include "ba/georef/georef.h"
 #include "ba/sim/scenario.h"
 
@@ -39,26 +41,6 @@ struct SeriesRow {
   // with Ceres and bounded once for all of them (only N_L differs).
   std::string scenario_key;
 };
-
-// The paper's error budget: one error source at a time (MODEL.md section 4).
-enum class ErrorSource { kAll, kStar, kGps, kResolution, kMarkers, kFocal, kLinearisation };
-// "all" or "only:star|gps|resolution|markers|focal|linearisation". False if unknown.
-bool ParseErrorSource(const std::string& text, ErrorSource* source);
-std::string ErrorSourceName(ErrorSource source);  // inverse of ParseErrorSource
-// Switches every error source but `source` off (kLinearisation: all off, leaving the
-// initial boresight angles, whose linearisation is then the only error). The weights
-// do not change: sigmas are written either way, and without rounding sigma_px is held at
-// the rounding's sqrt(1/12 + centroid^2) px instead of falling to its floor.
-void ApplyErrorSource(ErrorSource source, ScenarioOptions* scenario);
-// The geo-referencing scenario of a row as the series simulates it after calibrating on
-// `calibration`: the same camera truth, its own measurement errors (the next error pass
-// when both would draw the same: the calibration would cancel them image for image).
-ScenarioOptions GeorefScenarioOf(const ScenarioOptions& calibration,
-                                 ScenarioOptions georef);
-
-// The residual group of the bound that a budget source's errors enter (none for kAll and
-// kLinearisation).
-std::optional<BoundSource> BoundSourceOf(ErrorSource source);
 
 struct SeriesOptions {
   int runs = 100;      // R >= 1: runs 0 .. R-1
