@@ -1,38 +1,24 @@
 // `boresight plan --flagfile=F [--row=NAME] [--sweep=flag:v1,v2,...] [--draws=20]
-// [--out=DIR]`: Cramer-Rao bounds of a planned campaign without Monte Carlo, the Fisher
-// information of the estimator's own residuals and priors at the scenario's truth.
-// - A calibration scenario: the bound of the boresight angles (ba/experiment/cramer_rao.h).
-// - A geo-referencing scenario (objects, --object_grid): the bound of each object's
-//   position (ba/experiment/cramer_rao_objects.h), theta and the focal length entering with
-//   the covariance of the bound of the calibration before it (--row's
-//   --calibration.flagfile, or the same set when it has markers).
-// The truth includes the random pointing error and true angles, so bounds are averaged
-// (as variances) over --draws geometries, streams (seed, 0..draws-1), run k of the
-// calibration and of the geo-referencing sets sharing the camera as in the experiment; no
-// estimate is computed. A sweep prints one line per value of one scenario flag; --out
-// writes the table and (geo-referencing) objects_bound.csv and object_sd.{dat,gp,png},
-// atomically.
+// [--out=DIR]`: Cramer-Rao bounds of a planned campaign without Monte Carlo
+// (ba/experiment/planner.h: the boresight angles of a calibration scenario, or each
+// object's position of a geo-referencing one, --row's --calibration.flagfile giving the
+// calibration before it). This file parses the flags into PlanOptions and one
+// ScenarioOptions per value of the sweep, calls the planner, and writes through
+// io/plan_io.h: the table is printed line by line as the sweep runs; --out writes it and
+// (geo-referencing) objects_bound.csv and object_sd.{dat,gp,png}, atomically.
 #include <gflags/gflags.h>
 
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/row_flags.h"
 #include "apps/scenario_flags.h"
-#include "ba/calib/sightings.h"
-#include "ba/experiment/cramer_rao.h"
-#include "ba/experiment/cramer_rao_objects.h"
-#include "ba/experiment/series.h"
-#include "ba/georef/georef.h"
-#include "ba/model/units.h"
-#include "ba/sim/simulator.h"
+#include "ba/experiment/planner.h"
 #include "io/experiment_io.h"
 #include "io/gnuplot_runner.h"
 #include "io/output_dir.h"
@@ -85,257 +71,22 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-std::string Fixed3(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.3g", v);
-  return buf;
-}
-
-// ---- Calibration scenarios: the bound of theta. ----
-
-struct Bound {
-  Eigen::Vector3d sd_rad = Eigen::Vector3d::Zero();
-  int images = 0, sightings = 0;
-};
-
-CeresCalibrationOptions CalibrationModel() {
-  CeresCalibrationOptions model;
-  model.estimate_attitudes = model.estimate_positions = model.estimate_points =
-      model.estimate_focal = FLAGS_plan_nuisance;
-  return model;
-}
-
-// False with *error (bad data) when a draw cannot be simulated or the information is
-// singular (an unobservable layout).
-bool BoundOf(const ScenarioOptions& scenario, Bound* bound, std::string* error) {
-  const CeresCalibrationOptions model = CalibrationModel();
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (int k = 0; k < FLAGS_draws; ++k) {
-    ImageSet set;
-    SimulationReport report;
-    CalibrationData data;
-    std::vector<Eigen::Matrix3d> cov;
-    if (!Simulate(scenario, FLAGS_seed, k, &set, error, &report) ||
-        !BuildCalibrationData(set, &data, error) ||
-        !CramerRaoTheta(data, model, TruthOfSimulation(data, report.truth), &cov,
-                        error) ||
-        cov.empty()) {
-      *error = "draw " + std::to_string(k) + ": " + *error;
-      return false;
-    }
-    sum += cov[0].diagonal();
-    bound->images = static_cast<int>(set.images.size());
-    bound->sightings = static_cast<int>(data.sightings.size());
-  }
-  bound->sd_rad = (sum / FLAGS_draws).cwiseSqrt();
-  return true;
-}
-
-// ---- Geo-referencing scenarios: the bound of each object. ----
-
-enum class ThetaPrior { kCalibration, kKnown };
-enum class FocalPrior { kCalibration, kPrior, kKnown };
-
-struct ObjectPlan {
-  ThetaPrior theta = ThetaPrior::kCalibration;
-  FocalPrior focal = FocalPrior::kCalibration;
-  // The calibration before: its own scenario (a --row's), or the geo-referencing set
-  // itself when this is empty and the set has markers.
-  std::optional<ScenarioOptions> calibration;
-  bool NeedsCalibration() const {
-    return theta == ThetaPrior::kCalibration || focal == FocalPrior::kCalibration;
-  }
-};
-
-// The georef options the experiment uses for a set (ba/experiment/series.cc): the
-// intersection for two or more images, the ellipsoid with a height prior for one.
-GeorefOptions GeorefOptionsFor(const ImageSet& set) {
-  GeorefOptions o;
-  o.method = set.images.size() >= 2 ? GeorefMethod::kMulti : GeorefMethod::kSingle;
-  o.height.kind = HeightSourceKind::kEllipsoid;
-  o.height.sigma_m = FLAGS_plan_height_sigma_m;
-  o.locate.estimate_attitudes = o.locate.estimate_positions = FLAGS_plan_nuisance;
-  o.locate.propagate_theta = o.locate.propagate_focal = true;
-  return o;
-}
-
-// Bounds every object over the draws (variances averaged). False with *error (bad data).
-bool ObjectBoundOf(const ScenarioOptions& scenario, const ObjectPlan& plan,
-                   io::PlanObjectLine* line, std::string* error) {
-  const CeresCalibrationOptions model = CalibrationModel();
-  std::vector<Eigen::Vector3d> sum_xyz, sum_enu;
-  Eigen::Vector3d theta_sum = Eigen::Vector3d::Zero();
-  double focal_sum = 0.0;
-  int theta_n = 0, focal_n = 0;
-  for (int k = 0; k < FLAGS_draws; ++k) {
-    const std::string draw = "draw " + std::to_string(k) + ": ";
-    ImageSet set, calibration_set;
-    SimulationReport report, calibration_report;
-    // With a calibration before, the geo-referencing set draws its own errors, as the
-    // experiment simulates it.
-    const ScenarioOptions georef =
-        plan.calibration ? GeorefScenarioOf(*plan.calibration, scenario) : scenario;
-    if (!Simulate(georef, FLAGS_seed, k, &set, error, &report)) {
-      *error = draw + *error;
-      return false;
-    }
-    std::vector<CameraBound> cameras;
-    if (plan.NeedsCalibration()) {
-      const ImageSet* cal = &set;
-      const SimulationReport* cal_report = &report;
-      if (plan.calibration) {
-        if (!Simulate(*plan.calibration, FLAGS_seed, k, &calibration_set, error,
-                      &calibration_report)) {
-          *error = draw + "the calibration: " + *error;
-          return false;
-        }
-        // As the experiment: a calibration of another camera does not apply.
-        if (calibration_set.cameras.size() != set.cameras.size() ||
-            std::abs(calibration_set.cameras[0].focal_m - set.cameras[0].focal_m) >
-                1e-9 * set.cameras[0].focal_m) {
-          *error =
-              "the calibration set's camera is not the geo-referencing set's (model "
-              "focal length or number of cameras differs)";
-          return false;
-        }
-        cal = &calibration_set;
-        cal_report = &calibration_report;
-      }
-      CalibrationData data;
-      if (!BuildCalibrationData(*cal, &data, error) ||
-          !CramerRaoCameras(data, model, TruthOfSimulation(data, cal_report->truth),
-                            &cameras, error)) {
-        *error = draw + "the calibration's bound: " + *error;
-        return false;
-      }
-    }
-    // The calibration georef applies: the true angles (their value does not enter the
-    // information), the model focal length, and the covariances the plan asks for.
-    std::vector<CameraCalibrationInput> inputs(set.cameras.size());
-    for (size_t c = 0; c < set.cameras.size(); ++c) {
-      inputs[c].theta_rad = report.truth.theta_rad;
-      inputs[c].focal_m = set.cameras[c].focal_m;
-      if (plan.focal == FocalPrior::kPrior && set.cameras[c].sigma_focal_rel > 0.0)
-        inputs[c].sd_focal_m = set.cameras[c].sigma_focal_rel * set.cameras[c].focal_m;
-    }
-    for (const CameraBound& b : cameras) {
-      CameraCalibrationInput& in = inputs.at(b.camera);
-      if (plan.theta == ThetaPrior::kCalibration) {
-        in.covariance_rad2 = b.theta_covariance_rad2;
-        theta_sum += b.theta_covariance_rad2.diagonal();
-        ++theta_n;
-      }
-      if (plan.focal == FocalPrior::kCalibration && b.sd_focal_rel) {
-        in.sd_focal_m = *b.sd_focal_rel * in.focal_m;
-      }
-    }
-    for (const CameraCalibrationInput& in : inputs)
-      if (in.sd_focal_m) {
-        focal_sum += std::pow(*in.sd_focal_m / in.focal_m, 2);
-        ++focal_n;
-      }
-    GeorefContext context;
-    std::vector<ObjectBound> bounds;
-    if (!MakeGeorefContext(set, inputs, &context, error) ||
-        !CramerRaoObjects(context, GeorefOptionsFor(set),
-                          GeorefTruthOfSimulation(context, report.truth), &bounds,
-                          error)) {
-      *error = draw + *error;
-      return false;
-    }
-    if (line->objects.empty()) {
-      line->images = static_cast<int>(set.images.size());
-      for (const ObjectBound& b : bounds) {
-        io::PlannedObject o;
-        o.id = set.points[b.point].id;
-        line->objects.push_back(o);
-      }
-      sum_xyz.assign(bounds.size(), Eigen::Vector3d::Zero());
-      sum_enu.assign(bounds.size(), Eigen::Vector3d::Zero());
-    }
-    if (bounds.size() != line->objects.size()) {
-      *error = draw + "the number of objects changed between draws";
-      return false;
-    }
-    for (size_t j = 0; j < bounds.size(); ++j) {
-      const ObjectBound& b = bounds[j];
-      if (b.method.empty()) continue;
-      io::PlannedObject& o = line->objects[j];
-      if (o.draws++ == 0) {
-        o.method = b.method;
-        o.n_images = b.n_images;
-      } else if (o.method != b.method) {
-        o.method = "mixed";
-      }
-      sum_xyz[j] += b.covariance_m2.diagonal();
-      sum_enu[j] += b.covariance_enu_m2.diagonal();
-    }
-  }
-  for (size_t j = 0; j < line->objects.size(); ++j) {
-    io::PlannedObject& o = line->objects[j];
-    if (o.draws == 0) continue;
-    o.sd_xyz_m = (sum_xyz[j] / o.draws).cwiseSqrt();
-    o.sd_enu_m = (sum_enu[j] / o.draws).cwiseSqrt();
-  }
-  if (theta_n > 0) line->theta_sd_rad = (theta_sum / theta_n).cwiseSqrt();
-  if (focal_n > 0) line->focal_sd_rel = std::sqrt(focal_sum / focal_n);
-  return true;
-}
-
-std::string RangeCell(double lo, double hi) {
-  if (!std::isfinite(lo) || !std::isfinite(hi)) return "-";
-  return io::FormatArcsec(lo) + " - " + io::FormatArcsec(hi);
-}
-
-// The measurement model of the object bound, for the output.
-std::string ObjectModelText(const ObjectPlan& plan,
-                            const std::string& calibration_label) {
-  std::ostringstream m;
-  m << "Model: per object, the problem georef solves for it (ba/georef/locate.h) at the "
-       "truth, its position marginalised over the rest. Included: the collinearity of "
-       "the object's observations (every whitened residual N(0, 1); pixel rounding as a "
-       "Gaussian of variance p^2/12); per image the star-tracker attitude and GPS "
-       "position "
-    << (FLAGS_plan_nuisance ? "unknown with their priors" : "known exactly")
-    << "; for objects seen in one image, on the ellipsoid, a height prior of sd "
-    << io::FormatArcsec(FLAGS_plan_height_sigma_m)
-    << " m at their true height (a height bias, e.g. objects 40 m above the surface the "
-       "method assumes, is not a variance and is not in the bound); theta "
-    << (plan.theta == ThetaPrior::kCalibration
-            ? "unknown with the covariance of the calibration's bound (" +
-                  calibration_label + ")"
-            : std::string("known exactly"))
-    << "; the focal length "
-    << (plan.focal == FocalPrior::kCalibration ? "with the sd of the calibration's bound "
-                                                 "(exact when it does not estimate it)"
-        : plan.focal == FocalPrior::kPrior
-            ? "with the camera's prior sd sigma_focal_rel (a calibration that does not "
-              "estimate it)"
-            : "known exactly")
-    << ". Theta and focal enter as independent priors, as georef applies a calibration "
-       "(their correlation is dropped). Objects are bounded one at a time; their errors "
-       "are correlated through theta, the focal length and each image's errors. Averaged "
-       "as variances over "
-    << FLAGS_draws << " geometries (seed " << FLAGS_seed
-    << "); cells: smallest - largest over the objects of the per-object sd.";
-  return m.str();
-}
-
-bool ParseEnums(ObjectPlan* plan, std::string* why) {
+// --plan_theta and --plan_focal into *options.
+bool ParsePriors(PlanOptions* options, std::string* why) {
   if (FLAGS_plan_theta == "calibration")
-    plan->theta = ThetaPrior::kCalibration;
+    options->theta = PlanTheta::kCalibration;
   else if (FLAGS_plan_theta == "known")
-    plan->theta = ThetaPrior::kKnown;
+    options->theta = PlanTheta::kKnown;
   else {
     *why = "--plan_theta: expected calibration|known, found '" + FLAGS_plan_theta + "'";
     return false;
   }
   if (FLAGS_plan_focal == "calibration")
-    plan->focal = FocalPrior::kCalibration;
+    options->focal = PlanFocal::kCalibration;
   else if (FLAGS_plan_focal == "prior")
-    plan->focal = FocalPrior::kPrior;
+    options->focal = PlanFocal::kPrior;
   else if (FLAGS_plan_focal == "known")
-    plan->focal = FocalPrior::kKnown;
+    options->focal = PlanFocal::kKnown;
   else {
     *why = "--plan_focal: expected calibration|prior|known, found '" + FLAGS_plan_focal +
            "'";
@@ -344,6 +95,31 @@ bool ParseEnums(ObjectPlan* plan, std::string* why) {
   return true;
 }
 
+// The scenario of one value of the sweep: the flagfile's scenario, the row's overrides,
+// then the swept flag at `value`. gflags parses the values (a value means what it means
+// on the command line); the flags are restored afterwards. kExitOk, or the exit code
+// after the problem is printed (a bad row flag is bad data, a bad value bad usage).
+int SweepScenario(const RowFlags& row, const std::string& flag, const std::string& value,
+                  const std::string& prefix, ScenarioOptions* scenario) {
+  gflags::FlagSaver saver;
+  std::string why;
+  if (!SetScenarioFlags(row.scenario, row.where, &why)) {
+    std::cerr << why << "\n";
+    return kExitBadData;
+  }
+  if (!flag.empty() && gflags::SetCommandLineOption(flag.c_str(), value.c_str()).empty())
+    return UsageError(kName, "--sweep: expected a valid value of --" + flag +
+                                 ", found '" + value + "'");
+  bool bad_data = false;
+  if (!ScenarioFromFlags(scenario, &why, &bad_data)) {
+    if (bad_data) {
+      std::cerr << why << "\n";
+      return kExitBadData;
+    }
+    return UsageError(kName, prefix + why);
+  }
+  return kExitOk;
+}
 
 // The plan's table: printed as it is computed (a long sweep shows its lines one by one)
 // and kept for --out.
@@ -353,12 +129,6 @@ class PlanTable {
     text_ << s;
     std::cout << s << std::flush;
     return *this;
-  }
-  template <typename T>
-  PlanTable& operator<<(const T& v) {
-    std::ostringstream s;
-    s << v;
-    return *this << s.str();
   }
   std::string str() const { return text_.str(); }
 
@@ -370,9 +140,13 @@ int RunPlan() {
   if (FLAGS_draws < 1) return UsageError(kName, "--draws: expected >= 1");
   if (!(FLAGS_plan_height_sigma_m > 0.0))
     return UsageError(kName, "--plan_height_sigma_m: expected > 0");
-  ObjectPlan plan;
+  PlanOptions options;
+  options.draws = FLAGS_draws;
+  options.seed = FLAGS_seed;
+  options.nuisance = FLAGS_plan_nuisance;
+  options.height_sigma_m = FLAGS_plan_height_sigma_m;
   std::string why;
-  if (!ParseEnums(&plan, &why)) return UsageError(kName, why);
+  if (!ParsePriors(&options, &why)) return UsageError(kName, why);
   std::error_code ec;
   if (!FLAGS_out.empty() && std::filesystem::exists(FLAGS_out, ec))
     return UsageError(
@@ -430,11 +204,11 @@ int RunPlan() {
     }
     if (!row.calibration_flagfile.empty()) {
       ScenarioOptions calibration;
-      if (!CalibrationScenarioOf(row, &calibration, &why)) {
+      if (!CalibrationScenarioOf(kName, row, &calibration, &why)) {
         std::cerr << why << "\n";
         return kExitBadData;
       }
-      plan.calibration = calibration;
+      options.calibration = calibration;
       calibration_label =
           "row " + FLAGS_row + " of " + rows_path + ": " +
           std::filesystem::path(row.calibration_flagfile).filename().string();
@@ -445,71 +219,27 @@ int RunPlan() {
   PlanTable table;
   std::vector<io::PlanObjectLine> object_lines;
   bool georef = false;
+  const std::string column = flag.empty() ? "scenario" : "--" + flag;
   for (size_t v = 0; v < values.size(); ++v) {
     const std::string& value = values[v];
     const std::string prefix = flag.empty() ? "" : "--" + flag + "=" + value + ": ";
     ScenarioOptions scenario;
-    {
-      gflags::FlagSaver saver;
-      if (!SetScenarioFlags(row.scenario, row.where, &why)) {
-        std::cerr << why << "\n";
-        return kExitBadData;
-      }
-      if (!flag.empty() &&
-          gflags::SetCommandLineOption(flag.c_str(), value.c_str()).empty())
-        return UsageError(kName, "--sweep: expected a valid value of --" + flag +
-                                     ", found '" + value + "'");
-      bool bad_data = false;
-      if (!ScenarioFromFlags(&scenario, &why, &bad_data)) {
-        if (bad_data) {
-          std::cerr << why << "\n";
-          return kExitBadData;
-        }
-        return UsageError(kName, prefix + why);
-      }
-    }
-    const bool objects = scenario.object_grid_n > 0;
+    if (const int rc = SweepScenario(row, flag, value, prefix, &scenario); rc != kExitOk)
+      return rc;
+    const bool objects = IsGeorefScenario(scenario);
     if (v == 0) {
       georef = objects;
-      if (georef && plan.NeedsCalibration() && !plan.calibration &&
-          scenario.n_markers == 0)
+      if (georef && !options.HasCalibrationFor(scenario))
         return UsageError(
             kName,
             "a geo-referencing scenario without markers needs the calibration "
             "before it: --row=NAME (a row whose --calibration.flagfile names it) "
             "or --plan_theta=known with --plan_focal=prior|known");
-      if (georef && plan.NeedsCalibration() && !plan.calibration)
+      if (georef && options.NeedsCalibration() && !options.calibration)
         calibration_label = "the same set's markers";
-      if (georef) {
-        table << "## Cramer-Rao bound of the objects' positions, m (1 sigma)\n\n"
-              << ObjectModelText(plan, calibration_label) << "\n\n";
-        if (!FLAGS_row.empty())
-          table << "Row " << FLAGS_row << (row.scenario.empty() ? "" : ":");
-        for (const std::string& f : row.scenario) table << " " << f;
-        if (!FLAGS_row.empty()) table << "\n\n";
-        table << "| " << (flag.empty() ? "scenario" : "--" + flag)
-              << " | images | objects | theta prior sd, arcsec | focal prior sd | sd X | "
-                 "sd Y "
-                 "| sd Z | sd E | sd N | sd U |"
-              << (FLAGS_target_sd_m > 0 ? " largest sd below target |" : "")
-              << "\n|---|---|---|---|---|---|---|---|---|---|---|"
-              << (FLAGS_target_sd_m > 0 ? "---|" : "") << "\n";
-      } else {
-        table
-            << "## Cramer-Rao bound of the boresight angles, arcsec (1 sigma)\n\n"
-            << "Model: the calibration's collinearity residuals and priors at the truth, "
-            << "nuisance "
-            << (FLAGS_plan_nuisance ? "unknown with its prior" : "known exactly")
-            << "; every whitened residual N(0, 1), pixel rounding as a Gaussian of "
-               "variance "
-               "p^2/12; averaged as variances over "
-            << FLAGS_draws << " geometries (seed " << FLAGS_seed << ").\n\n";
-        table << "| " << (flag.empty() ? "scenario" : "--" + flag)
-              << " | images | sightings | sd t1 | sd t2 | sd t3 |"
-              << (FLAGS_target_t3_arcsec > 0 ? " t3 below target |" : "")
-              << "\n|---|---|---|---|---|---|"
-              << (FLAGS_target_t3_arcsec > 0 ? "---|" : "") << "\n";
-      }
+      table << (georef ? io::PlanObjectsHeader(options, calibration_label, FLAGS_row,
+                                               row.scenario, column, FLAGS_target_sd_m)
+                       : io::PlanThetaHeader(options, column, FLAGS_target_t3_arcsec));
     } else if (objects != georef) {
       return UsageError(kName, prefix + "expected every value of the sweep to be a " +
                                    (georef ? "geo-referencing" : "calibration") +
@@ -519,46 +249,19 @@ int RunPlan() {
     if (georef) {
       io::PlanObjectLine line;
       line.value = shown;
-      if (!ObjectBoundOf(scenario, plan, &line, &why)) {
+      if (!BoundObjects(scenario, options, &line.bound, &why)) {
         std::cerr << "boresight plan: " << prefix << why << "\n";
         return kExitBadData;
       }
-      int multi = 0, single = 0;
-      for (const io::PlannedObject& o : line.objects) {
-        multi += o.method == "multi";
-        single += o.method == "single";
-      }
-      std::string objects_cell = std::to_string(line.Bounded());
-      if (multi > 0) objects_cell += " multi";
-      if (single > 0) objects_cell += (multi > 0 ? "/" : " ") + std::string("single");
-      if (line.Bounded() < static_cast<int>(line.objects.size()))
-        objects_cell += " (of " + std::to_string(line.objects.size()) + ")";
-      const Eigen::Vector3d lo = line.XyzMin(), hi = line.XyzMax(), elo = line.EnuMin(),
-                            ehi = line.EnuMax();
-      table << "| " << shown << " | " << line.images << " | " << objects_cell << " | "
-            << (line.theta_sd_rad ? io::FormatTriple(*line.theta_sd_rad * kRadToArcsec)
-                                  : std::string("known"))
-            << " | "
-            << (line.focal_sd_rel ? Fixed3(*line.focal_sd_rel) : std::string("known"));
-      for (int i = 0; i < 3; ++i) table << " | " << RangeCell(lo[i], hi[i]);
-      for (int i = 0; i < 3; ++i) table << " | " << RangeCell(elo[i], ehi[i]);
-      table << " |";
-      if (FLAGS_target_sd_m > 0)
-        table << (hi.maxCoeff() < FLAGS_target_sd_m ? " yes |" : " no |");
-      table << "\n";
+      table << io::PlanObjectsLine(line, FLAGS_target_sd_m);
       object_lines.push_back(std::move(line));
     } else {
-      Bound b;
-      if (!BoundOf(scenario, &b, &why)) {
+      ThetaBound bound;
+      if (!BoundTheta(scenario, options, &bound, &why)) {
         std::cerr << "boresight plan: " << prefix << why << "\n";
         return kExitBadData;
       }
-      const Eigen::Vector3d sd = b.sd_rad * kRadToArcsec;
-      table << "| " << shown << " | " << b.images << " | " << b.sightings << " | "
-            << Fixed3(sd[0]) << " | " << Fixed3(sd[1]) << " | " << Fixed3(sd[2]) << " |";
-      if (FLAGS_target_t3_arcsec > 0)
-        table << (sd[2] < FLAGS_target_t3_arcsec ? " yes |" : " no |");
-      table << "\n";
+      table << io::PlanThetaLine(shown, bound, FLAGS_target_t3_arcsec);
     }
   }
 
@@ -580,8 +283,7 @@ int RunPlan() {
                              io::PlanObjectPlotData(object_lines), &error) &&
            io::WriteTextFile(
                dir.path() + "/object_sd.gp",
-               io::PlanObjectPlotScript(title, flag.empty() ? "scenario" : "--" + flag,
-                                        FLAGS_target_sd_m),
+               io::PlanObjectPlotScript(title, column, FLAGS_target_sd_m),
                &error);
       if (ok && io::GnuplotAvailable()) {
         plot_note = io::RunGnuplot(dir.path(), "object_sd.gp")

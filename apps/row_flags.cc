@@ -75,10 +75,10 @@ bool SetScenarioFlags(const std::vector<std::string>& flags, const std::string& 
   return true;
 }
 
-bool CalibrationScenarioOf(const RowFlags& row, ScenarioOptions* out,
-                           std::string* error) {
+bool CalibrationScenarioOf(const std::string& command, const RowFlags& row,
+                           ScenarioOptions* out, std::string* error) {
   gflags::FlagSaver saver;  // the calibration's flags apply to it only
-  if (!ApplyFlagfile("plan", row.calibration_flagfile, row.where, error)) return false;
+  if (!ApplyFlagfile(command, row.calibration_flagfile, row.where, error)) return false;
   if (!SetScenarioFlags(row.calibration, row.where, error)) return false;
   std::string why;
   bool bad_data = false;

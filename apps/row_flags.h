@@ -31,8 +31,10 @@ bool SetScenarioFlags(const std::vector<std::string>& flags, const std::string& 
                       std::string* error);
 
 // The calibration scenario of a geo-referencing row: the current flags, then its
-// flagfile, then its overrides; the current flags are restored afterwards.
-bool CalibrationScenarioOf(const RowFlags& row, ScenarioOptions* out, std::string* error);
+// flagfile (read as `command` reads a flagfile), then its overrides; the current flags
+// are restored afterwards. False with *error (bad data, naming the row).
+bool CalibrationScenarioOf(const std::string& command, const RowFlags& row,
+                           ScenarioOptions* out, std::string* error);
 
 }  // namespace boresight::app
 

@@ -1,11 +1,15 @@
-// Plan's object files (see plan_io.h).
+// Plan's files (see plan_io.h).
 #include "io/plan_io.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <sstream>
 
+#include "ba/model/units.h"
 #include "io/csv_writer.h"
+#include "io/experiment_io.h"
 #include "io/gnuplot_runner.h"
 #include "io/number_format.h"
 
@@ -17,33 +21,129 @@ std::optional<double> Finite(double v) {
   return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
 }
 
-// Per axis, the smallest (sign +1) or largest (-1) finite value over the bounded objects.
-Eigen::Vector3d Extreme(const std::vector<PlannedObject>& objects, bool enu,
-                        bool smallest) {
-  Eigen::Vector3d out = Eigen::Vector3d::Constant(NAN);
-  for (const PlannedObject& o : objects) {
-    if (o.draws == 0) continue;
-    const Eigen::Vector3d& v = enu ? o.sd_enu_m : o.sd_xyz_m;
-    for (int i = 0; i < 3; ++i)
-      if (std::isfinite(v[i]) &&
-          (!std::isfinite(out[i]) || (smallest ? v[i] < out[i] : v[i] > out[i])))
-        out[i] = v[i];
-  }
-  return out;
+std::string DatNumber(double v) { return std::isfinite(v) ? FormatNumber(v) : "?"; }
+
+std::string Fixed3(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3g", v);
+  return buf;
 }
 
-std::string DatNumber(double v) { return std::isfinite(v) ? FormatNumber(v) : "?"; }
+std::string RangeCell(double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return "-";
+  return FormatArcsec(lo) + " - " + FormatArcsec(hi);
+}
+
+// The measurement model of the object bound, for the output.
+std::string ObjectModelText(const PlanOptions& options,
+                            const std::string& calibration_label) {
+  std::ostringstream m;
+  m << "Model: per object, the problem georef solves for it (ba/georef/locate.h) at the "
+       "truth, its position marginalised over the rest. Included: the collinearity of "
+       "the object's observations (every whitened residual N(0, 1); pixel rounding as a "
+       "Gaussian of variance p^2/12); per image the star-tracker attitude and GPS "
+       "position "
+    << (options.nuisance ? "unknown with their priors" : "known exactly")
+    << "; for objects seen in one image, on the ellipsoid, a height prior of sd "
+    << FormatArcsec(options.height_sigma_m)
+    << " m at their true height (a height bias, e.g. objects 40 m above the surface the "
+       "method assumes, is not a variance and is not in the bound); theta "
+    << (options.theta == PlanTheta::kCalibration
+            ? "unknown with the covariance of the calibration's bound (" +
+                  calibration_label + ")"
+            : std::string("known exactly"))
+    << "; the focal length "
+    << (options.focal == PlanFocal::kCalibration
+            ? "with the sd of the calibration's bound "
+              "(exact when it does not estimate it)"
+        : options.focal == PlanFocal::kPrior
+            ? "with the camera's prior sd sigma_focal_rel (a calibration that does not "
+              "estimate it)"
+            : "known exactly")
+    << ". Theta and focal enter as independent priors, as georef applies a calibration "
+       "(their correlation is dropped). Objects are bounded one at a time; their errors "
+       "are correlated through theta, the focal length and each image's errors. Averaged "
+       "as variances over "
+    << options.draws << " geometries (seed " << options.seed
+    << "); cells: smallest - largest over the objects of the per-object sd.";
+  return m.str();
+}
 
 }  // namespace
 
-Eigen::Vector3d PlanObjectLine::XyzMin() const { return Extreme(objects, false, true); }
-Eigen::Vector3d PlanObjectLine::XyzMax() const { return Extreme(objects, false, false); }
-Eigen::Vector3d PlanObjectLine::EnuMin() const { return Extreme(objects, true, true); }
-Eigen::Vector3d PlanObjectLine::EnuMax() const { return Extreme(objects, true, false); }
-int PlanObjectLine::Bounded() const {
-  return static_cast<int>(
-      std::count_if(objects.begin(), objects.end(),
-                    [](const PlannedObject& o) { return o.draws > 0; }));
+std::string PlanThetaHeader(const PlanOptions& options, const std::string& column,
+                            double target_t3_arcsec) {
+  std::ostringstream t;
+  t << "## Cramer-Rao bound of the boresight angles, arcsec (1 sigma)\n\n"
+    << "Model: the calibration's collinearity residuals and priors at the truth, "
+    << "nuisance " << (options.nuisance ? "unknown with its prior" : "known exactly")
+    << "; every whitened residual N(0, 1), pixel rounding as a Gaussian of variance "
+       "p^2/12; averaged as variances over "
+    << options.draws << " geometries (seed " << options.seed << ").\n\n";
+  t << "| " << column << " | images | sightings | sd t1 | sd t2 | sd t3 |"
+    << (target_t3_arcsec > 0 ? " t3 below target |" : "") << "\n|---|---|---|---|---|---|"
+    << (target_t3_arcsec > 0 ? "---|" : "") << "\n";
+  return t.str();
+}
+
+std::string PlanThetaLine(const std::string& value, const ThetaBound& bound,
+                          double target_t3_arcsec) {
+  const Eigen::Vector3d sd = bound.sd_rad * kRadToArcsec;
+  std::ostringstream t;
+  t << "| " << value << " | " << bound.images << " | " << bound.sightings << " | "
+    << Fixed3(sd[0]) << " | " << Fixed3(sd[1]) << " | " << Fixed3(sd[2]) << " |";
+  if (target_t3_arcsec > 0) t << (sd[2] < target_t3_arcsec ? " yes |" : " no |");
+  t << "\n";
+  return t.str();
+}
+
+std::string PlanObjectsHeader(const PlanOptions& options,
+                              const std::string& calibration_label,
+                              const std::string& row,
+                              const std::vector<std::string>& row_flags,
+                              const std::string& column, double target_sd_m) {
+  std::ostringstream t;
+  t << "## Cramer-Rao bound of the objects' positions, m (1 sigma)\n\n"
+    << ObjectModelText(options, calibration_label) << "\n\n";
+  if (!row.empty()) {
+    t << "Row " << row << (row_flags.empty() ? "" : ":");
+    for (const std::string& f : row_flags) t << " " << f;
+    t << "\n\n";
+  }
+  t << "| " << column
+    << " | images | objects | theta prior sd, arcsec | focal prior sd | sd X | sd Y "
+       "| sd Z | sd E | sd N | sd U |"
+    << (target_sd_m > 0 ? " largest sd below target |" : "")
+    << "\n|---|---|---|---|---|---|---|---|---|---|---|" << (target_sd_m > 0 ? "---|" : "")
+    << "\n";
+  return t.str();
+}
+
+std::string PlanObjectsLine(const PlanObjectLine& line, double target_sd_m) {
+  const ObjectsBound& b = line.bound;
+  int multi = 0, single = 0;
+  for (const PlannedObject& o : b.objects) {
+    multi += o.method == "multi";
+    single += o.method == "single";
+  }
+  std::string objects_cell = std::to_string(b.Bounded());
+  if (multi > 0) objects_cell += " multi";
+  if (single > 0) objects_cell += multi > 0 ? "/single" : " single";
+  if (b.Bounded() < static_cast<int>(b.objects.size()))
+    objects_cell += " (of " + std::to_string(b.objects.size()) + ")";
+  const Eigen::Vector3d lo = b.XyzMin(), hi = b.XyzMax(), elo = b.EnuMin(),
+                        ehi = b.EnuMax();
+  std::ostringstream t;
+  t << "| " << line.value << " | " << b.images << " | " << objects_cell << " | "
+    << (b.theta_sd_rad ? FormatTriple(*b.theta_sd_rad * kRadToArcsec)
+                       : std::string("known"))
+    << " | " << (b.focal_sd_rel ? Fixed3(*b.focal_sd_rel) : std::string("known"));
+  for (int i = 0; i < 3; ++i) t << " | " << RangeCell(lo[i], hi[i]);
+  for (int i = 0; i < 3; ++i) t << " | " << RangeCell(elo[i], ehi[i]);
+  t << " |";
+  if (target_sd_m > 0) t << (hi.maxCoeff() < target_sd_m ? " yes |" : " no |");
+  t << "\n";
+  return t.str();
 }
 
 std::string PlanObjectsCsv(const std::vector<PlanObjectLine>& lines) {
@@ -51,7 +151,7 @@ std::string PlanObjectsCsv(const std::vector<PlanObjectLine>& lines) {
                 {"value", "object", "method", "n_images", "draws", "sd_x_m", "sd_y_m",
                  "sd_z_m", "sd_e_m", "sd_n_m", "sd_u_m"});
   for (const PlanObjectLine& line : lines)
-    for (const PlannedObject& o : line.objects) {
+    for (const PlannedObject& o : line.bound.objects) {
       out.Text(line.value);
       out.Id(o.id);
       out.Text(o.method);
@@ -73,8 +173,8 @@ std::string PlanObjectPlotData(const std::vector<PlanObjectLine>& lines) {
   for (size_t k = 0; k < lines.size(); ++k) {
     std::string value = lines[k].value.empty() ? "base" : lines[k].value;
     std::replace(value.begin(), value.end(), ' ', '_');
-    const Eigen::Vector3d lo = lines[k].XyzMin(), hi = lines[k].XyzMax(),
-                          enu = lines[k].EnuMax();
+    const Eigen::Vector3d lo = lines[k].bound.XyzMin(), hi = lines[k].bound.XyzMax(),
+                          enu = lines[k].bound.EnuMax();
     d << k + 1 << " " << value;
     for (int i = 0; i < 3; ++i) d << " " << DatNumber(lo[i]) << " " << DatNumber(hi[i]);
     for (int i = 0; i < 3; ++i) d << " " << DatNumber(enu[i]);

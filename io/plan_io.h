@@ -1,43 +1,45 @@
-// Files of `plan` for a geo-referencing scenario: the Cramer-Rao bound of each object's
-// position per value of the swept flag (objects_bound.csv, m), and the plot of the
-// bound's range over the objects against the swept value (object_sd.dat, object_sd.gp,
-// run by gnuplot into object_sd.png). Units: metres; the plan's variances are averaged
-// over its draws before the square root.
+// Files of `plan`: plan.md, the table of the Cramer-Rao bound per value of the swept flag
+// (built line by line, so that a long sweep can print each line as it is computed), of
+// the boresight angles (arcsec) or of each object's position (m); and for a
+// geo-referencing scenario objects_bound.csv and the plot of the bound's range over the
+// objects against the swept value (object_sd.dat, object_sd.gp, run by gnuplot into
+// object_sd.png). The plan's variances are averaged over its draws before the square root.
 #ifndef BORESIGHT_IO_PLAN_IO_H_
 #define BORESIGHT_IO_PLAN_IO_H_
 
-#include <Eigen/Core>
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "ba/experiment/planner.h"
+
 namespace boresight::io {
 
-struct PlannedObject {
-  std::string id;
-  std::string method;  // "multi", "single", or "" (never bounded: not seen, or seen once)
-  int n_images = 0;    // in the first draw that bounded it
-  int draws = 0;       // draws that bounded it
-  Eigen::Vector3d sd_xyz_m = Eigen::Vector3d::Constant(NAN);  // ECEF X, Y, Z
-  Eigen::Vector3d sd_enu_m = Eigen::Vector3d::Constant(NAN);  // east, north, up
-};
-
-// One value of the sweep.
+// One value of the sweep of a geo-referencing plan.
 struct PlanObjectLine {
   std::string value;  // the swept flag's value ("base" without a sweep)
-  int images = 0;
-  std::optional<Eigen::Vector3d>
-      theta_sd_rad;                    // the calibration prior (none: theta known)
-  std::optional<double> focal_sd_rel;  // its focal sd (none: focal known)
-  std::vector<PlannedObject> objects;  // in set order
-
-  // Smallest and largest sd over the bounded objects, per axis (NaN when none).
-  Eigen::Vector3d XyzMin() const;
-  Eigen::Vector3d XyzMax() const;
-  Eigen::Vector3d EnuMin() const;
-  Eigen::Vector3d EnuMax() const;
-  int Bounded() const;  // objects with draws > 0
+  ObjectsBound bound;
 };
+
+// plan.md of a calibration scenario: the title, the model the bound assumes and the
+// table's header; `column` heads the first column (the swept flag, or "scenario"), and
+// `target_t3_arcsec` > 0 adds a column saying whether t3's bound is below it.
+std::string PlanThetaHeader(const PlanOptions& options, const std::string& column,
+                            double target_t3_arcsec);
+// One line of that table.
+std::string PlanThetaLine(const std::string& value, const ThetaBound& bound,
+                          double target_t3_arcsec);
+
+// plan.md of a geo-referencing scenario: the title, the model in words
+// (`calibration_label` says where the calibration's bound comes from), the planned row
+// and its scenario flags when there is one (`row` empty: none), and the table's header;
+// `target_sd_m` > 0 adds a column saying whether the largest object sd is below it.
+std::string PlanObjectsHeader(const PlanOptions& options,
+                              const std::string& calibration_label,
+                              const std::string& row,
+                              const std::vector<std::string>& row_flags,
+                              const std::string& column, double target_sd_m);
+// One line of that table: per axis the smallest - largest sd over the objects.
+std::string PlanObjectsLine(const PlanObjectLine& line, double target_sd_m);
 
 // objects_bound.csv: value, object, method, n_images, draws, sd_x_m .. sd_u_m.
 std::string PlanObjectsCsv(const std::vector<PlanObjectLine>& lines);
