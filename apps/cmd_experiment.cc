@@ -11,6 +11,11 @@
 // --calibration.flagfile=FILE (relative to the rows file's folder) is the calibration
 // scenario, --calibration.NAME=value overrides one of its scenario flags; the row's
 // other flags override the flagfile's scenario, which is what is geo-referenced.
+//
+// This file parses the flags and the rows file into data (SeriesRow per row, read by
+// apps/row_flags.h; SeriesOptions), hands them to ba/experiment (experiment_rows.h: the
+// error budget, the summaries, the objects' truth; series.h: the runs) and writes
+// through io/.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 #include <unistd.h>
@@ -28,10 +33,12 @@
 #include "apps/calibration_flags.h"
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/row_flags.h"
 #include "apps/scenario_flags.h"
+#include "ba/experiment/error_source.h"
+#include "ba/experiment/experiment_rows.h"
 #include "ba/experiment/series.h"
-#include "ba/model/units.h"
-#include "ba/sim/simulator.h"
+#include "ba/sim/scenario.h"
 #include "io/ellipse_plot.h"
 #include "io/experiment_io.h"
 #include "io/gnuplot_runner.h"
@@ -74,12 +81,6 @@ constexpr char kVersion[] = "boresight 0.1.0";
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-bool IsScenarioFlag(const std::string& name) {
-  gflags::CommandLineFlagInfo info;
-  return gflags::GetCommandLineFlagInfo(name.c_str(), &info) &&
-         EndsWith(info.filename, "apps/scenario_flags.cc");
 }
 
 std::string Absolute(const std::string& path) {
@@ -130,18 +131,6 @@ bool ParseShard(const std::string& text, int* k, int* n) {
   char tail = 0;
   return std::sscanf(text.c_str(), "%d/%d%c", k, n, &tail) == 2 && *n >= 1 && *k >= 1 &&
          *k <= *n;
-}
-
-// The paper's error budget for Table 1 conditions (MODEL.md section 4); NaN where the
-// paper gives no figure for that axis.
-std::optional<Eigen::Vector3d> PaperBudget(ErrorSource source) {
-  switch (source) {
-    case ErrorSource::kStar: return Eigen::Vector3d(0.3, 0.2, 2.8);
-    case ErrorSource::kResolution: return Eigen::Vector3d(NAN, NAN, 85.0);
-    case ErrorSource::kMarkers: return Eigen::Vector3d(NAN, NAN, 28.0);
-    case ErrorSource::kLinearisation: return Eigen::Vector3d(0.9, 0.7, 159.0);
-    default: return std::nullopt;
-  }
 }
 
 class Progress {
@@ -257,98 +246,17 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
     }
     return UsageError(command, why);
   }
+  // The rows as data, read once; the error budget applies to them below (ba/experiment).
   std::vector<SeriesRow> rows;
+  if (!SeriesRowsFromFlags(command, specs, rows_path, &rows, &error)) {
+    std::cerr << error << "\n";
+    return kExitBadData;
+  }
   io::ExperimentReport report;
-  for (const io::RowSpec& spec : specs) {
-    SeriesRow row;
-    row.name = spec.name;
-    row.n_l = spec.n_l;
-    std::string joined;
-    // The calibration before a geo-referencing row: its flagfile and overrides.
-    std::string calibration_flagfile;
-    std::vector<std::string> calibration_flags, scenario_flags;
-    for (const std::string& flag : spec.flags) {
-      joined += (joined.empty() ? "" : " ") + flag;
-      const std::string kPrefix = "--calibration.";
-      if (flag.rfind(kPrefix, 0) != 0) {
-        scenario_flags.push_back(flag);
-      } else if (flag.rfind(kPrefix + "flagfile=", 0) == 0) {
-        calibration_flagfile = flag.substr(kPrefix.size() + 9);
-      } else {
-        calibration_flags.push_back("--" + flag.substr(kPrefix.size()));
-      }
-    }
-    if (!calibration_flags.empty() && calibration_flagfile.empty()) {
-      std::cerr << rows_path << ":" << spec.line << ": expected --calibration.flagfile=FILE "
-                << "with the --calibration.* overrides, found none\n";
-      return kExitBadData;
-    }
-    // Sets each flag of `flags` (scenario flags only); false after naming the problem.
-    auto set_flags = [&](const std::vector<std::string>& flags) {
-      for (const std::string& flag : flags) {
-        const size_t eq = flag.find('=');
-        const std::string name = flag.substr(2, eq - 2), value = flag.substr(eq + 1);
-        if (!IsScenarioFlag(name)) {
-          std::cerr << rows_path << ":" << spec.line << ": expected a scenario flag (boresight "
-                    << "simulate --help), found '--" << name << "'\n";
-          return false;
-        }
-        if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
-          std::cerr << rows_path << ":" << spec.line << ": expected a valid value of --" << name
-                    << ", found '" << value << "'\n";
-          return false;
-        }
-      }
-      return true;
-    };
-    if (!calibration_flagfile.empty()) {
-      gflags::FlagSaver saver;  // the calibration's flags apply to it only
-      const std::filesystem::path file =
-          std::filesystem::path(calibration_flagfile).is_absolute()
-              ? std::filesystem::path(calibration_flagfile)
-              : std::filesystem::path(rows_path).parent_path() / calibration_flagfile;
-      std::string flagfile_error;
-      if (!ApplyFlagfile(command, file.string(), rows_path + ":" + std::to_string(spec.line),
-                         &flagfile_error)) {
-        std::cerr << flagfile_error << "\n";
-        return kExitBadData;
-      }
-      if (!set_flags(calibration_flags)) return kExitBadData;
-      ScenarioOptions calibration;
-      if (!ScenarioFromFlags(&calibration, &why, &bad_data)) {
-        std::cerr << rows_path << ":" << spec.line << ": calibration: " << why << "\n";
-        return kExitBadData;
-      }
-      ApplyErrorSource(source, &calibration);
-      row.calibration = calibration;
-    }
-    {
-      gflags::FlagSaver saver;  // the overrides apply to this row only
-      for (const std::string& flag : scenario_flags) {
-        const size_t eq = flag.find('=');
-        const std::string name = flag.substr(2, eq - 2), value = flag.substr(eq + 1);
-        if (!IsScenarioFlag(name)) {
-          std::cerr << rows_path << ":" << spec.line << ": expected a scenario flag (boresight "
-                    << "simulate --help), found '--" << name << "'\n";
-          return kExitBadData;
-        }
-        if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
-          std::cerr << rows_path << ":" << spec.line << ": expected a valid value of --" << name
-                    << ", found '" << value << "'\n";
-          return kExitBadData;
-        }
-      }
-      if (!ScenarioFromFlags(&row.scenario, &why, &bad_data)) {
-        std::cerr << rows_path << ":" << spec.line << ": " << why << "\n";
-        return kExitBadData;
-      }
-    }
-    ApplyErrorSource(source, &row.scenario);
-    row.scenario_key = joined;
-    rows.push_back(row);
+  for (const SeriesRow& row : rows) {
     report.row_names.push_back(row.name);
     report.n_l.push_back(row.n_l);
-    report.row_flags.push_back(joined);
+    report.row_flags.push_back(row.scenario_key);  // the row's flags as written
   }
   std::map<std::string, io::PaperRow> paper;
   if (paper_path != "none" && !io::ReadPaperTable(paper_path, &paper, &error)) {
@@ -361,7 +269,7 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
                                              : std::optional<io::PaperRow>(it->second));
   }
   const bool table1 = EndsWith(paper_path, "table1.csv");
-  if (table1) report.paper_budget_sd_arcsec = PaperBudget(source);
+  if (table1) report.paper_budget_sd_arcsec = PaperBudgetSdArcsec(source);
   report.title = std::filesystem::path(rows_path).stem().string();
   if (shard_n > 1)
     report.title += " (shard " + std::to_string(shard_k) + "/" + std::to_string(shard_n) +
@@ -379,8 +287,7 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
                         : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   options.shard_index = shard_k - 1;
   options.shard_count = shard_n;
-  options.crlb = source != ErrorSource::kLinearisation;
-  options.bound_source = source;
+  ApplyErrorBudget(source, &rows, &options);
   options.georef_fuzzy_passes = FLAGS_georef_fuzzy_passes;
   if (!SolverOptionsFromFlags(&options, &why)) return UsageError(command, why);
   if (!options.IsValid(&why)) return UsageError(command, "invalid options: " + why);
@@ -402,35 +309,21 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::vector<std::vector<RunRecord>> by_row(rows.size());
-  for (const RunRecord& r : records) by_row[r.row].push_back(r);
-  for (size_t k = 0; k < rows.size(); ++k) {
-    RowSummary summary = SummariseRow(by_row[k]);
-    const ScenarioOptions& o = rows[k].calibration ? *rows[k].calibration : rows[k].scenario;
-    // A cause found by experiment (docs/reproducing.md): with exact aiming the markers
-    // sit symmetrically about the image centre and their rounding errors are correlated.
-    if (summary.flagged && o.rounding && o.pointing_error_m == 0.0)
-      summary.reason += "; known: exact aiming makes the markers' rounding errors correlated, "
-                        "not the independent p^2/12 the bound assumes";
-    report.summaries.push_back(summary);
-  }
+  const std::vector<std::vector<RunRecord>> by_row = RecordsByRow(records, rows.size());
+  report.summaries = SummariseRows(rows, by_row);
 
   // The objects' error ellipses of geo-referencing rows, placed at the objects' true
-  // positions, which run 0 of the row's scenario gives (the grid is the same in every run).
+  // positions.
   std::vector<io::ObjectEllipses> ellipses;
   for (size_t k = 0; k < rows.size(); ++k) {
     if (!rows[k].calibration) continue;
-    ImageSet set;
-    SimulationReport sim;
-    if (!Simulate(rows[k].scenario, FLAGS_seed, 0, &set, &why, &sim)) {
+    std::vector<Eigen::Vector3d> objects;
+    Eigen::Vector3d origin;
+    if (!ObjectTruthOf(rows[k], FLAGS_seed, &objects, &origin, &why)) {
       std::cerr << "boresight " << command << ": row " << rows[k].name << ": " << why << "\n";
       return kExitBadData;
     }
-    std::vector<Eigen::Vector3d> objects;
-    for (size_t p = 0; p < set.points.size(); ++p)
-      if (set.points[p].role == PointRole::kObject)
-        objects.push_back(sim.truth.point_position_j[p]);
-    io::AddObjectEllipses(rows[k].name, by_row[k], objects, sim.track.origin_j, &ellipses);
+    io::AddObjectEllipses(rows[k].name, by_row[k], objects, origin, &ellipses);
   }
 
   const std::string table = io::MarkdownTable(report);

@@ -1,10 +1,11 @@
-// Rows-file flags (see row_flags.h), with the same rules and messages as the experiment
-// command's reading of its rows.
+// Rows-file flags (see row_flags.h): one reading, with one set of messages, for the
+// experiment's rows and plan's --row.
 #include "apps/row_flags.h"
 
 #include <gflags/gflags.h>
 
 #include <filesystem>
+#include <utility>
 
 #include "apps/command.h"
 #include "apps/scenario_flags.h"
@@ -85,6 +86,41 @@ bool CalibrationScenarioOf(const std::string& command, const RowFlags& row,
   if (!ScenarioFromFlags(out, &why, &bad_data)) {
     *error = row.where + ": calibration: " + why;
     return false;
+  }
+  return true;
+}
+
+bool RowScenarioOf(const RowFlags& row, ScenarioOptions* out, std::string* error) {
+  gflags::FlagSaver saver;  // the overrides apply to this row only
+  if (!SetScenarioFlags(row.scenario, row.where, error)) return false;
+  std::string why;
+  bool bad_data = false;
+  if (!ScenarioFromFlags(out, &why, &bad_data)) {
+    *error = row.where + ": " + why;
+    return false;
+  }
+  return true;
+}
+
+bool SeriesRowsFromFlags(const std::string& command, const std::vector<io::RowSpec>& specs,
+                         const std::string& rows_path, std::vector<SeriesRow>* rows,
+                         std::string* error) {
+  rows->clear();
+  for (const io::RowSpec& spec : specs) {
+    RowFlags flags;
+    if (!SplitRowFlags(spec, rows_path, &flags, error)) return false;
+    SeriesRow row;
+    row.name = spec.name;
+    row.n_l = spec.n_l;
+    for (const std::string& flag : spec.flags)
+      row.scenario_key += (row.scenario_key.empty() ? "" : " ") + flag;
+    if (!flags.calibration_flagfile.empty()) {
+      ScenarioOptions calibration;
+      if (!CalibrationScenarioOf(command, flags, &calibration, error)) return false;
+      row.calibration = calibration;
+    }
+    if (!RowScenarioOf(flags, &row.scenario, error)) return false;
+    rows->push_back(std::move(row));
   }
   return true;
 }

@@ -1,14 +1,18 @@
-// The flags of one line of a rows file (io::RowSpec: NAME N_L [--flag=value ...]), as the
-// experiment reads them: the row's overrides of the flagfile's scenario, and for a
+// The flags of the lines of a rows file (io::RowSpec: NAME N_L [--flag=value ...]), read
+// into data once: a row's overrides of the flagfile's scenario, and for a
 // geo-referencing row the calibration before it (--calibration.flagfile=FILE, relative to
-// the rows file's folder, and --calibration.NAME=value overrides of that file). Used by
-// `plan --row=NAME` so that a planned row is the experiment's row.
+// the rows file's folder, and --calibration.NAME=value overrides of that file). The
+// values are parsed by gflags itself (set under a gflags::FlagSaver, read back as a
+// ScenarioOptions, restored), so a row's value means what it means on the command line;
+// ba/experiment gets only the resulting SeriesRow. `plan --row=NAME` reads its row here
+// too, so that a planned row is the experiment's row.
 #ifndef BORESIGHT_APPS_ROW_FLAGS_H_
 #define BORESIGHT_APPS_ROW_FLAGS_H_
 
 #include <string>
 #include <vector>
 
+#include "ba/experiment/series.h"
 #include "ba/sim/scenario.h"
 #include "io/experiment_io.h"
 
@@ -35,6 +39,18 @@ bool SetScenarioFlags(const std::vector<std::string>& flags, const std::string& 
 // are restored afterwards. False with *error (bad data, naming the row).
 bool CalibrationScenarioOf(const std::string& command, const RowFlags& row,
                            ScenarioOptions* out, std::string* error);
+
+// The row's scenario: the current flags with the row's overrides; the current flags are
+// restored afterwards. False with *error (bad data, naming the row).
+bool RowScenarioOf(const RowFlags& row, ScenarioOptions* out, std::string* error);
+
+// Every row of `specs` (read from `rows_path`) as the series' data, in order: its name,
+// N_L, scenario, the calibration before it, and its flags as written (the key of rows
+// that share their runs). No error source is applied (ba/experiment/experiment_rows.h).
+// False with *error (bad data) at the first row that cannot be read.
+bool SeriesRowsFromFlags(const std::string& command, const std::vector<io::RowSpec>& specs,
+                         const std::string& rows_path, std::vector<SeriesRow>* rows,
+                         std::string* error);
 
 }  // namespace boresight::app
 

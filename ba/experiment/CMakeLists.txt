@@ -1,9 +1,9 @@
 # ba_experiment: the Monte-Carlo series of simulate -> calibrate (-> georef) for the
 # paper's tables and the rules of their rows (error budget, the calibration before a
 # geo-referencing row), the Cramer-Rao bounds of the calibration problem and of
-# geo-referenced objects (the estimators' own specs at the truth), and the series'
-# consistency checks, and the planner (the bounds of a planned campaign, no Monte Carlo).
+# geo-referenced objects (the estimators' own specs at the truth), the series'
+# consistency checks, and the planner (bounds of a planned campaign, no Monte Carlo).
 # On top of ba/: it needs ba_sim, ba_calib and ba_georef; nothing in ba/ depends on it.
-add_library(ba_experiment series.cc error_source.cc calibration_before.cc cramer_rao.cc
-  cramer_rao_objects.cc planner.cc)
+add_library(ba_experiment series.cc error_source.cc calibration_before.cc experiment_rows.cc
+  cramer_rao.cc cramer_rao_objects.cc planner.cc)
 target_link_libraries(ba_experiment PUBLIC ba_sim ba_calib ba_georef ba_stats Threads::Threads)

@@ -68,4 +68,14 @@ void ApplyErrorSource(ErrorSource source, ScenarioOptions* o) {
   o->outlier_fraction = 0.0;
 }
 
+std::optional<Eigen::Vector3d> PaperBudgetSdArcsec(ErrorSource source) {
+  switch (source) {
+    case ErrorSource::kStar: return Eigen::Vector3d(0.3, 0.2, 2.8);
+    case ErrorSource::kResolution: return Eigen::Vector3d(NAN, NAN, 85.0);
+    case ErrorSource::kMarkers: return Eigen::Vector3d(NAN, NAN, 28.0);
+    case ErrorSource::kLinearisation: return Eigen::Vector3d(0.9, 0.7, 159.0);
+    default: return std::nullopt;
+  }
+}
+
 }  // namespace boresight

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "ba/experiment/cramer_rao.h"
 #include "ba/sim/scenario.h"
 
@@ -25,6 +27,11 @@ void ApplyErrorSource(ErrorSource source, ScenarioOptions* scenario);
 // The residual group of the bound that a budget source's errors enter (none for kAll and
 // kLinearisation).
 std::optional<BoundSource> BoundSourceOf(ErrorSource source);
+
+// The paper's error budget for Table 1 conditions, sd of t1, t2, t3 in arcsec as the
+// paper prints them (NaN where it gives no figure for an axis; none for a source it does
+// not list). Report figures only: they never enter a computation.
+std::optional<Eigen::Vector3d> PaperBudgetSdArcsec(ErrorSource source);
 
 }  // namespace boresight
 

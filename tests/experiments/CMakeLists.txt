@@ -1,8 +1,8 @@
 # Unit tests of ba/experiment: the Cramer-Rao bounds of the angles and of the objects
 # against independent computations, the error budget's shares, the series' statistics,
-# the rules of the planner.
+# the rules of an experiment's rows and of the planner.
 boresight_add_test(NAME test_series SOURCES cramer_rao_test.cc bound_shares_test.cc series_test.cc
-  cramer_rao_objects_test.cc planner_test.cc LIBS ba_experiment)
+  cramer_rao_objects_test.cc experiment_rows_test.cc planner_test.cc LIBS ba_experiment)
 # End-to-end tests of the experiment, merge and plan commands (they run build/boresight).
 boresight_add_test(NAME test_experiments SOURCES command_test_util.cc experiment_command_test.cc
   LIBS)
