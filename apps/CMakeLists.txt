@@ -1,5 +1,6 @@
 # The `boresight` executable, built at build/boresight. Each apps/cmd_<name>.cc is one
-# subcommand that registers itself (see command.h).
+# subcommand that registers itself (see command.h); the *_flags.cc files define the flags
+# several commands share and parse them (and rows files) into ba/'s option structs.
 file(GLOB BORESIGHT_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
 add_executable(boresight main.cc common_flags.cc scenario_flags.cc calibration_flags.cc robust_flags.cc
   row_flags.cc ${BORESIGHT_COMMANDS})
