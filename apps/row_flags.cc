@@ -102,7 +102,8 @@ bool RowScenarioOf(const RowFlags& row, ScenarioOptions* out, std::string* error
   return true;
 }
 
-bool SeriesRowsFromFlags(const std::string& command, const std::vector<io::RowSpec>& specs,
+bool SeriesRowsFromFlags(const std::string& command,
+                         const std::vector<io::RowSpec>& specs,
                          const std::string& rows_path, std::vector<SeriesRow>* rows,
                          std::string* error) {
   rows->clear();

@@ -48,7 +48,8 @@ bool RowScenarioOf(const RowFlags& row, ScenarioOptions* out, std::string* error
 // N_L, scenario, the calibration before it, and its flags as written (the key of rows
 // that share their runs). No error source is applied (ba/experiment/experiment_rows.h).
 // False with *error (bad data) at the first row that cannot be read.
-bool SeriesRowsFromFlags(const std::string& command, const std::vector<io::RowSpec>& specs,
+bool SeriesRowsFromFlags(const std::string& command,
+                         const std::vector<io::RowSpec>& specs,
                          const std::string& rows_path, std::vector<SeriesRow>* rows,
                          std::string* error);
 

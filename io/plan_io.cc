@@ -114,8 +114,8 @@ std::string PlanObjectsHeader(const PlanOptions& options,
     << " | images | objects | theta prior sd, arcsec | focal prior sd | sd X | sd Y "
        "| sd Z | sd E | sd N | sd U |"
     << (target_sd_m > 0 ? " largest sd below target |" : "")
-    << "\n|---|---|---|---|---|---|---|---|---|---|---|" << (target_sd_m > 0 ? "---|" : "")
-    << "\n";
+    << "\n|---|---|---|---|---|---|---|---|---|---|---|"
+    << (target_sd_m > 0 ? "---|" : "") << "\n";
   return t.str();
 }
 

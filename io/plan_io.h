@@ -3,7 +3,8 @@
 // the boresight angles (arcsec) or of each object's position (m); and for a
 // geo-referencing scenario objects_bound.csv and the plot of the bound's range over the
 // objects against the swept value (object_sd.dat, object_sd.gp, run by gnuplot into
-// object_sd.png). The plan's variances are averaged over its draws before the square root.
+// object_sd.png). The plan's variances are averaged over its draws before the square
+// root.
 #ifndef BORESIGHT_IO_PLAN_IO_H_
 #define BORESIGHT_IO_PLAN_IO_H_
 

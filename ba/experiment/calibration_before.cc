@@ -9,7 +9,8 @@ ScenarioOptions GeorefScenarioOf(const ScenarioOptions& calibration,
                                  ScenarioOptions georef) {
   // Same (seed, run) and same error pass would repeat the calibration images'
   // star-tracker, GPS and pointing draws (errors below the bound in Tables 3-4).
-  if (georef.error_pass == calibration.error_pass) georef.error_pass = calibration.error_pass + 1;
+  if (georef.error_pass == calibration.error_pass)
+    georef.error_pass = calibration.error_pass + 1;
   return georef;
 }
 
@@ -20,8 +21,9 @@ bool CalibrationFitsCamera(const ImageSet& calibration_set, const ImageSet& geor
   if (calibration_set.cameras.size() != georef_set.cameras.size() ||
       std::abs(calibration_set.cameras[0].focal_m - georef_set.cameras[0].focal_m) >
           1e-9 * calibration_set.cameras[0].focal_m) {
-    *why = "the calibration set's camera is not the geo-referencing set's (model focal "
-           "length or number of cameras differs)";
+    *why =
+        "the calibration set's camera is not the geo-referencing set's (model focal "
+        "length or number of cameras differs)";
     return false;
   }
   return true;

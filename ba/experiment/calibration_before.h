@@ -1,8 +1,9 @@
 // A geo-referencing row and the calibration before it (Tables 3-4): the paper calibrates
-// on one set, then images the objects with the same camera. Run k simulates both sets with
-// the streams (seed, k), so they share the camera truth; the rules here say which errors
-// the geo-referencing set draws and when a calibration describes its camera at all. Used
-// alike by the series and by the planner, so a planned row is the experiment's row.
+// on one set, then images the objects with the same camera. Run k simulates both sets
+// with the streams (seed, k), so they share the camera truth; the rules here say which
+// errors the geo-referencing set draws and when a calibration describes its camera at
+// all. Used alike by the series and by the planner, so a planned row is the experiment's
+// row.
 #ifndef BORESIGHT_BA_EXPERIMENT_CALIBRATION_BEFORE_H_
 #define BORESIGHT_BA_EXPERIMENT_CALIBRATION_BEFORE_H_
 

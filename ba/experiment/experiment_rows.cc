@@ -27,19 +27,22 @@ std::vector<RowSummary> SummariseRows(const std::vector<SeriesRow>& rows,
   std::vector<RowSummary> summaries;
   for (size_t k = 0; k < rows.size(); ++k) {
     RowSummary summary = SummariseRow(by_row[k]);
-    const ScenarioOptions& o = rows[k].calibration ? *rows[k].calibration : rows[k].scenario;
+    const ScenarioOptions& o =
+        rows[k].calibration ? *rows[k].calibration : rows[k].scenario;
     // A cause found by experiment (docs/reproducing.md): with exact aiming the markers
     // sit symmetrically about the image centre and their rounding errors are correlated.
     if (summary.flagged && o.rounding && o.pointing_error_m == 0.0)
-      summary.reason += "; known: exact aiming makes the markers' rounding errors correlated, "
-                        "not the independent p^2/12 the bound assumes";
+      summary.reason +=
+          "; known: exact aiming makes the markers' rounding errors correlated, "
+          "not the independent p^2/12 the bound assumes";
     summaries.push_back(summary);
   }
   return summaries;
 }
 
-bool ObjectTruthOf(const SeriesRow& row, uint64_t seed, std::vector<Eigen::Vector3d>* objects_m,
-                   Eigen::Vector3d* origin_m, std::string* error) {
+bool ObjectTruthOf(const SeriesRow& row, uint64_t seed,
+                   std::vector<Eigen::Vector3d>* objects_m, Eigen::Vector3d* origin_m,
+                   std::string* error) {
   objects_m->clear();
   ImageSet set;
   SimulationReport sim;

@@ -39,8 +39,9 @@ std::vector<RowSummary> SummariseRows(const std::vector<SeriesRow>& rows,
 // target on the ellipsoid (ECEF) whose east/north axes place them: run 0 of the row's
 // scenario (the grid is the same in every run). False with *error when it cannot be
 // simulated.
-bool ObjectTruthOf(const SeriesRow& row, uint64_t seed, std::vector<Eigen::Vector3d>* objects_m,
-                   Eigen::Vector3d* origin_m, std::string* error);
+bool ObjectTruthOf(const SeriesRow& row, uint64_t seed,
+                   std::vector<Eigen::Vector3d>* objects_m, Eigen::Vector3d* origin_m,
+                   std::string* error);
 
 }  // namespace boresight
 

@@ -19,7 +19,8 @@ TEST(ExperimentRowsTest, ErrorBudgetReachesTheCalibrationBeforeAndTheBound) {
   rows[1].calibration = PaperTable1();
   SeriesOptions options;
   ApplyErrorBudget(ErrorSource::kStar, &rows, &options);
-  for (const ScenarioOptions* s : {&rows[0].scenario, &rows[1].scenario, &*rows[1].calibration}) {
+  for (const ScenarioOptions* s :
+       {&rows[0].scenario, &rows[1].scenario, &*rows[1].calibration}) {
     EXPECT_TRUE(s->star_tracker_error);
     EXPECT_FALSE(s->gps_error);
     EXPECT_FALSE(s->marker_error);
