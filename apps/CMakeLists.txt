@@ -1,5 +1,7 @@
 # The `boresight` executable, built at build/boresight and installed into bin/. Each
-# apps/cmd_<name>.cc is one subcommand that registers itself (see command.h).
+# apps/cmd_<name>.cc is one subcommand that registers itself (see command.h); the
+# *_flags.cc files define the flags several commands share and parse them (and rows
+# files) into ba/'s option structs.
 file(GLOB BORESIGHT_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
 add_executable(boresight main.cc common_flags.cc scenario_flags.cc calibration_flags.cc robust_flags.cc
   row_flags.cc ${BORESIGHT_COMMANDS})
@@ -7,6 +9,6 @@ add_executable(boresight main.cc common_flags.cc scenario_flags.cc calibration_f
 target_include_directories(boresight PRIVATE ${PROJECT_SOURCE_DIR}
                            ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(boresight PRIVATE ba_model gflags glog::glog boresight_io residuals
-                      ba_sim ba_calib ba_georef ba_stats)
+                      ba_sim ba_calib ba_georef ba_experiment ba_stats)
 set_target_properties(boresight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS boresight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

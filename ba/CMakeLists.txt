@@ -1,5 +1,7 @@
-# The core library, one target per concept folder; dependencies point downward only.
-# Each folder declares its libraries with boresight_add_library (cmake/BoresightLibrary.cmake).
+# The core library, one target per concept folder; dependencies point downward only:
+# geometry <- model <- residuals <- estimation <- calib, georef <- experiment (sim uses
+# geometry and model; stats is a leaf anyone may use). Each folder declares its
+# libraries with boresight_add_library (cmake/BoresightLibrary.cmake).
 add_subdirectory(geometry)
 add_subdirectory(model)
 add_subdirectory(stats)
@@ -7,3 +9,4 @@ add_subdirectory(sim)
 add_subdirectory(estimation)
 add_subdirectory(calib)
 add_subdirectory(georef)
+add_subdirectory(experiment)

@@ -8,7 +8,7 @@ add_executable(boresight_bench
   georef_bench.cc
   series_bench.cc)
 target_link_libraries(boresight_bench PRIVATE
-  ba_series ba_georef residuals ba_sim ba_calib ba_stats ba_model ba_geometry
+  ba_experiment ba_georef residuals ba_sim ba_calib ba_stats ba_model ba_geometry
   Ceres::ceres benchmark::benchmark glog::glog gflags)
 # It reuses the autodiff twin of tests/residuals ("tests/residuals/collinearity_twin.h").
 target_include_directories(boresight_bench PRIVATE ${PROJECT_SOURCE_DIR})

@@ -6,8 +6,8 @@
 // bound is not a second model: it is the adjustment's own covariance at the truth.
 // Measurement model: every whitened residual N(0, 1) (pixel rounding as a Gaussian of
 // variance p^2/12, the set's sigma_px); robust losses are ignored.
-#ifndef BORESIGHT_BA_STATS_CRAMER_RAO_ADJUSTMENT_H_
-#define BORESIGHT_BA_STATS_CRAMER_RAO_ADJUSTMENT_H_
+#ifndef BORESIGHT_BA_EXPERIMENT_CRAMER_RAO_ADJUSTMENT_H_
+#define BORESIGHT_BA_EXPERIMENT_CRAMER_RAO_ADJUSTMENT_H_
 
 #include <optional>
 #include <string>
@@ -17,7 +17,7 @@
 
 #include "ba/georef/adjust_spec.h"
 #include "ba/model/image_set.h"
-#include "ba/stats/cramer_rao_objects.h"
+#include "ba/experiment/cramer_rao_objects.h"
 
 namespace boresight {
 
@@ -38,4 +38,4 @@ bool CramerRaoAdjustment(const ImageSet& set, const AdjustOptions& options,
 
 }  // namespace boresight
 
-#endif  // BORESIGHT_BA_STATS_CRAMER_RAO_ADJUSTMENT_H_
+#endif  // BORESIGHT_BA_EXPERIMENT_CRAMER_RAO_ADJUSTMENT_H_

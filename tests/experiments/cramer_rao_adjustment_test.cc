@@ -1,10 +1,10 @@
-// The bound of the joint adjustment (ba/stats/cramer_rao_adjustment.h) against two
+// The bound of the joint adjustment (ba/experiment/cramer_rao_adjustment.h) against two
 // independent things: (1) on a noise-free set the adjustment's solution is the truth,
 // so its own reported covariance there must equal the bound; (2) over 200 runs with
 // every error source on, the scatter of the adjustment's theta and objects about the
 // truth must fit the bound: the NEES sum e^T P_bound^-1 e over the runs is chi-square
 // with 3 x 200 degrees of freedom when the estimator is efficient.
-#include "ba/stats/cramer_rao_adjustment.h"
+#include "ba/experiment/cramer_rao_adjustment.h"
 
 #include <gtest/gtest.h>
 

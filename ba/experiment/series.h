@@ -6,8 +6,8 @@
 // truth -- and locate its objects with the fuzzy observer's calibration. Run k of every row uses the streams (seed, k) (common random numbers: rows
 // that differ only in N_L see the same image sets), and results are collected by k, so
 // they do not depend on the thread count or on sharding (run k is in shard k mod N).
-#ifndef BORESIGHT_BA_STATS_SERIES_H_
-#define BORESIGHT_BA_STATS_SERIES_H_
+#ifndef BORESIGHT_BA_EXPERIMENT_SERIES_H_
+#define BORESIGHT_BA_EXPERIMENT_SERIES_H_
 
 #include <cmath>
 #include <cstdint>
@@ -21,9 +21,11 @@
 #include "ba/calib/ceres_calibration.h"
 #include "ba/calib/fuzzy_observer.h"
 #include "ba/calib/reference_solvers.h"
+#include "ba/experiment/calibration_before.h"
+#include "ba/experiment/cramer_rao.h"
+#include "ba/experiment/error_source.h"
 #include "ba/georef/georef.h"
 #include "ba/sim/scenario.h"
-#include "ba/stats/cramer_rao.h"
 
 namespace boresight {
 
@@ -40,26 +42,6 @@ struct SeriesRow {
   std::string scenario_key;
 };
 
-// The paper's error budget: one error source at a time (MODEL.md section 4).
-enum class ErrorSource { kAll, kStar, kGps, kResolution, kMarkers, kFocal, kLinearisation };
-// "all" or "only:star|gps|resolution|markers|focal|linearisation". False if unknown.
-bool ParseErrorSource(const std::string& text, ErrorSource* source);
-std::string ErrorSourceName(ErrorSource source);  // inverse of ParseErrorSource
-// Switches every error source but `source` off (kLinearisation: all off, leaving the
-// initial boresight angles, whose linearisation is then the only error). The weights
-// do not change: sigmas are written either way, and without rounding sigma_px is held at
-// the rounding's sqrt(1/12 + centroid^2) px instead of falling to its floor.
-void ApplyErrorSource(ErrorSource source, ScenarioOptions* scenario);
-// The geo-referencing scenario of a row as the series simulates it after calibrating on
-// `calibration`: the same camera truth, its own measurement errors (the next error pass
-// when both would draw the same: the calibration would cancel them image for image).
-ScenarioOptions GeorefScenarioOf(const ScenarioOptions& calibration,
-                                 ScenarioOptions georef);
-
-// The residual group of the bound that a budget source's errors enter (none for kAll and
-// kLinearisation).
-std::optional<BoundSource> BoundSourceOf(ErrorSource source);
-
 struct SeriesOptions {
   int runs = 100;      // R >= 1: runs 0 .. R-1
   uint64_t seed = 1;
@@ -68,7 +50,7 @@ struct SeriesOptions {
   int shard_count = 1;
   bool crlb = true;     // compute the Cramer-Rao bound of each run
   // Which bound: kAll, the whole bound; one source (the error budget), that source's
-  // share of it, (P F_s P)_theta (ba/stats/cramer_rao.h); kLinearisation has no share.
+  // share of it, (P F_s P)_theta (ba/experiment/cramer_rao.h); kLinearisation has no share.
   ErrorSource bound_source = ErrorSource::kAll;
   FuzzyOptions fuzzy;          // passes set per row
   IteratedOptions iterated;    // iterations set per row
@@ -173,4 +155,4 @@ void NeesInterval(int n, int d, double* lo, double* hi);
 
 }  // namespace boresight
 
-#endif  // BORESIGHT_BA_STATS_SERIES_H_
+#endif  // BORESIGHT_BA_EXPERIMENT_SERIES_H_

@@ -1,6 +1,6 @@
 // The adjustment's bound (see cramer_rao_adjustment.h): AdjustmentSpec with its starting
 // values moved to the truth, built and marginalised by the core like the solve.
-#include "ba/stats/cramer_rao_adjustment.h"
+#include "ba/experiment/cramer_rao_adjustment.h"
 
 #include <cmath>
 
