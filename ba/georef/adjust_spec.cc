@@ -4,7 +4,7 @@
 
 #include <set>
 
-#include "ba/calib/problem_terms.h"
+#include "ba/calib/spec_entries.h"
 #include "ba/estimation/outlier_rejection.h"
 #include "ba/georef/line_of_sight.h"
 
@@ -70,44 +70,21 @@ ProblemSpec AdjustmentSpec(const ImageSet& set, const std::vector<Exposure>& exp
   ProblemSpec spec;
   spec.robust = options.robust;
   spec.robust_scale_px = options.robust_scale_px;
-  for (size_t c = 0; c < set.cameras.size(); ++c) {
-    CameraSpec camera;
-    camera.source = static_cast<int>(c);
-    camera.pinhole = PinholeOf(set.cameras[c]);
-    camera.held = HeldAngles(options.held, static_cast<int>(c));
-    if (options.estimate_focal && set.cameras[c].sigma_focal_rel > 0.0)
-      camera.focal_sigma_rel = set.cameras[c].sigma_focal_rel;
-    spec.cameras.push_back(camera);
-  }
-  for (size_t i = 0; i < set.images.size(); ++i) {
-    const Image& image = set.images[i];
-    ImageSpec im;
-    im.source = static_cast<int>(i);
-    im.name = image.id;
-    im.pose = PoseOf(exposures[i]);
-    if (options.estimate_attitudes && image.SigmaStRad().minCoeff() > 0.0)
-      im.attitude_sigma_rad = image.SigmaStRad();
-    if (options.estimate_positions && image.sigma_pos_m > 0.0)
-      im.position_sigma_m = image.sigma_pos_m;
-    spec.images.push_back(im);
-  }
+  for (size_t c = 0; c < set.cameras.size(); ++c)
+    spec.cameras.push_back(CameraEntry(set, static_cast<int>(c),
+                                       HeldAngles(options.held, static_cast<int>(c)),
+                                       options.estimate_focal));
+  for (size_t i = 0; i < set.images.size(); ++i)
+    spec.images.push_back(ImageEntry(set, exposures, static_cast<int>(i),
+                                     options.estimate_attitudes, options.estimate_positions));
   for (size_t k = 0; k < set.points.size(); ++k) {
     const Point& point = set.points[k];
-    PointSpec p;
-    p.source = static_cast<int>(k);
-    p.name = point.id;
-    p.position_m = start.point_m[k];
+    // Markers as everywhere; objects free, with the height prior of a single image.
+    PointSpec p = MarkerEntry(set, static_cast<int>(k), start.point_m[k],
+                              point.role == PointRole::kControl && options.estimate_points);
     if (point.role == PointRole::kObject) {
       p.kind = PointSpec::Kind::kFree;
       p.height = start.height[k];
-    } else if (point.role == PointRole::kControl && options.estimate_points &&
-               point.sigma_e_m && point.sigma_n_m && point.sigma_u_m) {
-      const Geodetic g = point.GeodeticRad();
-      p.kind = PointSpec::Kind::kPrior;
-      p.prior_mean_m = point.EcefM();
-      p.prior_lat_rad = g.lat_rad;
-      p.prior_lon_rad = g.lon_rad;
-      p.prior_sigma_enu_m = Eigen::Vector3d(*point.sigma_e_m, *point.sigma_n_m, *point.sigma_u_m);
     }
     spec.points.push_back(p);
   }

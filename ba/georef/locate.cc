@@ -7,6 +7,7 @@
 #include <map>
 
 #include "ba/calib/problem_terms.h"
+#include "ba/calib/spec_entries.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/estimation_problem.h"
 #include "residuals/gaussian_prior_residual.h"
@@ -46,16 +47,8 @@ ProblemSpec LocateSpec(const GeorefContext& context, const std::vector<int>& obs
   }
   for (auto& [i, index] : image_of) {
     index = static_cast<int>(spec.images.size());
-    const Image& image = set.images[i];
-    ImageSpec im;
-    im.source = i;
-    im.name = image.id;
-    im.pose = PoseOf(context.exposures[i]);
-    if (options.estimate_attitudes && image.SigmaStRad().minCoeff() > 0.0)
-      im.attitude_sigma_rad = image.SigmaStRad();
-    if (options.estimate_positions && image.sigma_pos_m > 0.0)
-      im.position_sigma_m = image.sigma_pos_m;
-    spec.images.push_back(im);
+    spec.images.push_back(ImageEntry(set, context.exposures, i, options.estimate_attitudes,
+                                     options.estimate_positions));
   }
   PointSpec point;
   point.name = observations.empty() ? "" : set.observations[observations.front()].point_id;

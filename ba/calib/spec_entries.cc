@@ -1,0 +1,50 @@
+// The shared spec entries (see spec_entries.h).
+#include "ba/calib/spec_entries.h"
+
+#include "ba/calib/problem_terms.h"
+
+namespace boresight {
+
+CameraSpec CameraEntry(const ImageSet& set, int c, const Eigen::Vector3i& held,
+                       bool estimate_focal) {
+  CameraSpec camera;
+  camera.source = c;
+  camera.pinhole = PinholeOf(set.cameras[c]);
+  camera.held = held;
+  const double sigma_rel = set.cameras[c].sigma_focal_rel;
+  if (estimate_focal && sigma_rel > 0.0) camera.focal_sigma_rel = sigma_rel;
+  return camera;
+}
+
+ImageSpec ImageEntry(const ImageSet& set, const std::vector<Exposure>& exposures, int i,
+                     bool estimate_attitude, bool estimate_position) {
+  const Image& image = set.images[i];
+  ImageSpec im;
+  im.source = i;
+  im.name = image.id;
+  im.pose = PoseOf(exposures[i]);
+  if (estimate_attitude && image.SigmaStRad().minCoeff() > 0.0)
+    im.attitude_sigma_rad = image.SigmaStRad();
+  if (estimate_position && image.sigma_pos_m > 0.0) im.position_sigma_m = image.sigma_pos_m;
+  return im;
+}
+
+PointSpec MarkerEntry(const ImageSet& set, int k, const Eigen::Vector3d& catalogue_m,
+                      bool estimate) {
+  const Point& point = set.points[k];
+  PointSpec p;
+  p.source = k;
+  p.name = point.id;
+  p.position_m = catalogue_m;
+  if (estimate && point.sigma_e_m && point.sigma_n_m && point.sigma_u_m) {
+    const Geodetic g = point.GeodeticRad();
+    p.kind = PointSpec::Kind::kPrior;
+    p.prior_mean_m = catalogue_m;
+    p.prior_lat_rad = g.lat_rad;
+    p.prior_lon_rad = g.lon_rad;
+    p.prior_sigma_enu_m = Eigen::Vector3d(*point.sigma_e_m, *point.sigma_n_m, *point.sigma_u_m);
+  }
+  return p;
+}
+
+}  // namespace boresight
