@@ -3,6 +3,7 @@
 # numbers (residuals/observation.h). Autodiff twins live in tests/residuals only.
 add_library(residuals
   collinearity_residual.cc
+  distortion.cc
   direction_residual.cc
   prior_residuals.cc
   height_residual.cc)

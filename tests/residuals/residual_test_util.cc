@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "ba/geometry/rotation.h"
@@ -24,6 +25,28 @@ PinholeCamera OurCamera() {
   camera.cx_px = kCentrePx;
   camera.cy_px = kCentrePx;
   return camera;
+}
+
+PinholeCamera WideFieldCamera() {
+  PinholeCamera camera;
+  camera.c_ek_model = ExpRotation(Eigen::Vector3d(0.02, -0.01, 0.3));
+  camera.pixel_m = kWidePixelM;
+  camera.cx_px = 0.5 * (kWideCols - 1);
+  camera.cy_px = 0.5 * (kWideRows - 1);
+  camera.focal_m =
+      std::hypot(camera.cx_px, camera.cy_px) * kWidePixelM / WideCornerRadius();
+  return camera;
+}
+
+double WideCornerRadius() { return std::tan(kWideHalfDiagonalDeg * kDeg); }
+
+std::vector<Eigen::Vector2d> WideEdgePixels() {
+  const double c = 0.5 * (kWideCols - 1), r = 0.5 * (kWideRows - 1);
+  return {{c, r},
+          {0, 0},
+          {kWideCols - 1, 0},
+          {0, kWideRows - 1},
+          {kWideCols - 1, kWideRows - 1}};
 }
 
 std::vector<Eigen::Vector2d> EdgePixels() {
@@ -49,8 +72,14 @@ std::vector<Eigen::Vector3d> EdgeDeltas() {
 Scene MakeScene(const Eigen::Vector3d& theta, double focal_rel,
                 const Eigen::Vector3d& delta,
                 const Eigen::Vector3d& position_correction) {
+  return MakeScene(theta, focal_rel, delta, position_correction, OurCamera());
+}
+
+Scene MakeScene(const Eigen::Vector3d& theta, double focal_rel,
+                const Eigen::Vector3d& delta, const Eigen::Vector3d& position_correction,
+                const PinholeCamera& camera) {
   Scene s;
-  s.camera = OurCamera();
+  s.camera = camera;
   s.theta = theta;
   s.focal_rel = focal_rel;
   s.delta = delta;

@@ -29,6 +29,18 @@ constexpr double kCentrePx = 0.5 * (kSensorPx - 1);
 
 PinholeCamera OurCamera();
 
+// A wide-field camera for the interior-orientation tests: 4096 x 3072 px of 5.5 um with a
+// 60 deg diagonal field (the corner pixel centres 30 deg off the axis, pinhole).
+constexpr int kWideCols = 4096;
+constexpr int kWideRows = 3072;
+constexpr double kWidePixelM = 5.5e-6;
+constexpr double kWideHalfDiagonalDeg = 30.0;
+PinholeCamera WideFieldCamera();
+// Normalised radius of the wide camera's corner pixel centres (tan 30 deg).
+double WideCornerRadius();
+// The wide camera's centre and four corner pixel centres (col, row).
+std::vector<Eigen::Vector2d> WideEdgePixels();
+
 // The image centre and the four corner pixel centres (col, row).
 std::vector<Eigen::Vector2d> EdgePixels();
 // 0, 1e-6 rad, 10 arcmin, 1 deg, each along every axis and as (m, -m, m).
@@ -59,6 +71,10 @@ struct Scene {
 
 Scene MakeScene(const Eigen::Vector3d& theta, double focal_rel,
                 const Eigen::Vector3d& delta, const Eigen::Vector3d& position_correction);
+// The same scene seen by `camera` instead of OurCamera().
+Scene MakeScene(const Eigen::Vector3d& theta, double focal_rel,
+                const Eigen::Vector3d& delta, const Eigen::Vector3d& position_correction,
+                const PinholeCamera& camera);
 
 using RowMajorMatrix =
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
