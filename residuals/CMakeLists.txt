@@ -1,6 +1,7 @@
-# residuals: Ceres cost functions with analytic Jacobians (collinearity, direction,
-# priors, geodetic height). No I/O and no image-set types: constants come in as plain
-# numbers (residuals/observation.h). Autodiff twins live in tests/residuals only.
+# residuals: Ceres cost functions with analytic Jacobians (collinearity with interior
+# orientation and Brown-Conrady distortion, direction, priors, geodetic height). No I/O
+# and no image-set types: constants come in as plain numbers (residuals/observation.h).
+# Autodiff twins live in tests/residuals only.
 add_library(residuals
   collinearity_residual.cc
   distortion.cc

@@ -48,11 +48,13 @@ bool CollinearityJacobianTheta(const CalibrationData& data, const Sighting& s,
   const auto cost = MakeCollinearityCost(data, s);
   const double focal = 0.0;
   const double zero3[3] = {0.0, 0.0, 0.0};
+  const InteriorVector pinhole = InteriorVector::Zero();  // calibration data has none yet
   const double point[3] = {s.point_m.x(), s.point_m.y(), s.point_m.z()};
-  const double* parameters[5] = {theta_rad.data(), &focal, zero3, zero3, point};
+  const double* parameters[6] = {
+      theta_rad.data(), &focal, pinhole.data(), zero3, zero3, point};
   double residuals[2];
   Eigen::Matrix<double, 2, 3, Eigen::RowMajor> j_theta;
-  double* jacobians[5] = {j_theta.data(), nullptr, nullptr, nullptr, nullptr};
+  double* jacobians[6] = {j_theta.data(), nullptr, nullptr, nullptr, nullptr, nullptr};
   if (!cost->Evaluate(parameters, residuals, jacobians)) return false;
   *jacobian = j_theta;
   return true;

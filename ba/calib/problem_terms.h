@@ -17,9 +17,10 @@
 namespace boresight {
 
 // Parameter blocks of both measurement residuals, in this order:
-// theta (3, rad), focal correction df (1, f = f0 (1 + df)), attitude correction delta
-// (3, rad, true C_JE = C_JE* exp(Phi(delta))), position correction dR (3, m), point (3,
-// ECEF m).
+// theta (3, rad), focal correction df (1, f = f0 (1 + df)), [collinearity only: the
+// interior orientation (7, residuals/collinearity_residual.h), zero for these cameras],
+// attitude correction delta (3, rad, true C_JE = C_JE* exp(Phi(delta))), position
+// correction dR (3, m), point (3, ECEF m).
 std::unique_ptr<ceres::CostFunction> MakeCollinearityCost(const CalibrationData& data,
                                                           const Sighting& sighting);
 std::unique_ptr<ceres::CostFunction> MakeDirectionCost(const CalibrationData& data,

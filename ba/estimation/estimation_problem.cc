@@ -1,6 +1,7 @@
 // The builder (see estimation_problem.h). Blocks that are not estimated stay in the
-// problem as constants, so every measurement residual has its five blocks; held angles
-// are a SubsetManifold. The loss scale is whitened like the residuals (px / sigma_px).
+// problem as constants, so every measurement residual has all its blocks (six for the
+// collinearity, five for the direction residual); held angles are a SubsetManifold. The
+// loss scale is whitened like the residuals (px / sigma_px).
 #include "ba/estimation/estimation_problem.h"
 
 #include <cmath>
@@ -53,12 +54,23 @@ std::vector<double*> EstimationProblem::EliminatedBlocks() {
 int EstimationProblem::ReducedColumns() const {
   std::vector<double*> blocks;
   problem_->GetParameterBlocks(&blocks);
-  const double* first_point = buffer_.data() + 4 * nc_ + 6 * ni_;
+  const double* first_point = buffer_.data() + CameraEnd() + 6 * ni_;
   int columns = 0;
   for (double* b : blocks)
     if (b < first_point && !problem_->IsParameterBlockConstant(b))
       columns += problem_->ParameterBlockTangentSize(b);
   return columns;
+}
+
+int EstimationProblem::ReportedParameterBlocks() const {
+  int blocks = problem_->NumParameterBlocks();
+  for (size_t c = 0; c < nc_; ++c) {
+    double* b = const_cast<double*>(buffer_.data()) + 4 * nc_ + kInteriorSize * c;
+    if (problem_->HasParameterBlock(b) && problem_->IsParameterBlockConstant(b) &&
+        Interior(static_cast<int>(c)).isZero(0.0))
+      --blocks;
+  }
+  return blocks;
 }
 
 std::vector<ObservationResidual> EstimationProblem::PixelResiduals() const {
@@ -67,8 +79,8 @@ std::vector<ObservationResidual> EstimationProblem::PixelResiduals() const {
   for (const MeasurementSpec& m : spec_.measurements) {
     Eigen::Vector2d pixel;
     if (!ProjectPoint(spec_.cameras[m.camera].pinhole, spec_.images[m.image].pose,
-                      Theta(m.camera), Focal(m.camera), Attitude(m.image),
-                      Position(m.image), Point(m.point), &pixel))
+                      Theta(m.camera), Focal(m.camera), Interior(m.camera),
+                      Attitude(m.image), Position(m.image), Point(m.point), &pixel))
       continue;
     ObservationResidual r;
     r.observation = m.observation;
@@ -88,10 +100,11 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
   const ProblemSpec& s = p.spec_;
   p.nc_ = s.cameras.size();
   p.ni_ = s.images.size();
-  p.buffer_.assign(4 * p.nc_ + 6 * p.ni_ + 3 * s.points.size(), 0.0);
+  p.buffer_.assign(p.CameraEnd() + 6 * p.ni_ + 3 * s.points.size(), 0.0);
   for (size_t c = 0; c < p.nc_; ++c) {
     Set3(p.theta(c), s.cameras[c].theta_rad);
     *p.focal(c) = s.cameras[c].focal_rel;
+    Eigen::Map<InteriorVector>(p.interior(c)) = s.cameras[c].interior;
   }
   for (size_t i = 0; i < p.ni_; ++i) {
     Set3(p.attitude(i), s.images[i].attitude_rad);
@@ -113,20 +126,24 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
     if (s.model == MeasurementModel::kCollinearity) {
       Eigen::Vector2d pixel;
       if (!ProjectPoint(camera.pinhole, image.pose, camera.theta_rad, camera.focal_rel,
-                        image.attitude_rad, image.position_m,
+                        camera.interior, image.attitude_rad, image.position_m,
                         s.points[m.point].position_m, &pixel)) {
         *error = "the initial position of point '" + s.points[m.point].name +
                  "' is not in front of the camera of image '" + image.name + "'";
         return false;
       }
       cost = new CollinearityResidual(camera.pinhole, image.pose, m.pixel);
+      problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
+                               p.focal(m.camera), p.interior(m.camera),
+                               p.attitude(m.image), p.position(m.image),
+                               p.point(m.point));
     } else {
       cost = new DirectionResidual(camera.pinhole, image.pose, m.pixel.col_px,
                                    m.pixel.row_px, m.direction_sigma_rad);
+      problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
+                               p.focal(m.camera), p.attitude(m.image),
+                               p.position(m.image), p.point(m.point));
     }
-    problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
-                             p.focal(m.camera), p.attitude(m.image), p.position(m.image),
-                             p.point(m.point));
     residuals += cost->num_residuals();
     p.camera_used_[m.camera] = p.image_used_[m.image] = p.point_used_[m.point] = true;
   }
@@ -155,6 +172,9 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
     } else {
       problem.SetParameterBlockConstant(p.focal(c));
     }
+    // Held until the spec says which interior parameters are estimated (issue 13 B).
+    if (problem.HasParameterBlock(p.interior(c)))
+      problem.SetParameterBlockConstant(p.interior(c));
   }
   for (size_t i = 0; i < p.ni_; ++i) {
     if (!p.image_used_[i]) continue;

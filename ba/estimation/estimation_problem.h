@@ -1,8 +1,8 @@
 // The one builder of a Ceres problem of the measurement model (the only place in ba/
 // where a ceres::Problem is made): from a ProblemSpec, every measurement residual, every
 // prior and every held block. All parameter blocks live in one buffer, in this layout:
-//   theta (3) per camera | df (1) per camera | delta (3) per image | dR (3) per image |
-//   P (3) per point.
+//   theta (3) per camera | df (1) per camera | interior (7) per camera |
+//   delta (3) per image | dR (3) per image | P (3) per point.
 // Ceres orders the blocks of an elimination group, and the covariance walks them, by
 // address: one buffer makes that order, and so every floating-point sum, the same in
 // every run and every thread (separate allocations would order by heap address).
@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "ba/estimation/problem_spec.h"
+#include "residuals/collinearity_residual.h"
 
 namespace boresight {
 
@@ -36,14 +37,18 @@ class EstimationProblem {
 
   double* theta(int c) { return buffer_.data() + 3 * c; }
   double* focal(int c) { return buffer_.data() + 3 * nc_ + c; }
-  double* attitude(int i) { return buffer_.data() + 4 * nc_ + 3 * i; }
-  double* position(int i) { return buffer_.data() + 4 * nc_ + 3 * (ni_ + i); }
-  double* point(int k) { return buffer_.data() + 4 * nc_ + 6 * ni_ + 3 * k; }
+  double* interior(int c) { return buffer_.data() + 4 * nc_ + kInteriorSize * c; }
+  double* attitude(int i) { return buffer_.data() + CameraEnd() + 3 * i; }
+  double* position(int i) { return buffer_.data() + CameraEnd() + 3 * (ni_ + i); }
+  double* point(int k) { return buffer_.data() + CameraEnd() + 6 * ni_ + 3 * k; }
   Eigen::Vector3d Theta(int c) const { return V(3 * c); }
   double Focal(int c) const { return buffer_[3 * nc_ + c]; }
-  Eigen::Vector3d Attitude(int i) const { return V(4 * nc_ + 3 * i); }
-  Eigen::Vector3d Position(int i) const { return V(4 * nc_ + 3 * (ni_ + i)); }
-  Eigen::Vector3d Point(int k) const { return V(4 * nc_ + 6 * ni_ + 3 * k); }
+  InteriorVector Interior(int c) const {
+    return Eigen::Map<const InteriorVector>(buffer_.data() + 4 * nc_ + kInteriorSize * c);
+  }
+  Eigen::Vector3d Attitude(int i) const { return V(CameraEnd() + 3 * i); }
+  Eigen::Vector3d Position(int i) const { return V(CameraEnd() + 3 * (ni_ + i)); }
+  Eigen::Vector3d Point(int k) const { return V(CameraEnd() + 6 * ni_ + 3 * k); }
 
   ceres::Problem* problem() { return problem_.get(); }
   const ProblemSpec& spec() const { return spec_; }
@@ -55,6 +60,11 @@ class EstimationProblem {
   // The free point blocks in point order: the blocks the Schur complement eliminates
   // (each measurement touches one point).
   std::vector<double*> EliminatedBlocks();
+  // The problem's parameter blocks, not counting the interior block of a camera whose
+  // interior orientation is all zero and held (a pinhole camera: its block exists only
+  // because the collinearity residual always takes one), so that reports of pinhole
+  // image sets keep their size line.
+  int ReportedParameterBlocks() const;
   int residual_count() const { return residual_count_; }
   int free_parameters() const { return free_parameters_; }
   // Free tangent parameters of everything but the eliminated points.
@@ -66,6 +76,7 @@ class EstimationProblem {
 
  private:
   friend bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error);
+  size_t CameraEnd() const { return (4 + kInteriorSize) * nc_; }  // first delta
   Eigen::Vector3d V(size_t first) const {
     return Eigen::Vector3d(buffer_[first], buffer_[first + 1], buffer_[first + 2]);
   }
@@ -82,9 +93,10 @@ class EstimationProblem {
 // Builds the problem of `spec` with every block at the spec's starting value. Order of
 // the residual blocks: the measurements in spec order, then per camera the theta and
 // focal priors, per image the attitude and position priors, per point its catalogue or
-// height prior. A measurement whose point is not in front of its camera at the start
-// is refused (the residual could not be evaluated). False with *error when the spec is
-// invalid.
+// height prior. Each camera's interior block is held at its start value for now (the
+// direction model does not take one). A measurement whose point is not in front of its
+// camera at the start is refused (the residual could not be evaluated). False with
+// *error when the spec is invalid.
 bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error);
 
 }  // namespace boresight

@@ -1,9 +1,10 @@
 // The one description of an estimation problem of the measurement model: per camera the
-// boresight angles theta and the focal correction df, per image the star-tracker and GPS
-// corrections, per point its ECEF position, each constant, free, or free with a Gaussian
-// prior, and the pixel measurements that tie them together. Calibration, single-point
-// location, the joint adjustment and every Cramer-Rao bound are such specifications,
-// handed to one builder (estimation_problem.h). Units: rad, m, px; frames as in
+// boresight angles theta, the focal correction df and the interior orientation, per
+// image the star-tracker and GPS corrections, per point its ECEF position, each
+// constant, free, or free with a Gaussian prior, and the pixel measurements that tie
+// them together. Calibration, single-point location, the joint adjustment and every
+// Cramer-Rao bound are such specifications, handed to one builder
+// (estimation_problem.h). Units: rad, m, px; frames as in
 // residuals/collinearity_residual.h (C_EK = Exp(-theta) C_EK*, C_JE = C_JE* Exp(delta)).
 #ifndef BORESIGHT_BA_ESTIMATION_PROBLEM_SPEC_H_
 #define BORESIGHT_BA_ESTIMATION_PROBLEM_SPEC_H_
@@ -14,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "residuals/collinearity_residual.h"
 #include "residuals/observation.h"
 
 namespace boresight {
@@ -46,6 +48,9 @@ struct CameraSpec {
   std::optional<ThetaPrior> theta_prior;               // none: theta free without prior
   double focal_rel = 0.0;                 // starting df
   std::optional<double> focal_sigma_rel;  // prior sd of df (> 0); none: df held
+  // Starting interior orientation [dcx_px, dcy_px, k1, k2, k3, p1, p2]
+  // (residuals/collinearity_residual.h); held for now. Zero: the pinhole camera.
+  InteriorVector interior = InteriorVector::Zero();
 };
 
 struct ImageSpec {

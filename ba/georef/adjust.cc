@@ -190,7 +190,7 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
                      RejectionSettings{options.reject_sigma, options.max_reject_rounds}, {},
                      &p, &report, &rejection, error))
     return false;
-  result->parameter_blocks = p.problem()->NumParameterBlocks();
+  result->parameter_blocks = p.ReportedParameterBlocks();
   result->residual_blocks = p.problem()->NumResidualBlocks();
   RecordSolve(p, report, rejection, result);
 

@@ -16,7 +16,8 @@ namespace boresight {
 namespace testing {
 namespace {
 
-// Parameters of the scene's truth, in block order.
+// Parameters of the scene's truth, in block order; the interior orientation is the
+// pinhole's (tests/residuals/collinearity_interior_test.cc covers the others).
 struct Parameters {
   explicit Parameters(const Scene& s, const Eigen::Vector3d& p)
       : theta(s.theta),
@@ -25,11 +26,16 @@ struct Parameters {
         position_correction(s.position_correction),
         point(p) {}
   std::vector<const double*> Blocks() const {
-    return {theta.data(), &focal_rel, delta.data(), position_correction.data(),
+    return {theta.data(),
+            &focal_rel,
+            interior.data(),
+            delta.data(),
+            position_correction.data(),
             point.data()};
   }
   Eigen::Vector3d theta;
   double focal_rel;
+  InteriorVector interior = InteriorVector::Zero();
   Eigen::Vector3d delta;
   Eigen::Vector3d position_correction;
   Eigen::Vector3d point;
@@ -171,9 +177,9 @@ TEST(CollinearityResidualTest, PartialJacobianRequestsMatchFullOnes) {
   const CollinearityResidual residual(scene.camera, scene.pose,
                                       {12.0, 10990.0, kSigmaPx});
   const Evaluation full = EvaluateAll(residual, p.Blocks());
-  for (int k = 0; k < 5; ++k) {
-    RowMajorMatrix j = RowMajorMatrix::Zero(2, k == 1 ? 1 : 3);
-    double* jacobians[5] = {nullptr, nullptr, nullptr, nullptr, nullptr};
+  for (int k = 0; k < 6; ++k) {
+    RowMajorMatrix j = RowMajorMatrix::Zero(2, residual.parameter_block_sizes()[k]);
+    double* jacobians[6] = {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr};
     jacobians[k] = j.data();
     Eigen::Vector2d r;
     ASSERT_TRUE(residual.Evaluate(p.Blocks().data(), r.data(), jacobians));
