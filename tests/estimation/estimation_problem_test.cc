@@ -186,9 +186,11 @@ TEST(EstimationProblemTest, BlocksLiveInOneBufferInTheDocumentedLayout) {
   double* base = p.theta(0);
   EXPECT_EQ(p.theta(2) - base, 6);
   EXPECT_EQ(p.focal(0) - base, 9);
-  EXPECT_EQ(p.attitude(0) - base, 12);
-  EXPECT_EQ(p.position(0) - base, 12 + 12);
-  EXPECT_EQ(p.point(0) - base, 12 + 24);
+  // theta 3 x 3 | df 3 x 1 | interior 3 x 7 | delta | dR | P (four images).
+  EXPECT_EQ(p.interior(0) - base, 12);
+  EXPECT_EQ(p.attitude(0) - base, 33);
+  EXPECT_EQ(p.position(0) - base, 33 + 12);
+  EXPECT_EQ(p.point(0) - base, 33 + 24);
   EXPECT_EQ(p.Point(3), CountingSpec().points[3].position_m);
 }
 
@@ -318,7 +320,8 @@ TEST(EstimationProblemTest, PixelResidualsEqualProjections) {
     // The twin: rotations composed differently, ~1e-10 px on ~300 px coordinates.
     testing::CollinearityTwin twin{c.pinhole, im.pose, s.pixel};
     double twin_r[2];
-    ASSERT_TRUE(twin(c.theta_rad.data(), &c.focal_rel, im.attitude_rad.data(),
+    const double interior[7] = {0, 0, 0, 0, 0, 0, 0};  // a pinhole: no interior terms
+    ASSERT_TRUE(twin(c.theta_rad.data(), &c.focal_rel, interior, im.attitude_rad.data(),
                      im.position_m.data(), spec.points[s.point].position_m.data(),
                      twin_r));
     EXPECT_NEAR(r.res_col_px, twin_r[0] * s.pixel.sigma_px, 1e-8) << m;
