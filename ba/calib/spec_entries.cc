@@ -1,6 +1,7 @@
 // The shared spec entries (see spec_entries.h).
 #include "ba/calib/spec_entries.h"
 
+#include "ba/calib/calibration_result.h"
 #include "ba/calib/problem_terms.h"
 
 namespace boresight {
@@ -27,6 +28,18 @@ ImageSpec ImageEntry(const ImageSet& set, const std::vector<Exposure>& exposures
     im.attitude_sigma_rad = image.SigmaStRad();
   if (estimate_position && image.sigma_pos_m > 0.0) im.position_sigma_m = image.sigma_pos_m;
   return im;
+}
+
+void AddCameraAndImageEntries(const ImageSet& set, const std::vector<Exposure>& exposures,
+                              const std::vector<Eigen::Vector3i>& held, bool estimate_focal,
+                              bool estimate_attitudes, bool estimate_positions,
+                              ProblemSpec* spec) {
+  for (size_t c = 0; c < set.cameras.size(); ++c)
+    spec->cameras.push_back(CameraEntry(set, static_cast<int>(c),
+                                        HeldAngles(held, static_cast<int>(c)), estimate_focal));
+  for (size_t i = 0; i < set.images.size(); ++i)
+    spec->images.push_back(ImageEntry(set, exposures, static_cast<int>(i), estimate_attitudes,
+                                      estimate_positions));
 }
 
 PointSpec MarkerEntry(const ImageSet& set, int k, const Eigen::Vector3d& catalogue_m,

@@ -26,6 +26,13 @@ CameraSpec CameraEntry(const ImageSet& set, int c, const Eigen::Vector3i& held,
 ImageSpec ImageEntry(const ImageSet& set, const std::vector<Exposure>& exposures, int i,
                      bool estimate_attitude, bool estimate_position);
 
+// Every camera and image of the set as above, appended to spec->cameras and
+// spec->images (spec indices are the set's).
+void AddCameraAndImageEntries(const ImageSet& set, const std::vector<Exposure>& exposures,
+                              const std::vector<Eigen::Vector3i>& held, bool estimate_focal,
+                              bool estimate_attitudes, bool estimate_positions,
+                              ProblemSpec* spec);
+
 // Point k starting at `catalogue_m`: with `estimate` and all three ENU sigmas of
 // points.csv, free with that catalogue prior; else held there.
 PointSpec MarkerEntry(const ImageSet& set, int k, const Eigen::Vector3d& catalogue_m,

@@ -70,13 +70,8 @@ ProblemSpec AdjustmentSpec(const ImageSet& set, const std::vector<Exposure>& exp
   ProblemSpec spec;
   spec.robust = options.robust;
   spec.robust_scale_px = options.robust_scale_px;
-  for (size_t c = 0; c < set.cameras.size(); ++c)
-    spec.cameras.push_back(CameraEntry(set, static_cast<int>(c),
-                                       HeldAngles(options.held, static_cast<int>(c)),
-                                       options.estimate_focal));
-  for (size_t i = 0; i < set.images.size(); ++i)
-    spec.images.push_back(ImageEntry(set, exposures, static_cast<int>(i),
-                                     options.estimate_attitudes, options.estimate_positions));
+  AddCameraAndImageEntries(set, exposures, options.held, options.estimate_focal,
+                           options.estimate_attitudes, options.estimate_positions, &spec);
   for (size_t k = 0; k < set.points.size(); ++k) {
     const Point& point = set.points[k];
     // Markers as everywhere; objects free, with the height prior of a single image.

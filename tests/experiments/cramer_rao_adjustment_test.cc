@@ -18,13 +18,6 @@
 namespace boresight::testing {
 namespace {
 
-ScenarioOptions JointScenario() {
-  ScenarioOptions o;  // Table 1: 2 markers 2.8 km apart, two images at +-2.5 deg
-  o.object_grid_n = 4;
-  o.object_grid_side_m = 2000.0;
-  return o;
-}
-
 double RelativeDifference(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return (a - b).norm() / b.norm();
 }

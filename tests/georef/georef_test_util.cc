@@ -22,6 +22,13 @@ ScenarioOptions NoiseFree(ScenarioOptions o) {
   return o;
 }
 
+ScenarioOptions JointScenario() {
+  ScenarioOptions o;
+  o.object_grid_n = 4;
+  o.object_grid_side_m = 2000.0;
+  return o;
+}
+
 std::vector<CameraCalibrationInput> TrueCalibration(const ImageSet& set,
                                                     const SimulationReport& report) {
   std::vector<CameraCalibrationInput> cal(set.cameras.size());

@@ -19,6 +19,9 @@ ScenarioOptions Table3();
 ScenarioOptions Table4();
 // Every measurement error off (the boresight and focal truth still drawn).
 ScenarioOptions NoiseFree(ScenarioOptions options);
+// The joint adjustment's set: Table 1 (2 markers 2.8 km apart, two images at +-2.5 deg)
+// with a 4 x 4 grid of objects over 2 km.
+ScenarioOptions JointScenario();
 
 struct GeorefCase {
   ImageSet set;
