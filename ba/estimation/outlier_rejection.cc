@@ -5,6 +5,7 @@
 #include "ba/estimation/outlier_rejection.h"
 
 #include <cstdio>
+#include <utility>
 
 namespace boresight {
 
@@ -28,13 +29,17 @@ bool BuildAndSolve(ProblemSpec spec, const SolverSettings& settings,
   if (!rejection.IsValid(error)) return false;
   *rejection_report = RejectionReport{};
   rejection_report->rounds = 0;
+  const bool rejecting = rejection.reject_sigma > 0.0;
   while (true) {
-    if (!BuildProblem(spec, problem, error) ||
-        !SolveProblem(problem, settings, after_iteration, report, error))
+    // Without rejection there is one round: the spec moves into the problem (at a
+    // million observations a copy is tens of MB).
+    const bool built = rejecting ? BuildProblem(spec, problem, error)
+                                 : BuildProblem(std::move(spec), problem, error);
+    if (!built || !SolveProblem(problem, settings, after_iteration, report, error))
       return false;
     ++rejection_report->rounds;
     // The last round's solution is the answer: what it excluded is what is rejected.
-    if (rejection.reject_sigma <= 0.0 || rejection_report->rounds >= rejection.max_rounds)
+    if (!rejecting || rejection_report->rounds >= rejection.max_rounds)
       return true;
     int added = 0, left = 0;
     ObservationResidual r;
