@@ -22,19 +22,24 @@ double RelativeDifference(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return (a - b).norm() / b.norm();
 }
 
+// The adjustment of a simulated set (default options) and its bound at that set's truth.
+void AdjustAndBound(const GeorefCase& c, AdjustResult* r, AdjustmentBound* bound) {
+  const AdjustOptions options;
+  std::string error;
+  ASSERT_TRUE(RunAdjustment(c.set, options, r, &error)) << error;
+  ASSERT_TRUE(CramerRaoAdjustment(c.set, options,
+                                  GeorefTruthOfSimulation(c.context, c.report.truth), bound,
+                                  &error))
+      << error;
+}
+
 TEST(CramerRaoAdjustmentTest, IsTheAdjustmentsOwnCovarianceAtTheTruth) {
   ScenarioOptions o = NoiseFree(JointScenario());
   o.focal_error = false;  // else the focal prior (mean 0) pulls the solution off the truth
   const auto c = SimulateGeoref(o, 31, 0);
-  AdjustOptions options;
   AdjustResult r;
   AdjustmentBound bound;
-  std::string error;
-  ASSERT_TRUE(RunAdjustment(c->set, options, &r, &error)) << error;
-  ASSERT_TRUE(CramerRaoAdjustment(c->set, options,
-                                  GeorefTruthOfSimulation(c->context, c->report.truth),
-                                  &bound, &error))
-      << error;
+  ASSERT_NO_FATAL_FAILURE(AdjustAndBound(*c, &r, &bound));
   ASSERT_EQ(bound.cameras.size(), 1u);
   ASSERT_TRUE(r.calibration.cameras[0].covariance_rad2.has_value());
   // The solution sits within ~1 mm and 1e-3" of the truth (adjust_test.cc), where the
@@ -63,15 +68,9 @@ TEST(CramerRaoAdjustmentTest, ScatterOfTheAdjustmentFitsTheBoundOverRuns) {
   std::vector<double> nees(objects.size() + 1, 0.0);
   for (int run = 0; run < kRuns; ++run) {
     const auto c = SimulateGeoref(JointScenario(), 32, run);
-    AdjustOptions options;
     AdjustResult r;
     AdjustmentBound bound;
-    std::string error;
-    ASSERT_TRUE(RunAdjustment(c->set, options, &r, &error)) << error;
-    ASSERT_TRUE(CramerRaoAdjustment(c->set, options,
-                                    GeorefTruthOfSimulation(c->context, c->report.truth),
-                                    &bound, &error))
-        << error;
+    ASSERT_NO_FATAL_FAILURE(AdjustAndBound(*c, &r, &bound));
     const Eigen::Vector3d et = r.calibration.cameras[0].theta_rad - c->report.truth.theta_rad;
     nees[0] += et.dot(bound.cameras[0].theta_covariance_rad2.ldlt().solve(et));
     std::vector<int> object_points;
