@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "apps/interior_flags.h"
 #include "apps/robust_flags.h"
 #include "ba/model/units.h"
 
@@ -91,7 +92,9 @@ bool CalibrateOptionsFromFlags(CalibrateOptions* o, std::string* why) {
     return false;
   }
   NuisanceFromFlags(&c);
-  if (!RobustFromFlags(&c.robust, &c.robust_scale_px, &c.reject_sigma, why)) return false;
+  if (!RobustFromFlags(&c.robust, &c.robust_scale_px, &c.reject_sigma, why) ||
+      !InteriorFromFlags(&c.estimate_interior, why))
+    return false;
   c.trace = FLAGS_trace;
   // One thread: Ceres' multi-threaded evaluation and Schur elimination sum in an order
   // that depends on the thread count, and calibrate's files must be byte-identical for

@@ -13,6 +13,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/interior_flags.h"
 #include "apps/robust_flags.h"
 #include "ba/georef/adjust.h"
 #include "ba/georef/two_step.h"
@@ -67,7 +68,8 @@ int RunAdjustCommand() {
   options.solver.max_iterations = FLAGS_adjust_max_iterations;
   std::string error;
   if (!RobustFromFlags(&options.robust, &options.robust_scale_px, &options.reject_sigma,
-                       &error))
+                       &error) ||
+      !InteriorFromFlags(&options.estimate_interior, &error))
     return UsageError(kName, error);
   if (!options.IsValid(&error)) return UsageError(kName, "invalid options: " + error);
 
@@ -143,7 +145,7 @@ const Registrar kRegistrar({
         "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
         "terrain:FILE] [--noadjust_focal] [--robust=none|huber|cauchy] "
         "[--robust_scale_px=PX] [--reject_sigma=K]",
-    .flag_files = {"apps/cmd_adjust.cc", "apps/robust_flags.cc"},
+    .flag_files = {"apps/cmd_adjust.cc", "apps/robust_flags.cc", "apps/interior_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunAdjustCommand,
 });

@@ -137,7 +137,8 @@ const Registrar kRegistrar({
     .summary = "estimate the boresight angles of each camera from control points",
     .usage = "boresight calibrate --dataset=DIR --solver=ceres|iterated|linear|fuzzy|all "
              "--out=DIR",
-    .flag_files = {"apps/cmd_calibrate.cc", "apps/calibration_flags.cc", "apps/robust_flags.cc"},
+    .flag_files = {"apps/cmd_calibrate.cc", "apps/calibration_flags.cc", "apps/robust_flags.cc",
+                   "apps/interior_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunCalibrate,
 });

@@ -6,6 +6,7 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -165,6 +166,13 @@ int RunGeorefCommand() {
     std::cerr << "boresight georef: " << error << "\n";
     return kExitBadData;
   }
+  for (const io::CameraCalibrationRecord& r : records)
+    if (std::any_of(r.interior_sd.begin(), r.interior_sd.end(),
+                    [](const std::optional<double>& sd) { return sd.has_value(); }))
+      result.warnings.push_back(
+          "camera '" + r.camera_id + "': its estimated interior orientation is applied as "
+          "known (calibration.csv carries no covariance of it with theta): the object sds "
+          "leave its uncertainty out; `boresight adjust` estimates it with the objects");
   int located = 0;
   for (const LocatedPoint& p : result.points) located += p.located;
   LOG(INFO) << "located " << located << " of " << result.points.size() << " point(s)";

@@ -65,7 +65,22 @@ DEFINE_double(sigma_boresight_arcmin, 10.0,
 DEFINE_bool(focal_error, true, "true focal = model * (1 + N(0, sigma_focal_rel))");
 DEFINE_double(sigma_focal_rel, 0.0025,
               "relative sigma of the focal length (0.0025 = 0.25 %)");
+DEFINE_string(distortion, "0,0,0,0,0",
+              "model lens distortion 'k1,k2,k3,p1,p2' (Brown-Conrady, OpenCV convention, "
+              "on normalised coordinates), written to camera.csv");
+DEFINE_string(sigma_interior, "0,0,0,0,0,0,0",
+              "prior sigmas 'cx_px,cy_px,k1,k2,k3,p1,p2' of the interior orientation, "
+              "written to camera.csv; the true camera is the model plus N(0, sigma) each");
+DEFINE_string(interior_error_true, "",
+              "true minus model interior 'cx_px,cy_px,k1,k2,k3,p1,p2' instead of a draw "
+              "(empty: draw)");
 // Points.
+DEFINE_int32(marker_grid, 0,
+             "N > 0: an N x N grid of markers (a calibration field) centred on the target, "
+             "replacing --n_markers");
+DEFINE_double(marker_grid_side_m, 5000.0, "side of the square the marker grid fills, m");
+DEFINE_double(marker_relief_m, 0.0,
+              "marker-grid heights spread over --marker_h_m +- this/2 (a fixed pattern), m");
 DEFINE_int32(n_markers, 2,
              "markers (control points) on the ground track, centred on the target");
 DEFINE_double(marker_separation_m, 2800.0, "distance between neighbouring markers, m");
@@ -237,8 +252,20 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
   }
   o->focal_error = FLAGS_focal_error;
   o->sigma_focal_rel = FLAGS_sigma_focal_rel;
+  if (!ParseList("distortion", FLAGS_distortion, 5, &v, why)) return false;
+  o->model_distortion = BrownConrady::FromArray(v.data());
+  if (!ParseList("sigma_interior", FLAGS_sigma_interior, 7, &v, why)) return false;
+  o->sigma_interior = Eigen::Map<const Eigen::Matrix<double, 7, 1>>(v.data());
+  o->interior_error_true.reset();
+  if (!FLAGS_interior_error_true.empty()) {
+    if (!ParseList("interior_error_true", FLAGS_interior_error_true, 7, &v, why)) return false;
+    o->interior_error_true = Eigen::Map<const Eigen::Matrix<double, 7, 1>>(v.data());
+  }
 
   o->n_markers = FLAGS_n_markers;
+  o->marker_grid_n = FLAGS_marker_grid;
+  o->marker_grid_side_m = FLAGS_marker_grid_side_m;
+  o->marker_relief_m = FLAGS_marker_relief_m;
   o->marker_separation_m = FLAGS_marker_separation_m;
   o->marker_h_m = FLAGS_marker_h_m;
   std::vector<Eigen::Vector3d> triples;

@@ -42,7 +42,9 @@ std::unique_ptr<Case> SimulateCase(std::string* error) {
     k.focal_m = c->report.truth.focal_m;
   }
   if (!MakeGeorefContext(c->set, cal, &c->context, error)) return nullptr;
-  c->line = MakeLineOfSight(c->set, c->context.exposures, c->context.calibration, 0);
+  if (!MakeLineOfSight(c->set, c->context.exposures, c->context.calibration, 0, &c->line,
+                       error))
+    return nullptr;
   Geodetic nadir = GeodeticFromEcef(c->context.exposures[0].position_m);
   nadir.h_m = 0.0;
   c->rough = EcefFromGeodetic(nadir);

@@ -2,7 +2,10 @@
 // output (exact numbers), CsvTable for reading a calibration back (georef).
 #include "io/calibration_io.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <vector>
 
 #include "ba/geometry/rotation.h"
 #include "ba/stats/accuracy.h"
@@ -22,14 +25,62 @@ bool Finish(const CsvWriter& out, const std::string& path, std::string* error) {
   return WriteTextFile(path, out.content(), error);
 }
 
+// FLIGHT-DATA.md's interior columns of calibration.csv, values then sds.
+const char* const kInteriorValueColumns[7] = {"cx_px", "cy_px", "k1", "k2",
+                                              "k3",    "p1",    "p2"};
+const char* const kInteriorSdColumns[7] = {"sd_cx_px", "sd_cy_px", "sd_k1", "sd_k2",
+                                           "sd_k3",    "sd_p1",    "sd_p2"};
+
+// cx_px .. p2 of the calibration, then each estimated one's sd (empty when held or when
+// the solver gave no covariance).
+void InteriorFields(const CameraCalibration& cal, CsvWriter* out) {
+  const BrownConrady& d = cal.interior.distortion;
+  for (const double v : {cal.interior.cx_px, cal.interior.cy_px, d.k1, d.k2, d.k3, d.p1, d.p2})
+    out->Number(v);
+  for (int j = 0; j < 7; ++j) {
+    if (!cal.interior_estimated[j] || !cal.interior_covariance) out->Empty();
+    else out->Number(std::sqrt(std::max(0.0, (*cal.interior_covariance)(j, j))));
+  }
+}
+
+// The interior columns of a row when the file has them (all seven values; each sd
+// optional, empty for a held parameter).
+bool ReadInterior(const CsvTable& table, const CsvRow& row, CameraCalibrationRecord* r,
+                  std::string* error) {
+  const bool any = std::any_of(std::begin(kInteriorValueColumns),
+                               std::end(kInteriorValueColumns),
+                               [&](const char* c) { return table.Has(c); });
+  if (!any) return true;
+  double v[7];
+  for (int j = 0; j < 7; ++j) {
+    if (!row.Number(kInteriorValueColumns[j], NumberRule::kAny, &v[j], error)) return false;
+    if (!row.OptionalNumber(kInteriorSdColumns[j], NumberRule::kNonNegative,
+                            &r->interior_sd[j], error))
+      return false;
+  }
+  r->interior = InteriorOrientation{v[0], v[1], BrownConrady::FromArray(v + 2)};
+  return true;
+}
+
 }  // namespace
 
 bool WriteCalibrationCsv(const ImageSet& set, const CalibrationRun& run,
                          const std::string& path, std::string* error) {
-  CsvWriter out(path, {"camera_id", "solver", "t1_arcsec", "t2_arcsec", "t3_arcsec",
-                       "sd1_arcsec", "sd2_arcsec", "sd3_arcsec", "corr12", "corr13", "corr23",
-                       "focal_m", "sd_focal_m", "qw_ek", "qx_ek", "qy_ek", "qz_ek",
-                       "iterations", "final_cost", "sigma0", "converged"});
+  std::vector<std::string> columns{
+      "camera_id",  "solver",     "t1_arcsec",  "t2_arcsec", "t3_arcsec", "sd1_arcsec",
+      "sd2_arcsec", "sd3_arcsec", "corr12",     "corr13",    "corr23",    "focal_m",
+      "sd_focal_m", "qw_ek",      "qx_ek",      "qy_ek",     "qz_ek",     "iterations",
+      "final_cost", "sigma0",     "converged"};
+  // Interior columns only for a set whose cameras have interior orientation: a pinhole
+  // set's calibration.csv stays as DATASET.md's first edition has it.
+  const bool interior = std::any_of(set.cameras.begin(), set.cameras.end(),
+                                    [](const Camera& c) { return c.HasInterior(); });
+  if (interior) {
+    columns.insert(columns.end(), std::begin(kInteriorValueColumns),
+                   std::end(kInteriorValueColumns));
+    columns.insert(columns.end(), std::begin(kInteriorSdColumns), std::end(kInteriorSdColumns));
+  }
+  CsvWriter out(path, columns);
   // Cameras in file order, solvers in run order within each camera.
   for (size_t c = 0; c < set.cameras.size(); ++c) {
     for (const CalibrationResult& result : run.results) {
@@ -63,6 +114,7 @@ bool WriteCalibrationCsv(const ImageSet& set, const CalibrationRun& run,
         out.Number(result.final_cost);
         out.OptionalNumber(result.sigma0);
         out.Integer(result.converged ? 1 : 0);
+        if (interior) InteriorFields(cal, &out);
         out.EndRow();
       }
     }
@@ -145,6 +197,10 @@ bool ReadCalibrationCsv(const std::string& path,
   schema.optional = {"sd1_arcsec", "sd2_arcsec", "sd3_arcsec", "corr12", "corr13", "corr23",
                      "sd_focal_m", "qw_ek", "qx_ek", "qy_ek", "qz_ek", "iterations",
                      "final_cost", "sigma0", "converged"};
+  schema.optional.insert(schema.optional.end(), std::begin(kInteriorValueColumns),
+                         std::end(kInteriorValueColumns));
+  schema.optional.insert(schema.optional.end(), std::begin(kInteriorSdColumns),
+                         std::end(kInteriorSdColumns));
   CsvTable table;
   if (!table.Read(path, schema, error)) return false;
   records->clear();
@@ -190,6 +246,7 @@ bool ReadCalibrationCsv(const std::string& path,
       }
       r.covariance_rad2 = cov;
     }
+    if (!ReadInterior(table, row, &r, error)) return false;
     records->push_back(r);
   }
   if (records->empty()) {

@@ -6,6 +6,7 @@
 #ifndef BORESIGHT_IO_CALIBRATION_IO_H_
 #define BORESIGHT_IO_CALIBRATION_IO_H_
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "ba/calib/calibrate.h"
+#include "ba/model/camera_model.h"
 #include "ba/model/image_set.h"
 
 namespace boresight::io {
@@ -47,6 +49,10 @@ struct CameraCalibrationRecord {
   std::optional<Eigen::Matrix3d> covariance_rad2;
   double focal_m = 0.0;
   std::optional<double> sd_focal_m;  // when the file gives it (focal estimated)
+  // The interior columns (cx_px .. p2) when the file has them, and the sd of each
+  // estimated one (sd_cx_px .. sd_p2; none for a held parameter).
+  std::optional<InteriorOrientation> interior;
+  std::array<std::optional<double>, 7> interior_sd;
 };
 
 // Reads calibration.csv; with several solvers per camera, keeps the first row of each

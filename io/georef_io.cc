@@ -31,6 +31,14 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
     in.covariance_rad2 = found->covariance_rad2;
     in.focal_m = found->focal_m;
     in.sd_focal_m = found->sd_focal_m;
+    in.interior = found->interior;
+    std::string why;
+    if (in.interior &&
+        !DistortionInvertibleOverFrame(WithInterior(set.cameras[c], *in.interior), &why)) {
+      *error = path + ": expected a calibrated distortion with a unique inverse over the "
+               "frame, found " + why;
+      return false;
+    }
   }
   return true;
 }

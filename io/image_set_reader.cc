@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "ba/geometry/utc_time.h"
+#include "ba/model/camera_model.h"
 #include "io/csv_table.h"
 #include "io/eop_io.h"
 #include "io/field_readers.h"
@@ -46,12 +47,47 @@ bool Resolve(const CsvRow& row, const std::string& column, const std::string& id
   return true;
 }
 
+// A column of FLIGHT-DATA.md's interior orientation: a number when the header has it,
+// `rule` as for every number; its default (0) when the header does not.
+bool InteriorNumber(const CsvTable& csv, const CsvRow& row, const std::string& column,
+                    NumberRule rule, double* value, std::string* error) {
+  *value = 0.0;
+  return !csv.Has(column) || row.Number(column, rule, value, error);
+}
+
+// k1..p2 and the interior sigmas; then the distortion must have a unique inverse over
+// the frame (camera_model.h), or the row is refused with the coefficients named.
+bool ReadInterior(const CsvTable& csv, const CsvRow& row, Camera* c, std::string* error) {
+  BrownConrady& d = c->distortion;
+  const NumberRule any = NumberRule::kAny, sigma = NumberRule::kNonNegative;
+  if (!InteriorNumber(csv, row, "k1", any, &d.k1, error) ||
+      !InteriorNumber(csv, row, "k2", any, &d.k2, error) ||
+      !InteriorNumber(csv, row, "k3", any, &d.k3, error) ||
+      !InteriorNumber(csv, row, "p1", any, &d.p1, error) ||
+      !InteriorNumber(csv, row, "p2", any, &d.p2, error) ||
+      !InteriorNumber(csv, row, "sigma_cx_px", sigma, &c->sigma_cx_px, error) ||
+      !InteriorNumber(csv, row, "sigma_cy_px", sigma, &c->sigma_cy_px, error) ||
+      !InteriorNumber(csv, row, "sigma_k1", sigma, &c->sigma_k1, error) ||
+      !InteriorNumber(csv, row, "sigma_k2", sigma, &c->sigma_k2, error) ||
+      !InteriorNumber(csv, row, "sigma_k3", sigma, &c->sigma_k3, error) ||
+      !InteriorNumber(csv, row, "sigma_p1", sigma, &c->sigma_p1, error) ||
+      !InteriorNumber(csv, row, "sigma_p2", sigma, &c->sigma_p2, error))
+    return false;
+  std::string why;
+  if (!DistortionInvertibleOverFrame(*c, &why)) {
+    *error = row.RowError("a distortion with a unique inverse over the frame", why);
+    return false;
+  }
+  return true;
+}
+
 bool ReadCameras(const std::string& path, ImageSet* set, IdIndex* ids,
                  std::string* error) {
   const CsvSchema schema{"camera.csv",
                          {"camera_id", "focal_m", "pixel_m", "cols", "rows", "cx_px",
                           "cy_px", "qw_ek", "qx_ek", "qy_ek", "qz_ek", "sigma_focal_rel"},
-                         {}};
+                         {"k1", "k2", "k3", "p1", "p2", "sigma_cx_px", "sigma_cy_px",
+                          "sigma_k1", "sigma_k2", "sigma_k3", "sigma_p1", "sigma_p2"}};
   CsvTable csv;
   if (!csv.Read(path, schema, error)) return false;
   for (const CsvRow& row : csv.rows()) {
@@ -65,7 +101,8 @@ bool ReadCameras(const std::string& path, ImageSet* set, IdIndex* ids,
         !row.Number("cx_px", NumberRule::kAny, &c.cx_px, error) ||
         !row.Number("cy_px", NumberRule::kAny, &c.cy_px, error) ||
         !ReadUnitQuaternion(row, {"qw_ek", "qx_ek", "qy_ek", "qz_ek"}, &c.q_ek, error) ||
-        !row.Number("sigma_focal_rel", NumberRule::kNonNegative, &c.sigma_focal_rel, error))
+        !row.Number("sigma_focal_rel", NumberRule::kNonNegative, &c.sigma_focal_rel, error) ||
+        !ReadInterior(csv, row, &c, error))
       return false;
     set->cameras.push_back(std::move(c));
   }

@@ -4,9 +4,11 @@
 // ignored (extra_*) are not kept, hence not written.
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "ba/geometry/utc_time.h"
 #include "io/csv_table.h"
@@ -36,8 +38,18 @@ void Quaternion(const Eigen::Quaterniond& q, CsvWriter* out) {
 }
 
 bool WriteCameras(const ImageSet& set, const std::string& path, std::string* error) {
-  CsvWriter out(path, {"camera_id", "focal_m", "pixel_m", "cols", "rows", "cx_px", "cy_px",
-                       "qw_ek", "qx_ek", "qy_ek", "qz_ek", "sigma_focal_rel"});
+  std::vector<std::string> columns{"camera_id", "focal_m", "pixel_m", "cols", "rows",
+                                   "cx_px",     "cy_px",   "qw_ek",   "qx_ek", "qy_ek",
+                                   "qz_ek",     "sigma_focal_rel"};
+  // The interior columns only when a camera has interior orientation: a pinhole set's
+  // file stays as DATASET.md's first edition wrote it.
+  const bool interior = std::any_of(set.cameras.begin(), set.cameras.end(),
+                                    [](const Camera& c) { return c.HasInterior(); });
+  if (interior)
+    columns.insert(columns.end(), {"k1", "k2", "k3", "p1", "p2", "sigma_cx_px",
+                                   "sigma_cy_px", "sigma_k1", "sigma_k2", "sigma_k3",
+                                   "sigma_p1", "sigma_p2"});
+  CsvWriter out(path, columns);
   for (const Camera& c : set.cameras) {
     out.Id(c.id);
     out.Number(c.focal_m);
@@ -48,6 +60,11 @@ bool WriteCameras(const ImageSet& set, const std::string& path, std::string* err
     out.Number(c.cy_px);
     Quaternion(c.q_ek, &out);
     out.Number(c.sigma_focal_rel);
+    if (interior) {
+      const BrownConrady& d = c.distortion;
+      for (const double v : {d.k1, d.k2, d.k3, d.p1, d.p2}) out.Number(v);
+      for (int j = 0; j < 7; ++j) out.Number(c.InteriorSigmas()[j]);
+    }
     out.EndRow();
   }
   return Finish(out, path, error);

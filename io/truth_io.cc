@@ -2,7 +2,10 @@
 // dangling reference, because evaluation code would otherwise compare the wrong things.
 #include "io/truth_io.h"
 
+#include <algorithm>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "io/csv_table.h"
 #include "io/csv_writer.h"
@@ -31,9 +34,9 @@ bool CheckReference(const CsvRow& row, const std::string& column, const std::str
 
 bool ReadCameras(const std::string& path, const ImageSet& set, Truth* truth,
                  std::string* error) {
-  const CsvSchema schema{
-      "truth/cameras.csv",
-      {"camera_id", "t1_arcsec", "t2_arcsec", "t3_arcsec", "focal_m"}, {}};
+  const CsvSchema schema{"truth/cameras.csv",
+                         {"camera_id", "t1_arcsec", "t2_arcsec", "t3_arcsec", "focal_m"},
+                         {"cx_px", "cy_px", "k1", "k2", "k3", "p1", "p2"}};
   CsvTable csv;
   if (!csv.Read(path, schema, error)) return false;
   std::map<std::string, int> seen;
@@ -47,6 +50,19 @@ bool ReadCameras(const std::string& path, const ImageSet& set, Truth* truth,
         !row.Number("t3_arcsec", NumberRule::kAny, &c.t3_arcsec, error) ||
         !row.Number("focal_m", NumberRule::kPositive, &c.focal_m, error))
       return false;
+    // All seven, or (a camera merged from a pinhole set) all seven empty.
+    c.has_interior = csv.Has("cx_px") && !row.Text("cx_px").empty();
+    if (c.has_interior) {
+      BrownConrady& d = c.distortion;
+      if (!row.Number("cx_px", NumberRule::kAny, &c.cx_px, error) ||
+          !row.Number("cy_px", NumberRule::kAny, &c.cy_px, error) ||
+          !row.Number("k1", NumberRule::kAny, &d.k1, error) ||
+          !row.Number("k2", NumberRule::kAny, &d.k2, error) ||
+          !row.Number("k3", NumberRule::kAny, &d.k3, error) ||
+          !row.Number("p1", NumberRule::kAny, &d.p1, error) ||
+          !row.Number("p2", NumberRule::kAny, &d.p2, error))
+        return false;
+    }
     truth->cameras.push_back(c);
   }
   return true;
@@ -109,14 +125,27 @@ bool WriteTruth(const Truth& truth, const std::string& truth_dir, std::string* e
   const std::string cameras_path = JoinPath(truth_dir, "cameras.csv");
   const std::string points_path = JoinPath(truth_dir, "points.csv");
   const std::string images_path = JoinPath(truth_dir, "images.csv");
-  CsvWriter cameras(cameras_path,
-                    {"camera_id", "t1_arcsec", "t2_arcsec", "t3_arcsec", "focal_m"});
+  std::vector<std::string> camera_columns{"camera_id", "t1_arcsec", "t2_arcsec",
+                                          "t3_arcsec", "focal_m"};
+  const bool interior =
+      std::any_of(truth.cameras.begin(), truth.cameras.end(),
+                  [](const Truth::CameraTruth& c) { return c.has_interior; });
+  if (interior)
+    camera_columns.insert(camera_columns.end(),
+                          {"cx_px", "cy_px", "k1", "k2", "k3", "p1", "p2"});
+  CsvWriter cameras(cameras_path, camera_columns);
   for (const Truth::CameraTruth& c : truth.cameras) {
     cameras.Id(c.camera_id);
     cameras.Number(c.t1_arcsec);
     cameras.Number(c.t2_arcsec);
     cameras.Number(c.t3_arcsec);
     cameras.Number(c.focal_m);
+    const BrownConrady& d = c.distortion;
+    if (interior)
+      for (const double v : {c.cx_px, c.cy_px, d.k1, d.k2, d.k3, d.p1, d.p2}) {
+        if (c.has_interior) cameras.Number(v);
+        else cameras.Empty();
+      }
     cameras.EndRow();
   }
   CsvWriter points(points_path, {"point_id", "lat_deg", "lon_deg", "h_m"});

@@ -1,10 +1,10 @@
 # residuals: Ceres cost functions with analytic Jacobians (collinearity with interior
-# orientation and Brown-Conrady distortion, direction, priors, geodetic height). No I/O
-# and no image-set types: constants come in as plain numbers (residuals/observation.h).
+# orientation, its distortion from ba/geometry/lens_distortion.h; direction, priors,
+# geodetic height). No I/O and no image-set types: constants come in as plain numbers
+# (residuals/observation.h).
 # Autodiff twins live in tests/residuals only.
 boresight_add_library(residuals SOURCES
   collinearity_residual.cc
-  distortion.cc
   direction_residual.cc
   prior_residuals.cc
   height_residual.cc)

@@ -1,6 +1,6 @@
 // Collinearity (pixel reprojection) residual of one observation, whitened by sigma_px:
 // d_K = C_EK*^T Exp(theta) Exp(-delta) C_JE*^T (P - R* - dR), normalised x = -d1/d3,
-// y = d2/d3, Brown-Conrady (xd, yd) = D(x, y) (residuals/distortion.h), f = f0 (1 + df),
+// y = d2/d3, Brown-Conrady (xd, yd) = D(x, y) (ba/geometry/lens_distortion.h), f = f0 (1 + df),
 // col = cx + dcx + f xd / pixel, row = cy + dcy + f yd / pixel (FLIGHT-DATA.md).
 // theta: boresight angles (C_EK = Exp(-theta) C_EK*); delta: star-tracker correction in E
 // (C_JE = C_JE* Exp(delta)); dR: GPS correction (O = R* + dR); P: point in ECEF.
@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "residuals/distortion.h"
+#include "ba/geometry/lens_distortion.h"
 #include "residuals/observation.h"
 
 namespace boresight {

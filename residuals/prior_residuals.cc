@@ -72,4 +72,23 @@ bool FocalPriorResidual::Evaluate(double const* const* parameters, double* resid
   return true;
 }
 
+InteriorPriorResidual::InteriorPriorResidual(const Eigen::Matrix<double, 7, 1>& mean,
+                                             const Eigen::Matrix<double, 7, 1>& sigma)
+    : mean_(mean) {
+  CHECK_GT(sigma.maxCoeff(), 0.0);
+  for (int j = 0; j < 7; ++j) {
+    CHECK_GE(sigma[j], 0.0);
+    inv_sigma_[j] = sigma[j] > 0.0 ? 1.0 / sigma[j] : 0.0;
+  }
+}
+
+bool InteriorPriorResidual::Evaluate(double const* const* parameters, double* residuals,
+                                     double** jacobians) const {
+  for (int j = 0; j < 7; ++j) residuals[j] = inv_sigma_[j] * (parameters[0][j] - mean_[j]);
+  if (jacobians == nullptr || jacobians[0] == nullptr) return true;
+  Eigen::Map<Eigen::Matrix<double, 7, 7, Eigen::RowMajor>> j(jacobians[0]);
+  j = inv_sigma_.asDiagonal();
+  return true;
+}
+
 }  // namespace boresight

@@ -71,6 +71,24 @@ class FocalPriorResidual final : public ceres::SizedCostFunction<1, 1> {
   double inv_sigma_;
 };
 
+// (x - mean) / sigma per component of the camera's interior-orientation block
+// [dcx_px, dcy_px, k1, k2, k3, p1, p2] (collinearity_residual.h): each parameter with its
+// own prior. A component with sigma 0 is held by the problem (a SubsetManifold) and gets
+// a zero row. One block: the interior (7).
+class InteriorPriorResidual final : public ceres::SizedCostFunction<7, 7> {
+ public:
+  // sigma: each >= 0 and at least one > 0 (checked); mean in the block's units.
+  InteriorPriorResidual(const Eigen::Matrix<double, 7, 1>& mean,
+                        const Eigen::Matrix<double, 7, 1>& sigma);
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  Eigen::Matrix<double, 7, 1> mean_;
+  Eigen::Matrix<double, 7, 1> inv_sigma_;  // 0 for held components
+};
+
 }  // namespace boresight
 
 #endif  // BORESIGHT_RESIDUALS_PRIOR_RESIDUALS_H_

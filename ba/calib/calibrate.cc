@@ -144,7 +144,18 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
              "with --hold_unobservable to hold such angles at the model value";
     return false;
   }
+  // The reference solvers are the paper's pinhole model: with a distorted lens their
+  // angles would carry the distortion, so they are left out, and said so.
+  std::string distorted;
+  for (const Camera& c : data.set->cameras)
+    if (HasDistortion(c)) distorted += (distorted.empty() ? "'" : ", '") + c.id + "'";
   for (SolverKind kind : options.solvers) {
+    if (kind != SolverKind::kCeres && !distorted.empty()) {
+      run->warnings.push_back(std::string("solver '") + SolverName(kind) +
+                              "' not run: it is the paper's pinhole model and camera(s) " +
+                              distorted + " have lens distortion (ceres models it)");
+      continue;
+    }
     CalibrationResult result;
     bool ok = false;
     switch (kind) {
@@ -175,7 +186,16 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
       *error = std::string(SolverName(kind)) + ": " + *error;
       return false;
     }
+    // The reference solvers hold the interior orientation at camera.csv's values.
+    if (kind != SolverKind::kCeres)
+      for (CameraCalibration& c : result.cameras)
+        c.interior = InteriorOf(data.set->cameras[c.camera]);
     run->results.push_back(std::move(result));
+  }
+  if (run->results.empty()) {
+    *error = "no solver to run: the requested reference solver(s) are pinhole models and "
+             "camera(s) " + distorted + " have lens distortion; use --solver=ceres";
+    return false;
   }
   CheckSmallAngles(*run, *data.set, &run->warnings);
   return true;

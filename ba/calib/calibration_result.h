@@ -4,6 +4,7 @@
 #ifndef BORESIGHT_BA_CALIB_CALIBRATION_RESULT_H_
 #define BORESIGHT_BA_CALIB_CALIBRATION_RESULT_H_
 
+#include <bitset>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "ba/estimation/estimation_problem.h"  // ObservationResidual
+#include "ba/model/camera_model.h"
 
 namespace boresight {
 
@@ -22,6 +24,12 @@ struct CameraCalibration {
   std::optional<Eigen::Matrix3d> covariance_rad2;  // of theta (rows of held angles zero)
   double focal_m = 0.0;                            // model or estimated
   std::optional<double> sd_focal_m;
+  // The principal point and distortion: estimated, or camera.csv's where held.
+  InteriorOrientation interior;
+  // Which of [cx, cy, k1, k2, k3, p1, p2] were estimated, and their covariance (px and
+  // unitless; rows and columns of held ones zero) when the solver gives one.
+  std::bitset<7> interior_estimated;
+  std::optional<Eigen::Matrix<double, 7, 7>> interior_covariance;
 };
 
 // One line of a solver's per-pass trace (fuzzy observer, iterated least squares).

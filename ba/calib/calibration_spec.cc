@@ -13,8 +13,13 @@ ProblemSpec CalibrationSpec(const CalibrationData& data, const CeresCalibrationO
   spec.model = options.model;
   spec.robust = options.robust;
   spec.robust_scale_px = options.robust_scale_px;
+  // The direction model (paper eq. 1) has no interior block: its cameras are pinholes.
+  const InteriorSelection interior = options.model == MeasurementModel::kDirection
+                                         ? InteriorSelection{{}}
+                                         : options.estimate_interior;
   AddCameraAndImageEntries(set, data.exposures, options.held, options.estimate_focal,
-                           options.estimate_attitudes, options.estimate_positions, &spec);
+                           interior, options.estimate_attitudes, options.estimate_positions,
+                           &spec);
   for (size_t k = 0; k < set.points.size(); ++k)
     spec.points.push_back(
         MarkerEntry(set, static_cast<int>(k), data.points_m[k], options.estimate_points));

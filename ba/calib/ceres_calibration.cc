@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "ba/calib/calibration_spec.h"
+#include "ba/calib/problem_terms.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/fit_statistics.h"
 #include "ba/estimation/outlier_rejection.h"
@@ -69,6 +70,7 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
     if (!p.camera_used(c)) continue;
     angles.blocks.push_back(p.theta(c));
     angles.blocks.push_back(p.focal(c));
+    if (p.spec().cameras[c].EstimatesInterior()) angles.blocks.push_back(p.interior(c));
   }
   CovarianceResult covariance;
   bool have_covariance = false;
@@ -87,12 +89,17 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
     cal.theta_rad = p.Theta(c);
     cal.held = HeldAngles(options.held, static_cast<int>(c));
     cal.focal_m = set.cameras[c].focal_m * (1.0 + p.Focal(c));
+    const CameraSpec& spec = p.spec().cameras[c];
+    cal.interior = InteriorFromBlock(set.cameras[c], p.Interior(c));
+    for (int j = 0; j < kInteriorSize; ++j) cal.interior_estimated[j] = spec.interior_sigma[j] > 0.0;
     if (have_covariance) {
       cal.covariance_rad2 = Eigen::Matrix3d(covariance.blocks[slot]);
       if (p.IsFree(p.focal(c)))
         cal.sd_focal_m = set.cameras[c].focal_m * std::sqrt(covariance.blocks[slot + 1](0, 0));
+      if (spec.EstimatesInterior())
+        cal.interior_covariance = Eigen::Matrix<double, 7, 7>(covariance.blocks[slot + 2]);
     }
-    slot += 2;
+    slot += spec.EstimatesInterior() ? 3 : 2;
     result->cameras.push_back(cal);
   }
   result->residuals = p.PixelResiduals();

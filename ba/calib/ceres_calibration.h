@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ba/calib/calibration_result.h"
+#include "ba/calib/interior_selection.h"
 #include "ba/calib/sightings.h"
 #include "ba/estimation/problem_spec.h"
 #include "ba/estimation/solve.h"
@@ -23,6 +24,8 @@ struct CeresCalibrationOptions {
   bool estimate_attitudes = true;  // per-image star-tracker error (sigma_st*)
   bool estimate_positions = true;  // per-image GPS error (sigma_pos_m)
   bool estimate_focal = true;      // per camera, only when sigma_focal_rel > 0
+  // Interior parameters, each only when camera.csv gives it a prior sigma.
+  InteriorSelection estimate_interior;
   RobustLoss robust = RobustLoss::kNone;
   double robust_scale_px = 3.0;    // Huber/Cauchy scale in pixels (> 0)
   // Per camera (empty = none held): angles (t1, t2, t3) held at 0, set by the

@@ -48,10 +48,10 @@ bool CollinearityJacobianTheta(const CalibrationData& data, const Sighting& s,
   const auto cost = MakeCollinearityCost(data, s);
   const double focal = 0.0;
   const double zero3[3] = {0.0, 0.0, 0.0};
-  const InteriorVector pinhole = InteriorVector::Zero();  // calibration data has none yet
+  const InteriorVector interior = InteriorBlockOf(data.set->cameras[s.camera]);
   const double point[3] = {s.point_m.x(), s.point_m.y(), s.point_m.z()};
   const double* parameters[6] = {
-      theta_rad.data(), &focal, pinhole.data(), zero3, zero3, point};
+      theta_rad.data(), &focal, interior.data(), zero3, zero3, point};
   double residuals[2];
   Eigen::Matrix<double, 2, 3, Eigen::RowMajor> j_theta;
   double* jacobians[6] = {j_theta.data(), nullptr, nullptr, nullptr, nullptr, nullptr};
@@ -65,8 +65,9 @@ bool PixelResidual(const CalibrationData& data, const Sighting& s,
                    const Eigen::Vector3d& delta_rad, const Eigen::Vector3d& dr_m,
                    const Eigen::Vector3d& point_m, ObservationResidual* residual) {
   Eigen::Vector2d pixel;
-  if (!ProjectPoint(ToPinhole(data.set->cameras[s.camera]), ToPose(s), theta_rad, focal_rel,
-                    delta_rad, dr_m, point_m, &pixel))
+  const Camera& camera = data.set->cameras[s.camera];
+  if (!ProjectPoint(ToPinhole(camera), ToPose(s), theta_rad, focal_rel,
+                    InteriorBlockOf(camera), delta_rad, dr_m, point_m, &pixel))
     return false;
   residual->observation = s.observation;
   residual->res_col_px = pixel.x() - s.col_px;
@@ -77,6 +78,23 @@ bool PixelResidual(const CalibrationData& data, const Sighting& s,
 }
 
 PinholeCamera PinholeOf(const Camera& camera) { return ToPinhole(camera); }
+
+InteriorVector InteriorBlockOf(const Camera& camera) {
+  const BrownConrady& d = camera.distortion;
+  InteriorVector v;
+  v << 0.0, 0.0, d.k1, d.k2, d.k3, d.p1, d.p2;
+  return v;
+}
+
+InteriorOrientation InteriorFromBlock(const Camera& camera, const InteriorVector& block) {
+  InteriorOrientation o;
+  o.cx_px = camera.cx_px + block[0];
+  o.cy_px = camera.cy_px + block[1];
+  o.distortion = DistortionOf(block.data());
+  return o;
+}
+
+bool HasDistortion(const Camera& camera) { return !InteriorBlockOf(camera).isZero(0.0); }
 MeasuredPose PoseOf(const Sighting& sighting) { return ToPose(sighting); }
 
 MeasuredPose PoseOf(const Exposure& exposure) {

@@ -12,6 +12,8 @@
 
 #include "ba/calib/calibration_result.h"
 #include "ba/calib/sightings.h"
+#include "ba/model/camera_model.h"
+#include "residuals/collinearity_residual.h"
 #include "residuals/observation.h"
 
 namespace boresight {
@@ -42,6 +44,14 @@ bool PixelResidual(const CalibrationData& data, const Sighting& sighting,
 
 // The residuals' view of a camera and of a sighting's measured pose.
 PinholeCamera PinholeOf(const Camera& camera);
+// The camera's interior orientation as the estimation's block [dcx = 0, dcy = 0, k1, k2,
+// k3, p1, p2] (its camera.csv values; all zero for a pinhole camera).
+InteriorVector InteriorBlockOf(const Camera& camera);
+// The inverse: the principal point cx + dcx, cy + dcy and the coefficients of a block.
+InteriorOrientation InteriorFromBlock(const Camera& camera, const InteriorVector& block);
+// Whether the camera has lens distortion (a coefficient != 0): the paper's reference
+// solvers and the direction model, which are pinhole models, do not apply to it.
+bool HasDistortion(const Camera& camera);
 MeasuredPose PoseOf(const Sighting& sighting);
 MeasuredPose PoseOf(const Exposure& exposure);
 

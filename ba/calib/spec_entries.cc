@@ -6,14 +6,23 @@
 
 namespace boresight {
 
+static_assert(kInteriorParameters == kInteriorSize, "one interior block, one order");
+
 CameraSpec CameraEntry(const ImageSet& set, int c, const Eigen::Vector3i& held,
-                       bool estimate_focal) {
+                       bool estimate_focal, const InteriorSelection& interior) {
+  const Camera& cam = set.cameras[c];
   CameraSpec camera;
   camera.source = c;
-  camera.pinhole = PinholeOf(set.cameras[c]);
+  camera.pinhole = PinholeOf(cam);
   camera.held = held;
-  const double sigma_rel = set.cameras[c].sigma_focal_rel;
+  const double sigma_rel = cam.sigma_focal_rel;
   if (estimate_focal && sigma_rel > 0.0) camera.focal_sigma_rel = sigma_rel;
+  // [dcx, dcy] start at 0 (corrections to cx, cy), the coefficients at their values.
+  camera.interior = InteriorBlockOf(cam);
+  camera.interior_mean = camera.interior;
+  const Eigen::Matrix<double, 7, 1> sigma = cam.InteriorSigmas();
+  for (int j = 0; j < kInteriorSize; ++j)
+    camera.interior_sigma[j] = interior.selected[j] && sigma[j] > 0.0 ? sigma[j] : 0.0;
   return camera;
 }
 
@@ -32,11 +41,12 @@ ImageSpec ImageEntry(const ImageSet& set, const std::vector<Exposure>& exposures
 
 void AddCameraAndImageEntries(const ImageSet& set, const std::vector<Exposure>& exposures,
                               const std::vector<Eigen::Vector3i>& held, bool estimate_focal,
-                              bool estimate_attitudes, bool estimate_positions,
-                              ProblemSpec* spec) {
+                              const InteriorSelection& interior, bool estimate_attitudes,
+                              bool estimate_positions, ProblemSpec* spec) {
   for (size_t c = 0; c < set.cameras.size(); ++c)
     spec->cameras.push_back(CameraEntry(set, static_cast<int>(c),
-                                        HeldAngles(held, static_cast<int>(c)), estimate_focal));
+                                        HeldAngles(held, static_cast<int>(c)), estimate_focal,
+                                        interior));
   for (size_t i = 0; i < set.images.size(); ++i)
     spec->images.push_back(ImageEntry(set, exposures, static_cast<int>(i), estimate_attitudes,
                                       estimate_positions));

@@ -10,16 +10,18 @@
 
 #include <Eigen/Core>
 
+#include "ba/calib/interior_selection.h"
 #include "ba/estimation/problem_spec.h"
 #include "ba/model/exposure.h"
 #include "ba/model/image_set.h"
 
 namespace boresight {
 
-// Camera c at the model (theta 0, df 0), `held` angles; df with the camera's
-// sigma_focal_rel prior when estimate_focal.
+// Camera c at the model (theta 0, df 0, its camera.csv interior orientation), `held`
+// angles; df with the camera's sigma_focal_rel prior when estimate_focal; each interior
+// parameter selected by `interior` with its camera.csv prior (sigma > 0), the rest held.
 CameraSpec CameraEntry(const ImageSet& set, int c, const Eigen::Vector3i& held,
-                       bool estimate_focal);
+                       bool estimate_focal, const InteriorSelection& interior);
 
 // Image i at its measured pose (corrections 0), its star-tracker and GPS priors when
 // estimated.
@@ -30,7 +32,7 @@ ImageSpec ImageEntry(const ImageSet& set, const std::vector<Exposure>& exposures
 // spec->images (spec indices are the set's).
 void AddCameraAndImageEntries(const ImageSet& set, const std::vector<Exposure>& exposures,
                               const std::vector<Eigen::Vector3i>& held, bool estimate_focal,
-                              bool estimate_attitudes, bool estimate_positions,
+                              const InteriorSelection& interior, bool estimate_attitudes, bool estimate_positions,
                               ProblemSpec* spec);
 
 // Point k starting at `catalogue_m`: with `estimate` and all three ENU sigmas of

@@ -177,9 +177,22 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
     } else {
       problem.SetParameterBlockConstant(p.focal(c));
     }
-    // Held until the spec says which interior parameters are estimated (issue 13 B).
-    if (problem.HasParameterBlock(p.interior(c)))
+    if (!problem.HasParameterBlock(p.interior(c))) continue;  // the direction model
+    if (camera.EstimatesInterior()) {
+      problem.AddResidualBlock(
+          new InteriorPriorResidual(camera.interior_mean, camera.interior_sigma), nullptr,
+          p.interior(c));
+      std::vector<int> held;
+      for (int j = 0; j < kInteriorSize; ++j)
+        if (!(camera.interior_sigma[j] > 0.0)) held.push_back(j);
+      const int estimated = kInteriorSize - static_cast<int>(held.size());
+      residuals += estimated;
+      free += estimated;
+      if (!held.empty())
+        problem.SetManifold(p.interior(c), new ceres::SubsetManifold(kInteriorSize, held));
+    } else {
       problem.SetParameterBlockConstant(p.interior(c));
+    }
   }
   for (size_t i = 0; i < p.ni_; ++i) {
     if (!p.image_used_[i]) continue;

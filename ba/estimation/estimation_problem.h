@@ -95,9 +95,9 @@ class EstimationProblem {
 
 // Builds the problem of `spec` with every block at the spec's starting value. Order of
 // the residual blocks: the measurements in spec order, then per camera the theta and
-// focal priors, per image the attitude and position priors, per point its catalogue or
-// height prior. Each camera's interior block is held at its start value for now (the
-// direction model does not take one). A measurement whose point is not in front of its
+// focal priors and the prior of its estimated interior parameters (the others held by a
+// SubsetManifold), per image the attitude and position priors, per point its catalogue
+// or height prior. A measurement whose point is not in front of its
 // camera at the start is refused (the residual could not be evaluated). False with
 // *error when the spec is invalid.
 bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error);

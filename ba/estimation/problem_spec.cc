@@ -49,6 +49,18 @@ bool ProblemSpec::IsValid(std::string* why) const {
       *why = "camera #" + std::to_string(c) + ": focal length and pixel pitch must be > 0";
       return false;
     }
+    if (!(cam.interior_sigma.array() >= 0.0).all() || !cam.interior_sigma.allFinite() ||
+        !cam.interior.allFinite() || !cam.interior_mean.allFinite()) {
+      *why = "camera #" + std::to_string(c) +
+             ": the interior orientation, its prior mean and sds must be finite, the sds "
+             ">= 0";
+      return false;
+    }
+    if (cam.EstimatesInterior() && model == MeasurementModel::kDirection) {
+      *why = "camera #" + std::to_string(c) +
+             ": the direction model has no interior orientation to estimate";
+      return false;
+    }
   }
   for (size_t i = 0; i < images.size(); ++i) {
     const ImageSpec& im = images[i];

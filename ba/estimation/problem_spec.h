@@ -49,8 +49,13 @@ struct CameraSpec {
   double focal_rel = 0.0;                 // starting df
   std::optional<double> focal_sigma_rel;  // prior sd of df (> 0); none: df held
   // Starting interior orientation [dcx_px, dcy_px, k1, k2, k3, p1, p2]
-  // (residuals/collinearity_residual.h); held for now. Zero: the pinhole camera.
+  // (residuals/collinearity_residual.h). Zero: the pinhole camera.
   InteriorVector interior = InteriorVector::Zero();
+  // Its prior: a component with interior_sigma > 0 is estimated with the Gaussian prior
+  // N(interior_mean, sigma^2) (the camera's catalogue value); 0 holds it at its start.
+  InteriorVector interior_mean = InteriorVector::Zero();
+  InteriorVector interior_sigma = InteriorVector::Zero();
+  bool EstimatesInterior() const { return (interior_sigma.array() > 0.0).any(); }
 };
 
 struct ImageSpec {

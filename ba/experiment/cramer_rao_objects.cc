@@ -71,12 +71,11 @@ bool CramerRaoObjects(const GeorefContext& context, const GeorefOptions& options
     b.point = static_cast<int>(k);
     const std::vector<int>& obs = obs_of_point[k];
     std::set<int> images;
-    std::vector<LineOfSight> lines;
-    for (int o : obs) {
-      images.insert(set.observations[o].image);
-      lines.push_back(MakeLineOfSight(set, context.exposures, context.calibration, o));
-    }
+    for (int o : obs) images.insert(set.observations[o].image);
     b.n_images = static_cast<int>(images.size());
+    std::vector<LineOfSight> lines;
+    if (!MakeLinesOfSight(set, context.exposures, context.calibration, obs, &lines, error))
+      return false;
     b.convergence_rad = LargestConvergenceAngle(lines);
     // The method as RunGeoref chooses it (georef.cc).
     const bool near_parallel =

@@ -23,6 +23,7 @@ std::vector<CameraCalibrationInput> CalibrationInputs(const ImageSet& set,
     in.covariance_rad2 = cal.covariance_rad2;
     in.focal_m = cal.focal_m;
     in.sd_focal_m = cal.sd_focal_m;
+    in.interior = cal.interior;
   }
   return out;
 }
@@ -153,9 +154,12 @@ void RecordPoints(const ImageSet& set, const std::vector<Exposure>& exposures,
           covariance->eliminated[point_slot[k]].size() == 9)
         lp.covariance_m2 = Eigen::Matrix3d(covariance->eliminated[point_slot[k]]);
       std::vector<LineOfSight> lines;
-      for (int o : start.observations[k])
-        lines.push_back(MakeLineOfSight(set, exposures, adjusted, o));
-      lp.convergence_rad = LargestConvergenceAngle(lines);
+      std::string no_line;
+      if (MakeLinesOfSight(set, exposures, adjusted, start.observations[k], &lines, &no_line))
+        lp.convergence_rad = LargestConvergenceAngle(lines);
+      else
+        result->warnings.push_back("point '" + set.points[k].id +
+                                   "': no convergence angle: " + no_line);
       lp.iterations = result->calibration.iterations;
       FinishLocatedPoint(set, &lp);
     } else {

@@ -52,8 +52,8 @@ bool AdjustmentStartOf(const ImageSet& set, const std::vector<Exposure>& exposur
     }
     if (start->observations[k].empty()) continue;
     std::vector<LineOfSight> lines;
-    for (int o : start->observations[k])
-      lines.push_back(MakeLineOfSight(set, exposures, model, o));
+    if (!MakeLinesOfSight(set, exposures, model, start->observations[k], &lines, error))
+      return false;
     std::string why;
     if (start->n_images[k] >= 2 && IntersectLines(lines, &start->point_m[k], &why)) continue;
     double h = 0.0, sigma = 0.0;
@@ -71,7 +71,8 @@ ProblemSpec AdjustmentSpec(const ImageSet& set, const std::vector<Exposure>& exp
   spec.robust = options.robust;
   spec.robust_scale_px = options.robust_scale_px;
   AddCameraAndImageEntries(set, exposures, options.held, options.estimate_focal,
-                           options.estimate_attitudes, options.estimate_positions, &spec);
+                           options.estimate_interior, options.estimate_attitudes,
+                           options.estimate_positions, &spec);
   for (size_t k = 0; k < set.points.size(); ++k) {
     const Point& point = set.points[k];
     // Markers as everywhere; objects free, with the height prior of a single image.

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "ba/calib/interior_selection.h"
 #include "ba/estimation/problem_spec.h"
 #include "ba/estimation/solve.h"
 #include "ba/georef/georef.h"
@@ -28,6 +29,8 @@ struct AdjustOptions {
   // focal length the data call uncertain leaves its error out of the covariance (corner
   // objects ~2x over-confident in tests/georef/adjust_test.cc).
   bool estimate_focal = true;
+  // Interior parameters where camera.csv gives a prior sigma (ba/calib/interior_selection.h).
+  InteriorSelection estimate_interior;
   // Per camera (empty: none): angles held at 0.
   std::vector<Eigen::Vector3i> held;
   // Height prior for objects seen in one image (and its sd), as in georef.

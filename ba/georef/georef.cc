@@ -191,8 +191,14 @@ bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
     lp.n_images = static_cast<int>(images.size());
     lp.n_observations = static_cast<int>(obs.size());
     std::vector<LineOfSight> lines;
-    for (int o : obs)
-      lines.push_back(MakeLineOfSight(set, context.exposures, context.calibration, o));
+    std::string no_line;
+    if (!MakeLinesOfSight(set, context.exposures, context.calibration, obs, &lines,
+                          &no_line)) {
+      lp.note = "no line of sight: " + no_line;
+      result->warnings.push_back("point '" + point.id + "': not located: " + lp.note);
+      result->points.push_back(lp);
+      continue;
+    }
     lp.convergence_rad = LargestConvergenceAngle(lines);
     lp.near_parallel =
         lp.n_images >= 2 && lp.convergence_rad < options.min_convergence_rad;

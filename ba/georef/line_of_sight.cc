@@ -12,20 +12,35 @@
 
 namespace boresight {
 
-LineOfSight MakeLineOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
-                            const std::vector<CameraCalibrationInput>& calibration,
-                            int observation) {
+bool MakeLineOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
+                     const std::vector<CameraCalibrationInput>& calibration,
+                     int observation, LineOfSight* line, std::string* error) {
   const Observation& o = set.observations[observation];
   const Image& image = set.images[o.image];
-  const Camera& camera = set.cameras[image.camera];
   const CameraCalibrationInput& cal = calibration[image.camera];
+  const Camera& camera = set.cameras[image.camera];
   const Eigen::Matrix3d c_ek = CorrectedCek(cal.theta_rad, camera.CekModel());
-  const Eigen::Vector3d d_k = RayInCamera(camera, cal.focal_m, o.col_px, o.row_px);
-  LineOfSight line;
-  line.origin_m = exposures[o.image].position_m;
-  line.direction = (exposures[o.image].c_je * (c_ek * d_k)).normalized();
-  line.observation = observation;
-  return line;
+  Eigen::Vector3d d_k;
+  if (!RayInCamera(cal.interior ? WithInterior(camera, *cal.interior) : camera,
+                   cal.focal_m, o.col_px, o.row_px, &d_k, error)) {
+    *error = "image '" + image.id + "': " + *error;
+    return false;
+  }
+  line->origin_m = exposures[o.image].position_m;
+  line->direction = (exposures[o.image].c_je * (c_ek * d_k)).normalized();
+  line->observation = observation;
+  return true;
+}
+
+bool MakeLinesOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
+                      const std::vector<CameraCalibrationInput>& calibration,
+                      const std::vector<int>& observations, std::vector<LineOfSight>* lines,
+                      std::string* error) {
+  lines->assign(observations.size(), LineOfSight());
+  for (size_t i = 0; i < observations.size(); ++i)
+    if (!MakeLineOfSight(set, exposures, calibration, observations[i], &(*lines)[i], error))
+      return false;
+  return true;
 }
 
 bool IntersectLines(const std::vector<LineOfSight>& lines, Eigen::Vector3d* point_m,

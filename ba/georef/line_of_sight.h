@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "ba/model/camera_model.h"
 #include "ba/model/exposure.h"
 #include "ba/model/image_set.h"
 
@@ -23,6 +24,8 @@ struct CameraCalibrationInput {
   std::optional<Eigen::Matrix3d> covariance_rad2;       // of theta, when known
   double focal_m = 0.0;                                 // calibrated focal length (> 0)
   std::optional<double> sd_focal_m;                     // its sd, when known
+  // The calibrated principal point and distortion; none: the camera's (camera.csv).
+  std::optional<InteriorOrientation> interior;
 };
 
 // A line of sight in J: from the measured position O of an image towards the point.
@@ -32,10 +35,17 @@ struct LineOfSight {
   int observation = -1;                                  // index into the set
 };
 
-// d_J = C_JE* C_EK d_K, C_EK from the calibration, d_K from the pixel and focal_m.
-LineOfSight MakeLineOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
-                            const std::vector<CameraCalibrationInput>& calibration,
-                            int observation);
+// d_J = C_JE* C_EK d_K, C_EK from the calibration, d_K from the pixel through the
+// calibrated focal length and interior orientation (RayInCamera). False, with *error
+// naming the image, when the pixel cannot be undistorted (beyond a fold).
+bool MakeLineOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
+                     const std::vector<CameraCalibrationInput>& calibration,
+                     int observation, LineOfSight* line, std::string* error);
+// The lines of sight of `observations`, in order; false at the first that fails.
+bool MakeLinesOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
+                      const std::vector<CameraCalibrationInput>& calibration,
+                      const std::vector<int>& observations, std::vector<LineOfSight>* lines,
+                      std::string* error);
 
 // Eq. (2) summed: sum Phi(e)^T Phi(e) r = sum Phi(e)^T (e x R), i.e. the point closest
 // to all lines in the least-squares sense. False with *error when the lines are

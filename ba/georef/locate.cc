@@ -43,6 +43,15 @@ ProblemSpec LocateSpec(const GeorefContext& context, const std::vector<int>& obs
     }
     if (options.propagate_focal && cal.sd_focal_m && *cal.sd_focal_m > 0.0)
       camera.focal_sigma_rel = *cal.sd_focal_m / cal.focal_m;
+    // The calibrated interior orientation, held (as the interior block relative to the
+    // camera's principal point).
+    camera.interior = InteriorBlockOf(set.cameras[c]);
+    if (cal.interior) {
+      camera.interior << cal.interior->cx_px - set.cameras[c].cx_px,
+          cal.interior->cy_px - set.cameras[c].cy_px, cal.interior->distortion.k1,
+          cal.interior->distortion.k2, cal.interior->distortion.k3,
+          cal.interior->distortion.p1, cal.interior->distortion.p2;
+    }
     spec.cameras.push_back(camera);
   }
   for (auto& [i, index] : image_of) {

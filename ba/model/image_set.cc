@@ -1,5 +1,5 @@
-// Linear id look-ups: image sets are read once and indexed by the reader, so these are
-// for tools and tests, not inner loops.
+// Linear id look-ups (image sets are read once and indexed by the reader, so these are
+// for tools and tests, not inner loops) and the camera's interior accessors.
 #include "ba/model/image_set.h"
 
 namespace boresight {
@@ -11,6 +11,18 @@ int FindById(const std::vector<T>& items, const std::string& id) {
   return -1;
 }
 }  // namespace
+
+Eigen::Matrix<double, 7, 1> Camera::InteriorSigmas() const {
+  Eigen::Matrix<double, 7, 1> s;
+  s << sigma_cx_px, sigma_cy_px, sigma_k1, sigma_k2, sigma_k3, sigma_p1, sigma_p2;
+  return s;
+}
+
+bool Camera::HasInterior() const {
+  const BrownConrady& d = distortion;
+  return d.k1 != 0.0 || d.k2 != 0.0 || d.k3 != 0.0 || d.p1 != 0.0 || d.p2 != 0.0 ||
+         InteriorSigmas().any();
+}
 
 const char* PointRoleName(PointRole role) {
   switch (role) {

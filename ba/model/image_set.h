@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "ba/geometry/earth_orientation.h"
+#include "ba/geometry/lens_distortion.h"
 #include "ba/geometry/utc_time.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/model/units.h"
@@ -28,8 +29,19 @@ struct Camera {
   double cx_px = 0.0, cy_px = 0.0;  // principal point (column, row)
   Eigen::Quaterniond q_ek = Eigen::Quaterniond::Identity();  // model C_EK*, unit
   double sigma_focal_rel = 0.0;  // prior relative sigma of the focal length; 0 = exact
+  // Interior orientation (FLIGHT-DATA.md "camera.csv"): the lens distortion, and the
+  // prior sigmas of the principal point (px) and of each coefficient; 0 = known, held.
+  BrownConrady distortion;
+  double sigma_cx_px = 0.0, sigma_cy_px = 0.0;
+  double sigma_k1 = 0.0, sigma_k2 = 0.0, sigma_k3 = 0.0, sigma_p1 = 0.0, sigma_p2 = 0.0;
 
   Eigen::Matrix3d CekModel() const { return q_ek.toRotationMatrix(); }
+  // [sigma_cx_px, sigma_cy_px, sigma_k1, sigma_k2, sigma_k3, sigma_p1, sigma_p2]: the
+  // order of the estimation's interior block (residuals/collinearity_residual.h).
+  Eigen::Matrix<double, 7, 1> InteriorSigmas() const;
+  // Whether any interior column differs from its default (a pinhole camera with a known
+  // principal point: the set's files then have no interior columns, as before them).
+  bool HasInterior() const;
 };
 
 // Which attitude a row of images.csv carries.
@@ -83,6 +95,11 @@ struct Truth {
     std::string camera_id;
     double t1_arcsec = 0.0, t2_arcsec = 0.0, t3_arcsec = 0.0;
     double focal_m = 0.0;
+    // The true principal point and distortion (FLIGHT-DATA.md "Written by the
+    // simulator"), when the simulator drew them.
+    bool has_interior = false;
+    double cx_px = 0.0, cy_px = 0.0;
+    BrownConrady distortion;
   };
   struct PointTruth {
     std::string point_id;

@@ -36,12 +36,24 @@ TrackFrame MakeTrackFrame(const Geodetic& target, const Eigen::Vector3d& velocit
 
 std::vector<ScenePoint> LayOutScene(const ScenarioOptions& o, const TrackFrame& frame) {
   std::vector<ScenePoint> points;
-  if (o.marker_list.empty()) {
+  if (o.marker_list.empty() && o.marker_grid_n == 0) {
     for (int i = 0; i < o.n_markers; ++i) {
       const double along = (i - 0.5 * (o.n_markers - 1)) * o.marker_separation_m;
       points.push_back({PointId('M', static_cast<int>(i) + 1), PointRole::kControl,
                         frame.PointAt({along, 0.0, o.marker_h_m})});
     }
+  } else if (o.marker_list.empty()) {
+    const int m = o.marker_grid_n;
+    const double step = m > 1 ? o.marker_grid_side_m / (m - 1) : 0.0;
+    const double half = m > 1 ? 0.5 * o.marker_grid_side_m : 0.0;
+    for (int c = 0; c < m; ++c)
+      for (int r = 0; r < m; ++r) {
+        const double level = ((c + 2 * r) % 5) / 4.0 - 0.5;
+        const TrackOffset offset{-half + c * step, -half + r * step,
+                                 o.marker_h_m + o.marker_relief_m * level};
+        points.push_back(
+            {PointId('M', c * m + r + 1), PointRole::kControl, frame.PointAt(offset)});
+      }
   } else {
     for (size_t i = 0; i < o.marker_list.size(); ++i)
       points.push_back(

@@ -23,6 +23,12 @@ bool Fail(std::string* why, const std::string& field, const std::string& expecte
   return false;
 }
 
+// The interior parameters as camera.csv names their sigmas (sigma_<name>).
+const char* InteriorName(int j) {
+  static const char* const kNames[7] = {"cx_px", "cy_px", "k1", "k2", "k3", "p1", "p2"};
+  return kNames[j];
+}
+
 }  // namespace
 
 bool StarTrackerPreset(const std::string& name, Eigen::Vector3d* sigma_rad) {
@@ -83,6 +89,17 @@ bool ScenarioOptions::IsValid(std::string* why) const {
                 sigma_boresight_rad / kArcminToRad);
   if (!(sigma_focal_rel >= 0.0 && sigma_focal_rel <= 0.1))
     return Fail(why, "sigma_focal_rel", "0 to 0.1", sigma_focal_rel);
+  // A principal point within 1000 px and coefficients within 1 of the model: beyond
+  // that the model is not a model of the camera.
+  const double interior_limit[7] = {1000.0, 1000.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+  for (int j = 0; j < 7; ++j) {
+    const std::string name = std::string("sigma_") + InteriorName(j);
+    if (!(sigma_interior[j] >= 0.0 && sigma_interior[j] <= interior_limit[j]))
+      return Fail(why, name, "0 to " + Num(interior_limit[j]), sigma_interior[j]);
+    if (interior_error_true && !(std::abs((*interior_error_true)[j]) <= interior_limit[j]))
+      return Fail(why, std::string("true interior error ") + InteriorName(j),
+                  "within +-" + Num(interior_limit[j]), (*interior_error_true)[j]);
+  }
   if (n_markers < 0 || n_markers > 1000)
     return Fail(why, "n_markers", "0 to 1000", n_markers);
   if (!(marker_separation_m > 0.0 && marker_separation_m <= 200e3))
@@ -97,8 +114,15 @@ bool ScenarioOptions::IsValid(std::string* why) const {
     return Fail(why, "object_h_m", "|h| <= 10 km", object_h_m);
   if (!(object_sigma_u_m >= 0.0))
     return Fail(why, "object_sigma_u_m", ">= 0", object_sigma_u_m);
-  const int n_markers_total =
-      marker_list.empty() ? n_markers : static_cast<int>(marker_list.size());
+  if (marker_grid_n < 0 || marker_grid_n > 40)
+    return Fail(why, "marker_grid", "0 to 40 (1600 markers)", marker_grid_n);
+  if (!(marker_grid_side_m > 0.0 && marker_grid_side_m <= 200e3))
+    return Fail(why, "marker_grid_side_m", "in (0, 200 km]", marker_grid_side_m);
+  if (!(std::abs(marker_relief_m) <= 5e3))
+    return Fail(why, "marker_relief_m", "within +-5000 m", marker_relief_m);
+  const int n_markers_total = !marker_list.empty() ? static_cast<int>(marker_list.size())
+                              : marker_grid_n > 0  ? marker_grid_n * marker_grid_n
+                                                   : n_markers;
   const int n_objects = object_grid_n * object_grid_n;
   if (n_markers_total + n_objects + static_cast<int>(check_points.size()) == 0)
     return Fail(why, "n_markers/object_grid/check_points", "at least one point", 0);
@@ -154,8 +178,22 @@ std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
                          : std::string("zero")) +
       " per axis; focal error " +
       (o.focal_error ? Num(o.sigma_focal_rel * 100) + " %" : std::string("off")));
+  const BrownConrady& d = o.model_distortion;
+  if (!o.sigma_interior.isZero(0.0) || o.interior_error_true ||
+      !(d.k1 == 0.0 && d.k2 == 0.0 && d.k3 == 0.0 && d.p1 == 0.0 && d.p2 == 0.0)) {
+    std::string sigmas;
+    for (int j = 0; j < 7; ++j)
+      sigmas += std::string(j ? ", " : "") + InteriorName(j) + " " + Num(o.sigma_interior[j]);
+    add("interior orientation: model distortion " + d.Describe() + "; true = model + " +
+        (o.interior_error_true ? std::string("a set error") : "N(0, sigma)") +
+        ", prior sigmas " + sigmas);
+  }
   add("points: " +
       (!o.marker_list.empty() ? std::to_string(o.marker_list.size()) + " listed markers"
+       : o.marker_grid_n > 0
+           ? std::to_string(o.marker_grid_n) + "x" + std::to_string(o.marker_grid_n) +
+                 " marker grid in " + Num(o.marker_grid_side_m) + " m, relief " +
+                 Num(o.marker_relief_m) + " m"
        : o.n_markers == 0     ? std::string("no markers")
        : o.n_markers == 1
            ? std::string("1 marker at the target")

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ba/geometry/earth_orientation.h"
+#include "ba/geometry/lens_distortion.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/model/image_set.h"
 #include "ba/model/units.h"
@@ -77,6 +78,15 @@ struct ScenarioOptions {
   std::optional<Eigen::Vector3d> theta_true_rad;
   bool focal_error = true;          // true focal = model (1 + N(0, sigma))
   double sigma_focal_rel = 0.0025;  // relative; camera.csv writes 0 when off
+  // Interior orientation (FLIGHT-DATA.md). camera.csv gets the model: the principal
+  // point at the sensor centre, `model_distortion`, and `sigma_interior` as the prior
+  // sigmas [sigma_cx_px, sigma_cy_px, sigma_k1, sigma_k2, sigma_k3, sigma_p1,
+  // sigma_p2]; the true camera is the model plus a draw N(0, sigma_interior^2) per
+  // parameter (as the focal length), or plus interior_error_true when set (the draws
+  // are still made). All zero: a pinhole camera, the set as before these options.
+  BrownConrady model_distortion;
+  Eigen::Matrix<double, 7, 1> sigma_interior = Eigen::Matrix<double, 7, 1>::Zero();
+  std::optional<Eigen::Matrix<double, 7, 1>> interior_error_true;
 
   // --- Points -------------------------------------------------------------------------
   // Markers (role control), ids M1..: n_markers on the ground track, centred on the
@@ -85,6 +95,13 @@ struct ScenarioOptions {
   double marker_separation_m = 2800.0;
   double marker_h_m = 0.0;
   std::vector<Geodetic> marker_list;
+  // A calibration field instead (marker_grid_n > 0, replacing n_markers): an n x n grid
+  // of markers filling a square of side marker_grid_side_m centred on the target,
+  // numbered as the object grid, their heights marker_h_m + relief * (q / 4 - 1/2) with
+  // q = (column + 2 row) mod 5 (a fixed pattern of five levels).
+  int marker_grid_n = 0;
+  double marker_grid_side_m = 5000.0;
+  double marker_relief_m = 0.0;
   // Objects (role object), ids O1..: an object_grid_n x object_grid_n grid whose corners
   // are the corners of a square of side object_grid_side_m centred object_offset_* from
   // the target. Grid columns step along track (forward), rows across track (to the

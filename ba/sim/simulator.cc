@@ -182,13 +182,21 @@ class Simulation {
     return half;
   }
 
-  bool MakeCamera(std::string*) {
+  bool MakeCamera(std::string* error) {
     Camera camera;
     camera.id = "CAM1";
     camera.focal_m = o_.ModelFocalM();
     camera.pixel_m = o_.pixel_m;
     camera.q_ek = CanonicalQuaternion(ExpRotation(o_.model_mount_rad));
     camera.sigma_focal_rel = o_.focal_error ? o_.sigma_focal_rel : 0.0;
+    camera.distortion = o_.model_distortion;
+    camera.sigma_cx_px = o_.sigma_interior[0];
+    camera.sigma_cy_px = o_.sigma_interior[1];
+    camera.sigma_k1 = o_.sigma_interior[2];
+    camera.sigma_k2 = o_.sigma_interior[3];
+    camera.sigma_k3 = o_.sigma_interior[4];
+    camera.sigma_p1 = o_.sigma_interior[5];
+    camera.sigma_p2 = o_.sigma_interior[6];
     if (o_.sensor_cols > 0) {
       camera.cols = o_.sensor_cols;
       camera.rows = o_.sensor_rows;
@@ -223,7 +231,32 @@ class Simulation {
     ct.t2_arcsec = theta.y() * kRadToArcsec;
     ct.t3_arcsec = theta.z() * kRadToArcsec;
     ct.focal_m = camera.focal_m * (1.0 + (o_.focal_error ? focal_draw : 0.0));
+    // Interior draws after the others, so that the angle and focal draws of a seed are
+    // the same with and without interior orientation.
+    Eigen::Matrix<double, 7, 1> interior_error;
+    for (int j = 0; j < 7; ++j) interior_error[j] = rng.Gaussian() * o_.sigma_interior[j];
+    if (o_.interior_error_true) interior_error = *o_.interior_error_true;
+    InteriorOrientation interior = InteriorOf(camera);
+    interior.cx_px += interior_error[0];
+    interior.cy_px += interior_error[1];
+    BrownConrady& d = interior.distortion;
+    d.k1 += interior_error[2];
+    d.k2 += interior_error[3];
+    d.k3 += interior_error[4];
+    d.p1 += interior_error[5];
+    d.p2 += interior_error[6];
+    ct.has_interior = camera.HasInterior() || !interior_error.isZero(0.0);
+    ct.cx_px = interior.cx_px;
+    ct.cy_px = interior.cy_px;
+    ct.distortion = interior.distortion;
+    std::string why;
+    if (!DistortionInvertibleOverFrame(camera, &why) ||
+        !DistortionInvertibleOverFrame(WithInterior(camera, interior), &why)) {
+      *error = "the simulated camera's distortion (model or true): " + why;
+      return false;
+    }
     SimTruth& t = r_->truth;
+    t.interior = interior;
     t.theta_rad =
         Eigen::Vector3d(ct.t1_arcsec, ct.t2_arcsec, ct.t3_arcsec) * kArcsecToRad;
     t.focal_m = ct.focal_m;
@@ -314,8 +347,9 @@ class Simulation {
 
   bool MakeObservations() {
     RandomStream rng(seed_, run_, StreamPurpose::kObservations, o_.error_pass);
-    const Camera& camera = out_->cameras[0];
     const SimTruth& t = r_->truth;
+    // The true camera images the scene; the sensor is the model's.
+    const Camera camera = WithInterior(out_->cameras[0], t.interior);
     const double c = o_.centroid_sigma_px;
     const double sigma_px = o_.rounding ? std::sqrt(1.0 / 12.0 + c * c)
                             : c > 0.0   ? c

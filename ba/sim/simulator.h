@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "ba/model/camera_model.h"
 #include "ba/model/image_set.h"
 #include "ba/sim/ground_points.h"
 #include "ba/sim/orbit.h"
@@ -25,6 +26,7 @@ namespace boresight {
 struct SimTruth {
   Eigen::Vector3d theta_rad = Eigen::Vector3d::Zero();  // true boresight angles
   double focal_m = 0.0;                                 // true focal length
+  InteriorOrientation interior;                         // true principal point, lens
   Eigen::Matrix3d c_ek = Eigen::Matrix3d::Identity();   // true C_EK = Exp(-theta) C_EK*
   std::vector<Eigen::Vector3d> point_position_j;        // per ImageSet::points, ECEF m
   std::vector<Eigen::Vector3d> image_position_j;        // per image, true O in J, m

@@ -95,10 +95,12 @@ TEST(GeorefTest, CeresConvergesFrom100KmInAHandfulOfIterations) {
 TEST(GeorefTest, FuzzyObserverReachesTheClosedFormWithTheDerivedSignOfEquation4) {
   const auto c = SimulateGeoref(NoiseFree(Table4()), 14, 0);
   const int obs = 0;
-  const LineOfSight line =
-      MakeLineOfSight(c->set, c->context.exposures, c->context.calibration, obs);
-  Eigen::Vector3d closed;
+  LineOfSight line;
   std::string error;
+  ASSERT_TRUE(
+      MakeLineOfSight(c->set, c->context.exposures, c->context.calibration, obs, &line, &error))
+      << error;
+  Eigen::Vector3d closed;
   ASSERT_TRUE(IntersectSurface(line, 0.0, &closed, &error)) << error;
   const Eigen::Vector3d start = FarStart(closed);
 
@@ -160,12 +162,12 @@ TEST(GeorefTest, ObjectsFortyMetresUpBiasedExactlyAsTheGeometryPredicts) {
   ASSERT_TRUE(RunGeoref(c->context, bare, &r, &error)) << error;
   for (const LocatedPoint& p : r.points) {
     const Eigen::Vector3d truth = c->report.truth.point_position_j[p.point];
-    const LineOfSight line =
-        MakeLineOfSight(c->set, c->context.exposures, c->context.calibration, [&] {
-          for (size_t i = 0; i < c->set.observations.size(); ++i)
-            if (c->set.observations[i].point == p.point) return static_cast<int>(i);
-          return -1;
-        }());
+    LineOfSight line;
+    ASSERT_TRUE(MakeLineOfSight(c->set, c->context.exposures, c->context.calibration, [&] {
+      for (size_t i = 0; i < c->set.observations.size(); ++i)
+        if (c->set.observations[i].point == p.point) return static_cast<int>(i);
+      return -1;
+    }(), &line, &error)) << error;
     // 40 m down the line of sight, projected: t = 40 / (up . d) along d.
     const Geodetic g = GeodeticFromEcef(truth);
     const Eigen::Vector3d up = EcefFromEnu(g.lat_rad, g.lon_rad).col(2);

@@ -3,7 +3,7 @@
 // that has a coefficient as a factor: zero coefficients give +-0 terms, so x + (+-0) == x
 // and 1 + (+-0) == 1 exactly, and a camera without distortion keeps its pinhole numbers
 // to the last bit.
-#include "residuals/distortion.h"
+#include "ba/geometry/lens_distortion.h"
 
 #include <algorithm>
 #include <cmath>

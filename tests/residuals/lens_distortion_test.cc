@@ -1,8 +1,8 @@
-// BrownConrady (residuals/distortion.h): the forward map against FLIGHT-DATA.md's
+// BrownConrady (ba/geometry/lens_distortion.h): the forward map against FLIGHT-DATA.md's
 // formulas written out, its pieces J_xd_x and J_xd_c against numerical differences,
 // the exact pinhole case, Undistort round trips over a wide frame, and the refusals of
 // a folding distortion (Undistort, IsInvertibleOver) naming the coefficients.
-#include "residuals/distortion.h"
+#include "ba/geometry/lens_distortion.h"
 
 #include <gtest/gtest.h>
 
