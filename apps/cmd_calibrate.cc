@@ -93,6 +93,12 @@ int RunCalibrate() {
       return kExitBadData;
     }
   }
+  // Every finding also on stderr: a user who does not open report.md must see it.
+  for (const std::string& w : run.warnings)
+    std::cerr << "boresight calibrate: warning: " << w << "\n";
+  for (const CalibrationResult& r : run.results)
+    for (const std::string& w : r.warnings)
+      std::cerr << "boresight calibrate: warning: " << r.solver << ": " << w << "\n";
   const CalibrationResult& primary = run.results.front();
   io::OutputDir dir;
   const std::string report = io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run);

@@ -5,7 +5,7 @@ boresight_add_library(boresight_io SOURCES
   image_set_reader.cc image_set_writer.cc output_dir.cc text_file.cc)
 target_link_libraries(boresight_io PUBLIC ba_model PRIVATE PkgConfig::ERFA)
 # Outputs of calibrate: calibration.csv, residuals.csv, points.csv, report.md.
-target_sources(boresight_io PRIVATE calibration_io.cc calibration_report.cc)
+target_sources(boresight_io PRIVATE calibration_io.cc calibration_report.cc interior_report.cc)
 target_link_libraries(boresight_io PUBLIC ba_calib ba_stats)
 # Outputs of experiment, merge and plan (tables, CSV, JSON, gnuplot files) from
 # ba_experiment's records, summaries and bounds.

@@ -31,11 +31,12 @@ const char* const kInteriorValueColumns[7] = {"cx_px", "cy_px", "k1", "k2",
 const char* const kInteriorSdColumns[7] = {"sd_cx_px", "sd_cy_px", "sd_k1", "sd_k2",
                                            "sd_k3",    "sd_p1",    "sd_p2"};
 
-// cx_px .. p2 of the calibration, then each estimated one's sd (empty when held or when
-// the solver gave no covariance).
-void InteriorFields(const CameraCalibration& cal, CsvWriter* out) {
-  const BrownConrady& d = cal.interior.distortion;
-  for (const double v : {cal.interior.cx_px, cal.interior.cy_px, d.k1, d.k2, d.k3, d.p1, d.p2})
+// cx_px .. p2 of the calibration (camera.csv's for a solver that holds them), then each
+// estimated one's sd (empty when held or when the solver gave no covariance).
+void InteriorFields(const Camera& camera, const CameraCalibration& cal, CsvWriter* out) {
+  const InteriorOrientation interior = cal.interior.value_or(InteriorOf(camera));
+  const BrownConrady& d = interior.distortion;
+  for (const double v : {interior.cx_px, interior.cy_px, d.k1, d.k2, d.k3, d.p1, d.p2})
     out->Number(v);
   for (int j = 0; j < 7; ++j) {
     if (!cal.interior_estimated[j] || !cal.interior_covariance) out->Empty();
@@ -114,7 +115,7 @@ bool WriteCalibrationCsv(const ImageSet& set, const CalibrationRun& run,
         out.Number(result.final_cost);
         out.OptionalNumber(result.sigma0);
         out.Integer(result.converged ? 1 : 0);
-        if (interior) InteriorFields(cal, &out);
+        if (interior) InteriorFields(set.cameras[c], cal, &out);
         out.EndRow();
       }
     }

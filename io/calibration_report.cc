@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "io/interior_report.h"
+
 namespace boresight::io {
 namespace {
 
@@ -121,6 +123,7 @@ std::string CalibrationReportMarkdown(const std::string& dataset, const Calibrat
       if (run.held[cam][i])
         md << "- " << set.cameras[cam].id << ": " << kAngle[i]
            << " held at the model value (0) by every solver; no number is reported for it.\n";
+  md << InteriorReportMarkdown(set, run);
   md << "\n## Results\n\n";
   // No wall times here: the files of a run are byte-identical for the same inputs; the
   // command logs times, and boresight_bench measures them properly.

@@ -2,6 +2,7 @@
 // hold), every requested solver on the same data, then the small-angle check.
 #include "ba/calib/calibrate.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "ba/calib/problem_terms.h"
@@ -144,6 +145,22 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
              "with --hold_unobservable to hold such angles at the model value";
     return false;
   }
+  if (std::find(options.solvers.begin(), options.solvers.end(), SolverKind::kCeres) !=
+          options.solvers.end() &&
+      options.ceres.model == MeasurementModel::kCollinearity) {
+    InteriorCorrelationOptions limits = options.interior_correlation;
+    limits.max_angle_sd_rad = options.observability.max_sd_rad;
+    run->interior_correlations =
+        AnalyseInteriorCorrelations(data, options.ceres, run->held, limits);
+    for (const CameraCorrelation& c : run->interior_correlations) {
+      if (!c.refusal.empty()) refused += (refused.empty() ? "" : "; ") + c.refusal;
+      for (const std::string& f : c.findings) run->warnings.push_back(f);
+    }
+    if (!refused.empty()) {
+      *error = refused;
+      return false;
+    }
+  }
   // The reference solvers are the paper's pinhole model: with a distorted lens their
   // angles would carry the distortion, so they are left out, and said so.
   std::string distorted;
@@ -186,10 +203,6 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
       *error = std::string(SolverName(kind)) + ": " + *error;
       return false;
     }
-    // The reference solvers hold the interior orientation at camera.csv's values.
-    if (kind != SolverKind::kCeres)
-      for (CameraCalibration& c : result.cameras)
-        c.interior = InteriorOf(data.set->cameras[c.camera]);
     run->results.push_back(std::move(result));
   }
   if (run->results.empty()) {

@@ -10,6 +10,7 @@
 #include "ba/calib/calibration_result.h"
 #include "ba/calib/ceres_calibration.h"
 #include "ba/calib/fuzzy_observer.h"
+#include "ba/calib/interior_correlation.h"
 #include "ba/calib/observability.h"
 #include "ba/calib/reference_solvers.h"
 #include "ba/calib/sightings.h"
@@ -27,6 +28,7 @@ struct CalibrateOptions {
   IteratedOptions iterated;  // its `held` is overwritten by the run's
   FuzzyOptions fuzzy;
   ObservabilityOptions observability;
+  InteriorCorrelationOptions interior_correlation;
   // Angles the user holds, per camera (empty: none).
   std::vector<Eigen::Vector3i> held;
   // Angles found unobservable: hold them at 0 (true) or refuse to calibrate (false).
@@ -35,6 +37,8 @@ struct CalibrateOptions {
 
 struct CalibrationRun {
   std::vector<CameraObservability> observability;
+  // Cameras whose interior orientation ceres estimates: the joint correlations.
+  std::vector<CameraCorrelation> interior_correlations;
   // Named findings about the data and the result (images without markers, markers off
   // the sensor, angles beyond the small-angle regime), one line each.
   std::vector<std::string> warnings;
@@ -43,8 +47,9 @@ struct CalibrationRun {
 };
 
 // False with *error when a marker lies behind the camera (named), when an angle is
-// unobservable and not held (the error names the camera, the angle and the figure), or
-// when a solver fails.
+// unobservable and not held (the error names the camera, the angle and the figure), when
+// a combination of angles and interior parameters is determined by neither the data nor
+// the priors (named), or when a solver fails. Strongly correlated pairs are warnings.
 bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options,
                     CalibrationRun* run, std::string* error);
 

@@ -24,8 +24,9 @@ struct CameraCalibration {
   std::optional<Eigen::Matrix3d> covariance_rad2;  // of theta (rows of held angles zero)
   double focal_m = 0.0;                            // model or estimated
   std::optional<double> sd_focal_m;
-  // The principal point and distortion: estimated, or camera.csv's where held.
-  InteriorOrientation interior;
+  // The principal point and distortion the solver used: estimated (ceres, adjust) with
+  // camera.csv's values where held; none: camera.csv's (the reference solvers).
+  std::optional<InteriorOrientation> interior;
   // Which of [cx, cy, k1, k2, k3, p1, p2] were estimated, and their covariance (px and
   // unitless; rows and columns of held ones zero) when the solver gives one.
   std::bitset<7> interior_estimated;

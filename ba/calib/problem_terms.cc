@@ -60,6 +60,26 @@ bool CollinearityJacobianTheta(const CalibrationData& data, const Sighting& s,
   return true;
 }
 
+bool CollinearityJacobianCamera(const CalibrationData& data, const Sighting& s,
+                                CameraJacobian* jacobian) {
+  const auto cost = MakeCollinearityCost(data, s);
+  const double theta[3] = {0.0, 0.0, 0.0};
+  const double focal = 0.0;
+  const double zero3[3] = {0.0, 0.0, 0.0};
+  const InteriorVector interior = InteriorBlockOf(data.set->cameras[s.camera]);
+  const double point[3] = {s.point_m.x(), s.point_m.y(), s.point_m.z()};
+  const double* parameters[6] = {theta, &focal, interior.data(), zero3, zero3, point};
+  double residuals[2];
+  Eigen::Matrix<double, 2, 3, Eigen::RowMajor> j_theta;
+  Eigen::Matrix<double, 2, 1> j_focal;
+  Eigen::Matrix<double, 2, kInteriorSize, Eigen::RowMajor> j_interior;
+  double* jacobians[6] = {j_theta.data(), j_focal.data(), j_interior.data(),
+                          nullptr,        nullptr,        nullptr};
+  if (!cost->Evaluate(parameters, residuals, jacobians)) return false;
+  *jacobian << j_theta, j_focal, j_interior;
+  return true;
+}
+
 bool PixelResidual(const CalibrationData& data, const Sighting& s,
                    const Eigen::Vector3d& theta_rad, double focal_rel,
                    const Eigen::Vector3d& delta_rad, const Eigen::Vector3d& dr_m,

@@ -29,6 +29,13 @@ std::unique_ptr<ceres::CostFunction> MakeDirectionCost(const CalibrationData& da
                                                        const Sighting& sighting,
                                                        double sigma_rad);
 
+// d(whitened pixel residual)/d [theta (3) | df (1) | interior (7)] at the model (theta
+// 0, df 0, the camera's camera.csv interior), nuisance at their measured values. False
+// when the marker is not in front of the camera.
+using CameraJacobian = Eigen::Matrix<double, 2, 4 + kInteriorSize>;
+bool CollinearityJacobianCamera(const CalibrationData& data, const Sighting& sighting,
+                                CameraJacobian* jacobian);
+
 // d(whitened pixel residual)/d theta at theta, nuisance at their measured values.
 // False when the marker is not in front of the camera.
 bool CollinearityJacobianTheta(const CalibrationData& data, const Sighting& sighting,

@@ -36,6 +36,13 @@ CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& 
     t.focal_rel[c] = truth.focal_m / set.cameras[c].focal_m - 1.0;
   TrueImageCorrections(data.exposures, truth, &t.attitude_rad, &t.position_m);
   t.point_m = truth.point_position_j;
+  for (const Camera& camera : set.cameras) {
+    const InteriorOrientation& i = truth.interior;
+    InteriorVector v;
+    v << i.cx_px - camera.cx_px, i.cy_px - camera.cy_px, i.distortion.k1, i.distortion.k2,
+        i.distortion.k3, i.distortion.p1, i.distortion.p2;
+    t.interior.push_back(v);
+  }
   return t;
 }
 
@@ -49,6 +56,7 @@ ProblemSpec CalibrationSpecAtTruth(const CalibrationData& data,
   for (size_t c = 0; c < spec.cameras.size(); ++c) {
     spec.cameras[c].theta_rad = truth.theta_rad.at(c);
     spec.cameras[c].focal_rel = truth.focal_rel.at(c);
+    if (c < truth.interior.size()) spec.cameras[c].interior = truth.interior[c];
   }
   for (size_t i = 0; i < spec.images.size(); ++i) {
     spec.images[i].attitude_rad = truth.attitude_rad.at(i);
@@ -84,6 +92,24 @@ bool CramerRaoTheta(const CalibrationData& data, const CeresCalibrationOptions& 
     return false;
   covariance->clear();
   for (const Eigen::MatrixXd& b : result.blocks) covariance->push_back(Eigen::Matrix3d(b));
+  return true;
+}
+
+bool CramerRaoInterior(const CalibrationData& data, const CeresCalibrationOptions& model,
+                       const CalibrationTruth& truth,
+                       std::vector<Eigen::Matrix<double, 7, 7>>* covariance,
+                       std::string* error) {
+  EstimationProblem p;
+  if (!BuildProblem(CalibrationSpecAtTruth(data, model, truth), &p, error)) return false;
+  CovarianceRequest request;
+  for (size_t c = 0; c < p.spec().cameras.size(); ++c)
+    if (p.camera_used(c)) request.blocks.push_back(p.interior(c));
+  CovarianceResult result;
+  if (!ComputeCovariances(p.problem(), request, CovarianceOptions{}, &result, error))
+    return false;
+  covariance->clear();
+  for (const Eigen::MatrixXd& b : result.blocks)
+    covariance->push_back(Eigen::Matrix<double, 7, 7>(b));
   return true;
 }
 

@@ -25,6 +25,9 @@ struct CalibrationTruth {
   std::vector<Eigen::Vector3d> attitude_rad;  // per image, delta: C_JE = C_JE* Exp(delta)
   std::vector<Eigen::Vector3d> position_m;    // per image, dR = O_true - R*
   std::vector<Eigen::Vector3d> point_m;       // per point, true ECEF
+  // Per camera, the true interior block [dcx, dcy, k1, k2, k3, p1, p2] (dcx = true cx -
+  // camera.csv's); empty: the camera.csv values are the truth.
+  std::vector<InteriorVector> interior;
 };
 
 // Per image, the true corrections to the measured pose of `exposures` (delta: C_JE =
@@ -43,6 +46,13 @@ CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& 
 ProblemSpec CalibrationSpecAtTruth(const CalibrationData& data,
                                    const CeresCalibrationOptions& model,
                                    const CalibrationTruth& truth);
+
+// Per camera that has control sightings, in camera order: the bound on the covariance
+// of its interior block (px and unitless; rows and columns of held parameters zero).
+bool CramerRaoInterior(const CalibrationData& data, const CeresCalibrationOptions& model,
+                       const CalibrationTruth& truth,
+                       std::vector<Eigen::Matrix<double, 7, 7>>* covariance,
+                       std::string* error);
 
 // Per camera that has control sightings, in camera order: the bound on the covariance
 // of theta (rad^2), for the nuisance switches of `model` (estimate_* on: the nuisance is

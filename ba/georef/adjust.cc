@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "ba/calib/problem_terms.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/fit_statistics.h"
 #include "ba/estimation/outlier_rejection.h"
@@ -76,6 +77,7 @@ bool AdjustCovariances(const ImageSet& set, EstimationProblem* p, AdjustResult* 
     if (p->camera_used(c)) {
       request.blocks.push_back(p->theta(c));
       request.blocks.push_back(p->focal(c));
+      if (p->spec().cameras[c].EstimatesInterior()) request.blocks.push_back(p->interior(c));
     }
   point_slot->assign(set.points.size(), -1);
   for (size_t k = 0; k < set.points.size(); ++k)
@@ -115,12 +117,17 @@ void RecordCameras(const ImageSet& set, const AdjustOptions& options,
     cc.theta_rad = p.Theta(c);
     cc.held = HeldAngles(options.held, static_cast<int>(c));
     cc.focal_m = set.cameras[c].focal_m * (1.0 + p.Focal(c));
+    const CameraSpec& spec = p.spec().cameras[c];
+    cc.interior = InteriorFromBlock(set.cameras[c], p.Interior(c));
+    for (int j = 0; j < kInteriorSize; ++j) cc.interior_estimated[j] = spec.interior_sigma[j] > 0.0;
     if (covariance != nullptr) {
       cc.covariance_rad2 = Eigen::Matrix3d(covariance->blocks[slot]);
-      if (p.spec().cameras[c].focal_sigma_rel)
+      if (spec.focal_sigma_rel)
         cc.sd_focal_m = set.cameras[c].focal_m * std::sqrt(covariance->blocks[slot + 1](0, 0));
+      if (spec.EstimatesInterior())
+        cc.interior_covariance = Eigen::Matrix<double, 7, 7>(covariance->blocks[slot + 2]);
     }
-    slot += 2;
+    slot += spec.EstimatesInterior() ? 3 : 2;
     cal->cameras.push_back(cc);
   }
 }

@@ -1,0 +1,111 @@
+// Markdown of the interior orientation (see interior_report.h): numbers rounded for
+// reading; calibration.csv keeps them whole.
+#include "io/interior_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "ba/calib/interior_selection.h"
+
+namespace boresight::io {
+namespace {
+
+std::string F(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), fmt, v);
+  return buf;
+}
+
+// [cx, cy, k1, k2, k3, p1, p2] of an interior orientation.
+Eigen::Matrix<double, 7, 1> Values(const InteriorOrientation& o) {
+  Eigen::Matrix<double, 7, 1> v;
+  const BrownConrady& d = o.distortion;
+  v << o.cx_px, o.cy_px, d.k1, d.k2, d.k3, d.p1, d.p2;
+  return v;
+}
+
+const CameraCalibration* CeresCamera(const CalibrationRun& run, int camera) {
+  for (const CalibrationResult& r : run.results)
+    if (r.solver == "ceres")
+      for (const CameraCalibration& c : r.cameras)
+        if (c.camera == camera) return &c;
+  return nullptr;
+}
+
+void ParameterTable(const ImageSet& set, int c, const CalibrationRun& run,
+                    std::ostringstream& md) {
+  const Camera& camera = set.cameras[c];
+  const CameraCalibration* cal = CeresCamera(run, c);
+  const Truth::CameraTruth* truth = nullptr;
+  if (set.truth)
+    for (const Truth::CameraTruth& t : set.truth->cameras)
+      if (t.camera_id == camera.id && t.has_interior) truth = &t;
+  const Eigen::Matrix<double, 7, 1> model = Values(InteriorOf(camera));
+  const Eigen::Matrix<double, 7, 1> sigma = camera.InteriorSigmas();
+  md << "| " << camera.id << " | camera.csv | prior sd | ceres estimate | sd |"
+     << (truth ? " estimate - truth |" : "") << "\n|---|---|---|---|---|"
+     << (truth ? "---|" : "") << "\n";
+  for (int j = 0; j < 7; ++j) {
+    const char* fmt = j < 2 ? "%.4f" : "%.6g";
+    md << "| " << InteriorParameterName(j) << (j < 2 ? " (px)" : "") << " | "
+       << F(fmt, model[j]) << " | " << (sigma[j] > 0.0 ? F("%.3g", sigma[j]) : "known")
+       << " | ";
+    if (cal == nullptr) {
+      md << "no ceres solve | |";
+    } else {
+      const double v = Values(cal->interior.value_or(InteriorOf(camera)))[j];
+      md << F(fmt, v) << " | ";
+      if (!cal->interior_estimated[j]) md << "held |";
+      else if (cal->interior_covariance)
+        md << F("%.3g", std::sqrt(std::max(0.0, (*cal->interior_covariance)(j, j)))) << " |";
+      else md << "no covariance |";
+      if (truth) {
+        const InteriorOrientation t{truth->cx_px, truth->cy_px, truth->distortion};
+        md << " " << F("%+.3g", v - Values(t)[j]) << " |";
+      }
+    }
+    md << "\n";
+  }
+  md << "\n";
+}
+
+void CorrelationTable(const CameraCorrelation& c, std::ostringstream& md) {
+  md << "Correlations of the estimated parameters (the data with the priors, nuisance "
+        "known, before solving; |rho| above the threshold is named below):\n\n|";
+  for (const std::string& n : c.names) md << " | " << n;
+  md << " |\n|---|";
+  for (size_t k = 0; k < c.names.size(); ++k) md << "---|";
+  md << "\n";
+  for (size_t a = 0; a < c.names.size(); ++a) {
+    md << "| " << c.names[a];
+    for (size_t b = 0; b < c.names.size(); ++b)
+      md << " | " << (b < a ? std::string() : F("%+.3f", c.correlation(a, b)));
+    md << " |\n";
+  }
+  md << "\n";
+  for (const std::string& f : c.findings) md << "- " << f << "\n";
+  if (!c.findings.empty()) md << "\n";
+}
+
+}  // namespace
+
+std::string InteriorReportMarkdown(const ImageSet& set, const CalibrationRun& run) {
+  std::ostringstream md;
+  bool any = false;
+  for (size_t c = 0; c < set.cameras.size(); ++c) {
+    if (!set.cameras[c].HasInterior()) continue;
+    if (!any)
+      md << "\n## Interior orientation\n\nPrincipal point (px) and Brown-Conrady "
+            "coefficients (OpenCV convention, on normalised coordinates); a parameter is "
+            "estimated where camera.csv gives its prior sd and --estimate_interior selects "
+            "it, else held at camera.csv's value.\n\n";
+    any = true;
+    ParameterTable(set, static_cast<int>(c), run, md);
+    for (const CameraCorrelation& cc : run.interior_correlations)
+      if (cc.camera == static_cast<int>(c) && cc.refusal.empty()) CorrelationTable(cc, md);
+  }
+  return md.str();
+}
+
+}  // namespace boresight::io
