@@ -219,6 +219,7 @@ int RunPlan() {
   PlanTable table;
   std::vector<io::PlanObjectLine> object_lines;
   bool georef = false;
+  bool interior_columns = false;  // the table has the interior orientation's bound
   const std::string column = flag.empty() ? "scenario" : "--" + flag;
   for (size_t v = 0; v < values.size(); ++v) {
     const std::string& value = values[v];
@@ -227,8 +228,10 @@ int RunPlan() {
     if (const int rc = SweepScenario(row, flag, value, prefix, &scenario); rc != kExitOk)
       return rc;
     const bool objects = IsGeorefScenario(scenario);
+    const bool interior = !scenario.sigma_interior.isZero(0.0);
     if (v == 0) {
       georef = objects;
+      interior_columns = interior;
       if (georef && !options.HasCalibrationFor(scenario))
         return UsageError(
             kName,
@@ -239,7 +242,8 @@ int RunPlan() {
         calibration_label = "the same set's markers";
       table << (georef ? io::PlanObjectsHeader(options, calibration_label, FLAGS_row,
                                                row.scenario, column, FLAGS_target_sd_m)
-                       : io::PlanThetaHeader(options, column, FLAGS_target_t3_arcsec));
+                       : io::PlanThetaHeader(options, column, FLAGS_target_t3_arcsec,
+                                             interior_columns));
     } else if (objects != georef) {
       return UsageError(kName, prefix + "expected every value of the sweep to be a " +
                                    (georef ? "geo-referencing" : "calibration") +
@@ -256,6 +260,10 @@ int RunPlan() {
       table << io::PlanObjectsLine(line, FLAGS_target_sd_m);
       object_lines.push_back(std::move(line));
     } else {
+      if (interior != interior_columns)
+        return UsageError(kName, prefix + "expected every value of the sweep to " +
+                                     (interior_columns ? "estimate" : "hold") +
+                                     " the interior orientation, as the first does");
       ThetaBound bound;
       if (!BoundTheta(scenario, options, &bound, &why)) {
         std::cerr << "boresight plan: " << prefix << why << "\n";

@@ -72,7 +72,7 @@ std::string ObjectModelText(const PlanOptions& options,
 }  // namespace
 
 std::string PlanThetaHeader(const PlanOptions& options, const std::string& column,
-                            double target_t3_arcsec) {
+                            double target_t3_arcsec, bool interior) {
   std::ostringstream t;
   t << "## Cramer-Rao bound of the boresight angles, arcsec (1 sigma)\n\n"
     << "Model: the calibration's collinearity residuals and priors at the truth, "
@@ -80,8 +80,14 @@ std::string PlanThetaHeader(const PlanOptions& options, const std::string& colum
     << "; every whitened residual N(0, 1), pixel rounding as a Gaussian of variance "
        "p^2/12; averaged as variances over "
     << options.draws << " geometries (seed " << options.seed << ").\n\n";
+  if (interior)
+    t << "Interior orientation: the bound of the principal point (px) and the "
+         "Brown-Conrady coefficients, each estimated with its camera.csv prior (the "
+         "prior's sd where the data add nothing); 'held' where camera.csv gives none.\n\n";
   t << "| " << column << " | images | sightings | sd t1 | sd t2 | sd t3 |"
+    << (interior ? " sd cx | sd cy | sd k1 | sd k2 | sd k3 | sd p1 | sd p2 |" : "")
     << (target_t3_arcsec > 0 ? " t3 below target |" : "") << "\n|---|---|---|---|---|---|"
+    << (interior ? "---|---|---|---|---|---|---|" : "")
     << (target_t3_arcsec > 0 ? "---|" : "") << "\n";
   return t.str();
 }
@@ -92,6 +98,9 @@ std::string PlanThetaLine(const std::string& value, const ThetaBound& bound,
   std::ostringstream t;
   t << "| " << value << " | " << bound.images << " | " << bound.sightings << " | "
     << Fixed3(sd[0]) << " | " << Fixed3(sd[1]) << " | " << Fixed3(sd[2]) << " |";
+  if (bound.has_interior)
+    for (int j = 0; j < 7; ++j)
+      t << " " << (bound.interior_sd[j] > 0.0 ? Fixed3(bound.interior_sd[j]) : "held") << " |";
   if (target_t3_arcsec > 0) t << (sd[2] < target_t3_arcsec ? " yes |" : " no |");
   t << "\n";
   return t.str();

@@ -23,9 +23,10 @@ struct PlanObjectLine {
 
 // plan.md of a calibration scenario: the title, the model the bound assumes and the
 // table's header; `column` heads the first column (the swept flag, or "scenario"), and
-// `target_t3_arcsec` > 0 adds a column saying whether t3's bound is below it.
+// `target_t3_arcsec` > 0 adds a column saying whether t3's bound is below it; `interior`
+// adds the interior parameters' bound (a camera with interior orientation).
 std::string PlanThetaHeader(const PlanOptions& options, const std::string& column,
-                            double target_t3_arcsec);
+                            double target_t3_arcsec, bool interior = false);
 // One line of that table.
 std::string PlanThetaLine(const std::string& value, const ThetaBound& bound,
                           double target_t3_arcsec);

@@ -71,24 +71,32 @@ bool BoundTheta(const ScenarioOptions& scenario, const PlanOptions& options,
   if (!options.IsValid(error)) return false;
   const CeresCalibrationOptions model = PlanCalibrationModel(options);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 7, 1> interior_sum = Eigen::Matrix<double, 7, 1>::Zero();
   for (int k = 0; k < options.draws; ++k) {
     ImageSet set;
     SimulationReport report;
     CalibrationData data;
     std::vector<Eigen::Matrix3d> cov;
-    if (!Simulate(scenario, options.seed, k, &set, error, &report) ||
-        !BuildCalibrationData(set, &data, error) ||
-        !CramerRaoTheta(data, model, TruthOfSimulation(data, report.truth), &cov,
-                        error) ||
-        cov.empty()) {
+    std::vector<Eigen::Matrix<double, 7, 7>> interior;
+    bool ok = Simulate(scenario, options.seed, k, &set, error, &report) &&
+              BuildCalibrationData(set, &data, error);
+    const CalibrationTruth truth = ok ? TruthOfSimulation(data, report.truth)
+                                      : CalibrationTruth{};
+    ok = ok && CramerRaoTheta(data, model, truth, &cov, error) && !cov.empty();
+    bound->has_interior = ok && set.cameras[0].InteriorSigmas().any();
+    if (ok && bound->has_interior)
+      ok = CramerRaoInterior(data, model, truth, &interior, error) && !interior.empty();
+    if (!ok) {
       *error = "draw " + std::to_string(k) + ": " + *error;
       return false;
     }
     sum += cov[0].diagonal();
+    if (bound->has_interior) interior_sum += interior[0].diagonal();
     bound->images = static_cast<int>(set.images.size());
     bound->sightings = static_cast<int>(data.sightings.size());
   }
   bound->sd_rad = (sum / options.draws).cwiseSqrt();
+  bound->interior_sd = (interior_sum / options.draws).cwiseMax(0.0).cwiseSqrt();
   return true;
 }
 

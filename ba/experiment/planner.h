@@ -78,6 +78,10 @@ GeorefOptions PlanGeorefOptions(const ImageSet& set, const PlanOptions& options)
 struct ThetaBound {
   Eigen::Vector3d sd_rad = Eigen::Vector3d::Zero();  // camera 0, sqrt(mean variance)
   int images = 0, sightings = 0;                     // of the last draw
+  // A camera with interior priors (camera.csv sigmas): the bound of [cx, cy, k1, k2, k3,
+  // p1, p2] (px, unitless; sqrt of the mean variance; 0 for a parameter held).
+  bool has_interior = false;
+  Eigen::Matrix<double, 7, 1> interior_sd = Eigen::Matrix<double, 7, 1>::Zero();
 };
 
 // False with *error ("draw k: ...") when a draw cannot be simulated or its information

@@ -9,7 +9,9 @@
 #include <cmath>
 
 #include "ba/experiment/calibration_before.h"
+#include "ba/experiment/cramer_rao.h"
 #include "ba/model/units.h"
+#include "ba/sim/calibration_field.h"
 #include "ba/sim/paper_scenarios.h"
 
 namespace boresight {
@@ -127,6 +129,48 @@ TEST(PlannerTest, ObjectBoundIsFedByTheCalibrationsBound) {
   o.calibration->ground_resolution_m = 1.0;
   EXPECT_FALSE(BoundObjects(PaperTable3(), o, &known, &why));
   EXPECT_NE(why.find("the calibration set's camera"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace boresight
+
+namespace boresight {
+namespace {
+
+// plan's interior columns: the bound of the interior block averaged as variances over
+// the draws, held parameters (no prior) reported as 0, and below the prior's sd (the
+// data can only add information).
+TEST(PlannerInteriorTest, TheInteriorBoundIsTheMeanVarianceOfTheDrawsBelowThePriors) {
+  const ScenarioOptions scenario = CalibrationFieldScenario(FieldCamera::kWide);
+  PlanOptions options;
+  options.draws = 2;
+  ThetaBound bound;
+  std::string error;
+  ASSERT_TRUE(BoundTheta(scenario, options, &bound, &error)) << error;
+  ASSERT_TRUE(bound.has_interior);
+  Eigen::Matrix<double, 7, 1> mean = Eigen::Matrix<double, 7, 1>::Zero();
+  for (int k = 0; k < options.draws; ++k) {
+    ImageSet set;
+    SimulationReport report;
+    CalibrationData data;
+    std::vector<Eigen::Matrix<double, 7, 7>> cov;
+    ASSERT_TRUE(Simulate(scenario, options.seed, k, &set, &error, &report)) << error;
+    ASSERT_TRUE(BuildCalibrationData(set, &data, &error)) << error;
+    ASSERT_TRUE(CramerRaoInterior(data, PlanCalibrationModel(options),
+                                  TruthOfSimulation(data, report.truth), &cov, &error))
+        << error;
+    mean += cov.at(0).diagonal() / options.draws;
+  }
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_NEAR(bound.interior_sd[j], std::sqrt(mean[j]), 1e-12 * std::sqrt(mean[j])) << j;
+    if (scenario.sigma_interior[j] == 0.0) EXPECT_EQ(bound.interior_sd[j], 0.0) << j;
+    else EXPECT_LT(bound.interior_sd[j], scenario.sigma_interior[j]) << j;
+  }
+  // Without interior priors the bound has no interior part.
+  ScenarioOptions pinhole = scenario;
+  pinhole.sigma_interior.setZero();
+  ASSERT_TRUE(BoundTheta(pinhole, options, &bound, &error)) << error;
+  EXPECT_FALSE(bound.has_interior);
 }
 
 }  // namespace
