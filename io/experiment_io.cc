@@ -42,6 +42,51 @@ std::vector<std::string> RunsColumns() {
   return c;
 }
 
+// runs.csv's interior columns (a set whose camera has interior priors): per parameter
+// Ceres' error, its reported variance and the bound's, then the NEES.
+const char* const kInteriorNames[7] = {"cx_px", "cy_px", "k1", "k2", "k3", "p1", "p2"};
+std::vector<std::string> InteriorRunsColumns() {
+  std::vector<std::string> c;
+  for (const char* prefix : {"ceres_e_", "ceres_var_", "crlb_var_"})
+    for (const char* p : kInteriorNames) c.push_back(std::string(prefix) + p);
+  c.push_back("interior_nees");
+  return c;
+}
+
+std::string Cell(double v, int digits = 3) {
+  if (!std::isfinite(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.*g", digits, v);
+  return buf;
+}
+
+// table.md's interior-orientation section: per row, per estimated parameter, the
+// Monte-Carlo sd against the bound and the reported sd, and the NEES.
+void InteriorMarkdown(const ExperimentReport& r, std::ostringstream& md) {
+  bool any = false;
+  for (const RowSummary& s : r.summaries) any |= s.interior.has_value();
+  if (!any) return;
+  md << "\n### Interior orientation (Ceres): Monte-Carlo sd / Cramer-Rao sd / reported "
+        "sd, principal point in px, coefficients unitless\n\n| row | runs |";
+  for (const char* p : kInteriorNames) md << " " << p << " |";
+  md << " NEES mean (95 % interval) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (size_t k = 0; k < r.row_names.size(); ++k) {
+    const std::optional<InteriorSeries>& in = r.summaries[k].interior;
+    if (!in) continue;
+    md << "| " << r.row_names[k] << " | " << in->n << " |";
+    for (int j = 0; j < 7; ++j)
+      md << " " << (std::isfinite(in->mean[j])
+                        ? Cell(in->sd[j]) + " / " + Cell(in->crlb_sd[j]) + " / " +
+                              Cell(in->reported_sd[j])
+                        : std::string("held"))
+         << " |";
+    md << " " << Cell(in->nees_mean, 4) << " (" << Cell(in->nees_lo, 4) << " - "
+       << Cell(in->nees_hi, 4) << ", " << in->dof << " parameters) |\n";
+  }
+  md << "\nThe fuzzy observer and the iterated least squares are the paper's pinhole "
+        "models: with lens distortion they are not run ('-').\n";
+}
+
 }  // namespace
 
 bool ReadRowsFile(const std::string& path, std::vector<RowSpec>* rows, std::string* error) {
@@ -195,7 +240,14 @@ bool ReadPaperTable(const std::string& path, std::map<std::string, PaperRow>* ro
 
 std::string RunsCsv(const std::vector<std::string>& row_names,
                     const std::vector<RunRecord>& records) {
-  CsvWriter out("runs.csv", RunsColumns());
+  std::vector<std::string> columns = RunsColumns();
+  const bool interior = std::any_of(records.begin(), records.end(),
+                                    [](const RunRecord& r) { return r.has_interior; });
+  if (interior) {
+    const std::vector<std::string> more = InteriorRunsColumns();
+    columns.insert(columns.end(), more.begin(), more.end());
+  }
+  CsvWriter out("runs.csv", columns);
   for (const RunRecord& r : records) {
     out.Id(row_names.at(r.row));
     out.Integer(r.run);
@@ -206,6 +258,12 @@ std::string RunsCsv(const std::vector<std::string>& row_names,
     out.OptionalNumber(Finite(r.ceres_nees));
     for (int i = 0; i < 3; ++i) out.OptionalNumber(Finite(r.crlb_var_rad2[i]));
     out.Text(Sanitised(r.failure));
+    if (interior) {
+      for (const RunRecord::Vector7d* v :
+           {&r.interior_error, &r.interior_var, &r.interior_crlb_var})
+        for (int j = 0; j < 7; ++j) out.OptionalNumber(r.ok ? Finite((*v)[j]) : std::nullopt);
+      out.OptionalNumber(Finite(r.interior_nees));
+    }
     out.EndRow();
   }
   return out.content();
@@ -214,7 +272,7 @@ std::string RunsCsv(const std::vector<std::string>& row_names,
 bool ReadRunsCsv(const std::string& path, const std::vector<std::string>& row_names,
                  std::vector<RunRecord>* records, std::string* error) {
   CsvTable table;
-  const CsvSchema schema{"runs.csv", RunsColumns(), {}};
+  const CsvSchema schema{"runs.csv", RunsColumns(), InteriorRunsColumns()};
   if (!table.Read(path, schema, error)) return false;
   for (const CsvRow& r : table.rows()) {
     RunRecord rec;
@@ -252,9 +310,25 @@ bool ReadRunsCsv(const std::string& path, const std::vector<std::string>& row_na
         !read3("ceres_var", "_rad2", &rec.ceres_var_rad2) ||
         !read3("crlb_var", "_rad2", &rec.crlb_var_rad2))
       return false;
+    // The interior columns when the file has them; a record with any of them set has
+    // interior orientation, and then the pinhole solvers' columns may be empty.
+    if (table.Has("ceres_e_cx_px")) {
+      const std::vector<std::string> names = InteriorRunsColumns();
+      for (size_t c = 0; c < names.size(); ++c) {
+        std::optional<double> x;
+        if (!r.OptionalNumber(names[c], NumberRule::kAny, &x, error)) return false;
+        const double v = x ? *x : NAN;
+        if (c < 7) rec.interior_error[c] = v;
+        else if (c < 14) rec.interior_var[c - 7] = v;
+        else if (c < 21) rec.interior_crlb_var[c - 14] = v;
+        else rec.interior_nees = v;
+        rec.has_interior |= x.has_value() && c < 7;
+      }
+    }
+    const bool pinhole_run = !rec.has_interior || rec.fuzzy_rad.allFinite();
     if (!rec.ok) {  // as RunRecord holds them: zero errors for a failed run
       rec.fuzzy_rad = rec.iterated_rad = rec.ceres_rad = Eigen::Vector3d::Zero();
-    } else if (!rec.fuzzy_rad.allFinite() || !rec.iterated_rad.allFinite() ||
+    } else if ((pinhole_run && (!rec.fuzzy_rad.allFinite() || !rec.iterated_rad.allFinite())) ||
                !rec.ceres_rad.allFinite()) {
       *error = r.RowError("every error column of an ok run", "an empty field");
       return false;
@@ -564,6 +638,7 @@ std::string MarkdownTable(const ExperimentReport& r) {
          << (!s.has_crlb ? "no bound" : s.flagged ? "**no**: " + s.reason : "yes") << " |\n";
     }
   }
+  InteriorMarkdown(r, md);
   md << "\nSolvers: fuzzy observer = our reconstruction of the paper's fuzzy state observer "
         "(gain kalman, P carried over passes; shared/paper/fuzzy-observer.md), N_L passes; "
         "iterated LS = the paper's least squares of eq. (1), N_L linearise-and-solve steps "

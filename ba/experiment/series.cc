@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 
+#include "ba/calib/problem_terms.h"
 #include "ba/calib/sightings.h"
 #include "ba/experiment/cramer_rao.h"
 #include "ba/geometry/rotation.h"
@@ -43,6 +44,51 @@ bool SeriesOptions::IsValid(std::string* why) const {
 }
 
 namespace {
+
+// [cx, cy, k1, k2, k3, p1, p2] of an interior orientation.
+RunRecord::Vector7d InteriorValues(const InteriorOrientation& o) {
+  RunRecord::Vector7d v;
+  v << o.cx_px, o.cy_px, o.distortion.k1, o.distortion.k2, o.distortion.k3, o.distortion.p1,
+      o.distortion.p2;
+  return v;
+}
+
+// The interior fields of a run's record for a camera with interior priors (nothing for
+// one without): Ceres' errors, reported variances and NEES of the estimated parameters,
+// and with `bound` the Cramer-Rao variances. False when the bound's information is
+// singular.
+bool InteriorOfRun(const CalibrationData& data, const CalibrationResult& ceres,
+                   const SimTruth& truth, const CeresCalibrationOptions& options, bool bound,
+                   RunRecord* out) {
+  const CameraCalibration& cal = ceres.cameras.at(0);
+  out->has_interior = data.set->cameras[0].InteriorSigmas().any() && cal.interior;
+  if (!out->has_interior) return true;
+  const RunRecord::Vector7d error =
+      InteriorValues(*cal.interior) - InteriorValues(truth.interior);
+  std::vector<int> free;
+  for (int j = 0; j < 7; ++j)
+    if (cal.interior_estimated[j]) free.push_back(j);
+  std::vector<Eigen::Matrix<double, 7, 7>> crlb;
+  std::string why;
+  if (bound && !CramerRaoInterior(data, options, TruthOfSimulation(data, truth), &crlb, &why))
+    return false;
+  for (int j : free) {
+    out->interior_error[j] = error[j];
+    if (cal.interior_covariance) out->interior_var[j] = (*cal.interior_covariance)(j, j);
+    if (bound && !crlb.empty()) out->interior_crlb_var[j] = crlb[0](j, j);
+  }
+  if (cal.interior_covariance && !free.empty()) {
+    Eigen::VectorXd e(free.size());
+    Eigen::MatrixXd p(free.size(), free.size());
+    for (size_t a = 0; a < free.size(); ++a) {
+      e[a] = error[free[a]];
+      for (size_t b = 0; b < free.size(); ++b)
+        p(a, b) = (*cal.interior_covariance)(free[a], free[b]);
+    }
+    out->interior_nees = e.dot(p.ldlt().solve(e));
+  }
+  return true;
+}
 
 Eigen::Vector3d ResidualAngles(const Eigen::Vector3d& truth, const CalibrationResult& r) {
   const Eigen::Vector3d estimate = r.cameras.at(0).theta_rad;
@@ -180,12 +226,27 @@ bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
                   to_residual.transpose())
                      .diagonal();
   }
+  RunRecord interior;  // its interior fields, shared by the group's records
+  if (!InteriorOfRun(data, ceres, report.truth, ceres_options,
+                     options.crlb && options.bound_source == ErrorSource::kAll, &interior))
+    return fail_all("interior bound: singular information");
+  const bool pinhole_solvers = !HasDistortion(set.cameras[0]);
   for (RunRecord& r : records) {
     const SeriesRow& row = rows[r.row];
     r.ceres_rad = ceres_error;
     r.ceres_var_rad2 = ceres_var;
     r.ceres_nees = nees;
     r.crlb_var_rad2 = crlb_var;
+    r.has_interior = interior.has_interior;
+    r.interior_error = interior.interior_error;
+    r.interior_var = interior.interior_var;
+    r.interior_crlb_var = interior.interior_crlb_var;
+    r.interior_nees = interior.interior_nees;
+    if (!pinhole_solvers) {  // the paper's solvers do not model a lens: not run
+      r.fuzzy_rad = r.iterated_rad = Eigen::Vector3d::Constant(NAN);
+      r.ok = true;
+      continue;
+    }
     FuzzyOptions fuzzy_options = options.fuzzy;
     fuzzy_options.passes = row.n_l;
     CalibrationResult fuzzy, iterated;
@@ -344,6 +405,42 @@ std::vector<ObjectSeries> SummariseObjects(const std::vector<RunRecord>& records
   return out;
 }
 
+// The interior parameters' statistics of a row's successful runs (none when they have no
+// interior orientation). Sums in run order, as everywhere in the summary.
+std::optional<InteriorSeries> SummariseInterior(const std::vector<RunRecord>& records) {
+  std::vector<const RunRecord*> ok;
+  for (const RunRecord& r : records)
+    if (r.ok && r.has_interior) ok.push_back(&r);
+  if (ok.empty()) return std::nullopt;
+  InteriorSeries s;
+  s.n = static_cast<int>(ok.size());
+  for (int j = 0; j < 7; ++j) {
+    if (!std::isfinite(ok.front()->interior_error[j])) continue;  // held
+    ++s.dof;
+    double sum = 0.0, var = 0.0, crlb = 0.0, reported = 0.0;
+    int n_crlb = 0, n_reported = 0;
+    for (const RunRecord* r : ok) {
+      sum += r->interior_error[j];
+      if (std::isfinite(r->interior_crlb_var[j])) crlb += r->interior_crlb_var[j], ++n_crlb;
+      if (std::isfinite(r->interior_var[j])) reported += r->interior_var[j], ++n_reported;
+    }
+    s.mean[j] = sum / s.n;
+    for (const RunRecord* r : ok) var += std::pow(r->interior_error[j] - s.mean[j], 2);
+    if (s.n >= 2) s.sd[j] = std::sqrt(var / (s.n - 1));
+    if (n_crlb == s.n) s.crlb_sd[j] = std::sqrt(crlb / n_crlb);
+    if (n_reported == s.n) s.reported_sd[j] = std::sqrt(reported / n_reported);
+  }
+  double nees = 0.0;
+  int n_nees = 0;
+  for (const RunRecord* r : ok)
+    if (std::isfinite(r->interior_nees)) nees += r->interior_nees, ++n_nees;
+  if (n_nees == s.n && s.dof > 0) {
+    s.nees_mean = nees / n_nees;
+    NeesInterval(n_nees, s.dof, &s.nees_lo, &s.nees_hi);
+  }
+  return s;
+}
+
 }  // namespace
 
 RowSummary SummariseRow(const std::vector<RunRecord>& records, double tolerance) {
@@ -372,6 +469,7 @@ RowSummary SummariseRow(const std::vector<RunRecord>& records, double tolerance)
   }
   s.n = static_cast<int>(ceres.size());
   s.objects = SummariseObjects(records);
+  s.interior = SummariseInterior(records);
   s.fuzzy = Stats(fuzzy);
   s.iterated = Stats(iterated);
   s.ceres = Stats(ceres);

@@ -92,6 +92,17 @@ struct RunRecord {
     std::vector<Eigen::Vector3d> error_m;
   };
   std::vector<ObjectErrors> georef;
+  // A camera with interior priors (camera.csv sigmas): Ceres' error (estimate - truth)
+  // of [cx, cy, k1, k2, k3, p1, p2] (px, unitless), its reported variances and the
+  // bound's, NaN for a held parameter, and the NEES of the estimated ones with the
+  // reported covariance. With lens distortion the fuzzy observer and the iterated least
+  // squares (pinhole models) are not run: their errors are NaN.
+  bool has_interior = false;
+  using Vector7d = Eigen::Matrix<double, 7, 1>;
+  Vector7d interior_error = Vector7d::Constant(NAN);
+  Vector7d interior_var = Vector7d::Constant(NAN);
+  Vector7d interior_crlb_var = Vector7d::Constant(NAN);
+  double interior_nees = NAN;
 };
 
 // Runs the shard's runs of every row; *records sorted by (row, run). False with *error
@@ -99,6 +110,19 @@ struct RunRecord {
 // error, named by row and run); a failing solver only marks its record.
 bool RunSeries(const std::vector<SeriesRow>& rows, const SeriesOptions& options,
                std::vector<RunRecord>* records, std::string* error);
+
+// Per interior parameter over a row's successful runs: the Monte-Carlo mean and sd of
+// Ceres' error, the bound's sd (sqrt of the mean variance) and the reported sd; NaN for
+// a held parameter.
+struct InteriorSeries {
+  int n = 0;
+  RunRecord::Vector7d mean = RunRecord::Vector7d::Constant(NAN);
+  RunRecord::Vector7d sd = RunRecord::Vector7d::Constant(NAN);
+  RunRecord::Vector7d crlb_sd = RunRecord::Vector7d::Constant(NAN);
+  RunRecord::Vector7d reported_sd = RunRecord::Vector7d::Constant(NAN);
+  int dof = 0;  // estimated parameters: the NEES' degrees of freedom per run
+  double nees_mean = NAN, nees_lo = NAN, nees_hi = NAN;  // 95 % interval of the mean
+};
 
 struct SolverStats {
   Eigen::Vector3d mean_rad = Eigen::Vector3d::Zero();
@@ -143,6 +167,7 @@ struct RowSummary {
   bool flagged = false;
   std::string reason;
   std::vector<ObjectSeries> objects;  // geo-referencing rows: one per georef solver
+  std::optional<InteriorSeries> interior;  // rows whose camera has interior priors
 };
 
 // `records`: the runs of one row, sorted by run. Sums run in that order, so a merged
