@@ -94,4 +94,31 @@ TEST(ExperimentCommandTest, ErrorBudgetAndPlanRun) {
             2);
 }
 
+// The calibration field (interior orientation estimated): the interior columns of
+// runs.csv are read back by merge (two shards merged equal the whole), table.md has the
+// interior section, and plan gives the interior bound from the same flagfile.
+TEST(ExperimentCommandTest, CalibrationFieldShardsMergeWithTheirInteriorColumns) {
+  const std::string base = std::string("experiment --flagfile=") + BORESIGHT_SOURCE_DIR +
+                           "/data/experiments/calibration-field.flags --runs=4 "
+                           "--only_rows=markers-4x4 --progress=never ";
+  ASSERT_EQ(RunBoresight(base + "--threads=2 --out=" + Dir("field")), 0);
+  ASSERT_EQ(RunBoresight(base + "--threads=1 --shard=1/2 --out=" + Dir("field1")), 0);
+  ASSERT_EQ(RunBoresight(base + "--threads=1 --shard=2/2 --out=" + Dir("field2")), 0);
+  ASSERT_EQ(RunBoresight("merge --inputs=" + Dir("field2") + "," + Dir("field1") +
+                         " --out=" + Dir("field_merged")),
+            0);
+  ExpectSameResults(Dir("field"), Dir("field_merged"));
+  const std::string runs = Read(Dir("field") + "/runs.csv");
+  EXPECT_NE(runs.find("ceres_e_cx_px"), std::string::npos);
+  const std::string table = Read(Dir("field") + "/table.md");
+  EXPECT_NE(table.find("### Interior orientation (Ceres)"), std::string::npos);
+  EXPECT_NE(table.find("| markers-4x4 | 4 |"), std::string::npos) << table;
+  EXPECT_EQ(RunBoresight(std::string("plan --flagfile=") + BORESIGHT_SOURCE_DIR +
+                         "/data/experiments/calibration-field.flags --draws=1 "
+                         "--row=markers-4x4 --out=" + Dir("field_plan")),
+            0);
+  EXPECT_NE(Read(Dir("field_plan") + "/plan.md").find("| sd cx | sd cy | sd k1 |"),
+            std::string::npos);
+}
+
 }  // namespace
