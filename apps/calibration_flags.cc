@@ -39,9 +39,6 @@ DEFINE_double(max_condition, 1e10,
 DEFINE_double(max_sd_arcsec, 600.0,
               "observability: an angle whose sd from the data alone exceeds this (arcsec) "
               "is unobservable");
-DEFINE_bool(allow_unconverged, false,
-            "write the results even when Ceres stops without converging (exit 0); "
-            "default: report the termination and exit 1 without output");
 DEFINE_bool(trace, false, "write trace.csv: theta after every pass/iteration of each solver");
 
 namespace boresight::app {

@@ -10,7 +10,6 @@
 
 #include "ba/calib/calibrate.h"
 
-DECLARE_bool(allow_unconverged);
 DECLARE_bool(trace);
 
 namespace boresight::app {

@@ -13,6 +13,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/convergence_flags.h"
 #include "apps/interior_flags.h"
 #include "apps/robust_flags.h"
 #include "ba/georef/adjust.h"
@@ -88,6 +89,13 @@ int RunAdjustCommand() {
   }
   LOG(INFO) << "adjusted " << result.parameter_blocks << " parameter blocks in "
             << result.calibration.iterations << " iterations";
+  // The policy calibrate has: an unconverged solution is not written unless asked for.
+  if (!result.calibration.converged && !FLAGS_allow_unconverged) {
+    std::cerr << "boresight adjust: the adjustment did not converge ("
+              << result.calibration.termination
+              << "); rerun with --allow_unconverged to write it anyway\n";
+    return kExitBadData;
+  }
   std::optional<TwoStepComparison> two_step;
   if (FLAGS_compare) two_step = RunTwoStep(set, options.height);
   CalibrationRun run;
@@ -145,7 +153,8 @@ const Registrar kRegistrar({
         "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
         "terrain:FILE] [--noadjust_focal] [--robust=none|huber|cauchy] "
         "[--robust_scale_px=PX] [--reject_sigma=K]",
-    .flag_files = {"apps/cmd_adjust.cc", "apps/robust_flags.cc", "apps/interior_flags.cc"},
+    .flag_files = {"apps/cmd_adjust.cc", "apps/robust_flags.cc", "apps/interior_flags.cc",
+                   "apps/convergence_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunAdjustCommand,
 });

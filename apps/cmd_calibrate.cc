@@ -13,6 +13,7 @@
 #include "apps/calibration_flags.h"
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/convergence_flags.h"
 #include "ba/calib/calibrate.h"
 #include "io/calibration_io.h"
 #include "io/calibration_report.h"
@@ -144,7 +145,7 @@ const Registrar kRegistrar({
     .usage = "boresight calibrate --dataset=DIR --solver=ceres|iterated|linear|fuzzy|all "
              "--out=DIR",
     .flag_files = {"apps/cmd_calibrate.cc", "apps/calibration_flags.cc", "apps/robust_flags.cc",
-                   "apps/interior_flags.cc"},
+                   "apps/interior_flags.cc", "apps/convergence_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunCalibrate,
 });
