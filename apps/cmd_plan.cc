@@ -249,7 +249,8 @@ int RunPlan() {
                                    (georef ? "geo-referencing" : "calibration") +
                                    " scenario");
     }
-    const std::string shown = flag.empty() ? "base" : value;
+    // Without a sweep the one line is the row planned, or the base scenario.
+    const std::string shown = !flag.empty() ? value : FLAGS_row.empty() ? "base" : FLAGS_row;
     if (georef) {
       io::PlanObjectLine line;
       line.value = shown;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/georef_report.h"
+#include "io/interior_report.h"
 
 namespace boresight::io {
 namespace {
@@ -83,6 +84,9 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
   for (const CameraCalibration& c : cal.cameras)
     md << "- " << set.cameras[c.camera].id << ": " << Angles(c) << "; focal "
        << F("%.6f", c.focal_m) << " m\n";
+  CalibrationRun run;  // the interior section reads the adjustment as a calibration run
+  run.results.push_back(cal);
+  md << InteriorReportMarkdown(set, run);
   md << "\n## Points\n\n"
      << LocatedPointsTable(set, r.points) << CheckPointsSection(set, r.points, r.checks)
      << TruthSection(set, r.points);

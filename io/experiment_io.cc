@@ -427,7 +427,9 @@ std::string FormatTriple(const Eigen::Vector3d& v) {
 
 namespace {
 
+// "-" for a solver that was not run (its statistics are NaN).
 std::string Ratios(const Eigen::Vector3d& v) {
+  if (!v.allFinite()) return "- / - / -";
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.2f / %.2f / %.2f", v[0], v[1], v[2]);
   return buf;

@@ -25,9 +25,11 @@ Eigen::Matrix<double, 7, 1> Values(const InteriorOrientation& o) {
   return v;
 }
 
+// The camera in the run's first result that estimates the interior (ceres in
+// calibrate, adjust in adjust; the reference solvers hold it).
 const CameraCalibration* CeresCamera(const CalibrationRun& run, int camera) {
   for (const CalibrationResult& r : run.results)
-    if (r.solver == "ceres")
+    if (r.solver == "ceres" || r.solver == "adjust")
       for (const CameraCalibration& c : r.cameras)
         if (c.camera == camera) return &c;
   return nullptr;
@@ -43,7 +45,7 @@ void ParameterTable(const ImageSet& set, int c, const CalibrationRun& run,
       if (t.camera_id == camera.id && t.has_interior) truth = &t;
   const Eigen::Matrix<double, 7, 1> model = Values(InteriorOf(camera));
   const Eigen::Matrix<double, 7, 1> sigma = camera.InteriorSigmas();
-  md << "| " << camera.id << " | camera.csv | prior sd | ceres estimate | sd |"
+  md << "| " << camera.id << " | camera.csv | prior sd | estimate | sd |"
      << (truth ? " estimate - truth |" : "") << "\n|---|---|---|---|---|"
      << (truth ? "---|" : "") << "\n";
   for (int j = 0; j < 7; ++j) {
@@ -52,7 +54,7 @@ void ParameterTable(const ImageSet& set, int c, const CalibrationRun& run,
        << F(fmt, model[j]) << " | " << (sigma[j] > 0.0 ? F("%.3g", sigma[j]) : "known")
        << " | ";
     if (cal == nullptr) {
-      md << "no ceres solve | |";
+      md << "not estimated (no ceres solve) | |";
     } else {
       const double v = Values(cal->interior.value_or(InteriorOf(camera)))[j];
       md << F(fmt, v) << " | ";

@@ -42,7 +42,11 @@ std::string Advice(const std::string& a, const std::string& b, const std::string
     remedy = "add points across the whole frame, at many radii from its centre";
   else
     remedy = "add images or points that move them differently";
-  return "hold " + hold + " (--estimate_interior without it), or " + remedy;
+  // Holding is advice only for a parameter known better than its prior says: held, its
+  // real error goes into its partner, unreported.
+  return "hold " + hold + " only if it is known better than its prior says "
+         "(--estimate_interior without it; held, its error goes unreported into the other), "
+         "or " + remedy;
 }
 
 }  // namespace
@@ -164,7 +168,8 @@ std::vector<CameraCorrelation> AnalyseInteriorCorrelations(
         std::string line = who + r.names[a] + " and " + r.names[b] + " correlate at " +
                            F("%+.3f", rho) + ": the data fix " + r.names[a] +
                            (rho > 0.0 ? " - " : " + ") + F("%.3g", ratio) + " " +
-                           r.names[b] + " to " + WithUnit(combined, r.units[a]);
+                           r.names[b] + " to " + WithUnit(combined, r.units[a]) +
+                           " (attitudes, positions and markers taken as known)";
         // The one of the pair the data leave to its prior, if any.
         std::string hold;
         for (int k : {b, a}) {

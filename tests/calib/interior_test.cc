@@ -81,14 +81,15 @@ TEST(InteriorTest, NarrowFieldNamesThePrincipalPointAgainstTheRotation) {
   EXPECT_TRUE(Contains(run.warnings, "t2 and cx correlate at")) << run.warnings.size();
   EXPECT_TRUE(Contains(run.warnings, "t1 and cy correlate at"));
   EXPECT_TRUE(Contains(run.warnings, "cx rests on its prior"));
-  EXPECT_TRUE(Contains(run.warnings, "hold cx (--estimate_interior without it)"));
+  EXPECT_TRUE(Contains(run.warnings, "hold cx only if it is known better than its prior"));
   // The prior carries cx: its sd is the prior's, and theta's sd follows it (one pixel is
   // 0.92 arcsec for this camera), instead of an angle reported to 0.01 arcsec.
   const CameraCalibration& cal = run.results.at(0).cameras.at(0);
   ASSERT_TRUE(cal.interior_covariance && cal.covariance_rad2);
   EXPECT_NEAR(std::sqrt((*cal.interior_covariance)(0, 0)), 2.0, 0.05);
   EXPECT_GT(std::sqrt((*cal.covariance_rad2)(1, 1)) * kRadToArcsec, 1.5);
-  // Holding cx and cy removes the finding and gives the angles their data-only sd.
+  // Holding cx and cy removes the finding and gives the angles their data-only sd (an
+  // sd that leaves out the principal point's real error: hence the advice's "only if").
   CalibrateOptions held;
   ASSERT_TRUE(ParseInteriorSelection("k1", &held.ceres.estimate_interior, &error));
   CalibrationRun without;
