@@ -22,7 +22,7 @@
 #include "io/text_file.h"
 
 DEFINE_string(calibration, "",
-              "calibration.csv written by `boresight calibrate` (required)");
+              "calibration.csv written by `boresight calibrate` (georef: required)");
 DEFINE_string(
     method, "auto",
     "auto (lines of sight for points seen in >= 2 images, else the height "

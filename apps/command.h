@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace boresight::app {
@@ -20,9 +21,16 @@ struct Command {
   std::string usage;    // e.g. "boresight validate --dataset=DIR"
   // Files whose flags belong to this command (matched against gflags' filename).
   std::vector<std::string> flag_files;
-  // Names of the shared flags (apps/common_flags.h) this command accepts. With "out",
-  // main.cc refuses an --out that exists or cannot be created before run() starts.
+  // Names of the flags defined outside flag_files that this command accepts: the shared
+  // ones (apps/common_flags.h), or one another command's file defines with the same
+  // meaning (camera takes the scenario's --pixel_m). With "out", main.cc refuses an
+  // --out that exists or cannot be created before run() starts.
   std::vector<std::string> common_flags;
+  // The command's own defaults for such borrowed flags (name, value), set before the
+  // command line is read, so that its --help shows them: {"pixel_m", "0"} = required.
+  std::vector<std::pair<std::string, std::string>> flag_defaults{};
+  // --out names a file the command writes (whole or not at all), not a directory.
+  bool out_is_file = false;
   std::function<int()> run;  // runs after flags are parsed and checked
 };
 

@@ -61,11 +61,9 @@ bool IsSharedFlag(const gflags::CommandLineFlagInfo& info) {
 }
 
 bool BelongsTo(const Command& command, const gflags::CommandLineFlagInfo& info) {
-  if (IsSharedFlag(info)) {
-    for (const std::string& name : command.common_flags)
-      if (name == info.name) return true;
-    return false;
-  }
+  for (const std::string& name : command.common_flags)
+    if (name == info.name) return true;
+  if (IsSharedFlag(info)) return false;
   const std::string& filename = info.filename;
   for (const std::string& f : command.flag_files)
     if (filename.size() >= f.size() &&
@@ -411,8 +409,9 @@ int CheckOut(const Command& command) {
   std::error_code ec;
   if (std::filesystem::symlink_status(FLAGS_out, ec).type() !=
       std::filesystem::file_type::not_found)
-    return UsageError(command.name,
-                      "--out: expected a directory that does not exist yet, found " + FLAGS_out);
+    return UsageError(command.name, std::string("--out: expected a ") +
+                                        (command.out_is_file ? "file" : "directory") +
+                                        " that does not exist yet, found " + FLAGS_out);
   std::string error;
   if (!io::OutputDir::CheckCreatable(FLAGS_out, &error)) {
     std::cerr << "boresight " << command.name << ": " << error << "\n";
@@ -450,6 +449,9 @@ int main(int argc, char** argv) {
     std::cerr << "boresight: unknown command '" << name << "' (see boresight --help)\n";
     return kExitUsage;
   }
+  // Before --help prints them and before any flag is read.
+  for (const auto& [flag, value] : command->flag_defaults)
+    gflags::SetCommandLineOptionWithMode(flag.c_str(), value.c_str(), gflags::SET_FLAGS_DEFAULT);
   // argv without the command name, for gflags.
   std::vector<std::string> given(argv + 2, argv + argc);
   if (WantsHelp(given)) {

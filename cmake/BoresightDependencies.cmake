@@ -32,6 +32,10 @@ boresight_find_package(glog libgoogle-glog-dev)
 boresight_find_package(Ceres libceres-dev 2.0)
 boresight_find_package(Threads libc6-dev)
 boresight_find_package(PkgConfig pkg-config)
+# OpenCV FileStorage files (io/opencv_camera.cc): YAML and JSON. Debian 12's yaml-cpp 0.7
+# exports the target `yaml-cpp` (0.8 renames it yaml-cpp::yaml-cpp).
+boresight_find_package(yaml-cpp libyaml-cpp-dev)
+boresight_find_package(nlohmann_json nlohmann-json3-dev 3.2)
 # No CMake package for either (DESIGN.md, Build notes): their pkg-config files.
 boresight_pkg_check_module(ERFA erfa liberfa-dev)
 boresight_pkg_check_module(GEOGRAPHICLIB geographiclib libgeographiclib-dev)

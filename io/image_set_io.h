@@ -8,6 +8,7 @@
 #define BORESIGHT_IO_IMAGE_SET_IO_H_
 
 #include <string>
+#include <vector>
 
 #include "ba/model/image_set.h"
 
@@ -20,6 +21,14 @@ bool ReadImageSet(const std::string& dir, ImageSet* set, std::string* error);
 // Writes every file of `set` (eop.csv if the table is non-empty, truth/ if present)
 // into the existing directory `dir`.
 bool WriteImageSet(const ImageSet& set, const std::string& dir, std::string* error);
+
+// camera.csv alone, for a command that makes or reads a camera without a whole set
+// (`boresight camera`): the same rules as within ReadImageSet / WriteImageSet.
+bool ReadCameraCsv(const std::string& path, std::vector<Camera>* cameras, std::string* error);
+// The text of camera.csv for `cameras`; false with *error (naming `path`) when a field
+// cannot be written so that the reader reads it back (an id with a comma, a NaN).
+bool CameraCsvText(const std::vector<Camera>& cameras, const std::string& path,
+                   std::string* text, std::string* error);
 
 }  // namespace boresight::io
 

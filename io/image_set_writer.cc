@@ -37,20 +37,20 @@ void Quaternion(const Eigen::Quaterniond& q, CsvWriter* out) {
   out->Number(q.z());
 }
 
-bool WriteCameras(const ImageSet& set, const std::string& path, std::string* error) {
+CsvWriter CamerasCsv(const std::vector<Camera>& cameras, const std::string& path) {
   std::vector<std::string> columns{"camera_id", "focal_m", "pixel_m", "cols", "rows",
                                    "cx_px",     "cy_px",   "qw_ek",   "qx_ek", "qy_ek",
                                    "qz_ek",     "sigma_focal_rel"};
   // The interior columns only when a camera has interior orientation: a pinhole set's
   // file stays as DATASET.md's first edition wrote it.
-  const bool interior = std::any_of(set.cameras.begin(), set.cameras.end(),
+  const bool interior = std::any_of(cameras.begin(), cameras.end(),
                                     [](const Camera& c) { return c.HasInterior(); });
   if (interior)
     columns.insert(columns.end(), {"k1", "k2", "k3", "p1", "p2", "sigma_cx_px",
                                    "sigma_cy_px", "sigma_k1", "sigma_k2", "sigma_k3",
                                    "sigma_p1", "sigma_p2"});
   CsvWriter out(path, columns);
-  for (const Camera& c : set.cameras) {
+  for (const Camera& c : cameras) {
     out.Id(c.id);
     out.Number(c.focal_m);
     out.Number(c.pixel_m);
@@ -67,7 +67,11 @@ bool WriteCameras(const ImageSet& set, const std::string& path, std::string* err
     }
     out.EndRow();
   }
-  return Finish(out, path, error);
+  return out;
+}
+
+bool WriteCameras(const ImageSet& set, const std::string& path, std::string* error) {
+  return Finish(CamerasCsv(set.cameras, path), path, error);
 }
 
 bool WriteImages(const ImageSet& set, const std::string& path, std::string* error) {
@@ -141,6 +145,17 @@ bool WriteImageSet(const ImageSet& set, const std::string& dir, std::string* err
     }
     if (!WriteTruth(*set.truth, truth_dir, error)) return false;
   }
+  return true;
+}
+
+bool CameraCsvText(const std::vector<Camera>& cameras, const std::string& path,
+                   std::string* text, std::string* error) {
+  const CsvWriter out = CamerasCsv(cameras, path);
+  if (!out.ok()) {
+    *error = out.error();
+    return false;
+  }
+  *text = out.content();
   return true;
 }
 

@@ -4,6 +4,7 @@
 #include "io/output_dir.h"
 
 #include "io/interrupt_cleanup.h"
+#include "io/text_file.h"
 
 #include <fcntl.h>
 #include <stdio.h>
@@ -17,6 +18,24 @@
 
 namespace boresight::io {
 namespace fs = std::filesystem;
+namespace {
+
+// rename(2) that never replaces `to`; 0 or -1 with errno, as rename.
+int RenameNoReplace(const std::string& from, const std::string& to) {
+  int rc = ::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE);
+  if (rc != 0 && (errno == EINVAL || errno == ENOSYS)) {
+    // File systems without RENAME_NOREPLACE: check, then rename (a small race remains).
+    std::error_code ec;
+    if (fs::exists(to, ec)) {
+      errno = EEXIST;
+    } else {
+      rc = ::rename(from.c_str(), to.c_str());
+    }
+  }
+  return rc;
+}
+
+}  // namespace
 
 OutputDir::~OutputDir() {
   if (!committed_ && !temp_dir_.empty()) {
@@ -82,24 +101,38 @@ bool OutputDir::Commit(std::string* error) {
              (committed_ ? "it committed already" : "none open");
     return false;
   }
-  int rc = ::renameat2(AT_FDCWD, temp_dir_.c_str(), AT_FDCWD, final_dir_.c_str(),
-                       RENAME_NOREPLACE);
-  if (rc != 0 && (errno == EINVAL || errno == ENOSYS)) {
-    // File systems without RENAME_NOREPLACE: check, then rename (a small race remains).
-    std::error_code ec;
-    if (fs::exists(final_dir_, ec)) {
-      errno = EEXIST;
-    } else {
-      rc = ::rename(temp_dir_.c_str(), final_dir_.c_str());
-    }
-  }
-  if (rc != 0) {
+  if (RenameNoReplace(temp_dir_, final_dir_) != 0) {
     *error = final_dir_ + ": expected to rename " + temp_dir_ + " to it, found " +
              std::strerror(errno);
     return false;
   }
   committed_ = true;
   UnregisterTemporaryDir(temp_dir_);
+  return true;
+}
+
+bool WriteNewFile(const std::string& path, const std::string& content, std::string* error) {
+  std::error_code ec;
+  if (path.empty() || path.back() == '/') {
+    *error = "'" + path + "': expected a file name, found " +
+             (path.empty() ? "an empty one" : "a directory path");
+    return false;
+  }
+  if (fs::symlink_status(path, ec).type() != fs::file_type::not_found) {
+    *error = path + ": expected a file that does not exist yet, found one (refusing to "
+             "overwrite it)";
+    return false;
+  }
+  // The temporary directory is the sibling path.tmp-<pid>; the file is written inside
+  // it under its own name and moved out, and the (then empty) directory removed.
+  OutputDir temp;
+  if (!temp.Open(path, error)) return false;
+  const std::string inside = temp.path() + "/" + fs::path(path).filename().string();
+  if (!WriteTextFile(inside, content, error)) return false;
+  if (RenameNoReplace(inside, path) != 0) {
+    *error = path + ": expected to rename " + inside + " to it, found " + std::strerror(errno);
+    return false;
+  }
   return true;
 }
 

@@ -1,6 +1,7 @@
 // Output directories that appear whole or not at all: files are written into a
 // temporary sibling (DIR.tmp-<pid>) that is renamed to DIR by Commit(); destroying an
 // uncommitted OutputDir removes the temporary. A DIR that already exists is refused.
+// WriteNewFile gives one output file the same guarantee.
 #ifndef BORESIGHT_IO_OUTPUT_DIR_H_
 #define BORESIGHT_IO_OUTPUT_DIR_H_
 
@@ -36,6 +37,12 @@ class OutputDir {
   std::string temp_dir_;
   bool committed_ = false;
 };
+
+// Writes `content` as the new file `path`, whole or not at all: into an OutputDir's
+// temporary sibling (so an interrupt removes it), then renamed to `path` without
+// replacing anything. Fails with *error when `path` exists, ends in '/', or its parent
+// cannot be written.
+bool WriteNewFile(const std::string& path, const std::string& content, std::string* error);
 
 }  // namespace boresight::io
 

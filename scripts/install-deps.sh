@@ -4,7 +4,8 @@
 set -euo pipefail
 pkgs=(cmake g++ make pkg-config libceres-dev libsuitesparse-dev libeigen3-dev
       libgeographiclib-dev libgoogle-glog-dev libgflags-dev libgtest-dev libgmock-dev
-      libbenchmark-dev liberfa-dev libfccp-dev gnuplot-nox)
+      libbenchmark-dev liberfa-dev libfccp-dev libyaml-cpp-dev nlohmann-json3-dev
+      gnuplot-nox)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
