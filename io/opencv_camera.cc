@@ -50,6 +50,12 @@ std::string Where(const std::string& path, int line) {
   return line > 0 ? path + ":" + std::to_string(line) : path;
 }
 
+// A resolved tag as the file spelled it: "!!name" for YAML's own handle.
+std::string ShownTag(const std::string& tag) {
+  const std::string yaml = "tag:yaml.org,2002:";
+  return tag.rfind(yaml, 0) == 0 ? "!!" + tag.substr(yaml.size()) : Quote(tag);
+}
+
 // What a node is, for "found ...".
 std::string Describe(const FsNode& node) {
   switch (node.kind) {
@@ -350,8 +356,7 @@ class Checker {
       return Fail(node.line, key, "an opencv-matrix (rows, cols, dt, data)",
                   Describe(node));
     if (!node.tag.empty() && node.tag != kYamlMatrixTag)
-      return Fail(node.line, key, "the tag !!opencv-matrix",
-                  "the tag " + Quote(node.tag));
+      return Fail(node.line, key, "the tag !!opencv-matrix", ShownTag(node.tag));
     for (const std::string& k : node.keys) {
       if (k != "rows" && k != "cols" && k != "dt" && k != "data" && k != "type_id")
         return Fail(node.line, key, "only rows, cols, dt and data in an opencv-matrix",

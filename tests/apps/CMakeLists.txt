@@ -1,2 +1,3 @@
-boresight_add_test(NAME test_apps SOURCES app_test_util.cc calibrate_app_test.cc determinism_test.cc flagfile_test.cc hostile_cli_test.cc LIBS)
+boresight_add_test(NAME test_apps SOURCES app_test_util.cc calibrate_app_test.cc camera_app_test.cc
+                   determinism_test.cc flagfile_test.cc hostile_cli_test.cc LIBS boresight_io)
 add_dependencies(test_apps boresight)
