@@ -10,7 +10,8 @@ foreach(lib boresight_io ba_model ba_geometry)  # the readers and the time parse
 endforeach()
 
 # boresight_add_fuzzer(name reader file): reader 0 ReadImageSet, 1 ReadCalibrationCsv,
-# 2 ReadTerrainGrid (the values of BORESIGHT_FUZZ_READER in reader_fuzzer.cc).
+# 2 ReadTerrainGrid, 3 ReadOpenCvCamera (the values of BORESIGHT_FUZZ_READER in
+# reader_fuzzer.cc).
 function(boresight_add_fuzzer name reader file)
   add_executable(fuzz_${name} reader_fuzzer.cc)
   target_compile_definitions(fuzz_${name} PRIVATE
@@ -33,3 +34,5 @@ boresight_add_fuzzer(truth_points 0 truth/points.csv)
 boresight_add_fuzzer(truth_images 0 truth/images.csv)
 boresight_add_fuzzer(calibration 1 calibration.csv)
 boresight_add_fuzzer(terrain 2 terrain.csv)
+boresight_add_fuzzer(opencv_yaml 3 opencv.yaml)
+boresight_add_fuzzer(opencv_json 3 opencv.json)

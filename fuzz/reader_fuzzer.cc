@@ -16,6 +16,7 @@
 
 #include "io/calibration_io.h"
 #include "io/image_set_io.h"
+#include "io/opencv_camera.h"
 #include "io/terrain_io.h"
 
 namespace {
@@ -25,6 +26,7 @@ namespace fs = std::filesystem;
 constexpr int kImageSet = 0;     // ReadImageSet over the whole directory
 constexpr int kCalibration = 1;  // ReadCalibrationCsv of the file alone
 constexpr int kTerrain = 2;      // ReadTerrainGrid of the file alone
+constexpr int kOpenCv = 3;       // ReadOpenCvCamera of the file alone
 
 class Scratch {
  public:
@@ -89,6 +91,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } else if constexpr (BORESIGHT_FUZZ_READER == kTerrain) {
     boresight::TerrainGrid grid;
     ok = boresight::io::ReadTerrainGrid(path, &grid, &error);
+  } else if constexpr (BORESIGHT_FUZZ_READER == kOpenCv) {
+    boresight::io::OpenCvCamera camera;
+    ok = boresight::io::ReadOpenCvCamera(path, &camera, &error);
   }
   if (!ok) CheckError(error, scratch->dir());
   return 0;

@@ -4,6 +4,7 @@
 // messages name a line only for a syntax error (from the parser's byte offset).
 #include "io/opencv_camera.h"
 
+#include <yaml-cpp/depthguard.h>  // YAML::DeepRecursion, not in yaml.h
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -31,6 +32,13 @@ namespace fs = std::filesystem;
 
 // yaml-cpp's resolution of OpenCV's `!!opencv-matrix` (the "!!" handle is YAML's own).
 constexpr char kYamlMatrixTag[] = "tag:yaml.org,2002:opencv-matrix";
+
+// Maps and lists nested deeper than this are refused before they are walked: a
+// calibration nests three deep, and the tree below is built by recursion (a file of
+// nested brackets must end in a message, not a stack overflow).
+constexpr int kMaxNesting = 100;
+constexpr char kTooDeep[] =
+    "at most 100 levels of nested maps and lists (a calibration has 3)";
 
 // One node of the parsed file, whichever parser read it.
 struct FsNode {
@@ -71,6 +79,23 @@ std::string Describe(const FsNode& node) {
       break;
   }
   return node.text;
+}
+
+// A parser's message made one line: it may quote the input's bytes (an escape
+// character, a line break) as they were.
+std::string OneLine(const std::string& message) {
+  std::string out;
+  for (const char c : message) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F) {
+      char hex[8];
+      std::snprintf(hex, sizeof(hex), "\\x%02X", u);
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  return out;
 }
 
 // The line of `text` that holds byte `offset` (0-based).
@@ -119,10 +144,14 @@ bool ParseYamlNumber(const std::string& text, double* value, bool* integer) {
 
 // --- YAML -------------------------------------------------------------------------
 
-bool FromYaml(const YAML::Node& in, const std::string& path, FsNode* out,
+bool FromYaml(const YAML::Node& in, const std::string& path, int depth, FsNode* out,
               std::string* error) {
   const YAML::Mark mark = in.Mark();
   out->line = mark.is_null() ? 0 : mark.line + 1;
+  if (depth >= kMaxNesting && (in.IsMap() || in.IsSequence())) {
+    *error = Where(path, out->line) + ": expected " + kTooDeep + ", found more";
+    return false;
+  }
   // "?" and "!" are yaml-cpp's non-specific tags (untagged plain and quoted nodes).
   const std::string tag = in.Tag();
   out->tag = tag == "?" || tag == "!" ? "" : tag;
@@ -149,7 +178,8 @@ bool FromYaml(const YAML::Node& in, const std::string& path, FsNode* out,
         }
         out->keys.push_back(key.Scalar());
         out->values.emplace_back();
-        if (!FromYaml(member.second, path, &out->values.back(), error)) return false;
+        if (!FromYaml(member.second, path, depth + 1, &out->values.back(), error))
+          return false;
       }
       return true;
     }
@@ -157,7 +187,7 @@ bool FromYaml(const YAML::Node& in, const std::string& path, FsNode* out,
       out->kind = FsNode::Kind::kSequence;
       for (const auto& item : in) {
         out->values.emplace_back();
-        if (!FromYaml(item, path, &out->values.back(), error)) return false;
+        if (!FromYaml(item, path, depth + 1, &out->values.back(), error)) return false;
       }
       return true;
     case YAML::NodeType::Scalar:
@@ -189,14 +219,20 @@ bool ParseYaml(const std::string& text, const std::string& path, FsNode* root,
   YAML::Node node;
   try {
     node = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own guard (its message is only "bad file").
+    *error = Where(path, e.mark.is_null() ? 0 : e.mark.line + 1) + ": expected " +
+             kTooDeep + ", found more than yaml-cpp parses (" +
+             std::to_string(e.depth()) + " levels)";
+    return false;
   } catch (const YAML::Exception& e) {
     *error = Where(path, e.mark.is_null() ? 0 : e.mark.line + 1) +
              ": expected YAML (a file that does not start with '{' is read as YAML), "
              "found a syntax error: " +
-             e.msg;
+             OneLine(e.msg);
     return false;
   }
-  return FromYaml(node, path, root, error);
+  return FromYaml(node, path, 0, root, error);
 }
 
 // --- JSON -------------------------------------------------------------------------
@@ -259,8 +295,12 @@ bool ParseJson(const std::string& text, const std::string& path, FsNode* root,
   // matrices is refused instead. The parser's callback sees every key in order.
   std::vector<std::set<std::string>> open;
   std::string duplicate;
-  const Json::parser_callback_t callback = [&](int, Json::parse_event_t event,
+  struct TooDeep {};  // thrown out of the parser: nlohmann-json nests without a limit
+  const Json::parser_callback_t callback = [&](int depth, Json::parse_event_t event,
                                                Json& parsed) {
+    const bool starts = event == Json::parse_event_t::object_start ||
+                        event == Json::parse_event_t::array_start;
+    if (starts && depth >= kMaxNesting) throw TooDeep{};
     if (event == Json::parse_event_t::object_start) {
       open.emplace_back();
     } else if (event == Json::parse_event_t::object_end && !open.empty()) {
@@ -274,6 +314,9 @@ bool ParseJson(const std::string& text, const std::string& path, FsNode* root,
   Json json;
   try {
     json = Json::parse(text, callback);
+  } catch (const TooDeep&) {
+    *error = path + ": expected " + std::string(kTooDeep) + ", found more";
+    return false;
   } catch (const Json::parse_error& e) {
     // e.byte: 1-based offset of the last byte read, where the error is.
     const size_t at = e.byte > 0 ? e.byte - 1 : 0;
@@ -287,16 +330,17 @@ bool ParseJson(const std::string& text, const std::string& path, FsNode* root,
     }
     std::string what = e.what();
     const size_t detail = what.find(": ", what.find("column"));
+    // nlohmann-json's own words from "syntax error while parsing ..." on.
     *error = Where(path, LineOf(text, at)) +
-             ": expected JSON (the file starts with '{'), found a syntax error: " +
-             (detail == std::string::npos ? what : what.substr(detail + 2));
+             ": expected JSON (the file starts with '{'), found " +
+             OneLine(detail == std::string::npos ? what : what.substr(detail + 2));
     return false;
   } catch (const Json::exception& e) {
     // Number overflow (1e999) is nlohmann-json's only error of this kind on parsing.
     std::string what = e.what();
     const size_t detail = what.find("] ");
     *error = path + ": expected JSON numbers within the range of a double, found " +
-             (detail == std::string::npos ? what : what.substr(detail + 2));
+             OneLine(detail == std::string::npos ? what : what.substr(detail + 2));
     return false;
   }
   if (!duplicate.empty()) {
@@ -465,8 +509,8 @@ class Checker {
   bool Calibration(const FsNode& root, OpenCvCamera* camera) {
     if (root.kind != FsNode::Kind::kMap)
       return Fail(root.line, "",
-                  "a map of keys (image_width, image_height, camera_matrix, "
-                  "distortion_coefficients)",
+                  "an OpenCV FileStorage file (a YAML or JSON map of image_width, "
+                  "image_height, camera_matrix, distortion_coefficients)",
                   root.kind == FsNode::Kind::kOther ? "nothing" : Describe(root));
     const FsNode *width, *height, *k, *d;
     Matrix km, dm;

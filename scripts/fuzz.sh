@@ -14,13 +14,14 @@ fi
 seconds="$1"
 shift
 all=(camera images points observations eop truth_cameras truth_points truth_images
-     calibration terrain)
+     calibration terrain opencv_yaml opencv_json)
 targets=("${@:-${all[@]}}")
 
 # File each target's input becomes (relative to an image set); seeds are the same file.
 file_of() {
   case "$1" in
     truth_*) echo "truth/${1#truth_}.csv" ;;
+    opencv_*) echo "opencv.${1#opencv_}" ;;
     *) echo "$1.csv" ;;
   esac
 }
@@ -44,6 +45,11 @@ for t in "${targets[@]}"; do
   case "$t" in
     calibration) cp "$root"/fuzz/seeds/calibration/*.csv "$work/seeds/" ;;
     terrain) cp "$root"/tests/data/terrain/*.csv "$work/seeds/" ;;
+    opencv_*)
+      ext="${t#opencv_}"
+      for s in "$root"/tests/data/opencv/*."$ext" "$root"/tests/data/bad_cli/camera_*/*."$ext"; do
+        [[ -f "$s" ]] && cp "$s" "$work/seeds/$(basename "$(dirname "$s")")-$(basename "$s")"
+      done ;;
     *)
       for d in "$root/tests/data/good" "$root/data/examples/table1" "$root"/tests/data/bad/*; do
         [[ -f "$d/$f" ]] && cp "$d/$f" "$work/seeds/$(basename "$d").csv"
@@ -52,7 +58,7 @@ for t in "${targets[@]}"; do
   log="$work/fuzz.log"
   # -timeout: a reader that takes 10 s on one small file is a hang finding.
   "$build/fuzz/fuzz_$t" "$work/corpus" "$work/seeds" -max_total_time="$seconds" \
-    -dict="$root/fuzz/csv.dict" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+    -dict="$root/fuzz/$([[ $t == opencv_* ]] && echo filestorage || echo csv).dict" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/" >"$log" 2>&1 || true
   execs="$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)"
   cov="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | awk '{print $2}')"

@@ -432,9 +432,8 @@ TEST(OpenCvCameraTest, RefusesJson) {
        "cal.json: camera_matrix: type_id: expected opencv-matrix, found the string "
        "'opencv-nd-matrix'"},
       {Replace(kJson, "700.0,", "700.0,,"),
-       "cal.json:5: expected JSON (the file starts with '{'), found a syntax error: "
-       "syntax "
-       "error while parsing value - unexpected ','; expected '[', '{', or a literal"},
+       "cal.json:5: expected JSON (the file starts with '{'), found syntax error while "
+       "parsing value - unexpected ','; expected '[', '{', or a literal"},
       {Replace(kJson, "\"image_height\": 1536,",
                "\"image_height\": 1536, \"image_height\": 1,"),
        "cal.json: expected each key once in an object, found 'image_height' twice"},
@@ -448,18 +447,51 @@ TEST(OpenCvCameraTest, RefusesWhatIsNeitherYamlNorJson) {
       ErrorOf("<?xml version=\"1.0\"?>\n<opencv_storage>\n</opencv_storage>\n", "c.xml"),
       "c.xml:1: expected an OpenCV FileStorage file in YAML or JSON, found XML (not "
       "read here: cv::FileStorage converts it, writing a .yaml or .json)");
-  EXPECT_EQ(
-      ErrorOf("camera_id,focal_m\nCAM1,1.5\n", "camera.csv"),
-      "camera.csv:1: expected a map of keys (image_width, image_height, "
-      "camera_matrix, distortion_coefficients), found 'camera_id,focal_m CAM1,1.5'");
-  EXPECT_EQ(
-      ErrorOf("", "empty.yaml"),
-      "empty.yaml: expected a map of keys (image_width, image_height, camera_matrix, "
-      "distortion_coefficients), found nothing");
+  EXPECT_EQ(ErrorOf("camera_id,focal_m\nCAM1,1.5\n", "camera.csv"),
+            "camera.csv:1: expected an OpenCV FileStorage file (a YAML or JSON map of "
+            "image_width, image_height, camera_matrix, distortion_coefficients), found "
+            "'camera_id,focal_m CAM1,1.5'");
+  EXPECT_EQ(ErrorOf("", "empty.yaml"),
+            "empty.yaml: expected an OpenCV FileStorage file (a YAML or JSON map of "
+            "image_width, image_height, camera_matrix, distortion_coefficients), found "
+            "nothing");
   EXPECT_EQ(
       ErrorOf(std::string("PK\x03\x04\0\0", 6), "cal.zip"),
       "cal.zip:1: expected a text file (OpenCV FileStorage YAML or JSON), found byte "
       "0x03");
+}
+
+TEST(OpenCvCameraTest, RefusesDeepNestingWithAMessage) {
+  // 100 nested maps and lists (the root one included) are walked; one more is refused
+  // before the recursion that builds the tree (a JSON 100,000 deep overflowed the stack
+  // before the limit). yaml-cpp stops at 500 levels itself.
+  auto nested = [](int levels, bool json) {
+    std::string text = json ? "" : "a: ";
+    for (int i = json ? 0 : 1; i < levels; ++i) text += json ? "{\"a\": " : "[";
+    text += "1";
+    for (int i = json ? 0 : 1; i < levels; ++i) text += json ? "}" : "]";
+    return text + "\n";
+  };
+  const std::string too_deep =
+      "expected at most 100 levels of nested maps and lists (a calibration has 3), found "
+      "more";
+  EXPECT_EQ(ErrorOf(nested(100, false), "d.yaml"),
+            "d.yaml: expected key image_width, found no such key");
+  EXPECT_EQ(ErrorOf(nested(101, false), "d.yaml"), "d.yaml:1: " + too_deep);
+  EXPECT_EQ(ErrorOf(nested(100, true), "d.json"),
+            "d.json: expected key image_width, found no such key");
+  EXPECT_EQ(ErrorOf(nested(101, true), "d.json"), "d.json: " + too_deep);
+  EXPECT_EQ(ErrorOf(nested(200000, true), "d.json"), "d.json: " + too_deep);
+  EXPECT_EQ(ErrorOf(std::string(100000, '['), "d.yaml"),
+            "d.yaml:1: " + too_deep + " than yaml-cpp parses (500 levels)");
+}
+
+TEST(OpenCvCameraTest, ParserMessagesStayOneLine) {
+  // yaml-cpp names the bad escape character as it is (here its end-of-input 0x04).
+  EXPECT_EQ(
+      ErrorOf("\"{\\\"\\", "e.yaml"),
+      "e.yaml:1: expected YAML (a file that does not start with '{' is read as YAML), "
+      "found a syntax error: unknown escape character: \\x04");
 }
 
 TEST(OpenCvCameraTest, ReadRefusesWhatIsNotAFile) {
