@@ -451,7 +451,8 @@ int main(int argc, char** argv) {
   }
   // Before --help prints them and before any flag is read.
   for (const auto& [flag, value] : command->flag_defaults)
-    gflags::SetCommandLineOptionWithMode(flag.c_str(), value.c_str(), gflags::SET_FLAGS_DEFAULT);
+    gflags::SetCommandLineOptionWithMode(flag.c_str(), value.c_str(),
+                                         gflags::SET_FLAGS_DEFAULT);
   // argv without the command name, for gflags.
   std::vector<std::string> given(argv + 2, argv + argc);
   if (WantsHelp(given)) {

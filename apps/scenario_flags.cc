@@ -50,7 +50,7 @@ DEFINE_string(attitude_frame, "inertial",
 DEFINE_double(resolution_m, 3.0,
               "ground resolution at nadir, m per pixel (sets the focal length)");
 DEFINE_double(pixel_m, 7e-6,
-              "pixel pitch, m (> 0); the scenario's focal = pixel * altitude / resolution");
+              "pixel pitch, m (> 0); simulated focal = pixel * altitude / resolution");
 DEFINE_int32(sensor_cols, 0,
              "sensor columns, px; 0 (with --sensor_rows=0) = sized to the scene");
 DEFINE_int32(sensor_rows, 0,

@@ -24,7 +24,8 @@ bool WriteImageSet(const ImageSet& set, const std::string& dir, std::string* err
 
 // camera.csv alone, for a command that makes or reads a camera without a whole set
 // (`boresight camera`): the same rules as within ReadImageSet / WriteImageSet.
-bool ReadCameraCsv(const std::string& path, std::vector<Camera>* cameras, std::string* error);
+bool ReadCameraCsv(const std::string& path, std::vector<Camera>* cameras,
+                   std::string* error);
 // The text of camera.csv for `cameras`; false with *error (naming `path`) when a field
 // cannot be written so that the reader reads it back (an id with a comma, a NaN).
 bool CameraCsvText(const std::vector<Camera>& cameras, const std::string& path,

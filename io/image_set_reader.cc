@@ -353,7 +353,8 @@ bool ReadImageSet(const std::string& dir, ImageSet* set, std::string* error) {
   return true;
 }
 
-bool ReadCameraCsv(const std::string& path, std::vector<Camera>* cameras, std::string* error) {
+bool ReadCameraCsv(const std::string& path, std::vector<Camera>* cameras,
+                   std::string* error) {
   ImageSet set;
   IdIndex ids;
   if (!ReadCameras(path, &set, &ids, error)) return false;

@@ -111,7 +111,8 @@ bool OutputDir::Commit(std::string* error) {
   return true;
 }
 
-bool WriteNewFile(const std::string& path, const std::string& content, std::string* error) {
+bool WriteNewFile(const std::string& path, const std::string& content,
+                  std::string* error) {
   std::error_code ec;
   if (path.empty() || path.back() == '/') {
     *error = "'" + path + "': expected a file name, found " +
@@ -119,7 +120,8 @@ bool WriteNewFile(const std::string& path, const std::string& content, std::stri
     return false;
   }
   if (fs::symlink_status(path, ec).type() != fs::file_type::not_found) {
-    *error = path + ": expected a file that does not exist yet, found one (refusing to "
+    *error = path +
+             ": expected a file that does not exist yet, found one (refusing to "
              "overwrite it)";
     return false;
   }
@@ -130,7 +132,8 @@ bool WriteNewFile(const std::string& path, const std::string& content, std::stri
   const std::string inside = temp.path() + "/" + fs::path(path).filename().string();
   if (!WriteTextFile(inside, content, error)) return false;
   if (RenameNoReplace(inside, path) != 0) {
-    *error = path + ": expected to rename " + inside + " to it, found " + std::strerror(errno);
+    *error =
+        path + ": expected to rename " + inside + " to it, found " + std::strerror(errno);
     return false;
   }
   return true;

@@ -42,7 +42,8 @@ class OutputDir {
 // temporary sibling (so an interrupt removes it), then renamed to `path` without
 // replacing anything. Fails with *error when `path` exists, ends in '/', or its parent
 // cannot be written.
-bool WriteNewFile(const std::string& path, const std::string& content, std::string* error);
+bool WriteNewFile(const std::string& path, const std::string& content,
+                  std::string* error);
 
 }  // namespace boresight::io
 

@@ -86,6 +86,38 @@ TEST(OutputDirTest, ExplainsAMissingOrReadOnlyParent) {
   fs::permissions(ro, fs::perms::owner_all);
 }
 
+TEST(WriteNewFileTest, WritesWholeAndLeavesNoTemporary) {
+  ScratchDir scratch("new_file");
+  const std::string path = scratch.path() + "/camera.csv";
+  std::string error;
+  ASSERT_TRUE(WriteNewFile(path, "a,b\n1,2\n", &error)) << error;
+  EXPECT_EQ(testing::ReadWholeFile(path), "a,b\n1,2\n");
+  // Only the file: the temporary directory it was written in is gone.
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(scratch.path()), fs::directory_iterator()), 1);
+}
+
+TEST(WriteNewFileTest, RefusesAnExistingFileAndABadPath) {
+  ScratchDir scratch("new_file_refused");
+  const std::string path = scratch.path() + "/camera.csv";
+  testing::WriteWholeFile(path, "old\n");
+  std::string error;
+  EXPECT_FALSE(WriteNewFile(path, "new\n", &error));
+  EXPECT_EQ(error, path +
+                       ": expected a file that does not exist yet, found one (refusing "
+                       "to overwrite it)");
+  EXPECT_EQ(testing::ReadWholeFile(path), "old\n");
+  EXPECT_FALSE(WriteNewFile(scratch.path() + "/dir/", "x", &error));
+  EXPECT_EQ(error, "'" + scratch.path() +
+                       "/dir/': expected a file name, found a directory path");
+  EXPECT_FALSE(WriteNewFile(scratch.path() + "/none/x.csv", "x", &error));
+  EXPECT_EQ(error, scratch.path() +
+                       "/none/x.csv: expected an existing parent directory " +
+                       scratch.path() + "/none, found none");
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(scratch.path()), fs::directory_iterator()), 1);
+}
+
 TEST(TextFileTest, ReportsFailures) {
   std::string error;
   EXPECT_FALSE(WriteTextFile("/nonexistent_dir_for_boresight/x.txt", "x", &error));
