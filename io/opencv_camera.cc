@@ -39,6 +39,17 @@ constexpr char kYamlMatrixTag[] = "tag:yaml.org,2002:opencv-matrix";
 constexpr int kMaxNesting = 100;
 constexpr char kTooDeep[] =
     "at most 100 levels of nested maps and lists (a calibration has 3)";
+// Only the values of these keys are walked (a calibration tool's other keys, such as
+// per-view image points, may be large and are not ours to check); and at most this
+// many nodes of them: YAML aliases can repeat a node without bound (a few lines of
+// nested aliases name billions of values).
+const char* const kKeys[] = {"image_width", "image_height", "camera_matrix",
+                             "distortion_coefficients"};
+constexpr int kMaxNodes = 100000;
+
+bool IsKey(const std::string& key) {
+  return std::find(std::begin(kKeys), std::end(kKeys), key) != std::end(kKeys);
+}
 
 // One node of the parsed file, whichever parser read it.
 struct FsNode {
@@ -144,12 +155,18 @@ bool ParseYamlNumber(const std::string& text, double* value, bool* integer) {
 
 // --- YAML -------------------------------------------------------------------------
 
-bool FromYaml(const YAML::Node& in, const std::string& path, int depth, FsNode* out,
-              std::string* error) {
+// `budget`: nodes left to walk (kMaxNodes at the root).
+bool FromYaml(const YAML::Node& in, const std::string& path, int depth, int* budget,
+              FsNode* out, std::string* error) {
   const YAML::Mark mark = in.Mark();
   out->line = mark.is_null() ? 0 : mark.line + 1;
   if (depth >= kMaxNesting && (in.IsMap() || in.IsSequence())) {
     *error = Where(path, out->line) + ": expected " + kTooDeep + ", found more";
+    return false;
+  }
+  if (--*budget < 0) {
+    *error = Where(path, out->line) + ": expected at most " + std::to_string(kMaxNodes) +
+             " values under the four keys, found more (YAML aliases repeating nodes?)";
     return false;
   }
   // "?" and "!" are yaml-cpp's non-specific tags (untagged plain and quoted nodes).
@@ -178,7 +195,8 @@ bool FromYaml(const YAML::Node& in, const std::string& path, int depth, FsNode* 
         }
         out->keys.push_back(key.Scalar());
         out->values.emplace_back();
-        if (!FromYaml(member.second, path, depth + 1, &out->values.back(), error))
+        if (depth == 0 && !IsKey(key.Scalar())) continue;  // read past, kOther
+        if (!FromYaml(member.second, path, depth + 1, budget, &out->values.back(), error))
           return false;
       }
       return true;
@@ -187,7 +205,8 @@ bool FromYaml(const YAML::Node& in, const std::string& path, int depth, FsNode* 
       out->kind = FsNode::Kind::kSequence;
       for (const auto& item : in) {
         out->values.emplace_back();
-        if (!FromYaml(item, path, depth + 1, &out->values.back(), error)) return false;
+        if (!FromYaml(item, path, depth + 1, budget, &out->values.back(), error))
+          return false;
       }
       return true;
     case YAML::NodeType::Scalar:
@@ -232,30 +251,35 @@ bool ParseYaml(const std::string& text, const std::string& path, FsNode* root,
              OneLine(e.msg);
     return false;
   }
-  return FromYaml(node, path, 0, root, error);
+  int budget = kMaxNodes;
+  return FromYaml(node, path, 0, &budget, root, error);
 }
 
 // --- JSON -------------------------------------------------------------------------
 
 using Json = nlohmann::json;
 
-void FromJson(const Json& in, FsNode* out) {
+// As FromYaml (the depth is bounded by the parser's callback); false when the budget
+// runs out.
+bool FromJson(const Json& in, bool root, int* budget, FsNode* out) {
+  if (--*budget < 0) return false;
   switch (in.type()) {
     case Json::value_t::object:
       out->kind = FsNode::Kind::kMap;
       for (const auto& [key, value] : in.items()) {
         out->keys.push_back(key);
         out->values.emplace_back();
-        FromJson(value, &out->values.back());
+        if ((!root || IsKey(key)) && !FromJson(value, false, budget, &out->values.back()))
+          return false;
       }
-      return;
+      return true;
     case Json::value_t::array:
       out->kind = FsNode::Kind::kSequence;
       for (const Json& item : in) {
         out->values.emplace_back();
-        FromJson(item, &out->values.back());
+        if (!FromJson(item, false, budget, &out->values.back())) return false;
       }
-      return;
+      return true;
     case Json::value_t::number_integer:
     case Json::value_t::number_unsigned:
     case Json::value_t::number_float:
@@ -263,16 +287,16 @@ void FromJson(const Json& in, FsNode* out) {
       out->number = in.get<double>();
       out->integer = !in.is_number_float();
       out->text = in.dump();
-      return;
+      return true;
     case Json::value_t::string:
       out->kind = FsNode::Kind::kText;
       out->quoted = true;
       out->text = in.get<std::string>();
-      return;
+      return true;
     default:
       out->kind = FsNode::Kind::kOther;
       out->text = in.dump();  // true, false, null
-      return;
+      return true;
   }
 }
 
@@ -348,7 +372,12 @@ bool ParseJson(const std::string& text, const std::string& path, FsNode* root,
              " twice";
     return false;
   }
-  FromJson(json, root);
+  int budget = kMaxNodes;
+  if (!FromJson(json, true, &budget, root)) {
+    *error = path + ": expected at most " + std::to_string(kMaxNodes) +
+             " values under the four keys, found more";
+    return false;
+  }
   return true;
 }
 

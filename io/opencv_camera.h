@@ -31,7 +31,8 @@ constexpr double kOpenCvSquarePixelTolerance = 1e-6;
 // Parses the text of a FileStorage file; `path` names it in messages. JSON when the
 // first character that is not blank (or a UTF-8 byte-order mark) is '{', otherwise
 // YAML (with OpenCV's `%YAML:1.0` header or none); XML is refused. Keys other than the
-// four are ignored (calibration tools add their own: nframes, avg_reprojection_error).
+// four are read past (calibration tools add their own: nframes, image_points); nesting
+// beyond 100 levels, or more than 100,000 values under the four keys, is refused.
 // False with *error = "path[:line]: [key: ]expected ..., found ..." (the line where the
 // parser gives one: always for YAML, for JSON on a syntax error).
 bool ParseOpenCvCamera(const std::string& text, const std::string& path,

@@ -466,7 +466,7 @@ TEST(OpenCvCameraTest, RefusesDeepNestingWithAMessage) {
   // before the recursion that builds the tree (a JSON 100,000 deep overflowed the stack
   // before the limit). yaml-cpp stops at 500 levels itself.
   auto nested = [](int levels, bool json) {
-    std::string text = json ? "" : "a: ";
+    std::string text = json ? "" : "camera_matrix: ";
     for (int i = json ? 0 : 1; i < levels; ++i) text += json ? "{\"a\": " : "[";
     text += "1";
     for (int i = json ? 0 : 1; i < levels; ++i) text += json ? "}" : "]";
@@ -484,6 +484,53 @@ TEST(OpenCvCameraTest, RefusesDeepNestingWithAMessage) {
   EXPECT_EQ(ErrorOf(nested(200000, true), "d.json"), "d.json: " + too_deep);
   EXPECT_EQ(ErrorOf(std::string(100000, '['), "d.yaml"),
             "d.yaml:1: " + too_deep + " than yaml-cpp parses (500 levels)");
+}
+
+// Ten levels of ten YAML aliases each: 10^10 values named in ten lines, under `key`.
+std::string AliasBomb(const std::string& key) {
+  std::string text = "l0: &l0 [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]\n";
+  for (int level = 1; level <= 9; ++level) {
+    // (Appended, not "l" + std::to_string(): GCC 12 warns falsely on that, -Wrestrict.)
+    std::string name = "l", alias = "*l";
+    name += std::to_string(level);
+    alias += std::to_string(level - 1);
+    text += (level == 9 ? key : name) + ": &" + name + " [";
+    for (int i = 0; i < 10; ++i) {
+      if (i > 0) text += ", ";
+      text += alias;
+    }
+    text += "]\n";
+  }
+  return text;
+}
+
+TEST(OpenCvCameraTest, RefusesAliasBombsAndReadsPastOtherKeys) {
+  // yaml-cpp shares aliased nodes; walking them is what would not end.
+  EXPECT_EQ(ErrorOf(AliasBomb("camera_matrix"), "bomb.yaml"),
+            "bomb.yaml:1: expected at most 100000 values under the four keys, found more "
+            "(YAML aliases repeating nodes?)");
+  // Keys other than the four are never walked: the same bomb under another key, and a
+  // large list of a calibration tool's, are read past.
+  std::string image_points = "image_points: [";
+  for (int i = 0; i < 200000; ++i) image_points += i ? ", 1.5" : "1.5";
+  image_points += "]\n";
+  for (const std::string& extra : {AliasBomb("per_view"), image_points}) {
+    OpenCvCamera c;
+    std::string error;
+    EXPECT_TRUE(ParseOpenCvCamera(std::string(kYaml) + extra, "big.yaml", &c, &error))
+        << error;
+  }
+  std::string json = kJson;
+  json.insert(1, "\"image_points\": [" +
+                     image_points.substr(15, image_points.size() - 17) + "],\n");
+  OpenCvCamera c;
+  std::string error;
+  EXPECT_TRUE(ParseOpenCvCamera(json, "big.json", &c, &error)) << error;
+  // But not under the four keys.
+  json = Replace(kJson, "[ 2000.0, 0.0, 1000.0, 0.0, 2000.0, 700.0, 0.0, 0.0, 1.0 ]",
+                 "[" + image_points.substr(15, image_points.size() - 17) + "]");
+  EXPECT_EQ(ErrorOf(json, "big.json"),
+            "big.json: expected at most 100000 values under the four keys, found more");
 }
 
 TEST(OpenCvCameraTest, ParserMessagesStayOneLine) {
