@@ -1,7 +1,9 @@
 // Definitions of the shared flags; see common_flags.h.
 #include "apps/common_flags.h"
 
-DEFINE_string(out, "", "output directory; must not exist (written atomically)");
+DEFINE_string(out, "",
+              "output directory (camera: the camera.csv file); must not exist (written "
+              "atomically)");
 DEFINE_string(dataset, "", "image-set directory (camera.csv, images.csv, points.csv, "
               "observations.csv, optional eop.csv and truth/)");
 DEFINE_uint64(seed, 1, "seed of the random streams (any 64-bit integer)");
