@@ -91,9 +91,9 @@ int RunAdjustCommand() {
             << result.calibration.iterations << " iterations";
   // The policy calibrate has: an unconverged solution is not written unless asked for.
   if (!result.calibration.converged && !FLAGS_allow_unconverged) {
-    std::cerr << "boresight adjust: the adjustment did not converge ("
+    std::cerr << "boresight adjust: expected a converged adjustment, found "
               << result.calibration.termination
-              << "); rerun with --allow_unconverged to write it anyway\n";
+              << " (rerun with --allow_unconverged to write it anyway)\n";
     return kExitBadData;
   }
   std::optional<TwoStepComparison> two_step;
