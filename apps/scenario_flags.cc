@@ -39,6 +39,10 @@ DEFINE_double(
     spacing_s, 0.0,
     "0: solve each exposure time from its pitch; > 0: fixed spacing, s, centred "
     "on the time of the mean of the first and last pitch (pitches then follow)");
+DEFINE_string(rolls_deg, "",
+              "roll of each image, deg, comma-separated, one per pitch (positive = looking "
+              "right of the track; the aim point moves across track by altitude * tan(roll)); "
+              "empty = none");
 DEFINE_string(aim, "markers",
               "aim point: markers (their midpoint)|target|object:K (K 1-based)");
 DEFINE_double(
@@ -210,6 +214,11 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
     for (double p : v) o->pitches_rad.push_back(p * kDegToRad);
   }
   o->spacing_s = FLAGS_spacing_s;
+  o->rolls_rad.clear();
+  if (!FLAGS_rolls_deg.empty()) {
+    if (!ParseList("rolls_deg", FLAGS_rolls_deg, -1, &v, why)) return false;
+    for (double r : v) o->rolls_rad.push_back(r * kDegToRad);
+  }
   if (FLAGS_aim == "markers") {
     o->aim = AimMode::kMarkers;
   } else if (FLAGS_aim == "target") {

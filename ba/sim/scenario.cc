@@ -29,6 +29,15 @@ const char* InteriorName(int j) {
   return kNames[j];
 }
 
+// ", roll a, b, ... deg" when the exposures have rolls.
+std::string Rolls(const ScenarioOptions& o) {
+  if (o.rolls_rad.empty()) return "";
+  std::string s = ", roll";
+  for (size_t k = 0; k < o.rolls_rad.size(); ++k)
+    s += (k ? ", " : " ") + Num(o.rolls_rad[k] * kRadToDeg);
+  return s + " deg (positive = right of the track)";
+}
+
 }  // namespace
 
 bool StarTrackerPreset(const std::string& name, Eigen::Vector3d* sigma_rad) {
@@ -100,6 +109,12 @@ bool ScenarioOptions::IsValid(std::string* why) const {
       return Fail(why, std::string("true interior error ") + InteriorName(j),
                   "within +-" + Num(interior_limit[j]), (*interior_error_true)[j]);
   }
+  if (!rolls_rad.empty() && rolls_rad.size() != pitches_rad.size())
+    return Fail(why, "rolls_deg", "one roll per pitch (" + std::to_string(pitches_rad.size()) +
+                                      ")", static_cast<double>(rolls_rad.size()));
+  for (double r : rolls_rad)
+    if (!(std::abs(r) <= 45.0 * kDegToRad))
+      return Fail(why, "rolls_deg", "each within +-45 deg", r * kRadToDeg);
   if (n_markers < 0 || n_markers > 1000)
     return Fail(why, "n_markers", "0 to 1000", n_markers);
   if (!(marker_separation_m > 0.0 && marker_separation_m <= 200e3))
@@ -162,7 +177,7 @@ std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
   for (size_t i = 0; i < o.pitches_rad.size(); ++i)
     p << (i ? ", " : "") << Num(o.pitches_rad[i] * kRadToDeg);
   add("exposures: " + std::to_string(o.pitches_rad.size()) + " at pitch " + p.str() +
-      " deg (positive = forward)" +
+      " deg (positive = forward)" + Rolls(o) +
       (o.spacing_s > 0.0 ? ", fixed spacing " + Num(o.spacing_s) + " s" : "") + "; aim " +
       (o.aim == AimMode::kMarkers  ? std::string("markers' midpoint")
        : o.aim == AimMode::kObject ? "object O" + std::to_string(o.aim_object)

@@ -55,6 +55,11 @@ struct ScenarioOptions {
   // seconds, centred on the time of the mean of the first and last pitch; the pitches
   // are then what that spacing gives (reported), not the requested ones.
   double spacing_s = 0.0;
+  // Roll of each exposure (rad, positive = looking right of the track; empty = none, else
+  // one per pitch): the aim point moves across track by altitude_m * tan(roll), so a
+  // small field falls at other places of the frame (a calibration field's roll
+  // diversity).
+  std::vector<double> rolls_rad;
   AimMode aim = AimMode::kMarkers;
   int aim_object = 7;  // 1-based object number for AimMode::kObject
   // Uniform pointing error on the ground, +-pointing_error_m per east/north axis of the

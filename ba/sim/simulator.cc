@@ -168,8 +168,9 @@ class Simulation {
   // model camera aimed exactly.
   Eigen::Vector2d SceneHalfExtentPx(const Camera& camera) const {
     Eigen::Vector2d half = Eigen::Vector2d::Zero();
-    for (const EarthFixedState& s : states_) {
-      const Eigen::Matrix3d c_jk = CameraAimedAt(s, r_->aim_point_j);
+    for (size_t k = 0; k < states_.size(); ++k) {
+      const EarthFixedState& s = states_[k];
+      const Eigen::Matrix3d c_jk = CameraAimedAt(s, RolledAimPoint(k));
       for (const FilePosition& p : file_truth_) {
         Eigen::Vector2d px;
         if (!ProjectToPixel(camera, camera.focal_m, c_jk.transpose() * (p.ecef - s.r_j),
@@ -266,6 +267,14 @@ class Simulation {
     return true;
   }
 
+  // The aim point of exposure k: the scenario's, moved across track by altitude *
+  // tan(roll_k) when the exposures have rolls (the field then falls elsewhere in the
+  // frame).
+  Eigen::Vector3d RolledAimPoint(size_t k) const {
+    if (o_.rolls_rad.empty()) return r_->aim_point_j;
+    return r_->aim_point_j + o_.altitude_m * std::tan(o_.rolls_rad.at(k)) * r_->track.cross_j;
+  }
+
   bool MakeImages(std::string*) {
     RandomStream rng(seed_, run_, StreamPurpose::kImages, o_.error_pass);
     const Geodetic aim = GeodeticFromEcef(r_->aim_point_j);
@@ -283,7 +292,7 @@ class Simulation {
       const Eigen::Vector2d pointing = o_.pointing_error_m * Eigen::Vector2d(ue, un);
 
       const Eigen::Vector3d aim_j =
-          r_->aim_point_j + pointing.x() * enu.col(0) + pointing.y() * enu.col(1);
+          RolledAimPoint(k) + pointing.x() * enu.col(0) + pointing.y() * enu.col(1);
       const Eigen::Matrix3d c_jk = CameraAimedAt(s, aim_j);
       // The truth is what the written quaternion gives back.
       const Eigen::Quaterniond q_je = CanonicalQuaternion(c_jk * t.c_ek.transpose());
