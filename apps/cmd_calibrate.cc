@@ -1,6 +1,8 @@
 // `boresight calibrate --dataset=DIR --solver=ceres|iterated|linear|fuzzy|all --out=DIR`:
 // estimates each camera's boresight angles from the control points of an image set and
-// writes calibration.csv, residuals.csv, points.csv and report.md into --out (atomic).
+// writes calibration.csv, residuals.csv, points.csv and report.md into --out (atomic);
+// for each camera with interior orientation also distortion_<camera>.{dat,gp} and
+// residuals_<camera>.{dat,gp}, with their PNGs when gnuplot is on PATH.
 // Exit 0 ok, 1 bad data / unobservable / failed solve, 2 bad usage.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
@@ -17,7 +19,9 @@
 #include "io/calibration_io.h"
 #include "io/calibration_report.h"
 #include "io/csv_writer.h"
+#include "io/gnuplot_runner.h"
 #include "io/image_set_io.h"
+#include "io/interior_plot.h"
 #include "io/output_dir.h"
 #include "io/text_file.h"
 
@@ -101,14 +105,24 @@ int RunCalibrate() {
       std::cerr << "boresight calibrate: warning: " << r.solver << ": " << w << "\n";
   const CalibrationResult& primary = run.results.front();
   io::OutputDir dir;
-  const std::string report = io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run);
+  // The plots before report.md, which says whether their PNGs were drawn; a set of
+  // pinhole cameras has none, and its directory is as it was without them.
+  const std::vector<io::InteriorPlots> plots = io::InteriorPlotsOf(data, run);
+  io::InteriorPlotOutput plot_files;
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteCalibrationCsv(set, run, dir.path() + "/calibration.csv", &error) ||
       !io::WriteResidualsCsv(set, primary, dir.path() + "/residuals.csv", &error) ||
       !io::WritePointsCsv(set, PointEstimates(data, primary), dir.path() + "/points.csv",
                           &error) ||
-      !io::WriteTextFile(dir.path() + "/report.md", report, &error) ||
-      (FLAGS_trace && !io::WriteTextFile(dir.path() + "/trace.csv", TraceCsv(set, run), &error)) ||
+      !io::WriteInteriorPlots(dir.path(), plots, static_cast<int>(set.cameras.size()),
+                              !plots.empty() && io::GnuplotAvailable(), &plot_files,
+                              &error) ||
+      !io::WriteTextFile(dir.path() + "/report.md",
+                         io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run,
+                                                       plot_files.report_lines),
+                         &error) ||
+      (FLAGS_trace &&
+       !io::WriteTextFile(dir.path() + "/trace.csv", TraceCsv(set, run), &error)) ||
       !dir.Commit(&error)) {
     std::cerr << "boresight calibrate: " << error << "\n";
     return kExitBadData;
@@ -135,6 +149,12 @@ int RunCalibrate() {
       std::cout << "\n";
     }
   std::cout << "wrote " << FLAGS_out << "/{calibration.csv,residuals.csv,points.csv,report.md}\n";
+  if (!plot_files.files.empty()) {
+    std::cout << "wrote " << FLAGS_out << "/{";
+    for (size_t k = 0; k < plot_files.files.size(); ++k)
+      std::cout << (k > 0 ? "," : "") << plot_files.files[k];
+    std::cout << "}\n";
+  }
   return kExitOk;
 }
 

@@ -4,12 +4,15 @@ boresight_add_library(boresight_io SOURCES
   csv_table.cc number_format.cc csv_writer.cc field_readers.cc eop_io.cc truth_io.cc
   image_set_reader.cc image_set_writer.cc output_dir.cc text_file.cc)
 target_link_libraries(boresight_io PUBLIC ba_model PRIVATE PkgConfig::ERFA)
-# Outputs of calibrate: calibration.csv, residuals.csv, points.csv, report.md.
-target_sources(boresight_io PRIVATE calibration_io.cc calibration_report.cc interior_report.cc)
+# Outputs of calibrate: calibration.csv, residuals.csv, points.csv, report.md, and the
+# interior-orientation plots (distortion field, residuals before/after; gnuplot files).
+target_sources(boresight_io PRIVATE calibration_io.cc calibration_report.cc interior_report.cc
+  interior_plot.cc)
 target_link_libraries(boresight_io PUBLIC ba_calib ba_stats)
 # Outputs of experiment, merge and plan (tables, CSV, JSON, gnuplot files) from
 # ba_experiment's records, summaries and bounds.
-target_sources(boresight_io PRIVATE experiment_io.cc plan_io.cc ellipse_plot.cc gnuplot_runner.cc)
+target_sources(boresight_io PRIVATE experiment_io.cc plan_io.cc ellipse_plot.cc gnuplot_runner.cc
+  plot_util.cc)
 target_link_libraries(boresight_io PUBLIC ba_experiment)
 target_sources(boresight_io PRIVATE interrupt_cleanup.cc)
 target_link_libraries(boresight_io PRIVATE Threads::Threads)

@@ -76,9 +76,10 @@ ResidualStats Stats(const CalibrationResult& r) {
 
 }  // namespace
 
-std::string CalibrationReportMarkdown(const std::string& dataset, const CalibrationData& data,
-                                      const CalibrateOptions& options,
-                                      const CalibrationRun& run) {
+std::string CalibrationReportMarkdown(
+    const std::string& dataset, const CalibrationData& data,
+    const CalibrateOptions& options, const CalibrationRun& run,
+    const std::vector<std::string>& interior_plot_lines) {
   const ImageSet& set = *data.set;
   std::ostringstream md;
   md << "# Boresight calibration\n\n";
@@ -123,7 +124,7 @@ std::string CalibrationReportMarkdown(const std::string& dataset, const Calibrat
       if (run.held[cam][i])
         md << "- " << set.cameras[cam].id << ": " << kAngle[i]
            << " held at the model value (0) by every solver; no number is reported for it.\n";
-  md << InteriorReportMarkdown(set, run);
+  md << InteriorReportMarkdown(set, run, interior_plot_lines);
   md << "\n## Results\n\n";
   // No wall times here: the files of a run are byte-identical for the same inputs; the
   // command logs times, and boresight_bench measures them properly.

@@ -2,19 +2,23 @@
 // observability check, each solver's angles with their uncertainty (arcsec), the
 // Ceres adjustment's statistics (sigma0 and its chi-square test), pixel residuals, the
 // error against the truth when the set has truth/, and every warning.
+// `interior_plot_lines`: per camera, the line pointing to its interior-orientation plots
+// (io/interior_plot.h WriteInteriorPlots), or empty.
 #ifndef BORESIGHT_IO_CALIBRATION_REPORT_H_
 #define BORESIGHT_IO_CALIBRATION_REPORT_H_
 
 #include <string>
+#include <vector>
 
 #include "ba/calib/calibrate.h"
 #include "ba/calib/sightings.h"
 
 namespace boresight::io {
 
-std::string CalibrationReportMarkdown(const std::string& dataset, const CalibrationData& data,
-                                      const CalibrateOptions& options,
-                                      const CalibrationRun& run);
+std::string CalibrationReportMarkdown(
+    const std::string& dataset, const CalibrationData& data,
+    const CalibrateOptions& options, const CalibrationRun& run,
+    const std::vector<std::string>& interior_plot_lines = {});
 
 }  // namespace boresight::io
 

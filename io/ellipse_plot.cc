@@ -3,44 +3,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "ba/geometry/wgs84.h"
 #include "ba/model/units.h"
 #include "io/gnuplot_runner.h"
 #include "io/number_format.h"
+#include "io/plot_util.h"
 
 namespace boresight::io {
 
 namespace {
 
 std::string N(double v) { return std::isfinite(v) ? FormatNumber(v) : "?"; }
-
-// The largest 1-2-5 number not above x (> 0).
-double Nice(double x) {
-  const double p = std::pow(10.0, std::floor(std::log10(x)));
-  for (double m : {5.0, 2.0, 1.0})
-    if (m * p <= x) return m * p;
-  return p;
-}
-
-// A row name as a file-name part, one to one: letters, digits and '-' as they are, any
-// other byte (the separator '_' too) as _XX in hex, so two rows never share a PNG.
-std::string Safe(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (std::isalnum(u) || c == '-') {
-      out += c;
-    } else {
-      char hex[4];
-      std::snprintf(hex, sizeof(hex), "_%02X", u);
-      out += hex;
-    }
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -81,7 +56,7 @@ void AddObjectEllipses(const std::string& row, const std::vector<RunRecord>& rec
     }
     // The magnified ellipses reach at most 40 % of the grid spacing (1 without a grid).
     if (std::isfinite(spacing) && spacing > 0 && reach > 0)
-      set.magnification = Nice(0.4 * spacing / reach);
+      set.magnification = Nice125Below(0.4 * spacing / reach);
     out->push_back(std::move(set));
   }
 }
@@ -114,7 +89,7 @@ std::string EllipseData(const std::vector<ObjectEllipses>& sets) {
 
 std::string EllipsePngName(const ObjectEllipses& set) {
   // The solver is one of georef's fixed names (multi, single_ceres, single_fuzzy).
-  return "ellipses_" + Safe(set.row) + "_" + set.solver + ".png";
+  return "ellipses_" + FileNamePart(set.row) + "_" + set.solver + ".png";
 }
 
 std::string EllipseScript(const std::vector<ObjectEllipses>& sets,

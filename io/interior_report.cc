@@ -90,7 +90,8 @@ void CorrelationTable(const CameraCorrelation& c, std::ostringstream& md) {
 
 }  // namespace
 
-std::string InteriorReportMarkdown(const ImageSet& set, const CalibrationRun& run) {
+std::string InteriorReportMarkdown(const ImageSet& set, const CalibrationRun& run,
+                                   const std::vector<std::string>& plot_lines) {
   std::ostringstream md;
   bool any = false;
   for (size_t c = 0; c < set.cameras.size(); ++c) {
@@ -102,6 +103,7 @@ std::string InteriorReportMarkdown(const ImageSet& set, const CalibrationRun& ru
             "it, else held at camera.csv's value.\n\n";
     any = true;
     ParameterTable(set, static_cast<int>(c), run, md);
+    if (c < plot_lines.size() && !plot_lines[c].empty()) md << plot_lines[c] << "\n\n";
     for (const CameraCorrelation& cc : run.interior_correlations)
       if (cc.camera == static_cast<int>(c) && cc.refusal.empty()) CorrelationTable(cc, md);
   }

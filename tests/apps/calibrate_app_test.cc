@@ -1,9 +1,12 @@
 // End to end through the real executable: simulate a Table 1 set, calibrate it with
-// every solver, and check the files; usage errors exit 2 and leave nothing; an
-// unobservable angle is refused (exit 1, named) or held on request (written empty).
+// every solver, and check the files (a pinhole camera: exactly the four of before the
+// interior plots); a wide camera with distortion gets its plots and the report points
+// to them; usage errors exit 2 and leave nothing; an unobservable angle is refused
+// (exit 1, named) or held on request (written empty).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -36,12 +39,45 @@ TEST_F(CalibrateAppTest, SimulateThenCalibrateWithEverySolver) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5) << csv;
   EXPECT_NE(csv.find("\nCAM1,ceres,"), std::string::npos) << csv;
   EXPECT_LT(csv.find(",ceres,"), csv.find(",iterated,"));
-  for (const char* f : {"residuals.csv", "points.csv", "report.md"})
-    EXPECT_TRUE(fs::exists(dir_ + "/cal/" + f)) << f;
+  std::vector<std::string> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir_ + "/cal"))
+    files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"calibration.csv", "points.csv", "report.md",
+                                             "residuals.csv"}));
+  EXPECT_EQ(std::count(cal.out.begin(), cal.out.end(), '\n'), 4 + 1) << cal.out;
   const std::string report = ReadFile(dir_ + "/cal/report.md");
   EXPECT_NE(report.find("Error against the truth"), std::string::npos);
   EXPECT_NE(report.find("RECONSTRUCTION"), std::string::npos);
   EXPECT_NE(cal.out.find("CAM1 ceres: t1 "), std::string::npos) << cal.out;
+}
+
+TEST_F(CalibrateAppTest, ACameraWithInteriorOrientationGetsItsPlots) {
+  const CommandResult sim = RunBoresight(
+      "simulate --seed=3 --resolution_m=50 --pixel_m=5.5e-6 --marker_grid=6 "
+      "--marker_grid_side_m=200000 --marker_relief_m=500 --n_images=5 "
+      "--pitch_from_deg=15 "
+      "--pitch_to_deg=-15 --sigma_interior=2,2,0.01,0.01,0,1e-4,1e-4 "
+      "--distortion=-0.05,0,0,0,0 --out=" +
+      dir_ + "/set");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  const CommandResult cal =
+      RunBoresight("calibrate --dataset=" + dir_ + "/set --out=" + dir_ + "/cal");
+  ASSERT_EQ(cal.exit_code, 0) << cal.err;
+  for (const char* f : {"distortion_CAM1.dat", "distortion_CAM1.gp", "residuals_CAM1.dat",
+                        "residuals_CAM1.gp"})
+    EXPECT_TRUE(fs::exists(dir_ + "/cal/" + f)) << f;
+  const std::string report = ReadFile(dir_ + "/cal/report.md");
+  const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  EXPECT_EQ(fs::exists(dir_ + "/cal/distortion_CAM1.png"), gnuplot);
+  EXPECT_EQ(fs::exists(dir_ + "/cal/residuals_CAM1.png"), gnuplot);
+  EXPECT_NE(
+      report.find(gnuplot ? "Plots: `distortion_CAM1.png`, the calibrated distortion"
+                          : "Plots: gnuplot was not found"),
+      std::string::npos)
+      << report;
+  EXPECT_NE(cal.out.find("distortion_CAM1.dat,distortion_CAM1.gp"), std::string::npos)
+      << cal.out;
 }
 
 TEST_F(CalibrateAppTest, UsageErrorsExitTwoAndLeaveNothing) {
