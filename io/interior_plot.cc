@@ -30,9 +30,8 @@ std::string TwoLines(const std::string& a, const std::string& b) {
   return GnuplotString(a) + ".\"\\n\"." + GnuplotString(b);
 }
 
-// The margin around the frame (px): room for arrows that reach past its edges and for
-// the scale bar.
-double Margin(int cols, int rows) { return std::ceil(0.07 * std::max(cols, rows)); }
+// The margin around the frame (px): room for arrows that reach past its edges.
+double Margin(int cols, int rows) { return std::round(0.07 * std::max(cols, rows)); }
 
 // The axes of a frame of cols x rows pixels: equal scale, row increasing downwards, the
 // frame's outer pixel edges with a margin.
@@ -45,18 +44,18 @@ void FrameAxes(int cols, int rows, std::ostringstream& g) {
     << "set xlabel 'column, px'\nset ylabel 'row, px (downwards)'\n";
 }
 
-// A scale bar below the frame's left end: an arrow of `length_px` (a 1-2-5 number near
-// the largest arrow) drawn at `magnification`, labelled with its length in pixels.
+// A scale bar just above the plot's top border at the frame's left edge, outside the
+// plot so that no arrow runs over it: an arrow of `length_px` (a 1-2-5 number near the
+// largest arrow) drawn at `magnification`, labelled with its length in pixels.
 void ScaleBar(int cols, int rows, double length_px, double magnification,
               std::ostringstream& g) {
-  const double y = rows - 0.5 + 0.55 * Margin(cols, rows);
+  const double pad = 0.01 * std::max(cols, rows);  // between the arrow and its label
   const double drawn = magnification * length_px;
-  g << "set arrow 1 from -0.5," << N(y) << " rto " << N(drawn)
-    << ",0 head filled size screen 0.006,25 lw 2 lc rgb 'black' front\n"
+  g << "set arrow 1 from first -0.5, graph 1.025 rto first " << N(drawn)
+    << ", first 0 head filled size screen 0.006,25 lw 2 lc rgb 'black' front\n"
     << "set label 1 "
     << GnuplotString("scale: " + N(length_px) + " px (x" + N(magnification) + ")")
-    << " at " << N(-0.5 + drawn + 0.01 * std::max(cols, rows)) << "," << N(y)
-    << " left front\n";
+    << " at first " << N(-0.5 + drawn + pad) << ", graph 1.025 left front\n";
 }
 
 // The frame's outline through its outer pixel edges, as a gnuplot data block.
@@ -72,6 +71,10 @@ const CalibrationResult* PlottedResult(const CalibrationRun& run) {
     if (r.solver == "ceres") return &r;
   return run.results.empty() ? nullptr : &run.results.front();
 }
+
+// Below a milli-pixel a displacement or residual is the rounding of a model without one
+// (a camera with no distortion, a noise-free set), not something to magnify into view.
+constexpr double kNegligiblePx = 1e-3;
 
 constexpr char kArrow[] = "with vectors head filled size screen 0.004,25 lw 1.2";
 
@@ -109,7 +112,7 @@ DistortionField DistortionFieldOf(const Camera& camera,
     }
   const double spacing = std::min(static_cast<double>(camera.cols) / (nc - 1),
                                   static_cast<double>(camera.rows) / (nr - 1));
-  if (f.max_displacement_px > 0.0 && spacing > 0.0)
+  if (f.max_displacement_px >= kNegligiblePx && spacing > 0.0)
     f.magnification = Nice125Below(spacing / f.max_displacement_px);
   return f;
 }
@@ -158,9 +161,9 @@ ResidualField ResidualFieldOf(const CalibrationData& data, int camera,
   if (f.n_after > 0) f.rms_after_px = std::sqrt(sum_after / f.n_after);
   const double reach = 0.08 * std::max(cam.cols, cam.rows);
   const double largest = std::max(f.largest_before_px, f.largest_after_px);
-  if (largest > 0.0 && std::isfinite(largest))
+  if (largest >= kNegligiblePx && std::isfinite(largest))
     f.magnification = Nice125Below(reach / largest);
-  if (f.largest_after_px > 0.0 && std::isfinite(f.largest_after_px)) {
+  if (f.largest_after_px >= kNegligiblePx && std::isfinite(f.largest_after_px)) {
     const double zoom = Nice125Below(reach / f.largest_after_px);
     if (zoom >= 5.0 * f.magnification) f.after_magnification = zoom;
   }
@@ -210,16 +213,17 @@ std::string DistortionScript(const DistortionField& f) {
     << "set title "
     << TwoLines("camera " + f.camera_id + " (" + f.solver +
                     "): lens distortion, distorted - pinhole pixel, arrows magnified x" +
-                    m + "; largest " + F("%.3g", f.max_displacement_px) + " px",
+                    m + "; largest " + F("%.3g", f.max_displacement_px) + " px" +
+                    (f.max_displacement_px < kNegligiblePx ? " (none to show)" : ""),
                 "cx " + F("%.2f", f.interior.cx_px) + " px, cy " +
                     F("%.2f", f.interior.cy_px) + " px, f " + F("%.6g", f.focal_m * 1e3) +
                     " mm, k1 " + F("%.4g", k.k1) + ", k2 " + F("%.4g", k.k2) + ", k3 " +
                     F("%.4g", k.k3) + ", p1 " + F("%.3g", k.p1) + ", p2 " +
                     F("%.3g", k.p2))
-    << "\n"
-    << "set key outside right top vertical\n";
+    << " offset 0,1.5  # a line for the scale bar under it\n"
+    << "set key outside right top vertical\nset tmargin 6\n";
   FrameAxes(f.cols, f.rows, g);
-  if (f.max_displacement_px > 0.0)
+  if (f.max_displacement_px >= kNegligiblePx)
     ScaleBar(f.cols, f.rows, Nice125Below(f.max_displacement_px), f.magnification, g);
   g << "plot '" << stem << ".dat' index 2 using 1:2 with lines lw 1.5 lc rgb 'black' "
     << "title 'frame (outer pixel edges)', \\\n"
@@ -269,7 +273,7 @@ std::string ResidualScript(const ResidualField& f) {
     << " noenhanced font 'sans,10'\n"
     << "set output '" << stem << ".png'\n"
     << "set datafile missing '?'\nset key below\n"
-    << "set tmargin 5\nset bmargin 9  # the same in every panel: frames of one size\n";
+    << "set tmargin 6\nset bmargin 9  # the same in every panel: frames of one size\n";
   FrameAxes(f.cols, f.rows, g);
   g << "set multiplot layout 1," << (zoom ? 3 : 2) << " title "
     << GnuplotString("camera " + f.camera_id +
@@ -289,8 +293,8 @@ std::string ResidualScript(const ResidualField& f) {
     c << '$' << col;
     r << '$' << col + 1;
     const std::string k = N(mag), dc = c.str(), dr = r.str();
-    g << "set title " << title << "\n";
-    if (largest > 0.0) ScaleBar(f.cols, f.rows, Nice125Below(largest), mag, g);
+    g << "set title " << title << " offset 0,1.5  # a line for the scale bar under it\n";
+    if (largest >= kNegligiblePx) ScaleBar(f.cols, f.rows, Nice125Below(largest), mag, g);
     g << "plot '" << stem << ".dat' index 1 using 1:2 with lines lw 1.5 lc rgb 'black' "
       << "title 'frame', \\\n"
       << "     '' index 0 using 2:3:($8 > 0.5 ? NaN : " << k << "*" << dc << "):(" << k

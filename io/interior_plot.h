@@ -35,7 +35,9 @@ struct DistortionField {
   // pixel edges (-0.5 ... cols - 0.5), and the displacement there (px).
   std::vector<Eigen::Vector2d> pinhole_px, displacement_px;
   double max_displacement_px = 0.0;
-  double magnification = 1.0;  // the largest arrow at most one grid spacing
+  // The largest arrow at most one grid spacing; 1 when the largest displacement is below
+  // 1e-3 px (a camera without distortion).
+  double magnification = 1.0;
 };
 
 // The field of `camera` as `calibration` (of solver `solver`) has it: its interior, or
@@ -63,11 +65,12 @@ struct ResidualField {
   double rms_before_px = 0.0, rms_after_px = 0.0;
   double largest_before_px = 0.0, largest_after_px = 0.0;  // of those sightings
   // One factor for both panels: the largest kept residual of either reaches at most 8 %
-  // of the frame's longer side.
+  // of the frame's longer side (1 when every residual is below 1e-3 px).
   double magnification = 1.0;
   // When the after residuals would not show at that factor (theirs is 5 times larger or
-  // more): the factor of a third panel, the after residuals alone at their own scale
-  // (the same 8 %); 0 = no third panel.
+  // more) and are not mere rounding (the largest at least 1e-3 px): the factor of a
+  // third panel, the after residuals alone at their own scale (the same 8 %); 0 = no
+  // third panel.
   double after_magnification = 0.0;
 };
 

@@ -19,9 +19,11 @@
 #include "ba/calib/calibrate.h"
 #include "ba/calib/ceres_calibration.h"
 #include "ba/sim/calibration_field.h"
+#include "io/gnuplot_runner.h"
 #include "io/interior_report.h"
 #include "io/number_format.h"
 #include "io/plot_util.h"
+#include "io/text_file.h"
 #include "tests/calib/calib_test_util.h"
 #include "tests/io/test_dirs.h"
 
@@ -75,7 +77,7 @@ FieldCase MakeFieldCase() {
   c.camera.cols = 1400;
   c.camera.rows = 1000;
   c.camera.pixel_m = 5e-6;
-  c.camera.focal_m = 0.05;
+  c.camera.focal_m = 0.01;  // a wide field: +-19 deg across, the corner at r = 0.42
   c.camera.cx_px = 700.0;
   c.camera.cy_px = 500.0;
   c.camera.distortion.k1 = -0.05;
@@ -90,7 +92,7 @@ FieldCase MakeFieldCase() {
   calibrated.distortion.p2 = -1e-4;
   c.calibration.camera = 0;
   c.calibration.interior = calibrated;
-  c.calibration.focal_m = 0.0502;
+  c.calibration.focal_m = 0.0102;
   return c;
 }
 
@@ -108,7 +110,7 @@ TEST(InteriorPlotTest, DistortionIsZeroAtThePrincipalPointAndTheFormulaAtACorner
 
   // Brown-Conrady written out (FLIGHT-DATA.md): the pinhole pixel p of a direction has
   // x = (p - c) pixel / f; the distorted pixel is c + f xd / pixel.
-  const double f = 0.0502, pixel = 5e-6, cx = 699.5, cy = 499.5;
+  const double f = 0.0102, pixel = 5e-6, cx = 699.5, cy = 499.5;
   const double k1 = -0.048, k2 = 0.01, k3 = -0.003, p1 = 2e-4, p2 = -1e-4;
   const auto expected = [&](double col, double row) {
     const double x = (col - cx) * pixel / f, y = (row - cy) * pixel / f;
@@ -123,7 +125,7 @@ TEST(InteriorPlotTest, DistortionIsZeroAtThePrincipalPointAndTheFormulaAtACorner
   for (const std::vector<double>& r : grid) {
     ASSERT_EQ(r.size(), 5u);
     const Eigen::Vector2d e = expected(r[0], r[1]);
-    // 1e-9 px: the two computations differ in rounding only (displacements of ~10 px).
+    // 1e-9 px: the two computations differ in rounding only (displacements of a few px).
     EXPECT_NEAR(r[2], e.x(), 1e-9) << r[0] << " " << r[1];
     EXPECT_NEAR(r[3], e.y(), 1e-9) << r[0] << " " << r[1];
     EXPECT_NEAR(r[4], std::hypot(r[2], r[3]), 1e-12);
@@ -142,7 +144,7 @@ TEST(InteriorPlotTest, DistortionIsZeroAtThePrincipalPointAndTheFormulaAtACorner
   }
   EXPECT_TRUE(saw_centre);
   EXPECT_TRUE(saw_corner);
-  EXPECT_GT(largest, 10.0);
+  EXPECT_GT(largest, 3.0);
   EXPECT_DOUBLE_EQ(field.max_displacement_px, largest);
   // The magnification: a 1-2-5 number that takes the largest arrow to at most the 100 px
   // grid spacing, and more than 100 / 2.5 px (the next 1-2-5 number is at most 2.5 times
@@ -150,6 +152,17 @@ TEST(InteriorPlotTest, DistortionIsZeroAtThePrincipalPointAndTheFormulaAtACorner
   EXPECT_TRUE(IsOneTwoFive(field.magnification)) << field.magnification;
   EXPECT_LE(field.magnification * largest, 100.0 + 1e-9);
   EXPECT_GT(field.magnification * largest, 100.0 / 2.5);
+}
+
+TEST(InteriorPlotTest, NoDistortionIsDrawnUnmagnifiedAndSaidSo) {
+  FieldCase c = MakeFieldCase();
+  c.calibration.interior->distortion = BrownConrady{};
+  const DistortionField field = DistortionFieldOf(c.camera, c.calibration, "ceres");
+  for (const Eigen::Vector2d& d : field.displacement_px) EXPECT_EQ(d.norm(), 0.0);
+  EXPECT_EQ(field.magnification, 1.0);
+  const std::string gp = DistortionScript(field);
+  EXPECT_TRUE(Contains(gp, "magnified x1; largest 0 px (none to show)")) << gp;
+  EXPECT_FALSE(Contains(gp, "set arrow 1")) << gp;  // no scale bar for nothing
 }
 
 TEST(InteriorPlotTest, ScriptsNameTheirFilesAndStateTheMagnification) {
@@ -265,6 +278,67 @@ TEST(InteriorPlotTest, ResidualsBeforeAreThePrincipalPointErrorAndAfterTheSolver
   EXPECT_NEAR(d.interior.cx_px, truth.cx_px, 1e-3);
 }
 
+TEST(InteriorPlotTest, SmallAfterResidualsGetAThirdPanelAndRejectedOnesStayOutOfTheRms) {
+  const auto c = PrincipalPointOnly();
+  CalibrationRun run;
+  std::string error;
+  ASSERT_TRUE(RunCalibration(c->data, CalibrateOptions{}, &run, &error)) << error;
+  // After residuals of 0.05 px (a rotating pattern), one of them rejected at 5 px.
+  CalibrationResult result = run.results.at(0);
+  ASSERT_GT(result.residuals.size(), 10u);
+  for (size_t k = 0; k < result.residuals.size(); ++k) {
+    const double a = 0.1 * static_cast<double>(k);
+    result.residuals[k].res_col_px = 0.05 * std::cos(a);
+    result.residuals[k].res_row_px = 0.05 * std::sin(a);
+  }
+  result.residuals[3].res_col_px = 5.0;
+  result.residuals[3].res_row_px = 0.0;
+  result.residuals[3].outlier = true;
+  const ResidualField field = ResidualFieldOf(c->data, 0, result);
+  const size_t n = result.residuals.size();
+  EXPECT_EQ(field.n_after, static_cast<int>(n - 1));
+  EXPECT_EQ(field.n_before, static_cast<int>(n - 1));
+  EXPECT_NEAR(field.rms_after_px, 0.05, 1e-12);
+  EXPECT_NEAR(field.largest_after_px, 0.05, 1e-12);
+  // The common factor is set by the before residuals (1.46 px); the third panel's by
+  // the after ones, 29 times smaller: 8 % of the frame over 0.05 px, rounded down.
+  const double frame = std::max(c->set.cameras[0].cols, c->set.cameras[0].rows);
+  EXPECT_EQ(field.magnification, Nice125Below(0.08 * frame / field.largest_before_px));
+  EXPECT_EQ(field.after_magnification, Nice125Below(0.08 * frame / 0.05));
+  EXPECT_GE(field.after_magnification, 5.0 * field.magnification);
+  const std::string gp = ResidualScript(field);
+  const std::string m = FormatNumber(field.magnification),
+                    z = FormatNumber(field.after_magnification);
+  EXPECT_TRUE(Contains(gp, "set multiplot layout 1,3")) << gp;
+  EXPECT_TRUE(
+      Contains(gp, "x" + m + " in the first two panels (one scale, to compare them), x" +
+                       z + " in the third"))
+      << gp;
+  EXPECT_TRUE(Contains(gp, z + "*$6):(" + z + "*$7)")) << gp;
+  EXPECT_TRUE(Contains(gp, "not the scale of the other two (rejected ones not drawn)"))
+      << gp;
+  // The rejected one in red in the first two panels only.
+  size_t red = 0;
+  for (size_t at = gp.find("rejected by ceres"); at != std::string::npos;
+       at = gp.find("rejected by ceres", at + 1))
+    ++red;
+  EXPECT_EQ(red, 2u) << gp;
+  const std::vector<Rows> blocks = Blocks(ResidualData(field));
+  ASSERT_EQ(blocks[0].size(), n);
+  EXPECT_EQ(blocks[0][3][7], 1.0);
+  EXPECT_EQ(blocks[0][3][5], 5.0);
+  // gnuplot, when there, draws it (the script's every branch: three panels, rejected).
+  if (GnuplotAvailable()) {
+    testing::ScratchDir dir("residual_zoom");
+    const std::string stem = ResidualStem(field.camera_id);
+    ASSERT_TRUE(
+        WriteTextFile(dir.path() + "/" + stem + ".dat", ResidualData(field), &error));
+    ASSERT_TRUE(WriteTextFile(dir.path() + "/" + stem + ".gp", gp, &error));
+    EXPECT_TRUE(RunGnuplot(dir.path(), stem + ".gp"));
+    EXPECT_GT(std::filesystem::file_size(dir.path() + "/" + stem + ".png"), 1000u);
+  }
+}
+
 TEST(InteriorPlotTest, WritesFilesAndAReportLinePerCamera) {
   const auto c = PrincipalPointOnly();
   CalibrationRun run;
@@ -284,6 +358,21 @@ TEST(InteriorPlotTest, WritesFilesAndAReportLinePerCamera) {
   EXPECT_TRUE(Contains(out.report_lines[0], "gnuplot was not found"))
       << out.report_lines[0];
   EXPECT_TRUE(Contains(out.report_lines[0], "`gnuplot distortion_" + id + ".gp`"));
+  // With gnuplot (when there) the PNGs are drawn and the line names them.
+  if (GnuplotAvailable()) {
+    testing::ScratchDir drawn("interior_plots_png");
+    InteriorPlotOutput png;
+    ASSERT_TRUE(WriteInteriorPlots(drawn.path(), plots, 1, true, &png, &error)) << error;
+    ASSERT_EQ(png.files.size(), 6u);
+    EXPECT_EQ(png.files[4], "distortion_" + id + ".png");
+    EXPECT_EQ(png.files[5], "residuals_" + id + ".png");
+    for (const std::string& f : png.files)
+      EXPECT_GT(std::filesystem::file_size(drawn.path() + "/" + f), 100u) << f;
+    EXPECT_TRUE(Contains(png.report_lines[0], "Plots: `distortion_" + id + ".png`, the "))
+        << png.report_lines[0];
+    EXPECT_TRUE(Contains(png.report_lines[0], "; `residuals_" + id + ".png`, the "))
+        << png.report_lines[0];
+  }
   // The report's interior section carries the line.
   EXPECT_TRUE(Contains(InteriorReportMarkdown(c->set, run, out.report_lines),
                        out.report_lines[0]));
