@@ -19,6 +19,15 @@ namespace {
 
 std::string N(double v) { return std::isfinite(v) ? FormatNumber(v) : "?"; }
 
+// Text in a .dat comment line: a control character (a newline in a quoted CSV id) as
+// '?', so that the comment cannot end early and become data.
+std::string InComment(const std::string& text) {
+  std::string out = text;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return out;
+}
+
 std::string F(const char* fmt, double v) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), fmt, v);
@@ -180,7 +189,7 @@ std::string ResidualStem(const std::string& camera_id) {
 std::string DistortionData(const DistortionField& f) {
   const BrownConrady& k = f.interior.distortion;
   std::ostringstream d;
-  d << "# Lens distortion of camera " << f.camera_id << " (" << f.solver
+  d << "# Lens distortion of camera " << InComment(f.camera_id) << " (" << f.solver
     << "): distorted pixel - pinhole pixel of the same direction, px\n"
     << "# cx_px " << N(f.interior.cx_px) << " cy_px " << N(f.interior.cy_px)
     << " focal_m " << N(f.focal_m) << " pixel_m " << N(f.pixel_m) << " k1 " << N(k.k1)
@@ -238,7 +247,7 @@ std::string DistortionScript(const DistortionField& f) {
 
 std::string ResidualData(const ResidualField& f) {
   std::ostringstream d;
-  d << "# Control-point residuals of camera " << f.camera_id
+  d << "# Control-point residuals of camera " << InComment(f.camera_id)
     << " (predicted - measured, px) at the measured pixels: before calibration (model "
        "camera) and after ("
     << f.solver << ")\n"

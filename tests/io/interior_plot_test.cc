@@ -187,6 +187,12 @@ TEST(InteriorPlotTest, ScriptsNameTheirFilesAndStateTheMagnification) {
   EXPECT_TRUE(
       Contains(DistortionScript(DistortionFieldOf(quoted, c.calibration, "ceres")),
                "camera O''Brien (ceres)"));
+  // A newline in an id (a quoted CSV field) cannot end a .dat comment and add data.
+  quoted.id = "a\n1 2 3 4 5";
+  const std::vector<Rows> blocks =
+      Blocks(DistortionData(DistortionFieldOf(quoted, c.calibration, "ceres")));
+  ASSERT_EQ(blocks.size(), 3u);
+  EXPECT_EQ(blocks[0].size(), 15u * 11u);
 }
 
 // A noise-free wide calibration field whose only error is the principal point (no
