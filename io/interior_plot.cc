@@ -378,9 +378,9 @@ bool WriteInteriorPlots(const std::string& dir, const std::vector<InteriorPlots>
         ")";
     std::string line;
     if (!run_gnuplot) {
-      line = "Plots: gnuplot was not found; `" + ds + ".dat`/`.gp` (" + distortion +
-             ") and `" + rs + ".dat`/`.gp` (" + residuals + ") are written: `gnuplot " +
-             ds + ".gp` draws `" + ds + ".png`.";
+      line = "Plots (gnuplot was not found: data and scripts only; `gnuplot " + ds +
+             ".gp` draws `" + ds + ".png`): `" + ds + ".dat`/`.gp`, " + distortion +
+             "; `" + rs + ".dat`/`.gp`, " + residuals + ".";
     } else {
       const auto drawn = [&dir, out](const std::string& stem) {
         if (!RunGnuplot(dir, stem + ".gp"))

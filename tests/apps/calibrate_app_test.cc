@@ -73,7 +73,7 @@ TEST_F(CalibrateAppTest, ACameraWithInteriorOrientationGetsItsPlots) {
   EXPECT_EQ(fs::exists(dir_ + "/cal/residuals_CAM1.png"), gnuplot);
   EXPECT_NE(
       report.find(gnuplot ? "Plots: `distortion_CAM1.png`, the calibrated distortion"
-                          : "Plots: gnuplot was not found"),
+                          : "Plots (gnuplot was not found"),
       std::string::npos)
       << report;
   EXPECT_NE(cal.out.find("distortion_CAM1.dat,distortion_CAM1.gp"), std::string::npos)

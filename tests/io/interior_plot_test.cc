@@ -361,7 +361,8 @@ TEST(InteriorPlotTest, WritesFilesAndAReportLinePerCamera) {
   for (const std::string& f : out.files)
     EXPECT_TRUE(std::filesystem::exists(dir.path() + "/" + f)) << f;
   ASSERT_EQ(out.report_lines.size(), 1u);
-  EXPECT_TRUE(Contains(out.report_lines[0], "gnuplot was not found"))
+  EXPECT_TRUE(Contains(out.report_lines[0],
+                       "Plots (gnuplot was not found: data and scripts only"))
       << out.report_lines[0];
   EXPECT_TRUE(Contains(out.report_lines[0], "`gnuplot distortion_" + id + ".gp`"));
   // With gnuplot (when there) the PNGs are drawn and the line names them.
