@@ -8,15 +8,12 @@
 
 #include "io/georef_report.h"
 #include "io/interior_report.h"
+#include "io/number_format.h"
 
 namespace boresight::io {
 namespace {
 
-std::string F(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, v);
-  return buf;
-}
+std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 
 std::string Angles(const CameraCalibration& c) {
   std::string s;

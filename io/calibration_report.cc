@@ -7,15 +7,12 @@
 #include <sstream>
 
 #include "io/interior_report.h"
+#include "io/number_format.h"
 
 namespace boresight::io {
 namespace {
 
-std::string F(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, v);
-  return buf;
-}
+std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 
 std::string OnOff(bool on) { return on ? "estimated with its prior" : "held at the measured value"; }
 

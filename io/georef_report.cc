@@ -6,15 +6,12 @@
 #include <sstream>
 
 #include "ba/geometry/wgs84.h"
+#include "io/number_format.h"
 
 namespace boresight::io {
 namespace {
 
-std::string F(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, v);
-  return buf;
-}
+std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 
 }  // namespace
 

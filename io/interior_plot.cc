@@ -28,11 +28,7 @@ std::string InComment(const std::string& text) {
   return out;
 }
 
-std::string F(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, v);
-  return buf;
-}
+std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 
 // A gnuplot string of two lines ('a'."\n".'b': single quotes keep the text inert).
 std::string TwoLines(const std::string& a, const std::string& b) {

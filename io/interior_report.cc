@@ -7,15 +7,12 @@
 #include <sstream>
 
 #include "ba/calib/interior_selection.h"
+#include "io/number_format.h"
 
 namespace boresight::io {
 namespace {
 
-std::string F(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, v);
-  return buf;
-}
+std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 
 // [cx, cy, k1, k2, k3, p1, p2] of an interior orientation.
 Eigen::Matrix<double, 7, 1> Values(const InteriorOrientation& o) {

@@ -3,6 +3,7 @@
 #include "io/number_format.h"
 
 #include <charconv>
+#include <cstdio>
 
 namespace boresight::io {
 
@@ -10,6 +11,12 @@ std::string FormatNumber(double value) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
   return std::string(buffer, result.ptr);
+}
+
+std::string FormatWith(const char* format, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
 }
 
 }  // namespace boresight::io
