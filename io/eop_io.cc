@@ -38,6 +38,23 @@ std::string DateOfMjd(double mjd) {
   return buf;
 }
 
+// The physical range of the parameters (issue 12): |UT1 - UTC| < 0.9 s by the definition
+// of UTC, and the pole has never been observed 1 arcsec from its reference. A value
+// beyond is a unit mistake (ms for s, mas for arcsec) that would move every line of
+// sight, not data.
+constexpr double kMaxUt1UtcS = 0.9;
+constexpr double kMaxPolarMotionArcsec = 1.0;
+
+bool InRange(const CsvRow& row, const std::string& column, double value, double limit,
+             const std::string& why, std::string* error) {
+  if (std::abs(value) < limit) return true;
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%g", limit);
+  *error = row.ColumnError(column, std::string("a value within +-") + buf + " " + why,
+                           std::string(row.Text(column)));
+  return false;
+}
+
 }  // namespace
 
 bool ReadEopCsv(const std::string& path, EopTable* table, std::string* error) {
@@ -61,7 +78,13 @@ bool ReadEopCsv(const std::string& path, EopTable* table, std::string* error) {
     }
     if (!row.Number("ut1_utc_s", NumberRule::kAny, &r.ut1_utc_s, error) ||
         !row.Number("xp_arcsec", NumberRule::kAny, &r.xp_arcsec, error) ||
-        !row.Number("yp_arcsec", NumberRule::kAny, &r.yp_arcsec, error))
+        !row.Number("yp_arcsec", NumberRule::kAny, &r.yp_arcsec, error) ||
+        !InRange(row, "ut1_utc_s", r.ut1_utc_s, kMaxUt1UtcS, "s (leap seconds keep it so)",
+                 error) ||
+        !InRange(row, "xp_arcsec", r.xp_arcsec, kMaxPolarMotionArcsec,
+                 "arcsec (observed polar motion stays within 0.6 arcsec)", error) ||
+        !InRange(row, "yp_arcsec", r.yp_arcsec, kMaxPolarMotionArcsec,
+                 "arcsec (observed polar motion stays within 0.6 arcsec)", error))
       return false;
     rows.push_back(r);
   }
