@@ -44,8 +44,9 @@ TEST(InteriorTest, NoiseFreeWideFieldRecoversPrincipalPointDistortionAndTheta) {
   // estimate (posterior variance / prior variance, below 1e-5 here) stays under the
   // tolerances; the truth is off the model by a set amount in every parameter.
   o.sigma_interior << 100.0, 100.0, 1.0, 1.0, 0.0, 0.1, 0.1;
-  o.interior_error_true = Eigen::Matrix<double, 7, 1>();
-  *o.interior_error_true << 0.7, -0.4, 0.01, 0.002, 0.0, 1e-4, -5e-5;
+  Eigen::Matrix<double, 7, 1> error_true = Eigen::Matrix<double, 7, 1>::Zero();
+  error_true << 0.7, -0.4, 0.01, 0.002, 0.0, 1e-4, -5e-5;
+  o.interior_error_true = error_true;
   const auto c = Simulated(o, 21, 0);
   CalibrationResult r;
   std::string error;
