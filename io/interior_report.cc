@@ -14,14 +14,6 @@ namespace {
 
 std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 
-// [cx, cy, k1, k2, k3, p1, p2] of an interior orientation.
-Eigen::Matrix<double, 7, 1> Values(const InteriorOrientation& o) {
-  Eigen::Matrix<double, 7, 1> v;
-  const BrownConrady& d = o.distortion;
-  v << o.cx_px, o.cy_px, d.k1, d.k2, d.k3, d.p1, d.p2;
-  return v;
-}
-
 // The camera in the run's first result that estimates the interior (ceres in
 // calibrate, adjust in adjust; the reference solvers hold it).
 const CameraCalibration* CeresCamera(const CalibrationRun& run, int camera) {
@@ -40,7 +32,7 @@ void ParameterTable(const ImageSet& set, int c, const CalibrationRun& run,
   if (set.truth)
     for (const Truth::CameraTruth& t : set.truth->cameras)
       if (t.camera_id == camera.id && t.has_interior) truth = &t;
-  const Eigen::Matrix<double, 7, 1> model = Values(InteriorOf(camera));
+  const Eigen::Matrix<double, 7, 1> model = InteriorValues(InteriorOf(camera));
   const Eigen::Matrix<double, 7, 1> sigma = camera.InteriorSigmas();
   md << "| " << camera.id << " | camera.csv | prior sd | estimate | sd |"
      << (truth ? " estimate - truth |" : "") << "\n|---|---|---|---|---|"
@@ -53,7 +45,7 @@ void ParameterTable(const ImageSet& set, int c, const CalibrationRun& run,
     if (cal == nullptr) {
       md << "not estimated (no ceres solve) | |";
     } else {
-      const double v = Values(cal->interior.value_or(InteriorOf(camera)))[j];
+      const double v = InteriorValues(cal->interior.value_or(InteriorOf(camera)))[j];
       md << F(fmt, v) << " | ";
       if (!cal->interior_estimated[j]) md << "held |";
       else if (cal->interior_covariance)
@@ -61,7 +53,7 @@ void ParameterTable(const ImageSet& set, int c, const CalibrationRun& run,
       else md << "no covariance |";
       if (truth) {
         const InteriorOrientation t{truth->cx_px, truth->cy_px, truth->distortion};
-        md << " " << F("%+.3g", v - Values(t)[j]) << " |";
+        md << " " << F("%+.3g", v - InteriorValues(t)[j]) << " |";
       }
     }
     md << "\n";

@@ -165,7 +165,7 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
   // angles would carry the distortion, so they are left out, and said so.
   std::string distorted;
   for (const Camera& c : data.set->cameras)
-    if (HasDistortion(c)) distorted += (distorted.empty() ? "'" : ", '") + c.id + "'";
+    if (!c.distortion.IsZero()) distorted += (distorted.empty() ? "'" : ", '") + c.id + "'";
   for (SolverKind kind : options.solvers) {
     if (kind != SolverKind::kCeres && !distorted.empty()) {
       run->warnings.push_back(std::string("solver '") + SolverName(kind) +

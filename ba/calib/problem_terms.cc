@@ -100,9 +100,15 @@ bool PixelResidual(const CalibrationData& data, const Sighting& s,
 PinholeCamera PinholeOf(const Camera& camera) { return ToPinhole(camera); }
 
 InteriorVector InteriorBlockOf(const Camera& camera) {
-  const BrownConrady& d = camera.distortion;
-  InteriorVector v;
-  v << 0.0, 0.0, d.k1, d.k2, d.k3, d.p1, d.p2;
+  InteriorVector v = InteriorValues(InteriorOf(camera));
+  v[0] = v[1] = 0.0;  // dcx, dcy: no correction to the camera's own principal point
+  return v;
+}
+
+InteriorVector InteriorBlockOf(const Camera& camera, const InteriorOrientation& interior) {
+  InteriorVector v = InteriorValues(interior);
+  v[0] -= camera.cx_px;
+  v[1] -= camera.cy_px;
   return v;
 }
 
@@ -114,7 +120,6 @@ InteriorOrientation InteriorFromBlock(const Camera& camera, const InteriorVector
   return o;
 }
 
-bool HasDistortion(const Camera& camera) { return !InteriorBlockOf(camera).isZero(0.0); }
 MeasuredPose PoseOf(const Sighting& sighting) { return ToPose(sighting); }
 
 MeasuredPose PoseOf(const Exposure& exposure) {

@@ -54,11 +54,11 @@ PinholeCamera PinholeOf(const Camera& camera);
 // The camera's interior orientation as the estimation's block [dcx = 0, dcy = 0, k1, k2,
 // k3, p1, p2] (its camera.csv values; all zero for a pinhole camera).
 InteriorVector InteriorBlockOf(const Camera& camera);
+// The block of another interior orientation of that camera (a calibrated or true one):
+// [cx - camera's cx, cy - camera's cy, k1, k2, k3, p1, p2].
+InteriorVector InteriorBlockOf(const Camera& camera, const InteriorOrientation& interior);
 // The inverse: the principal point cx + dcx, cy + dcy and the coefficients of a block.
 InteriorOrientation InteriorFromBlock(const Camera& camera, const InteriorVector& block);
-// Whether the camera has lens distortion (a coefficient != 0): the paper's reference
-// solvers and the direction model, which are pinhole models, do not apply to it.
-bool HasDistortion(const Camera& camera);
 MeasuredPose PoseOf(const Sighting& sighting);
 MeasuredPose PoseOf(const Exposure& exposure);
 

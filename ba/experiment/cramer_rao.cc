@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "ba/calib/calibration_spec.h"
+#include "ba/calib/problem_terms.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/estimation_problem.h"
 #include "ba/geometry/rotation.h"
@@ -36,13 +37,8 @@ CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& 
     t.focal_rel[c] = truth.focal_m / set.cameras[c].focal_m - 1.0;
   TrueImageCorrections(data.exposures, truth, &t.attitude_rad, &t.position_m);
   t.point_m = truth.point_position_j;
-  for (const Camera& camera : set.cameras) {
-    const InteriorOrientation& i = truth.interior;
-    InteriorVector v;
-    v << i.cx_px - camera.cx_px, i.cy_px - camera.cy_px, i.distortion.k1, i.distortion.k2,
-        i.distortion.k3, i.distortion.p1, i.distortion.p2;
-    t.interior.push_back(v);
-  }
+  for (const Camera& camera : set.cameras)
+    t.interior.push_back(InteriorBlockOf(camera, truth.interior));
   return t;
 }
 
@@ -79,38 +75,42 @@ BoundSource SourceOf(const ceres::CostFunction* f) {
 
 }  // namespace
 
-bool CramerRaoTheta(const CalibrationData& data, const CeresCalibrationOptions& model,
-                    const CalibrationTruth& truth, std::vector<Eigen::Matrix3d>* covariance,
-                    std::string* error) {
+namespace {
+
+// The bound of one block per camera with control sightings (`block` picks it from the
+// problem at the truth), in camera order, converted to the fixed-size matrix M.
+template <typename M>
+bool CameraBlockBounds(const CalibrationData& data, const CeresCalibrationOptions& model,
+                       const CalibrationTruth& truth,
+                       double* (EstimationProblem::*block)(int), std::vector<M>* covariance,
+                       std::string* error) {
   EstimationProblem p;
   if (!BuildProblem(CalibrationSpecAtTruth(data, model, truth), &p, error)) return false;
   CovarianceRequest request;
   for (size_t c = 0; c < p.spec().cameras.size(); ++c)
-    if (p.camera_used(c)) request.blocks.push_back(p.theta(c));
+    if (p.camera_used(c)) request.blocks.push_back((p.*block)(static_cast<int>(c)));
   CovarianceResult result;
   if (!ComputeCovariances(p.problem(), request, CovarianceOptions{}, &result, error))
     return false;
   covariance->clear();
-  for (const Eigen::MatrixXd& b : result.blocks) covariance->push_back(Eigen::Matrix3d(b));
+  for (const Eigen::MatrixXd& b : result.blocks) covariance->push_back(M(b));
   return true;
+}
+
+}  // namespace
+
+bool CramerRaoTheta(const CalibrationData& data, const CeresCalibrationOptions& model,
+                    const CalibrationTruth& truth, std::vector<Eigen::Matrix3d>* covariance,
+                    std::string* error) {
+  return CameraBlockBounds(data, model, truth, &EstimationProblem::theta, covariance, error);
 }
 
 bool CramerRaoInterior(const CalibrationData& data, const CeresCalibrationOptions& model,
                        const CalibrationTruth& truth,
                        std::vector<Eigen::Matrix<double, 7, 7>>* covariance,
                        std::string* error) {
-  EstimationProblem p;
-  if (!BuildProblem(CalibrationSpecAtTruth(data, model, truth), &p, error)) return false;
-  CovarianceRequest request;
-  for (size_t c = 0; c < p.spec().cameras.size(); ++c)
-    if (p.camera_used(c)) request.blocks.push_back(p.interior(c));
-  CovarianceResult result;
-  if (!ComputeCovariances(p.problem(), request, CovarianceOptions{}, &result, error))
-    return false;
-  covariance->clear();
-  for (const Eigen::MatrixXd& b : result.blocks)
-    covariance->push_back(Eigen::Matrix<double, 7, 7>(b));
-  return true;
+  return CameraBlockBounds(data, model, truth, &EstimationProblem::interior, covariance,
+                           error);
 }
 
 bool CramerRaoThetaShares(const CalibrationData& data, const CeresCalibrationOptions& model,

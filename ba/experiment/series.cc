@@ -45,14 +45,6 @@ bool SeriesOptions::IsValid(std::string* why) const {
 
 namespace {
 
-// [cx, cy, k1, k2, k3, p1, p2] of an interior orientation.
-RunRecord::Vector7d InteriorValues(const InteriorOrientation& o) {
-  RunRecord::Vector7d v;
-  v << o.cx_px, o.cy_px, o.distortion.k1, o.distortion.k2, o.distortion.k3, o.distortion.p1,
-      o.distortion.p2;
-  return v;
-}
-
 // The interior fields of a run's record for a camera with interior priors (nothing for
 // one without): Ceres' errors, reported variances and NEES of the estimated parameters,
 // and with `bound` the Cramer-Rao variances. False when the bound's information is
@@ -230,7 +222,7 @@ bool RunTask(const std::vector<SeriesRow>& rows, const Group& group, int run,
   if (!InteriorOfRun(data, ceres, report.truth, ceres_options,
                      options.crlb && options.bound_source == ErrorSource::kAll, &interior))
     return fail_all("interior bound: singular information");
-  const bool pinhole_solvers = !HasDistortion(set.cameras[0]);
+  const bool pinhole_solvers = set.cameras[0].distortion.IsZero();
   for (RunRecord& r : records) {
     const SeriesRow& row = rows[r.row];
     r.ceres_rad = ceres_error;

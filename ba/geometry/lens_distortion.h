@@ -22,6 +22,10 @@ struct BrownConrady {
 
   // From [k1 k2 k3 p1 p2].
   static BrownConrady FromArray(const double* coefficients);
+  // Every coefficient exactly 0: no distortion (the pinhole camera).
+  bool IsZero() const {
+    return k1 == 0.0 && k2 == 0.0 && k3 == 0.0 && p1 == 0.0 && p2 == 0.0;
+  }
   // "k1=..., k2=..., k3=..., p1=..., p2=..." (17 significant digits), for messages.
   std::string Describe() const;
 

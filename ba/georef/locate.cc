@@ -45,13 +45,8 @@ ProblemSpec LocateSpec(const GeorefContext& context, const std::vector<int>& obs
       camera.focal_sigma_rel = *cal.sd_focal_m / cal.focal_m;
     // The calibrated interior orientation, held (as the interior block relative to the
     // camera's principal point).
-    camera.interior = InteriorBlockOf(set.cameras[c]);
-    if (cal.interior) {
-      camera.interior << cal.interior->cx_px - set.cameras[c].cx_px,
-          cal.interior->cy_px - set.cameras[c].cy_px, cal.interior->distortion.k1,
-          cal.interior->distortion.k2, cal.interior->distortion.k3,
-          cal.interior->distortion.p1, cal.interior->distortion.p2;
-    }
+    camera.interior = cal.interior ? InteriorBlockOf(set.cameras[c], *cal.interior)
+                                   : InteriorBlockOf(set.cameras[c]);
     spec.cameras.push_back(camera);
   }
   for (auto& [i, index] : image_of) {

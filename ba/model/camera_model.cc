@@ -7,16 +7,15 @@
 #include <cmath>
 
 namespace boresight {
-namespace {
-
-bool HasDistortion(const BrownConrady& d) {
-  return d.k1 != 0.0 || d.k2 != 0.0 || d.k3 != 0.0 || d.p1 != 0.0 || d.p2 != 0.0;
-}
-
-}  // namespace
-
 InteriorOrientation InteriorOf(const Camera& camera) {
   return InteriorOrientation{camera.cx_px, camera.cy_px, camera.distortion};
+}
+
+Eigen::Matrix<double, 7, 1> InteriorValues(const InteriorOrientation& o) {
+  Eigen::Matrix<double, 7, 1> v;
+  const BrownConrady& d = o.distortion;
+  v << o.cx_px, o.cy_px, d.k1, d.k2, d.k3, d.p1, d.p2;
+  return v;
 }
 
 Camera WithInterior(Camera camera, const InteriorOrientation& interior) {
@@ -30,7 +29,7 @@ bool RayInCamera(const Camera& camera, double focal_m, double col_px, double row
                  Eigen::Vector3d* d_k, std::string* error) {
   const double u = (col_px - camera.cx_px) * camera.pixel_m;
   const double v = (row_px - camera.cy_px) * camera.pixel_m;
-  if (!HasDistortion(camera.distortion)) {
+  if (camera.distortion.IsZero()) {
     *d_k = Eigen::Vector3d(u, -v, -focal_m);
     return true;
   }
@@ -74,7 +73,7 @@ double FrameCornerRadius(const Camera& camera, double focal_m) {
 
 bool DistortionInvertibleOverFrame(const Camera& camera, std::string* why) {
   const BrownConrady& d = camera.distortion;
-  if (!HasDistortion(d)) return true;
+  if (d.IsZero()) return true;
   const double corner = FrameCornerRadius(camera, camera.focal_m);
   // Grow the checked radius until the distorted radius reaches the corner along every
   // direction (1 deg apart); a map that never gets there folds back or saturates.

@@ -22,6 +22,9 @@ struct InteriorOrientation {
   BrownConrady distortion;
 };
 InteriorOrientation InteriorOf(const Camera& camera);
+// [cx_px, cy_px, k1, k2, k3, p1, p2]: the order of FLIGHT-DATA.md's columns and of the
+// estimation's interior block (which holds cx, cy as corrections).
+Eigen::Matrix<double, 7, 1> InteriorValues(const InteriorOrientation& interior);
 // `camera` with its principal point and distortion replaced by `interior`.
 Camera WithInterior(Camera camera, const InteriorOrientation& interior);
 

@@ -20,8 +20,7 @@ Eigen::Matrix<double, 7, 1> Camera::InteriorSigmas() const {
 
 bool Camera::HasInterior() const {
   const BrownConrady& d = distortion;
-  return d.k1 != 0.0 || d.k2 != 0.0 || d.k3 != 0.0 || d.p1 != 0.0 || d.p2 != 0.0 ||
-         InteriorSigmas().any();
+  return !d.IsZero() || InteriorSigmas().any();
 }
 
 const char* PointRoleName(PointRole role) {

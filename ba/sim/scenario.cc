@@ -195,7 +195,7 @@ std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
       (o.focal_error ? Num(o.sigma_focal_rel * 100) + " %" : std::string("off")));
   const BrownConrady& d = o.model_distortion;
   if (!o.sigma_interior.isZero(0.0) || o.interior_error_true ||
-      !(d.k1 == 0.0 && d.k2 == 0.0 && d.k3 == 0.0 && d.p1 == 0.0 && d.p2 == 0.0)) {
+      !d.IsZero()) {
     std::string sigmas;
     for (int j = 0; j < 7; ++j)
       sigmas += std::string(j ? ", " : "") + InteriorName(j) + " " + Num(o.sigma_interior[j]);

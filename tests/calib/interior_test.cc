@@ -24,14 +24,6 @@ using testing::ErrorArcsec;
 using testing::NoiseFree;
 using testing::Simulated;
 
-// [cx, cy, k1, k2, k3, p1, p2] of an interior orientation.
-Eigen::Matrix<double, 7, 1> Values(const InteriorOrientation& o) {
-  Eigen::Matrix<double, 7, 1> v;
-  v << o.cx_px, o.cy_px, o.distortion.k1, o.distortion.k2, o.distortion.k3, o.distortion.p1,
-      o.distortion.p2;
-  return v;
-}
-
 bool Contains(const std::vector<std::string>& lines, const std::string& text) {
   for (const std::string& l : lines)
     if (l.find(text) != std::string::npos) return true;
@@ -54,8 +46,8 @@ TEST(InteriorTest, NoiseFreeWideFieldRecoversPrincipalPointDistortionAndTheta) {
   ASSERT_TRUE(r.converged) << r.termination;
   const CameraCalibration& cal = r.cameras.at(0);
   ASSERT_TRUE(cal.interior.has_value());
-  const Eigen::Matrix<double, 7, 1> est = Values(*cal.interior);
-  const Eigen::Matrix<double, 7, 1> truth = Values(c->report.truth.interior);
+  const Eigen::Matrix<double, 7, 1> est = InteriorValues(*cal.interior);
+  const Eigen::Matrix<double, 7, 1> truth = InteriorValues(c->report.truth.interior);
   EXPECT_LT(std::fabs(est[0] - truth[0]), 1e-4) << est[0] - truth[0];
   EXPECT_LT(std::fabs(est[1] - truth[1]), 1e-4) << est[1] - truth[1];
   EXPECT_LT(std::fabs(est[2] - truth[2]), 1e-6 * std::fabs(truth[2])) << est[2] - truth[2];
@@ -159,7 +151,7 @@ TEST(InteriorTest, MonteCarloErrorsReachTheBoundAndTheReportedSdsAreHonest) {
     ASSERT_TRUE(cal.covariance_rad2 && cal.interior_covariance) << run;
     const Eigen::Vector3d e_theta = cal.theta_rad - c->report.truth.theta_rad;
     const Eigen::Matrix<double, 7, 1> e_int =
-        Values(*cal.interior) - Values(c->report.truth.interior);
+        InteriorValues(*cal.interior) - InteriorValues(c->report.truth.interior);
     std::vector<Eigen::Matrix3d> bound_theta;
     std::vector<Eigen::Matrix<double, 7, 7>> bound_int;
     const CalibrationTruth truth = TruthOfSimulation(c->data, c->report.truth);
