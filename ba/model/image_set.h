@@ -16,6 +16,7 @@
 #include "ba/geometry/lens_distortion.h"
 #include "ba/geometry/utc_time.h"
 #include "ba/geometry/wgs84.h"
+#include "ba/model/telemetry.h"
 #include "ba/model/units.h"
 
 namespace boresight {
@@ -34,6 +35,11 @@ struct Camera {
   BrownConrady distortion;
   double sigma_cx_px = 0.0, sigma_cy_px = 0.0;
   double sigma_k1 = 0.0, sigma_k2 = 0.0, sigma_k3 = 0.0, sigma_p1 = 0.0, sigma_p2 = 0.0;
+  // Clock (FLIGHT-DATA.md "camera.csv"): the true exposure epoch is t_utc +
+  // time_offset_s + dt, dt the correction estimated with prior sd sigma_time_offset_s
+  // (0 = known, held at 0). Both 0 (the default) when the columns are absent.
+  double time_offset_s = 0.0;
+  double sigma_time_offset_s = 0.0;
 
   Eigen::Matrix3d CekModel() const { return q_ek.toRotationMatrix(); }
   // [sigma_cx_px, sigma_cy_px, sigma_k1, sigma_k2, sigma_k3, sigma_p1, sigma_p2]: the
@@ -42,12 +48,13 @@ struct Camera {
   // Whether any interior column differs from its default (a pinhole camera with a known
   // principal point: the set's files then have no interior columns, as before them).
   bool HasInterior() const;
+  // Whether a clock column differs from its default (the columns are then written).
+  bool HasClock() const { return time_offset_s != 0.0 || sigma_time_offset_s != 0.0; }
 };
 
-// Which attitude a row of images.csv carries.
-enum class AttitudeFrame { kInertial, kEarthFixed };  // C_IE (GCRS) or C_JE (ITRS)
-
-// images.csv: one exposure.
+// images.csv: one exposure. With telemetry streams (ImageSet::telemetry) only id,
+// camera and time are read; the pose and sigma fields stay at their defaults and the
+// measured pose comes from the streams (ba/model/exposure.h).
 struct Image {
   std::string id;
   std::string camera_id;
@@ -121,6 +128,9 @@ struct ImageSet {
   std::vector<Point> points;
   std::vector<Observation> observations;
   EopTable eop;                  // empty: UT1-UTC and polar motion taken as zero
+  // attitude.csv + ephemeris.csv (+ attitude_noise.csv): the measured poses come from
+  // these streams instead of images.csv's pose columns.
+  std::optional<Telemetry> telemetry;
   std::optional<Truth> truth;
 
   // Index lookups by id; -1 when absent.
