@@ -5,6 +5,7 @@
 # Autodiff twins live in tests/residuals only.
 boresight_add_library(residuals SOURCES
   collinearity_residual.cc
+  clocked_collinearity_residual.cc
   direction_residual.cc
   prior_residuals.cc
   height_residual.cc)

@@ -19,10 +19,18 @@ struct PinholeCamera {
 };
 
 // An image's measured exterior orientation: the values the corrections delta, dR apply
-// to.
+// to. With telemetry streams also their motion at the exposure epoch (the interpolants'
+// derivatives), so that a clock correction dt moves the pose along it
+// (residuals/clocked_collinearity_residual.h); all zero for a per-exposure pose.
 struct MeasuredPose {
   Eigen::Matrix3d c_je_measured = Eigen::Matrix3d::Identity();  // C_JE*: E -> J
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();         // R*: O in ECEF, m
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();       // dR*/dt in J, m/s
+  Eigen::Vector3d acceleration_mps2 = Eigen::Vector3d::Zero();  // d2R*/dt2 in J
+  // Body rate of C_JE* in E: C_JE*(t + h) = C_JE*(t) Exp(rate h + rate_dot h^2 / 2) to
+  // second order in h, rad/s, and its time derivative, rad/s^2.
+  Eigen::Vector3d rate_rad_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rate_dot_rad_s2 = Eigen::Vector3d::Zero();
 };
 
 // A measured image point; pixel (0, 0) is the centre of the top-left pixel.
