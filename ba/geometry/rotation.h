@@ -26,6 +26,20 @@ Eigen::Vector3d LogRotation(const Eigen::Matrix3d& rotation);
 // to first order. Used to turn a perturbation of a rotation vector into a rotation.
 Eigen::Matrix3d LeftJacobian(const Eigen::Vector3d& phi);
 
+// Right Jacobian of SO(3), J_r(phi) = J_l(-phi): ExpRotation(phi + eps) =
+// ExpRotation(phi) ExpRotation(J_r(phi) eps) to first order. It turns the time derivative
+// of a rotation vector into a body rate: C = C0 Exp(phi(t)) has C^T dC/dt =
+// Phi(J_r(phi) dphi/dt).
+Eigen::Matrix3d RightJacobian(const Eigen::Vector3d& phi);
+
+// J_r(phi)^{-1}, in closed form; finite for |phi| < 2 pi (LogRotation gives <= pi).
+Eigen::Matrix3d RightJacobianInverse(const Eigen::Vector3d& phi);
+
+// d/dt J_r(phi(t)) for phi(t) with derivative phi_dot (1/s): the term that makes the
+// derivative of a body rate J_r(phi) phi_dot more than J_r(phi) phi_ddot.
+Eigen::Matrix3d RightJacobianTimeDerivative(const Eigen::Vector3d& phi,
+                                            const Eigen::Vector3d& phi_dot);
+
 // Unit quaternion from scalar-first components (not normalised here).
 Eigen::Quaterniond QuaternionWxyz(double w, double x, double y, double z);
 

@@ -1,5 +1,6 @@
 // Rotation vectors: exp/log round trip on the edge-case set, Phi(a) b = a x b, the left
-// Jacobian against numerical differences, the boresight convention.
+// and right Jacobians (and the right one's inverse and time derivative) against
+// numerical differences, the boresight convention.
 #include "ba/geometry/rotation.h"
 
 #include <gtest/gtest.h>
@@ -70,6 +71,66 @@ TEST(RotationTest, LeftJacobianMatchesNumericalDifferences) {
       EXPECT_LT((numeric - jl.col(k)).norm(), 1e-8) << "angle " << angle << " col " << k;
     }
   }
+}
+
+// 0, 1e-6 rad, 1 deg, the two series/closed-form switches of the time derivative
+// (0.1 rad) from both sides, and near pi.
+std::vector<double> JacobianAngles() {
+  return {0.0, 1e-6, M_PI / 180.0, 0.0999, 0.1001, 1.0, 2.5, M_PI - 1e-6};
+}
+
+TEST(RotationTest, RightJacobianMatchesNumericalDifferences) {
+  for (double angle : JacobianAngles()) {
+    const Eigen::Vector3d phi = angle * Eigen::Vector3d(1, -2, 0.5).normalized();
+    const Eigen::Matrix3d jr = RightJacobian(phi);
+    const Eigen::Matrix3d r0_t = ExpRotation(phi).transpose();
+    for (int k = 0; k < 3; ++k) {
+      const double h = 1e-7;
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();
+      d[k] = h;
+      // Exp(phi)^T Exp(phi + d) = Exp(J_r d) to first order. Central difference: O(h^2)
+      // truncation (1e-14) plus rounding of the logs, ~1e-16 / h = 1e-9.
+      const Eigen::Vector3d plus = LogRotation(r0_t * ExpRotation(phi + d));
+      const Eigen::Vector3d minus = LogRotation(r0_t * ExpRotation(phi - d));
+      const Eigen::Vector3d numeric = (plus - minus) / (2 * h);
+      EXPECT_LT((numeric - jr.col(k)).norm(), 1e-8) << "angle " << angle << " col " << k;
+    }
+    // J_r(phi) = J_l(phi)^T (Phi(phi) is skew): an independent identity.
+    EXPECT_LT((jr - LeftJacobian(phi).transpose()).norm(), 1e-15) << "angle " << angle;
+  }
+}
+
+TEST(RotationTest, RightJacobianInverseInvertsIt) {
+  for (double angle : JacobianAngles()) {
+    for (const Eigen::Vector3d& axis : Axes()) {
+      const Eigen::Vector3d phi = angle * axis;
+      const Eigen::Matrix3d product = RightJacobianInverse(phi) * RightJacobian(phi);
+      // Both are well conditioned up to pi (J_r's smallest singular value is
+      // 2 sin(theta/2) / theta >= 2 / pi), so the product is the identity to rounding.
+      EXPECT_LT((product - Eigen::Matrix3d::Identity()).norm(), 1e-14)
+          << "angle " << angle;
+      // The axis is a fixed vector of both: J_r^{-1} phi = phi.
+      EXPECT_LT((RightJacobianInverse(phi) * phi - phi).norm(), 1e-15 * (1.0 + angle));
+    }
+  }
+}
+
+TEST(RotationTest, RightJacobianTimeDerivativeMatchesNumericalDifferences) {
+  const Eigen::Vector3d phi_dot(0.3, 0.2, -0.7);  // 1/s, not parallel to phi
+  for (double angle : JacobianAngles()) {
+    const Eigen::Vector3d phi = angle * Eigen::Vector3d(1, -2, 0.5).normalized();
+    const double h = 1e-5;  // s
+    const Eigen::Matrix3d numeric =
+        (RightJacobian(phi + h * phi_dot) - RightJacobian(phi - h * phi_dot)) / (2 * h);
+    // Truncation h^2 / 6 |d3 J_r / dt3| ~ 1e-11 (the coefficients' derivatives are O(1));
+    // rounding 1e-16 / h = 1e-11.
+    EXPECT_LT((numeric - RightJacobianTimeDerivative(phi, phi_dot)).norm(), 1e-9)
+        << "angle " << angle;
+  }
+  // At phi = 0 only -b K_dot survives: -Phi(phi_dot) / 2.
+  const Eigen::Matrix3d at_zero =
+      RightJacobianTimeDerivative(Eigen::Vector3d::Zero(), phi_dot);
+  EXPECT_LT((at_zero + 0.5 * Phi(phi_dot)).norm(), 1e-16);
 }
 
 TEST(RotationTest, CorrectedCekIsFirstOrderPaperFormula) {
