@@ -1,7 +1,7 @@
 // Position interpolation: the simulator's 670 km circular orbit sampled at 1 Hz over
-// 1e4 s, by Lagrange and by Hermite, against the analytic state; the analytic derivatives
-// against central differences; exact reproduction of polynomials on uneven spacing;
-// short streams and bad input.
+// 1e4 s, by Lagrange and by Hermite, against the analytic state; the Lagrange window;
+// the analytic derivatives against central differences; exact reproduction of
+// polynomials on uneven spacing; short streams and bad input.
 #include "ba/telemetry/position_interpolation.h"
 
 #include <gtest/gtest.h>
@@ -184,6 +184,34 @@ TEST(PositionInterpolationTest, LagrangeReproducesPolynomialsOnUnevenSpacing) {
       EXPECT_LT((got.velocity_mps - want.velocity_mps).norm(), 1e-7) << "t " << x;
       EXPECT_LT((got.acceleration_mps2 - want.acceleration_mps2).norm(), 1e-6)
           << "t " << x;
+    }
+  }
+}
+
+TEST(PositionInterpolationTest, LagrangeUsesTheFourSamplesOnEachSideOfTheInterval) {
+  // A unit spike at sample j: inside interval k the interpolant is the basis function of
+  // j, non-zero exactly when j is in the window (k-3 .. k+4, shifted inwards at the
+  // ends).
+  constexpr int kSamples = 20;
+  std::vector<double> t;
+  for (int i = 0; i < kSamples; ++i) t.push_back(100.0 + i);
+  for (int j = 0; j < kSamples; ++j) {
+    std::vector<Eigen::Vector3d> r(kSamples, Eigen::Vector3d::Zero());
+    r[j].x() = 1.0;
+    PositionInterpolator interpolator;
+    std::string error;
+    ASSERT_TRUE(PositionInterpolator::Create(t, r, {}, &interpolator, &error)) << error;
+    for (int k = 0; k + 1 < kSamples; ++k) {
+      const int first = std::clamp(k - 3, 0, kSamples - 8);
+      const bool in_window = j >= first && j < first + 8;
+      const double value = interpolator.At(t[k] + 0.5).position_m.x();
+      // Mid-interval, a basis function of 8 equispaced nodes is at least 2.4e-3 in size
+      // (an end node seen from the centre interval: 12.3 / 7!); outside, nothing enters.
+      if (in_window) {
+        EXPECT_GT(std::abs(value), 2e-3) << "spike " << j << " interval " << k;
+      } else {
+        EXPECT_EQ(value, 0.0) << "spike " << j << " interval " << k;
+      }
     }
   }
 }
