@@ -59,13 +59,13 @@ bool PositionPriorResidual::Evaluate(double const* const* parameters, double* re
   return true;
 }
 
-FocalPriorResidual::FocalPriorResidual(double sigma_rel) {
-  CHECK_GT(sigma_rel, 0.0);
-  inv_sigma_ = 1.0 / sigma_rel;
+ScalarPriorResidual::ScalarPriorResidual(double sigma) {
+  CHECK_GT(sigma, 0.0);
+  inv_sigma_ = 1.0 / sigma;
 }
 
-bool FocalPriorResidual::Evaluate(double const* const* parameters, double* residuals,
-                                  double** jacobians) const {
+bool ScalarPriorResidual::Evaluate(double const* const* parameters, double* residuals,
+                                   double** jacobians) const {
   residuals[0] = inv_sigma_ * parameters[0][0];
   if (jacobians == nullptr || jacobians[0] == nullptr) return true;
   jacobians[0][0] = inv_sigma_;

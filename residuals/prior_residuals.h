@@ -58,17 +58,31 @@ class PositionPriorResidual final : public ceres::SizedCostFunction<3, 3> {
   double inv_sigma_;
 };
 
-// df / sigma_rel: the camera's relative focal-length error. One block: df (1). A focal
-// length "known exactly" (sigma 0) gets no prior: hold the block constant instead.
-class FocalPriorResidual final : public ceres::SizedCostFunction<1, 1> {
+// x / sigma: a zero-mean prior on one scalar. One block: x (1). A value "known exactly"
+// (sigma 0) gets no prior: hold the block constant instead. The two uses below are
+// separate types so that the error budget (ba/experiment/cramer_rao.cc) can tell them.
+class ScalarPriorResidual : public ceres::SizedCostFunction<1, 1> {
  public:
-  explicit FocalPriorResidual(double sigma_rel);  // > 0 (checked)
+  explicit ScalarPriorResidual(double sigma);  // > 0 (checked)
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
  private:
   double inv_sigma_;
+};
+
+// df / sigma_rel: the camera's relative focal-length error.
+class FocalPriorResidual final : public ScalarPriorResidual {
+ public:
+  using ScalarPriorResidual::ScalarPriorResidual;
+};
+
+// dt / sigma_s: the correction of the camera's clock offset (FLIGHT-DATA.md
+// sigma_time_offset_s), s.
+class ClockPriorResidual final : public ScalarPriorResidual {
+ public:
+  using ScalarPriorResidual::ScalarPriorResidual;
 };
 
 // (x - mean) / sigma per component of the camera's interior-orientation block

@@ -9,6 +9,7 @@
 
 #include <ceres/ceres.h>
 
+#include "residuals/clocked_collinearity_residual.h"
 #include "residuals/collinearity_residual.h"
 #include "residuals/direction_residual.h"
 #include "residuals/gaussian_prior_residual.h"
@@ -63,10 +64,15 @@ int EstimationProblem::ReducedColumns() const {
   return columns;
 }
 
+MeasuredPose EstimationProblem::PoseOf(const MeasurementSpec& m) const {
+  const MeasuredPose& pose = spec_.images[m.image].pose;
+  return spec_.cameras[m.camera].clock_sigma_s ? ShiftedPose(pose, Clock(m.camera)) : pose;
+}
+
 bool EstimationProblem::MeasurementResidual(size_t index, ObservationResidual* r) const {
   const MeasurementSpec& m = spec_.measurements[index];
   Eigen::Vector2d pixel;
-  if (!ProjectPoint(spec_.cameras[m.camera].pinhole, spec_.images[m.image].pose,
+  if (!ProjectPoint(spec_.cameras[m.camera].pinhole, PoseOf(m),
                     Theta(m.camera), Focal(m.camera), Interior(m.camera), Attitude(m.image),
                     Position(m.image), Point(m.point), &pixel))
     return false;
@@ -110,6 +116,7 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
     Set3(p.theta(c), s.cameras[c].theta_rad);
     *p.focal(c) = s.cameras[c].focal_rel;
     Eigen::Map<InteriorVector>(p.interior(c)) = s.cameras[c].interior;
+    *p.clock(c) = s.cameras[c].clock_s;
   }
   for (size_t i = 0; i < p.ni_; ++i) {
     Set3(p.attitude(i), s.images[i].attitude_rad);
@@ -130,18 +137,26 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
     ceres::CostFunction* cost = nullptr;
     if (s.model == MeasurementModel::kCollinearity) {
       Eigen::Vector2d pixel;
-      if (!ProjectPoint(camera.pinhole, image.pose, camera.theta_rad, camera.focal_rel,
+      if (!ProjectPoint(camera.pinhole, p.PoseOf(m), camera.theta_rad, camera.focal_rel,
                         camera.interior, image.attitude_rad, image.position_m,
                         s.points[m.point].position_m, &pixel)) {
         *error = "the initial position of point '" + s.points[m.point].name +
                  "' is not in front of the camera of image '" + image.name + "'";
         return false;
       }
-      cost = new CollinearityResidual(camera.pinhole, image.pose, m.pixel);
-      problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
-                               p.focal(m.camera), p.interior(m.camera),
-                               p.attitude(m.image), p.position(m.image),
-                               p.point(m.point));
+      if (camera.clock_sigma_s) {
+        cost = new ClockedCollinearityResidual(camera.pinhole, image.pose, m.pixel);
+        problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
+                                 p.focal(m.camera), p.interior(m.camera),
+                                 p.attitude(m.image), p.position(m.image), p.point(m.point),
+                                 p.clock(m.camera));
+      } else {
+        cost = new CollinearityResidual(camera.pinhole, image.pose, m.pixel);
+        problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
+                                 p.focal(m.camera), p.interior(m.camera),
+                                 p.attitude(m.image), p.position(m.image),
+                                 p.point(m.point));
+      }
     } else {
       cost = new DirectionResidual(camera.pinhole, image.pose, m.pixel.col_px,
                                    m.pixel.row_px, m.direction_sigma_rad);
@@ -176,6 +191,12 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
       free += 1;
     } else {
       problem.SetParameterBlockConstant(p.focal(c));
+    }
+    if (camera.clock_sigma_s) {
+      problem.AddResidualBlock(new ClockPriorResidual(*camera.clock_sigma_s), nullptr,
+                               p.clock(c));
+      residuals += 1;
+      free += 1;
     }
     if (!problem.HasParameterBlock(p.interior(c))) continue;  // the direction model
     if (camera.EstimatesInterior()) {

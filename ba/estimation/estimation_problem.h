@@ -2,7 +2,9 @@
 // where a ceres::Problem is made): from a ProblemSpec, every measurement residual, every
 // prior and every held block. All parameter blocks live in one buffer, in this layout:
 //   theta (3) per camera | df (1) per camera | interior (7) per camera |
-//   delta (3) per image | dR (3) per image | P (3) per point.
+//   dt (1) per camera | delta (3) per image | dR (3) per image | P (3) per point.
+// A camera's dt block enters the problem only when its clock is estimated, so a problem
+// without clocks has the blocks, and the order, it had before they existed.
 // Ceres orders the blocks of an elimination group, and the covariance walks them, by
 // address: one buffer makes that order, and so every floating-point sum, the same in
 // every run and every thread (separate allocations would order by heap address).
@@ -38,6 +40,7 @@ class EstimationProblem {
   double* theta(int c) { return buffer_.data() + 3 * c; }
   double* focal(int c) { return buffer_.data() + 3 * nc_ + c; }
   double* interior(int c) { return buffer_.data() + 4 * nc_ + kInteriorSize * c; }
+  double* clock(int c) { return buffer_.data() + (4 + kInteriorSize) * nc_ + c; }
   double* attitude(int i) { return buffer_.data() + CameraEnd() + 3 * i; }
   double* position(int i) { return buffer_.data() + CameraEnd() + 3 * (ni_ + i); }
   double* point(int k) { return buffer_.data() + CameraEnd() + 6 * ni_ + 3 * k; }
@@ -46,6 +49,7 @@ class EstimationProblem {
   InteriorVector Interior(int c) const {
     return Eigen::Map<const InteriorVector>(buffer_.data() + 4 * nc_ + kInteriorSize * c);
   }
+  double Clock(int c) const { return buffer_[(4 + kInteriorSize) * nc_ + c]; }
   Eigen::Vector3d Attitude(int i) const { return V(CameraEnd() + 3 * i); }
   Eigen::Vector3d Position(int i) const { return V(CameraEnd() + 3 * (ni_ + i)); }
   Eigen::Vector3d Point(int k) const { return V(CameraEnd() + 6 * ni_ + 3 * k); }
@@ -79,7 +83,10 @@ class EstimationProblem {
 
  private:
   friend bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error);
-  size_t CameraEnd() const { return (4 + kInteriorSize) * nc_; }  // first delta
+  size_t CameraEnd() const { return (5 + kInteriorSize) * nc_; }  // first delta
+  // The measured pose of image i as measurement m's camera sees it: moved by the
+  // camera's dt when its clock is estimated.
+  MeasuredPose PoseOf(const MeasurementSpec& m) const;
   Eigen::Vector3d V(size_t first) const {
     return Eigen::Vector3d(buffer_[first], buffer_[first + 1], buffer_[first + 2]);
   }
@@ -95,8 +102,8 @@ class EstimationProblem {
 
 // Builds the problem of `spec` with every block at the spec's starting value. Order of
 // the residual blocks: the measurements in spec order, then per camera the theta and
-// focal priors and the prior of its estimated interior parameters (the others held by a
-// SubsetManifold), per image the attitude and position priors, per point its catalogue
+// focal priors, the prior of its estimated interior parameters (the others held by a
+// SubsetManifold) and of its clock correction, per image the attitude and position priors, per point its catalogue
 // or height prior. A measurement whose point is not in front of its
 // camera at the start is refused (the residual could not be evaluated). False with
 // *error when the spec is invalid.

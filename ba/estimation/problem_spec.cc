@@ -56,6 +56,13 @@ bool ProblemSpec::IsValid(std::string* why) const {
              ">= 0";
       return false;
     }
+    if (cam.clock_sigma_s && (!Positive(*cam.clock_sigma_s) || !std::isfinite(cam.clock_s) ||
+                              model == MeasurementModel::kDirection)) {
+      *why = "camera #" + std::to_string(c) +
+             ": a clock is estimated with a finite start, a prior sd > 0 and the "
+             "collinearity model";
+      return false;
+    }
     if (cam.EstimatesInterior() && model == MeasurementModel::kDirection) {
       *why = "camera #" + std::to_string(c) +
              ": the direction model has no interior orientation to estimate";

@@ -56,6 +56,12 @@ struct CameraSpec {
   InteriorVector interior_mean = InteriorVector::Zero();
   InteriorVector interior_sigma = InteriorVector::Zero();
   bool EstimatesInterior() const { return (interior_sigma.array() > 0.0).any(); }
+  // The clock correction dt (s) of the camera's exposure epochs (FLIGHT-DATA.md: true
+  // epoch = t_utc + time_offset_s + dt; the images' poses are those at dt = 0). With a
+  // prior sd (> 0) dt is estimated through the poses' motion
+  // (residuals/clocked_collinearity_residual.h); none: no clock block, the poses as given.
+  double clock_s = 0.0;
+  std::optional<double> clock_sigma_s;
 };
 
 struct ImageSpec {
@@ -102,7 +108,8 @@ struct ProblemSpec {
   double robust_scale_px = 3.0;           // Huber/Cauchy scale in pixels (> 0)
 
   // False with *why naming the first inconsistent entry (index out of range,
-  // a sigma that is not > 0, every angle of a camera held).
+  // a sigma that is not > 0, every angle of a camera held, a clock estimated with the
+// direction model).
   bool IsValid(std::string* why) const;
 };
 

@@ -70,6 +70,7 @@ BoundSource SourceOf(const ceres::CostFunction* f) {
   if (dynamic_cast<const PositionPriorResidual*>(f)) return BoundSource::kGps;
   if (dynamic_cast<const PointPriorResidual*>(f)) return BoundSource::kMarkers;
   if (dynamic_cast<const FocalPriorResidual*>(f)) return BoundSource::kFocal;
+  if (dynamic_cast<const ClockPriorResidual*>(f)) return BoundSource::kClock;
   return BoundSource::kPixels;  // collinearity or direction measurements
 }
 
@@ -126,7 +127,7 @@ bool CramerRaoThetaShares(const CalibrationData& data, const CeresCalibrationOpt
   }
   std::vector<ceres::ResidualBlockId> ids;
   problem.GetResidualBlocks(&ids);
-  std::vector<ceres::ResidualBlockId> group[5];
+  std::vector<ceres::ResidualBlockId> group[kBoundSources];
   for (ceres::ResidualBlockId id : ids)
     group[static_cast<int>(SourceOf(problem.GetCostFunctionForResidualBlock(id)))]
         .push_back(id);
@@ -138,8 +139,8 @@ bool CramerRaoThetaShares(const CalibrationData& data, const CeresCalibrationOpt
     *error = "bound: " + std::to_string(n) + " parameters, too many for the dense split";
     return false;
   }
-  std::vector<Eigen::MatrixXd> f(5, Eigen::MatrixXd::Zero(n, n));
-  for (int s = 0; s < 5; ++s) {
+  std::vector<Eigen::MatrixXd> f(kBoundSources, Eigen::MatrixXd::Zero(n, n));
+  for (int s = 0; s < kBoundSources; ++s) {
     if (group[s].empty()) continue;
     if (!DenseInformation(&problem, group[s], &f[s], &first_column, error)) return false;
   }
@@ -158,7 +159,7 @@ bool CramerRaoThetaShares(const CalibrationData& data, const CeresCalibrationOpt
     return Eigen::Matrix3d(TangentToAmbientCovariance(&problem, theta, m));
   };
   shares->total = ambient(inverse.block(theta_first, theta_first, t, t));
-  for (int s = 0; s < 5; ++s) shares->share[s] = ambient(rows * f[s] * rows.transpose());
+  for (int s = 0; s < kBoundSources; ++s) shares->share[s] = ambient(rows * f[s] * rows.transpose());
   return true;
 }
 

@@ -67,10 +67,11 @@ bool CramerRaoTheta(const CalibrationData& data, const CeresCalibrationOptions& 
 // alone contributes (every other source off, the same weights), so the shares add up to
 // the bound. This is the bound of the paper's error budget (experiment
 // --error_source=only:SOURCE).
-enum class BoundSource { kPixels, kStarTracker, kGps, kMarkers, kFocal };
+enum class BoundSource { kPixels, kStarTracker, kGps, kMarkers, kFocal, kClock };
+constexpr int kBoundSources = 6;
 struct BoundShares {
   Eigen::Matrix3d total;                   // P_theta, as CramerRaoTheta gives it
-  Eigen::Matrix3d share[5];                // (P F_s P)_theta, indexed by BoundSource
+  Eigen::Matrix3d share[kBoundSources];    // (P F_s P)_theta, indexed by BoundSource
 };
 // Camera 0's theta only (the series' single-camera sets); dense, small problems.
 bool CramerRaoThetaShares(const CalibrationData& data, const CeresCalibrationOptions& model,

@@ -186,11 +186,14 @@ TEST(EstimationProblemTest, BlocksLiveInOneBufferInTheDocumentedLayout) {
   double* base = p.theta(0);
   EXPECT_EQ(p.theta(2) - base, 6);
   EXPECT_EQ(p.focal(0) - base, 9);
-  // theta 3 x 3 | df 3 x 1 | interior 3 x 7 | delta | dR | P (four images).
+  // theta 3 x 3 | df 3 x 1 | interior 3 x 7 | dt 3 x 1 | delta | dR | P (four images).
   EXPECT_EQ(p.interior(0) - base, 12);
-  EXPECT_EQ(p.attitude(0) - base, 33);
-  EXPECT_EQ(p.position(0) - base, 33 + 12);
-  EXPECT_EQ(p.point(0) - base, 33 + 24);
+  EXPECT_EQ(p.clock(0) - base, 33);
+  EXPECT_EQ(p.attitude(0) - base, 36);
+  EXPECT_EQ(p.position(0) - base, 36 + 12);
+  EXPECT_EQ(p.point(0) - base, 36 + 24);
+  // No clock is estimated, so no dt block is in the problem.
+  for (int c = 0; c < 3; ++c) EXPECT_FALSE(p.problem()->HasParameterBlock(p.clock(c)));
   EXPECT_EQ(p.Point(3), CountingSpec().points[3].position_m);
 }
 
@@ -246,6 +249,24 @@ TEST(EstimationProblemTest, IsValidRefusesEachInconsistencyByName) {
        "P3: the height prior sd must be > 0"},
       {"robust scale 0", [](ProblemSpec* s) { s->robust_scale_px = 0.0; },
        "robust_scale_px must be > 0"},
+      {"clock sd 0", [](ProblemSpec* s) { s->cameras[1].clock_sigma_s = 0.0; },
+       "camera #1: a clock is estimated with a finite start, a prior sd > 0 and the "
+       "collinearity model"},
+      {"clock start NaN",
+       [](ProblemSpec* s) {
+         s->cameras[0].clock_sigma_s = 1e-3;
+         s->cameras[0].clock_s = NAN;
+       },
+       "camera #0: a clock is estimated with a finite start, a prior sd > 0 and the "
+       "collinearity model"},
+      {"clock with the direction model",
+       [](ProblemSpec* s) {
+         s->model = MeasurementModel::kDirection;
+         for (MeasurementSpec& m : s->measurements) m.direction_sigma_rad = 1e-6;
+         s->cameras[2].clock_sigma_s = 1e-3;
+       },
+       "camera #2: a clock is estimated with a finite start, a prior sd > 0 and the "
+       "collinearity model"},
   };
   std::string why;
   ASSERT_TRUE(CountingSpec().IsValid(&why)) << why;
