@@ -158,6 +158,12 @@ int RunGeorefCommand() {
     return kExitBadData;
   }
   if (!terrain_file.empty()) options.height.terrain = &terrain;
+  // The calibrated clock offset replaces camera.csv's: the exposures are interpolated at
+  // the epochs the calibration found.
+  for (const io::CameraCalibrationRecord& r : records) {
+    const int c = set.CameraIndex(r.camera_id);
+    if (c >= 0 && r.time_offset_s) set.cameras[c].time_offset_s = *r.time_offset_s;
+  }
   if (!MakeGeorefContext(set, calibration, &context, &error)) {
     std::cerr << FLAGS_dataset << "/" << error << "\n";
     return kExitBadData;
@@ -173,6 +179,12 @@ int RunGeorefCommand() {
           "camera '" + r.camera_id + "': its estimated interior orientation is applied as "
           "known (calibration.csv carries no covariance of it with theta): the object sds "
           "leave its uncertainty out; `boresight adjust` estimates it with the objects");
+  for (const io::CameraCalibrationRecord& r : records)
+    if (r.sd_time_offset_s)
+      result.warnings.push_back(
+          "camera '" + r.camera_id + "': its estimated clock offset is applied as known "
+          "(calibration.csv carries no covariance of it with theta): the object sds leave "
+          "its uncertainty out; `boresight adjust` estimates it with the objects");
   int located = 0;
   for (const LocatedPoint& p : result.points) located += p.located;
   LOG(INFO) << "located " << located << " of " << result.points.size() << " point(s)";

@@ -81,6 +81,10 @@ bool WriteCalibrationCsv(const ImageSet& set, const CalibrationRun& run,
                    std::end(kInteriorValueColumns));
     columns.insert(columns.end(), std::begin(kInteriorSdColumns), std::end(kInteriorSdColumns));
   }
+  // The clock columns likewise only for a set whose cameras have a clock offset.
+  const bool clock = std::any_of(set.cameras.begin(), set.cameras.end(),
+                                 [](const Camera& c) { return c.HasClock(); });
+  if (clock) columns.insert(columns.end(), {"time_offset_s", "sd_time_offset_s"});
   CsvWriter out(path, columns);
   // Cameras in file order, solvers in run order within each camera.
   for (size_t c = 0; c < set.cameras.size(); ++c) {
@@ -116,6 +120,11 @@ bool WriteCalibrationCsv(const ImageSet& set, const CalibrationRun& run,
         out.OptionalNumber(result.sigma0);
         out.Integer(result.converged ? 1 : 0);
         if (interior) InteriorFields(set.cameras[c], cal, &out);
+        if (clock) {
+          // A solver without the clock (the reference solvers) used camera.csv's offset.
+          out.Number(cal.clock_estimated ? cal.time_offset_s : set.cameras[c].time_offset_s);
+          out.OptionalNumber(cal.sd_time_offset_s);
+        }
         out.EndRow();
       }
     }
@@ -202,6 +211,7 @@ bool ReadCalibrationCsv(const std::string& path,
                          std::end(kInteriorValueColumns));
   schema.optional.insert(schema.optional.end(), std::begin(kInteriorSdColumns),
                          std::end(kInteriorSdColumns));
+  schema.optional.insert(schema.optional.end(), {"time_offset_s", "sd_time_offset_s"});
   CsvTable table;
   if (!table.Read(path, schema, error)) return false;
   records->clear();
@@ -248,6 +258,10 @@ bool ReadCalibrationCsv(const std::string& path,
       r.covariance_rad2 = cov;
     }
     if (!ReadInterior(table, row, &r, error)) return false;
+    if (!row.OptionalNumber("time_offset_s", NumberRule::kAny, &r.time_offset_s, error) ||
+        !row.OptionalNumber("sd_time_offset_s", NumberRule::kNonNegative,
+                            &r.sd_time_offset_s, error))
+      return false;
     records->push_back(r);
   }
   if (records->empty()) {

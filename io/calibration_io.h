@@ -53,6 +53,8 @@ struct CameraCalibrationRecord {
   // estimated one (sd_cx_px .. sd_p2; none for a held parameter).
   std::optional<InteriorOrientation> interior;
   std::array<std::optional<double>, 7> interior_sd;
+  // The camera's calibrated clock offset (model + dt) and its sd, when the file has them.
+  std::optional<double> time_offset_s, sd_time_offset_s;
 };
 
 // Reads calibration.csv; with several solvers per camera, keeps the first row of each

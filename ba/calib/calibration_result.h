@@ -31,6 +31,11 @@ struct CameraCalibration {
   // unitless; rows and columns of held ones zero) when the solver gives one.
   std::bitset<7> interior_estimated;
   std::optional<Eigen::Matrix<double, 7, 7>> interior_covariance;
+  // The camera's clock offset (FLIGHT-DATA.md time_offset_s): camera.csv's model value
+  // plus the estimated dt, and dt's sd when it was estimated with a covariance.
+  double time_offset_s = 0.0;
+  bool clock_estimated = false;
+  std::optional<double> sd_time_offset_s;
 };
 
 // One line of a solver's per-pass trace (fuzzy observer, iterated least squares).

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "ba/calib/calibration_spec.h"
+#include "ba/calib/camera_record.h"
 #include "ba/calib/problem_terms.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/fit_statistics.h"
@@ -64,14 +65,10 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
   result->sigma0 = fit.sigma0;
   result->chi2_p_value = fit.chi2_p_value;
 
-  // Covariance of theta and focal of every camera, all other free blocks marginalised.
+  // Covariance of every camera's blocks, all other free blocks marginalised.
   CovarianceRequest angles;
-  for (size_t c = 0; c < set.cameras.size(); ++c) {
-    if (!p.camera_used(c)) continue;
-    angles.blocks.push_back(p.theta(c));
-    angles.blocks.push_back(p.focal(c));
-    if (p.spec().cameras[c].EstimatesInterior()) angles.blocks.push_back(p.interior(c));
-  }
+  for (size_t c = 0; c < set.cameras.size(); ++c)
+    if (p.camera_used(c)) RequestCameraBlocks(&p, static_cast<int>(c), &angles);
   CovarianceResult covariance;
   bool have_covariance = false;
   if (options.compute_covariance) {
@@ -84,23 +81,9 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
   size_t slot = 0;
   for (size_t c = 0; c < set.cameras.size(); ++c) {
     if (!p.camera_used(c)) continue;
-    CameraCalibration cal;
-    cal.camera = static_cast<int>(c);
-    cal.theta_rad = p.Theta(c);
-    cal.held = HeldAngles(options.held, static_cast<int>(c));
-    cal.focal_m = set.cameras[c].focal_m * (1.0 + p.Focal(c));
-    const CameraSpec& spec = p.spec().cameras[c];
-    cal.interior = InteriorFromBlock(set.cameras[c], p.Interior(c));
-    for (int j = 0; j < kInteriorSize; ++j) cal.interior_estimated[j] = spec.interior_sigma[j] > 0.0;
-    if (have_covariance) {
-      cal.covariance_rad2 = Eigen::Matrix3d(covariance.blocks[slot]);
-      if (p.IsFree(p.focal(c)))
-        cal.sd_focal_m = set.cameras[c].focal_m * std::sqrt(covariance.blocks[slot + 1](0, 0));
-      if (spec.EstimatesInterior())
-        cal.interior_covariance = Eigen::Matrix<double, 7, 7>(covariance.blocks[slot + 2]);
-    }
-    slot += spec.EstimatesInterior() ? 3 : 2;
-    result->cameras.push_back(cal);
+    const int ci = static_cast<int>(c);
+    result->cameras.push_back(CameraRecordOf(set, p, ci, HeldAngles(options.held, ci),
+                                             have_covariance ? &covariance : nullptr, &slot));
   }
   result->residuals = p.PixelResiduals();
   if (options.estimate_points) {

@@ -22,17 +22,16 @@ DirectionEquation EvaluateDirection(const Camera& camera, const Sighting& s,
 
 double DirectionSigma(const ImageSet& set, const Sighting& s) {
   const Camera& camera = set.cameras[s.camera];
-  const Image& image = set.images[s.image];
   const Point& point = set.points[s.point];
   const double range = (s.position_m - s.point_m).norm();
   const double pixel = s.sigma_px * camera.pixel_m / camera.focal_m;
   // Across the optical axis the star tracker contributes its axis-1/2 sigmas.
-  const Eigen::Vector3d st = image.SigmaStRad();
+  const Eigen::Vector3d st = s.sigma_st_rad;
   const double attitude2 = 0.5 * (st[0] * st[0] + st[1] * st[1]);
   double marker2 = 0.0;
   if (point.sigma_e_m && point.sigma_n_m)
     marker2 = 0.5 * (*point.sigma_e_m * *point.sigma_e_m + *point.sigma_n_m * *point.sigma_n_m);
-  const double position2 = image.sigma_pos_m * image.sigma_pos_m;
+  const double position2 = s.sigma_pos_m * s.sigma_pos_m;
   return std::sqrt(pixel * pixel + attitude2 + (position2 + marker2) / (range * range));
 }
 

@@ -126,6 +126,10 @@ MeasuredPose PoseOf(const Exposure& exposure) {
   MeasuredPose pose;
   pose.c_je_measured = exposure.c_je;
   pose.position_m = exposure.position_m;
+  pose.velocity_mps = exposure.velocity_mps;
+  pose.acceleration_mps2 = exposure.acceleration_mps2;
+  pose.rate_rad_s = exposure.rate_rad_s;
+  pose.rate_dot_rad_s2 = exposure.rate_dot_rad_s2;
   return pose;
 }
 

@@ -25,6 +25,8 @@ bool BuildCalibrationData(const ImageSet& set, CalibrationData* data, std::strin
     s.sigma_px = obs.sigma_px;
     s.c_je = data->exposures[obs.image].c_je;
     s.position_m = data->exposures[obs.image].position_m;
+    s.sigma_st_rad = data->exposures[obs.image].sigma_st_rad;
+    s.sigma_pos_m = data->exposures[obs.image].sigma_pos_m;
     s.point_m = data->points_m[obs.point];
     data->sightings_of_camera[s.camera].push_back(static_cast<int>(data->sightings.size()));
     data->sightings.push_back(s);

@@ -22,6 +22,8 @@ struct Sighting {
   double col_px = 0.0, row_px = 0.0, sigma_px = 0.0;
   Eigen::Matrix3d c_je = Eigen::Matrix3d::Identity();  // measured, E -> J
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // measured O, ECEF
+  Eigen::Vector3d sigma_st_rad = Eigen::Vector3d::Zero();  // the exposure's sigmas
+  double sigma_pos_m = 0.0;
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();     // catalogue marker, ECEF
 };
 

@@ -23,19 +23,23 @@ CameraSpec CameraEntry(const ImageSet& set, int c, const Eigen::Vector3i& held,
   const Eigen::Matrix<double, 7, 1> sigma = cam.InteriorSigmas();
   for (int j = 0; j < kInteriorSize; ++j)
     camera.interior_sigma[j] = interior.selected[j] && sigma[j] > 0.0 ? sigma[j] : 0.0;
+  // The clock correction dt starts at 0: the exposures were interpolated at t_utc +
+  // time_offset_s, the model offset.
+  if (cam.sigma_time_offset_s > 0.0) camera.clock_sigma_s = cam.sigma_time_offset_s;
   return camera;
 }
 
 ImageSpec ImageEntry(const ImageSet& set, const std::vector<Exposure>& exposures, int i,
                      bool estimate_attitude, bool estimate_position) {
-  const Image& image = set.images[i];
+  const Exposure& exposure = exposures[i];
   ImageSpec im;
   im.source = i;
-  im.name = image.id;
-  im.pose = PoseOf(exposures[i]);
-  if (estimate_attitude && image.SigmaStRad().minCoeff() > 0.0)
-    im.attitude_sigma_rad = image.SigmaStRad();
-  if (estimate_position && image.sigma_pos_m > 0.0) im.position_sigma_m = image.sigma_pos_m;
+  im.name = set.images[i].id;
+  im.pose = PoseOf(exposure);
+  if (estimate_attitude && exposure.sigma_st_rad.minCoeff() > 0.0)
+    im.attitude_sigma_rad = exposure.sigma_st_rad;
+  if (estimate_position && exposure.sigma_pos_m > 0.0)
+    im.position_sigma_m = exposure.sigma_pos_m;
   return im;
 }
 

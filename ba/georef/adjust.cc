@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "ba/calib/camera_record.h"
 #include "ba/calib/problem_terms.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/fit_statistics.h"
@@ -74,11 +75,7 @@ bool AdjustCovariances(const ImageSet& set, EstimationProblem* p, AdjustResult* 
   const auto start = std::chrono::steady_clock::now();
   CovarianceRequest request;
   for (size_t c = 0; c < set.cameras.size(); ++c)
-    if (p->camera_used(c)) {
-      request.blocks.push_back(p->theta(c));
-      request.blocks.push_back(p->focal(c));
-      if (p->spec().cameras[c].EstimatesInterior()) request.blocks.push_back(p->interior(c));
-    }
+    if (p->camera_used(c)) RequestCameraBlocks(p, static_cast<int>(c), &request);
   point_slot->assign(set.points.size(), -1);
   for (size_t k = 0; k < set.points.size(); ++k)
     if (p->point_used(k) && p->IsFree(p->point(k))) {
@@ -112,23 +109,9 @@ void RecordCameras(const ImageSet& set, const AdjustOptions& options,
   size_t slot = 0;
   for (size_t c = 0; c < set.cameras.size(); ++c) {
     if (!p.camera_used(c)) continue;
-    CameraCalibration cc;
-    cc.camera = static_cast<int>(c);
-    cc.theta_rad = p.Theta(c);
-    cc.held = HeldAngles(options.held, static_cast<int>(c));
-    cc.focal_m = set.cameras[c].focal_m * (1.0 + p.Focal(c));
-    const CameraSpec& spec = p.spec().cameras[c];
-    cc.interior = InteriorFromBlock(set.cameras[c], p.Interior(c));
-    for (int j = 0; j < kInteriorSize; ++j) cc.interior_estimated[j] = spec.interior_sigma[j] > 0.0;
-    if (covariance != nullptr) {
-      cc.covariance_rad2 = Eigen::Matrix3d(covariance->blocks[slot]);
-      if (spec.focal_sigma_rel)
-        cc.sd_focal_m = set.cameras[c].focal_m * std::sqrt(covariance->blocks[slot + 1](0, 0));
-      if (spec.EstimatesInterior())
-        cc.interior_covariance = Eigen::Matrix<double, 7, 7>(covariance->blocks[slot + 2]);
-    }
-    slot += spec.EstimatesInterior() ? 3 : 2;
-    cal->cameras.push_back(cc);
+    const int ci = static_cast<int>(c);
+    cal->cameras.push_back(
+        CameraRecordOf(set, p, ci, HeldAngles(options.held, ci), covariance, &slot));
   }
 }
 

@@ -61,6 +61,9 @@ struct Telemetry {
   AttitudeStream attitude;
   EphemerisStream ephemeris;
   std::optional<AttitudeNoise> noise;  // attitude_noise.csv, when present
+  // Not a file's: the longest sample interval an exposure may fall in (--max_gap_s), s;
+  // 0 = 5 median intervals of each stream.
+  double max_gap_s = 0.0;
 };
 
 }  // namespace boresight

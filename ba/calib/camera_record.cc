@@ -1,0 +1,49 @@
+// The camera's blocks in request order (see camera_record.h).
+#include "ba/calib/camera_record.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ba/calib/problem_terms.h"
+
+namespace boresight {
+
+void RequestCameraBlocks(EstimationProblem* p, int c, CovarianceRequest* request) {
+  const CameraSpec& spec = p->spec().cameras[c];
+  request->blocks.push_back(p->theta(c));
+  request->blocks.push_back(p->focal(c));
+  if (spec.EstimatesInterior()) request->blocks.push_back(p->interior(c));
+  if (spec.clock_sigma_s) request->blocks.push_back(p->clock(c));
+}
+
+CameraCalibration CameraRecordOf(const ImageSet& set, const EstimationProblem& p, int c,
+                                 const Eigen::Vector3i& held,
+                                 const CovarianceResult* covariance, size_t* slot) {
+  const Camera& camera = set.cameras[c];
+  const CameraSpec& spec = p.spec().cameras[c];
+  CameraCalibration cal;
+  cal.camera = c;
+  cal.theta_rad = p.Theta(c);
+  cal.held = held;
+  cal.focal_m = camera.focal_m * (1.0 + p.Focal(c));
+  cal.interior = InteriorFromBlock(camera, p.Interior(c));
+  for (int j = 0; j < kInteriorSize; ++j) cal.interior_estimated[j] = spec.interior_sigma[j] > 0.0;
+  cal.clock_estimated = spec.clock_sigma_s.has_value();
+  cal.time_offset_s = camera.time_offset_s + (cal.clock_estimated ? p.Clock(c) : 0.0);
+  size_t next = *slot;
+  const size_t theta = next++, focal = next++;
+  const size_t interior = spec.EstimatesInterior() ? next++ : 0;
+  const size_t clock = cal.clock_estimated ? next++ : 0;
+  *slot = next;
+  if (covariance == nullptr) return cal;
+  cal.covariance_rad2 = Eigen::Matrix3d(covariance->blocks[theta]);
+  if (spec.focal_sigma_rel)
+    cal.sd_focal_m = camera.focal_m * std::sqrt(covariance->blocks[focal](0, 0));
+  if (spec.EstimatesInterior())
+    cal.interior_covariance = Eigen::Matrix<double, 7, 7>(covariance->blocks[interior]);
+  if (cal.clock_estimated)
+    cal.sd_time_offset_s = std::sqrt(std::max(0.0, covariance->blocks[clock](0, 0)));
+  return cal;
+}
+
+}  // namespace boresight
