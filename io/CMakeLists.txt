@@ -2,7 +2,7 @@
 # and checked text files. Uses ba_model's types; nothing in ba/ depends on it.
 boresight_add_library(boresight_io SOURCES
   csv_table.cc number_format.cc csv_writer.cc field_readers.cc eop_io.cc truth_io.cc
-  image_set_reader.cc image_set_writer.cc output_dir.cc text_file.cc)
+  image_set_reader.cc image_set_writer.cc telemetry_io.cc output_dir.cc text_file.cc)
 target_link_libraries(boresight_io PUBLIC ba_model PRIVATE PkgConfig::ERFA)
 # Outputs of calibrate: calibration.csv, residuals.csv, points.csv, report.md, and the
 # interior-orientation plots (distortion field, residuals before/after; gnuplot files).

@@ -29,6 +29,35 @@ bool ReadUnitQuaternion(const CsvRow& row, const std::array<std::string, 4>& col
   return true;
 }
 
+bool ReadAttitudeColumns(const CsvTable& csv, std::array<std::string, 4>* columns,
+                         AttitudeFrame* frame, std::string* error) {
+  const std::array<std::string, 4> ie = {"qw_ie", "qx_ie", "qy_ie", "qz_ie"};
+  const std::array<std::string, 4> je = {"qw_je", "qx_je", "qy_je", "qz_je"};
+  bool any_ie = false, any_je = false;
+  for (int i = 0; i < 4; ++i) {
+    any_ie = any_ie || csv.Has(ie[i]);
+    any_je = any_je || csv.Has(je[i]);
+  }
+  if (any_ie == any_je) {
+    *error = csv.HeaderError(
+        "either the inertial attitude columns qw_ie, qx_ie, qy_ie, qz_ie or the "
+        "Earth-fixed qw_je, qx_je, qy_je, qz_je",
+        any_ie ? "columns of both" : "neither");
+    return false;
+  }
+  *columns = any_ie ? ie : je;
+  for (const std::string& c : *columns) {
+    if (!csv.Has(c)) {
+      *error = csv.HeaderError(
+          "column " + c + " (with the other " + (any_ie ? "_ie" : "_je") + " columns)",
+          "no such column");
+      return false;
+    }
+  }
+  *frame = any_ie ? AttitudeFrame::kInertial : AttitudeFrame::kEarthFixed;
+  return true;
+}
+
 bool ReadLatitudeDeg(const CsvRow& row, const std::string& column, double* lat_deg,
                      std::string* error) {
   if (!row.Number(column, NumberRule::kAny, lat_deg, error)) return false;

@@ -1,5 +1,6 @@
 // Reader and writer of an image-set directory (DATASET.md): camera.csv, images.csv,
-// points.csv, observations.csv, the optional eop.csv and the optional truth/ folder.
+// points.csv, observations.csv, the optional eop.csv, the optional telemetry streams
+// (FLIGHT-DATA.md, io/telemetry_io.h) and the optional truth/ folder.
 // The reader is strict: every rejection is one line "path:line: expected ..., found
 // ..." (with the column where one is at fault). The writer prints each number as its
 // shortest round-trip decimal (std::to_chars), so read(write(set)) reproduces every
@@ -18,8 +19,9 @@ namespace boresight::io {
 // *error on the first problem found; *set is then unspecified.
 bool ReadImageSet(const std::string& dir, ImageSet* set, std::string* error);
 
-// Writes every file of `set` (eop.csv if the table is non-empty, truth/ if present)
-// into the existing directory `dir`.
+// Writes every file of `set` (eop.csv if the table is non-empty, the stream files and
+// an images.csv of exposure times only if set.telemetry is set, truth/ if present) into
+// the existing directory `dir`.
 bool WriteImageSet(const ImageSet& set, const std::string& dir, std::string* error);
 
 // camera.csv alone, for a command that makes or reads a camera without a whole set

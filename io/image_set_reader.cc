@@ -1,14 +1,17 @@
-// ReadImageSet: the files of DATASET.md in dependency order (camera, eop, images,
-// points, observations, truth), each checked row by row so that the first problem is
-// reported as one line "path:line: [column c: ]expected ..., found ...". The CSV layer
-// (and why it is our own rather than libfccp's) is io/csv_table.cc.
+// ReadImageSet: the files of DATASET.md in dependency order (camera, eop, the telemetry
+// streams of FLIGHT-DATA.md, images, points, observations, truth), each checked row by
+// row so that the first problem is reported as one line "path:line: [column c: ]expected
+// ..., found ...". The CSV layer (and why it is our own rather than libfccp's) is
+// io/csv_table.cc.
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
 #include <string>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include "ba/geometry/utc_time.h"
 #include "ba/model/camera_model.h"
@@ -16,6 +19,7 @@
 #include "io/eop_io.h"
 #include "io/field_readers.h"
 #include "io/image_set_io.h"
+#include "io/telemetry_io.h"
 #include "io/truth_io.h"
 
 namespace boresight::io {
@@ -47,10 +51,11 @@ bool Resolve(const CsvRow& row, const std::string& column, const std::string& id
   return true;
 }
 
-// A column of FLIGHT-DATA.md's interior orientation: a number when the header has it,
+// An optional column of FLIGHT-DATA.md's camera.csv: a number when the header has it,
 // `rule` as for every number; its default (0) when the header does not.
-bool InteriorNumber(const CsvTable& csv, const CsvRow& row, const std::string& column,
-                    NumberRule rule, double* value, std::string* error) {
+bool OptionalColumnNumber(const CsvTable& csv, const CsvRow& row,
+                          const std::string& column, NumberRule rule, double* value,
+                          std::string* error) {
   *value = 0.0;
   return !csv.Has(column) || row.Number(column, rule, value, error);
 }
@@ -60,18 +65,18 @@ bool InteriorNumber(const CsvTable& csv, const CsvRow& row, const std::string& c
 bool ReadInterior(const CsvTable& csv, const CsvRow& row, Camera* c, std::string* error) {
   BrownConrady& d = c->distortion;
   const NumberRule any = NumberRule::kAny, sigma = NumberRule::kNonNegative;
-  if (!InteriorNumber(csv, row, "k1", any, &d.k1, error) ||
-      !InteriorNumber(csv, row, "k2", any, &d.k2, error) ||
-      !InteriorNumber(csv, row, "k3", any, &d.k3, error) ||
-      !InteriorNumber(csv, row, "p1", any, &d.p1, error) ||
-      !InteriorNumber(csv, row, "p2", any, &d.p2, error) ||
-      !InteriorNumber(csv, row, "sigma_cx_px", sigma, &c->sigma_cx_px, error) ||
-      !InteriorNumber(csv, row, "sigma_cy_px", sigma, &c->sigma_cy_px, error) ||
-      !InteriorNumber(csv, row, "sigma_k1", sigma, &c->sigma_k1, error) ||
-      !InteriorNumber(csv, row, "sigma_k2", sigma, &c->sigma_k2, error) ||
-      !InteriorNumber(csv, row, "sigma_k3", sigma, &c->sigma_k3, error) ||
-      !InteriorNumber(csv, row, "sigma_p1", sigma, &c->sigma_p1, error) ||
-      !InteriorNumber(csv, row, "sigma_p2", sigma, &c->sigma_p2, error))
+  if (!OptionalColumnNumber(csv, row, "k1", any, &d.k1, error) ||
+      !OptionalColumnNumber(csv, row, "k2", any, &d.k2, error) ||
+      !OptionalColumnNumber(csv, row, "k3", any, &d.k3, error) ||
+      !OptionalColumnNumber(csv, row, "p1", any, &d.p1, error) ||
+      !OptionalColumnNumber(csv, row, "p2", any, &d.p2, error) ||
+      !OptionalColumnNumber(csv, row, "sigma_cx_px", sigma, &c->sigma_cx_px, error) ||
+      !OptionalColumnNumber(csv, row, "sigma_cy_px", sigma, &c->sigma_cy_px, error) ||
+      !OptionalColumnNumber(csv, row, "sigma_k1", sigma, &c->sigma_k1, error) ||
+      !OptionalColumnNumber(csv, row, "sigma_k2", sigma, &c->sigma_k2, error) ||
+      !OptionalColumnNumber(csv, row, "sigma_k3", sigma, &c->sigma_k3, error) ||
+      !OptionalColumnNumber(csv, row, "sigma_p1", sigma, &c->sigma_p1, error) ||
+      !OptionalColumnNumber(csv, row, "sigma_p2", sigma, &c->sigma_p2, error))
     return false;
   std::string why;
   if (!DistortionInvertibleOverFrame(*c, &why)) {
@@ -81,13 +86,45 @@ bool ReadInterior(const CsvTable& csv, const CsvRow& row, Camera* c, std::string
   return true;
 }
 
+// The camera clock (FLIGHT-DATA.md "camera.csv"): both optional, default 0. An offset of
+// 10 s or more is a wrong column or unit (ms for s), not a clock error: the attitude
+// would be taken 10 s (tens of km of track) from the exposure. A prior sd above 1 s
+// would let dt wander as far, so it is refused too.
+constexpr double kMaxTimeOffsetS = 10.0;
+constexpr double kMaxSigmaTimeOffsetS = 1.0;
+
+bool ReadClock(const CsvTable& csv, const CsvRow& row, Camera* c, std::string* error) {
+  if (!OptionalColumnNumber(csv, row, "time_offset_s", NumberRule::kAny,
+                            &c->time_offset_s, error) ||
+      !OptionalColumnNumber(csv, row, "sigma_time_offset_s", NumberRule::kNonNegative,
+                            &c->sigma_time_offset_s, error))
+    return false;
+  if (!(std::abs(c->time_offset_s) < kMaxTimeOffsetS)) {
+    *error =
+        row.ColumnError("time_offset_s",
+                        "a clock offset within +-10 s (a larger one is a wrong column "
+                        "or unit, not an offset)",
+                        Quote(row.Text("time_offset_s")));
+    return false;
+  }
+  if (!(c->sigma_time_offset_s <= kMaxSigmaTimeOffsetS)) {
+    *error = row.ColumnError("sigma_time_offset_s",
+                             "a number <= 1 (s: a clock known worse than 1 s is a wrong "
+                             "column or unit)",
+                             Quote(row.Text("sigma_time_offset_s")));
+    return false;
+  }
+  return true;
+}
+
 bool ReadCameras(const std::string& path, ImageSet* set, IdIndex* ids,
                  std::string* error) {
-  const CsvSchema schema{"camera.csv",
-                         {"camera_id", "focal_m", "pixel_m", "cols", "rows", "cx_px",
-                          "cy_px", "qw_ek", "qx_ek", "qy_ek", "qz_ek", "sigma_focal_rel"},
-                         {"k1", "k2", "k3", "p1", "p2", "sigma_cx_px", "sigma_cy_px",
-                          "sigma_k1", "sigma_k2", "sigma_k3", "sigma_p1", "sigma_p2"}};
+  const CsvSchema schema{
+      "camera.csv",
+      {"camera_id", "focal_m", "pixel_m", "cols", "rows", "cx_px", "cy_px", "qw_ek",
+       "qx_ek", "qy_ek", "qz_ek", "sigma_focal_rel"},
+      {"k1", "k2", "k3", "p1", "p2", "sigma_cx_px", "sigma_cy_px", "sigma_k1", "sigma_k2",
+       "sigma_k3", "sigma_p1", "sigma_p2", "time_offset_s", "sigma_time_offset_s"}};
   CsvTable csv;
   if (!csv.Read(path, schema, error)) return false;
   for (const CsvRow& row : csv.rows()) {
@@ -97,12 +134,14 @@ bool ReadCameras(const std::string& path, ImageSet* set, IdIndex* ids,
                      error) ||
         !row.Number("focal_m", NumberRule::kPositive, &c.focal_m, error) ||
         !row.Number("pixel_m", NumberRule::kPositive, &c.pixel_m, error) ||
-        !row.PositiveInt("cols", &c.cols, error) || !row.PositiveInt("rows", &c.rows, error) ||
+        !row.PositiveInt("cols", &c.cols, error) ||
+        !row.PositiveInt("rows", &c.rows, error) ||
         !row.Number("cx_px", NumberRule::kAny, &c.cx_px, error) ||
         !row.Number("cy_px", NumberRule::kAny, &c.cy_px, error) ||
         !ReadUnitQuaternion(row, {"qw_ek", "qx_ek", "qy_ek", "qz_ek"}, &c.q_ek, error) ||
-        !row.Number("sigma_focal_rel", NumberRule::kNonNegative, &c.sigma_focal_rel, error) ||
-        !ReadInterior(csv, row, &c, error))
+        !row.Number("sigma_focal_rel", NumberRule::kNonNegative, &c.sigma_focal_rel,
+                    error) ||
+        !ReadInterior(csv, row, &c, error) || !ReadClock(csv, row, &c, error))
       return false;
     set->cameras.push_back(std::move(c));
   }
@@ -113,41 +152,61 @@ bool ReadCameras(const std::string& path, ImageSet* set, IdIndex* ids,
   return true;
 }
 
-bool ReadImages(const std::string& path, const IdIndex& camera_ids, ImageSet* set,
-                IdIndex* ids, std::string* error) {
-  const std::array<std::string, 4> ie = {"qw_ie", "qx_ie", "qy_ie", "qz_ie"};
-  const std::array<std::string, 4> je = {"qw_je", "qx_je", "qy_je", "qz_je"};
-  CsvSchema schema{"images.csv",
-                   {"image_id", "camera_id", "t_utc", "x_m", "y_m", "z_m", "sigma_pos_m",
-                    "sigma_st1_arcsec", "sigma_st2_arcsec", "sigma_st3_arcsec"},
-                   {}};
-  schema.optional.insert(schema.optional.end(), ie.begin(), ie.end());
-  schema.optional.insert(schema.optional.end(), je.begin(), je.end());
-  CsvTable csv;
-  if (!csv.Read(path, schema, error)) return false;
+// With telemetry streams the pose of an exposure comes from them: images.csv's pose
+// columns may be in the header but every field must be empty (FLIGHT-DATA.md: with
+// both, which one wins would be a guess).
+const std::vector<std::string>& PoseColumns() {
+  static const std::vector<std::string> columns = {"x_m",
+                                                   "y_m",
+                                                   "z_m",
+                                                   "sigma_pos_m",
+                                                   "qw_ie",
+                                                   "qx_ie",
+                                                   "qy_ie",
+                                                   "qz_ie",
+                                                   "qw_je",
+                                                   "qx_je",
+                                                   "qy_je",
+                                                   "qz_je",
+                                                   "sigma_st1_arcsec",
+                                                   "sigma_st2_arcsec",
+                                                   "sigma_st3_arcsec"};
+  return columns;
+}
 
-  bool any_ie = false, any_je = false;
-  for (int i = 0; i < 4; ++i) {
-    any_ie = any_ie || csv.Has(ie[i]);
-    any_je = any_je || csv.Has(je[i]);
-  }
-  if (any_ie == any_je) {
-    *error = csv.HeaderError(
-        "either the inertial attitude columns qw_ie, qx_ie, qy_ie, qz_ie or the "
-        "Earth-fixed qw_je, qx_je, qy_je, qz_je",
-        any_ie ? "columns of both" : "neither");
-    return false;
-  }
-  const auto& q_columns = any_ie ? ie : je;
-  for (const std::string& c : q_columns) {
-    if (!csv.Has(c)) {
-      *error = csv.HeaderError("column " + c + " (with the other " +
-                                   (any_ie ? "_ie" : "_je") + " columns)",
-                               "no such column");
+bool NoPoseValues(const CsvRow& row, std::string* error) {
+  for (const std::string& c : PoseColumns()) {
+    if (!row.Text(c).empty()) {
+      *error =
+          row.ColumnError(c,
+                          "an empty field (the poses come from attitude.csv and "
+                          "ephemeris.csv; with both, which one wins would be a guess)",
+                          Quote(row.Text(c)));
       return false;
     }
   }
-  const AttitudeFrame frame = any_ie ? AttitudeFrame::kInertial : AttitudeFrame::kEarthFixed;
+  return true;
+}
+
+bool ReadImages(const std::string& path, const IdIndex& camera_ids, ImageSet* set,
+                IdIndex* ids, std::string* error) {
+  const bool streams = set->telemetry.has_value();
+  CsvSchema schema{"images.csv", {"image_id", "camera_id", "t_utc"}, {}};
+  if (streams) {
+    schema.optional = PoseColumns();
+  } else {
+    schema.required.insert(schema.required.end(),
+                           {"x_m", "y_m", "z_m", "sigma_pos_m", "sigma_st1_arcsec",
+                            "sigma_st2_arcsec", "sigma_st3_arcsec"});
+    schema.optional = {"qw_ie", "qx_ie", "qy_ie", "qz_ie",
+                       "qw_je", "qx_je", "qy_je", "qz_je"};
+  }
+  CsvTable csv;
+  if (!csv.Read(path, schema, error)) return false;
+
+  std::array<std::string, 4> q_columns;
+  AttitudeFrame frame = AttitudeFrame::kInertial;
+  if (!streams && !ReadAttitudeColumns(csv, &q_columns, &frame, error)) return false;
 
   for (const CsvRow& row : csv.rows()) {
     Image im;
@@ -164,6 +223,13 @@ bool ReadImages(const std::string& path, const IdIndex& camera_ids, ImageSet* se
     if (!ParseIsoUtc(im.t_utc, &im.time, &why)) {
       *error = row.ColumnMessage("t_utc", why);  // why: "expected ..., found ..."
       return false;
+    }
+    if (streams) {
+      // The time is checked against the streams' span where the poses are interpolated
+      // (ba/telemetry/), and the streams' own times against eop.csv.
+      if (!NoPoseValues(row, error)) return false;
+      set->images.push_back(std::move(im));
+      continue;
     }
     // An inertial attitude needs C_JI(t): with a table, t must lie inside it (no
     // extrapolation, see EopTable::At), so the problem surfaces here, with its line.
@@ -335,6 +401,8 @@ bool ReadImageSet(const std::string& dir, ImageSet* set, std::string* error) {
   if (!ReadCameras(JoinPath(dir, "camera.csv"), set, &camera_ids, error)) return false;
   const std::string eop_path = JoinPath(dir, "eop.csv");
   if (fs::exists(eop_path, ec) && !ReadEopCsv(eop_path, &set->eop, error)) return false;
+  // The streams before images.csv: whether they are there decides its columns.
+  if (!ReadTelemetry(dir, set->eop, &set->telemetry, error)) return false;
   if (!ReadImages(JoinPath(dir, "images.csv"), camera_ids, set, &image_ids, error) ||
       !ReadPoints(JoinPath(dir, "points.csv"), set, &point_ids, error) ||
       !ReadObservations(JoinPath(dir, "observations.csv"), image_ids, point_ids, set,

@@ -1,7 +1,9 @@
 // WriteImageSet: every file with DATASET.md's column names in its order, numbers as the
 // shortest round-trip decimal (io/number_format.h), text exactly as held in memory, so
 // read(write(S)) == S and write(read(write(S))) is byte-identical. Columns the reader
-// ignored (extra_*) are not kept, hence not written.
+// ignored (extra_*) are not kept, hence not written. Optional columns and files of
+// FLIGHT-DATA.md (interior, clock, streams) only when the set has them, so a set of the
+// first edition is written as before them.
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -13,9 +15,10 @@
 #include "ba/geometry/utc_time.h"
 #include "io/csv_table.h"
 #include "io/csv_writer.h"
-#include "io/point_fields.h"
 #include "io/eop_io.h"
 #include "io/image_set_io.h"
+#include "io/point_fields.h"
+#include "io/telemetry_io.h"
 #include "io/text_file.h"
 #include "io/truth_io.h"
 
@@ -49,6 +52,10 @@ CsvWriter CamerasCsv(const std::vector<Camera>& cameras, const std::string& path
     columns.insert(columns.end(), {"k1", "k2", "k3", "p1", "p2", "sigma_cx_px",
                                    "sigma_cy_px", "sigma_k1", "sigma_k2", "sigma_k3",
                                    "sigma_p1", "sigma_p2"});
+  // Likewise the clock columns: only when a camera has a clock offset or its prior.
+  const bool clock = std::any_of(cameras.begin(), cameras.end(),
+                                 [](const Camera& c) { return c.HasClock(); });
+  if (clock) columns.insert(columns.end(), {"time_offset_s", "sigma_time_offset_s"});
   CsvWriter out(path, columns);
   for (const Camera& c : cameras) {
     out.Id(c.id);
@@ -65,6 +72,10 @@ CsvWriter CamerasCsv(const std::vector<Camera>& cameras, const std::string& path
       for (const double v : {d.k1, d.k2, d.k3, d.p1, d.p2}) out.Number(v);
       for (int j = 0; j < 7; ++j) out.Number(c.InteriorSigmas()[j]);
     }
+    if (clock) {
+      out.Number(c.time_offset_s);
+      out.Number(c.sigma_time_offset_s);
+    }
     out.EndRow();
   }
   return out;
@@ -74,7 +85,22 @@ bool WriteCameras(const ImageSet& set, const std::string& path, std::string* err
   return Finish(CamerasCsv(set.cameras, path), path, error);
 }
 
+// With telemetry streams images.csv holds only the exposures (FLIGHT-DATA.md): the
+// poses are in the streams, and writing both would make the set unreadable.
+bool WriteExposureTimes(const ImageSet& set, const std::string& path,
+                        std::string* error) {
+  CsvWriter out(path, {"image_id", "camera_id", "t_utc"});
+  for (const Image& im : set.images) {
+    out.Id(im.id);
+    out.Id(im.camera_id);
+    out.Text(im.t_utc.empty() ? FormatIsoUtc(im.time, 9) : im.t_utc);
+    out.EndRow();
+  }
+  return Finish(out, path, error);
+}
+
 bool WriteImages(const ImageSet& set, const std::string& path, std::string* error) {
+  if (set.telemetry.has_value()) return WriteExposureTimes(set, path, error);
   // One file carries one attitude kind; a mixed set cannot be written faithfully.
   const AttitudeFrame frame =
       set.images.empty() ? AttitudeFrame::kInertial : set.images.front().attitude_frame;
@@ -135,6 +161,8 @@ bool WriteImageSet(const ImageSet& set, const std::string& dir, std::string* err
       !WriteObservations(set, JoinPath(dir, "observations.csv"), error))
     return false;
   if (!set.eop.empty() && !WriteEopCsv(set.eop, JoinPath(dir, "eop.csv"), error))
+    return false;
+  if (set.telemetry.has_value() && !WriteTelemetry(*set.telemetry, dir, error))
     return false;
   if (set.truth.has_value()) {
     const std::string truth_dir = JoinPath(dir, "truth");
