@@ -1,6 +1,7 @@
 // The malformed-input corpus: each tests/data/bad/<case>/ replaces (or, via remove.txt,
-// deletes) files of tests/data/good, and expected_error.txt holds the exact one-line
-// message, with DIR standing for the set's directory.
+// deletes) files of tests/data/good (or of the set its base.txt names, such as
+// good_telemetry), and expected_error.txt holds the exact one-line message, with DIR
+// standing for the set's directory.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -25,12 +25,18 @@ ScratchDir::~ScratchDir() {
 }
 
 void MakeOverlaySet(const std::string& overlay_dir, const std::string& dest) {
-  fs::copy(DataDir() + "/good", dest, fs::copy_options::recursive);
+  std::string base = "good";
+  if (!overlay_dir.empty()) {
+    std::ifstream base_file(overlay_dir + "/base.txt");
+    if (base_file && !std::getline(base_file, base))
+      ADD_FAILURE() << overlay_dir << "/base.txt: expected a set name, found nothing";
+  }
+  fs::copy(DataDir() + "/" + base, dest, fs::copy_options::recursive);
   if (overlay_dir.empty()) return;
   for (const auto& entry : fs::recursive_directory_iterator(overlay_dir)) {
     if (!entry.is_regular_file()) continue;
     const fs::path rel = fs::relative(entry.path(), overlay_dir);
-    if (rel == "expected_error.txt" || rel == "remove.txt") continue;
+    if (rel == "expected_error.txt" || rel == "remove.txt" || rel == "base.txt") continue;
     fs::create_directories((fs::path(dest) / rel).parent_path());
     fs::copy_file(entry.path(), fs::path(dest) / rel, fs::copy_options::overwrite_existing);
   }

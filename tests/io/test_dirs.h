@@ -23,8 +23,10 @@ class ScratchDir {
   std::string path_;
 };
 
-// Copies tests/data/good into `dest`, then the files of `overlay_dir` over it (all but
-// expected_error.txt and remove.txt), then deletes the paths listed in remove.txt.
+// Copies tests/data/good (or the set named in `overlay_dir`/base.txt, e.g.
+// good_telemetry) into `dest`, then the files of `overlay_dir` over it (all but
+// expected_error.txt, remove.txt and base.txt), then deletes the paths listed in
+// remove.txt.
 void MakeOverlaySet(const std::string& overlay_dir, const std::string& dest);
 
 std::string ReadWholeFile(const std::string& path);
