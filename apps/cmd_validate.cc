@@ -1,6 +1,7 @@
 // `boresight validate --dataset=DIR`: reads an image set strictly (DATASET.md) and
-// prints what it holds. Bad data: the reader's one-line "path:line: expected ...,
-// found ..." on stderr and exit 1; a good set: a readable summary on stdout, exit 0.
+// prints what it holds (with telemetry streams: their sampling and coverage of the
+// exposures). Bad data: the reader's one-line "path:line: expected ..., found ..." on
+// stderr and exit 1; a good set: a readable summary on stdout, exit 0.
 #include <gflags/gflags.h>
 
 #include <cstdio>
@@ -13,7 +14,7 @@
 #include "ba/model/summary.h"
 #include "ba/model/units.h"
 #include "io/image_set_io.h"
-
+#include "io/telemetry_summary.h"
 
 namespace boresight::app {
 namespace {
@@ -30,22 +31,79 @@ std::string Number(double value) {
   return buf;
 }
 
-void Print(const std::string& dataset, const ImageSetSummary& s, std::ostream& out) {
+void PrintSampling(const char* file, const io::StreamSampling& s, const std::string& what,
+                   std::ostream& out) {
+  out << "  " << file << ": " << s.num_samples << " samples (" << what << "), "
+      << Fixed(1.0 / s.median_interval_s, 3) << " Hz (median interval "
+      << Fixed(s.median_interval_s, 3) << " s), largest gap "
+      << Fixed(s.largest_interval_s, 3) << " s, " << s.num_long_intervals
+      << " intervals above " << Number(io::kLongIntervalFactor) << " median intervals\n";
+  out << "    span: " << s.first_t_utc << " to " << s.last_t_utc << " ("
+      << Fixed(s.span_s, 3) << " s), exposures outside it: " << s.num_exposures_outside
+      << "\n";
+}
+
+// The streams of FLIGHT-DATA.md: whether they cover the exposures and at what rate,
+// before any interpolation is tried.
+void PrintTelemetry(const io::TelemetrySummary& t, std::ostream& out) {
+  out << "telemetry: attitude.csv and ephemeris.csv\n";
+  out << "  exposures (t_utc + time_offset_s): " << t.first_exposure_utc << " to "
+      << t.last_exposure_utc << " (" << Fixed(t.exposure_span_s, 3) << " s)\n";
+  PrintSampling(
+      "attitude.csv", t.attitude,
+      t.attitude_frame == AttitudeFrame::kInertial ? "inertial C_IE" : "Earth-fixed C_JE",
+      out);
+  out << "    angular rate: " << Fixed(t.min_rate_rad_s * kRadToDeg, 4) << " to "
+      << Fixed(t.max_rate_rad_s * kRadToDeg, 4) << " deg/s\n";
+  PrintSampling("ephemeris.csv", t.ephemeris,
+                t.speed_from_velocity ? "with velocity" : "positions only", out);
+  out << "    speed: " << Fixed(t.min_speed_mps, 3) << " to " << Fixed(t.max_speed_mps, 3)
+      << " m/s ("
+      << (t.speed_from_velocity ? "vx_mps, vy_mps, vz_mps" : "consecutive positions")
+      << ")\n";
+  if (t.noise.has_value()) {
+    const AttitudeNoise& n = *t.noise;
+    out << "  attitude_noise.csv: Gauss-Markov sd " << Number(n.gm_sigma_arcsec[0])
+        << ", " << Number(n.gm_sigma_arcsec[1]) << ", " << Number(n.gm_sigma_arcsec[2])
+        << " arcsec, tau " << Number(n.gm_tau_s) << " s\n";
+  } else {
+    out << "  attitude_noise.csv: absent (white attitude noise only)\n";
+  }
+}
+
+void Print(const std::string& dataset, const ImageSet& set, const ImageSetSummary& s,
+           std::ostream& out) {
   out << "image set " << dataset << ": OK\n";
   out << "cameras: " << s.cameras.size() << "\n";
-  for (const CameraSummary& c : s.cameras) {
+  for (size_t i = 0; i < s.cameras.size(); ++i) {
+    const CameraSummary& c = s.cameras[i];
     out << "  " << c.id << ": focal " << Number(c.focal_m) << " m, pixel "
         << Number(c.pixel_m * 1e6) << " um, sensor " << c.cols << " x " << c.rows
-        << " px\n";
+        << " px";
+    const Camera& camera = set.cameras[i];
+    if (camera.HasClock()) {
+      out << ", clock offset " << Number(camera.time_offset_s) << " s (prior sd "
+          << Number(camera.sigma_time_offset_s) << " s)";
+    }
+    out << "\n";
   }
-  out << "images: " << s.num_images << " (" << s.num_inertial_attitude
-      << " with inertial attitude C_IE, " << s.num_earth_fixed_attitude
-      << " with Earth-fixed C_JE)\n";
+  if (set.telemetry.has_value()) {
+    out << "images: " << s.num_images << " (poses from the telemetry streams)\n";
+  } else {
+    out << "images: " << s.num_images << " (" << s.num_inertial_attitude
+        << " with inertial attitude C_IE, " << s.num_earth_fixed_attitude
+        << " with Earth-fixed C_JE)\n";
+  }
   if (s.num_images > 0) {
     out << "  time: " << s.first_t_utc << " to " << s.last_t_utc << " ("
         << Fixed(s.time_span_s, 3) << " s)\n";
   }
-  if (s.off_nadir_error.empty()) {
+  if (set.telemetry.has_value()) {
+    // Summarize() takes each image's own pose, which a stream set leaves empty; the
+    // angle needs the poses interpolated at the exposures.
+    out << "  off-nadir angle: not computed (the poses are interpolated from the "
+           "streams)\n";
+  } else if (s.off_nadir_error.empty()) {
     out << "  off-nadir angle: " << Fixed(s.off_nadir_min_rad * kRadToDeg, 3) << " to "
         << Fixed(s.off_nadir_max_rad * kRadToDeg, 3) << " deg\n";
   } else {
@@ -75,6 +133,7 @@ void Print(const std::string& dataset, const ImageSetSummary& s, std::ostream& o
     out << "eop.csv: absent (UT1-UTC and polar motion taken as zero)\n";
   }
   out << "truth/: " << (s.truth_present ? "present" : "absent") << "\n";
+  if (set.telemetry.has_value()) PrintTelemetry(io::SummarizeTelemetry(set), out);
 }
 
 int RunValidate() {
@@ -85,7 +144,7 @@ int RunValidate() {
     std::cerr << error << "\n";
     return kExitBadData;
   }
-  Print(FLAGS_dataset, Summarize(set), std::cout);
+  Print(FLAGS_dataset, set, Summarize(set), std::cout);
   return kExitOk;
 }
 

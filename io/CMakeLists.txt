@@ -20,6 +20,8 @@ target_link_libraries(boresight_io PRIVATE Threads::Threads)
 target_sources(boresight_io PRIVATE georef_io.cc terrain_io.cc georef_report.cc adjust_report.cc)
 target_link_libraries(boresight_io PUBLIC ba_georef)
 target_sources(boresight_io PRIVATE point_fields.cc)
+# What validate reports of the telemetry streams (sampling, spans, rates).
+target_sources(boresight_io PRIVATE telemetry_summary.cc)
 # OpenCV FileStorage camera files (boresight camera): YAML and JSON parsers, private.
 target_sources(boresight_io PRIVATE opencv_camera.cc)
 target_link_libraries(boresight_io PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

@@ -2,7 +2,7 @@ boresight_add_test(NAME test_io
   SOURCES csv_table_test.cc image_set_io_test.cc corpus_test.cc output_dir_test.cc
           summary_test.cc validate_app_test.cc test_dirs.cc
           interrupt_cleanup_test.cc ellipse_plot_test.cc opencv_camera_test.cc
-          interior_plot_test.cc telemetry_io_test.cc
+          interior_plot_test.cc telemetry_io_test.cc telemetry_summary_test.cc
           ../calib/calib_test_util.cc
   LIBS boresight_io ba_model ba_calib ba_sim)
 # The app test runs the real executable.

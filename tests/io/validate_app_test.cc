@@ -1,9 +1,12 @@
 // `boresight validate` as a user runs it: exit codes 0 / 1 / 2, the one-line error on
-// stderr starting with the file's path, the summary on stdout.
+// stderr starting with the file's path, the summary on stdout (with telemetry streams,
+// their sampling and coverage, line by line).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "tests/io/test_dirs.h"
@@ -39,6 +42,69 @@ TEST(ValidateAppTest, GoodSetPrintsASummary) {
   EXPECT_NE(run.out.find("off-nadir angle: 0.000 to 2.500 deg"), std::string::npos)
       << run.out;
   EXPECT_NE(run.out.find("points seen in fewer than two images: 2 (O1, O2)"),
+            std::string::npos)
+      << run.out;
+}
+
+// tests/data/good_telemetry: 4 Hz attitude in windows of +-2 s around the exposures (3 s
+// gaps between them), 1 Hz ephemeris over all of them, CAM1's clock 12 ms late.
+TEST(ValidateAppTest, TelemetrySetSummarisesTheStreams) {
+  ScratchDir scratch("app_telemetry");
+  const std::string dir = testing::DataDir() + "/good_telemetry";
+  const AppRun run = RunBoresight("validate --dataset=" + dir, scratch);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(run.out,
+            "image set " + dir + ": OK\n"
+            "cameras: 2\n"
+            "  CAM1: focal 1.5 m, pixel 6.5 um, sensor 4096 x 3072 px, clock offset 0.012 s "
+            "(prior sd 0.002 s)\n"
+            "  CAM2: focal 0.75 m, pixel 5.5 um, sensor 2048 x 2048 px\n"
+            "images: 4 (poses from the telemetry streams)\n"
+            "  time: 2026-06-21T10:15:03.250000Z to 2026-06-21T10:15:24.250000Z (21.000 s)\n"
+            "  off-nadir angle: not computed (the poses are interpolated from the streams)\n"
+            "points: 5 (2 control, 1 check, 2 object, of which 1 with an initial position)\n"
+            "observations: 8; per image min 0, median 2.5, max 3\n"
+            "points seen in fewer than two images: 2 (O1, O2)\n"
+            "eop.csv: 3 rows, 2026-06-20 to 2026-06-22\n"
+            "truth/: absent\n"
+            "telemetry: attitude.csv and ephemeris.csv\n"
+            "  exposures (t_utc + time_offset_s): 2026-06-21T10:15:03.262000Z to "
+            "2026-06-21T10:15:24.262000Z (21.000 s)\n"
+            "  attitude.csv: 68 samples (Earth-fixed C_JE), 4.000 Hz (median interval 0.250 "
+            "s), largest gap 3.000 s, 3 intervals above 5 median intervals\n"
+            "    span: 2026-06-21T10:15:01.250000Z to 2026-06-21T10:15:26.250000Z (25.000 s), "
+            "exposures outside it: 0\n"
+            "    angular rate: 0.0610 to 0.9146 deg/s\n"
+            "  ephemeris.csv: 31 samples (with velocity), 1.000 Hz (median interval 1.000 s), "
+            "largest gap 1.000 s, 0 intervals above 5 median intervals\n"
+            "    span: 2026-06-21T10:14:59.000000Z to 2026-06-21T10:15:29.000000Z (30.000 s), "
+            "exposures outside it: 0\n"
+            "    speed: 7500.000 to 7500.000 m/s (vx_mps, vy_mps, vz_mps)\n"
+            "  attitude_noise.csv: Gauss-Markov sd 1, 1, 5 arcsec, tau 300 s\n");
+}
+
+// A stream that misses an exposure is not a read error (the interpolation refuses it):
+// validate says how many fall outside.
+TEST(ValidateAppTest, TelemetrySetCountsExposuresOutsideAStream) {
+  ScratchDir scratch("app_telemetry_outside");
+  const std::string dir = scratch.path() + "/set";
+  std::filesystem::copy(testing::DataDir() + "/good_telemetry", dir);
+  std::string attitude = ReadWholeFile(dir + "/attitude.csv");
+  // Drop the last window (I4's exposure at 10:15:24.262).
+  attitude.erase(attitude.find("2026-06-21T10:15:22.250000Z"));
+  testing::WriteWholeFile(dir + "/attitude.csv", attitude);
+  std::remove((dir + "/attitude_noise.csv").c_str());
+  const AppRun run = RunBoresight("validate --dataset=" + dir, scratch);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("  attitude.csv: 51 samples (Earth-fixed C_JE), 4.000 Hz (median "
+                         "interval 0.250 s), largest gap 3.000 s, 2 intervals above 5 "
+                         "median intervals\n"
+                         "    span: 2026-06-21T10:15:01.250000Z to "
+                         "2026-06-21T10:15:19.250000Z (18.000 s), exposures outside it: 1\n"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("  attitude_noise.csv: absent (white attitude noise only)\n"),
             std::string::npos)
       << run.out;
 }
