@@ -17,7 +17,7 @@ namespace boresight::io {
 
 // Physical ranges of the stream values: outside them a value is a unit or column
 // mistake, not a measurement (docs/format.md gives the reasons).
-constexpr double kMinOrbitRadiusM = 6.35e6;       // below the Earth's surface
+constexpr double kMinOrbitRadiusM = 6.35e6;       // just inside the polar radius
 constexpr double kMaxOrbitRadiusM = 5.0e7;        // beyond geostationary (42,164 km)
 constexpr double kMaxSpeedMps = 12000.0;          // above escape speed near the Earth
 constexpr double kMaxSigmaPosM = 1.0e4;           // 10 km: no GPS or orbit fit
