@@ -423,10 +423,11 @@ int CheckOut(const Command& command) {
 }  // namespace
 }  // namespace boresight::app
 
-int main(int argc, char** argv) {
+namespace {
+
+// main without the interrupt handling around it.
+int RunCommandLine(int argc, char** argv) {
   using namespace boresight::app;
-  // Before any thread starts: interrupted runs remove their temporary output.
-  boresight::io::InstallInterruptCleanup();
   FLAGS_logtostderr = true;
   // Milestones (INFO) only on request (--minloglevel=0 or -v=N): by default stderr carries
   // warnings and the one-line error a script can rely on.
@@ -492,4 +493,14 @@ int main(int argc, char** argv) {
   if (int rc = CheckOut(*command); rc != kExitOk) return rc;
   google::InitGoogleLogging(argv[0]);
   return command->run();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Before any thread starts: interrupted runs remove their temporary output.
+  boresight::io::InstallInterruptCleanup();
+  // Every return goes through the check, so an interrupt taken on the way out cannot
+  // give an exit status that disagrees with its message.
+  return boresight::io::FinishUninterrupted(RunCommandLine(argc, argv));
 }

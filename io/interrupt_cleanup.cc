@@ -1,28 +1,38 @@
-// The registry of open temporary output directories and the sigwait watcher thread
-// that removes them on SIGINT/SIGTERM/SIGHUP.
+// The registry of open temporary output directories and of the outputs already
+// published, and the sigwait watcher thread that acts on SIGINT/SIGTERM/SIGHUP. One
+// mutex orders the watcher against every publishing rename: whichever takes it first
+// decides the outcome, and the watcher keeps it until _exit, so no rename starts after
+// the cleanup has begun and the message can say exactly what is on disk.
 #include "io/interrupt_cleanup.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
+#include <chrono>
 #include <filesystem>
 #include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
 namespace boresight::io {
 namespace {
 
-std::mutex& RegistryMutex() {
-  static std::mutex m;
-  return m;
-}
+struct WatcherState {
+  std::mutex mutex;
+  std::vector<std::string> temporaries;  // open OutputDir temporaries, to remove
+  std::vector<std::string> published;    // outputs renamed into place, whole
+  bool finished = false;                 // main is returning; signals change nothing
+  int stderr_fd = STDERR_FILENO;         // the watcher's own copy of stderr
+};
 
-std::vector<std::string>& Registry() {
-  static std::vector<std::string> dirs;
-  return dirs;
+// Never destroyed: the watcher may still use it while another thread's exit() runs
+// the static destructors.
+WatcherState& State() {
+  static WatcherState* state = new WatcherState;
+  return *state;
 }
 
 sigset_t Signals() {
@@ -34,19 +44,65 @@ sigset_t Signals() {
   return set;
 }
 
+const char* SignalName(int sig) {
+  switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "?";
+  }
+}
+
+// README.md ("Exit codes") quotes both forms; scripts may match them.
+std::string InterruptMessage(int sig, const std::vector<std::string>& published) {
+  std::string line = "boresight: interrupted by signal " + std::to_string(sig) + " (" +
+                     SignalName(sig) + ")";
+  if (published.empty()) return line + ": no output written\n";
+  line += " after the output was complete: ";
+  for (size_t i = 0; i < published.size(); ++i)
+    line += (i > 0 ? ", " : "") + published[i];
+  return line + (published.size() == 1 ? " is whole\n" : " are whole\n");
+}
+
+// remove_all, repeated while the tree is still there: a thread still writing may add an
+// entry after remove_all listed a directory, and then the directory's rmdir fails.
+// Once the top directory is gone nothing can be created under it again (every writer
+// opens by a path through it).
+void RemoveTree(const std::string& dir) {
+  namespace fs = std::filesystem;
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    if (fs::symlink_status(dir, ec).type() == fs::file_type::not_found) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+void WriteAll(int fd, const std::string& text) {
+  for (size_t done = 0; done < text.size();) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n <= 0) return;  // nothing better to do on the way out
+    done += static_cast<size_t>(n);
+  }
+}
+
 void Watch() {
   const sigset_t set = Signals();
   int sig = 0;
   if (sigwait(&set, &sig) != 0) return;
-  {
-    std::lock_guard<std::mutex> lock(RegistryMutex());
-    for (const std::string& dir : Registry()) {
-      std::error_code ec;
-      std::filesystem::remove_all(dir, ec);
-    }
+  WatcherState& state = State();
+  // Held until _exit: PublishOutput cannot rename anything from here on.
+  std::unique_lock<std::mutex> lock(state.mutex);
+  if (state.finished) return;  // main is past its last output and exits with its status
+  // Other threads keep running until _exit and may fail on the temporaries vanishing
+  // under them; their error lines would contradict the one line that says what
+  // happened, so from now on only the watcher's copy of stderr reaches the user.
+  if (state.stderr_fd != STDERR_FILENO) {
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (null >= 0) ::dup2(null, STDERR_FILENO);
   }
-  std::fprintf(stderr, "boresight: interrupted by signal %d; no output written\n", sig);
-  std::fflush(stderr);
+  for (const std::string& dir : state.temporaries) RemoveTree(dir);
+  WriteAll(state.stderr_fd, InterruptMessage(sig, state.published));
   _exit(128 + sig);
 }
 
@@ -55,6 +111,9 @@ void Watch() {
 void InstallInterruptCleanup() {
   static std::once_flag once;
   std::call_once(once, [] {
+    // Close-on-exec, so that a child (gnuplot) does not hold it.
+    const int copy = ::fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 3);
+    if (copy >= 0) State().stderr_fd = copy;
     const sigset_t set = Signals();
     pthread_sigmask(SIG_BLOCK, &set, nullptr);
     std::thread(Watch).detach();
@@ -62,14 +121,32 @@ void InstallInterruptCleanup() {
 }
 
 void RegisterTemporaryDir(const std::string& path) {
-  std::lock_guard<std::mutex> lock(RegistryMutex());
-  Registry().push_back(path);
+  WatcherState& state = State();
+  std::lock_guard<std::mutex> lock(state.mutex);
+  state.temporaries.push_back(path);
 }
 
 void UnregisterTemporaryDir(const std::string& path) {
-  std::lock_guard<std::mutex> lock(RegistryMutex());
-  auto& dirs = Registry();
+  WatcherState& state = State();
+  std::lock_guard<std::mutex> lock(state.mutex);
+  auto& dirs = state.temporaries;
   dirs.erase(std::remove(dirs.begin(), dirs.end(), path), dirs.end());
+}
+
+bool PublishOutput(const std::string& final_path, const std::function<bool()>& publish) {
+  WatcherState& state = State();
+  // Blocks for good when the watcher has begun: its _exit then ends this thread too.
+  std::lock_guard<std::mutex> lock(state.mutex);
+  if (!publish()) return false;
+  state.published.push_back(final_path);
+  return true;
+}
+
+int FinishUninterrupted(int status) {
+  WatcherState& state = State();
+  std::lock_guard<std::mutex> lock(state.mutex);
+  state.finished = true;
+  return status;
 }
 
 }  // namespace boresight::io

@@ -1,20 +1,26 @@
 // The temporary sibling lives in the same parent so Commit() is one rename(2) on one
 // file system: readers of DIR see nothing or everything. renameat2(RENAME_NOREPLACE)
 // keeps a DIR created meanwhile by someone else (plain rename would replace an empty one).
+// The rename runs through PublishOutput, so an interrupt sees it undone or done, never
+// racing it. Temporaries of runs killed outright (SIGKILL) are swept by the next Open.
 #include "io/output_dir.h"
 
 #include "io/interrupt_cleanup.h"
 #include "io/text_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 namespace boresight::io {
 namespace fs = std::filesystem;
@@ -33,6 +39,55 @@ int RenameNoReplace(const std::string& from, const std::string& to) {
     }
   }
   return rc;
+}
+
+// The pid of a temporary's name suffix as Open writes it (std::to_string of a positive
+// pid: digits, no sign, no leading zero); false for anything else.
+bool ParsePid(const std::string& digits, pid_t* pid) {
+  if (digits.empty() || digits.size() > 10 || digits[0] == '0') return false;
+  long long value = 0;
+  for (char c : digits) {
+    if (c < '0' || c > '9') return false;
+    value = value * 10 + (c - '0');
+  }
+  if (value > INT_MAX) return false;
+  *pid = static_cast<pid_t>(value);
+  return true;
+}
+
+// Removes the siblings `clean`.tmp-<pid> whose process is gone (a run ended by SIGKILL,
+// a crash or a power cut leaves its temporary behind) and names them on stderr. Only
+// what Open itself creates is touched: the exact name, a real directory (not a link to
+// one) of our own user. A process that exists, or one we may not signal (EPERM: another
+// user's), keeps its temporary; so does one whose pid was reused meanwhile, which only
+// delays its removal. A pid of another pid namespace sharing the folder cannot be told
+// apart and would be taken for gone.
+void RemoveStaleTemporaries(const std::string& clean, const fs::path& parent) {
+  const std::string prefix = fs::path(clean).filename().string() + ".tmp-";
+  std::error_code ec;
+  fs::directory_iterator it(parent, ec);
+  if (ec) return;  // Open reports an unusable parent itself
+  std::vector<std::string> removed;
+  for (const fs::directory_entry& entry : it) {
+    const std::string name = entry.path().filename().string();
+    pid_t pid = 0;
+    if (name.compare(0, prefix.size(), prefix) != 0 ||
+        !ParsePid(name.substr(prefix.size()), &pid) || pid == ::getpid())
+      continue;
+    const std::string path = (parent / name).string();
+    struct stat st;
+    if (::lstat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::geteuid())
+      continue;
+    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    // remove_all deletes symbolic links inside, never what they point to.
+    fs::remove_all(path, ec);
+    if (!ec) removed.push_back(path + " (pid " + std::to_string(pid) + ")");
+  }
+  if (removed.empty()) return;
+  std::string line = "boresight: removed stale temporary output of runs that are gone: ";
+  for (size_t i = 0; i < removed.size(); ++i) line += (i > 0 ? ", " : "") + removed[i];
+  std::fprintf(stderr, "%s\n", line.c_str());
+  std::fflush(stderr);
 }
 
 }  // namespace
@@ -71,6 +126,7 @@ bool OutputDir::Open(const std::string& final_dir, std::string* error) {
              (exists ? ", found a file" : ", found none");
     return false;
   }
+  RemoveStaleTemporaries(clean, parent);
   const std::string temp = clean + ".tmp-" + std::to_string(::getpid());
   // A temporary with our pid can only be left over from a crashed run (pids repeat, e.g.
   // in containers): it is ours to remove.
@@ -101,12 +157,19 @@ bool OutputDir::Commit(std::string* error) {
              (committed_ ? "it committed already" : "none open");
     return false;
   }
-  if (RenameNoReplace(temp_dir_, final_dir_) != 0) {
+  int rename_errno = 0;
+  if (!PublishOutput(final_dir_, [&] {
+        if (RenameNoReplace(temp_dir_, final_dir_) == 0) return true;
+        rename_errno = errno;
+        return false;
+      })) {
     *error = final_dir_ + ": expected to rename " + temp_dir_ + " to it, found " +
-             std::strerror(errno);
+             std::strerror(rename_errno);
     return false;
   }
   committed_ = true;
+  // Until here an interrupt would remove_all the temporary's name, which no longer
+  // exists: harmless.
   UnregisterTemporaryDir(temp_dir_);
   return true;
 }
@@ -131,9 +194,14 @@ bool WriteNewFile(const std::string& path, const std::string& content,
   if (!temp.Open(path, error)) return false;
   const std::string inside = temp.path() + "/" + fs::path(path).filename().string();
   if (!WriteTextFile(inside, content, error)) return false;
-  if (RenameNoReplace(inside, path) != 0) {
-    *error =
-        path + ": expected to rename " + inside + " to it, found " + std::strerror(errno);
+  int rename_errno = 0;
+  if (!PublishOutput(path, [&] {
+        if (RenameNoReplace(inside, path) == 0) return true;
+        rename_errno = errno;
+        return false;
+      })) {
+    *error = path + ": expected to rename " + inside + " to it, found " +
+             std::strerror(rename_errno);
     return false;
   }
   return true;

@@ -17,7 +17,9 @@ class OutputDir {
   OutputDir& operator=(const OutputDir&) = delete;
 
   // Creates the temporary directory for `final_dir`. Fails (with *error) when
-  // final_dir exists or its parent cannot be written.
+  // final_dir exists or its parent cannot be written. First removes the temporaries
+  // final_dir.tmp-<pid> whose process is gone (a SIGKILLed run) and names them in one
+  // line on stderr; those of live processes are left alone.
   bool Open(const std::string& final_dir, std::string* error);
 
   // Whether Open(final_dir) would succeed now, found by opening and removing the
@@ -29,7 +31,8 @@ class OutputDir {
   const std::string& path() const { return temp_dir_; }
   const std::string& final_path() const { return final_dir_; }
 
-  // Renames the temporary directory to the final one.
+  // Renames the temporary directory to the final one; an interrupt (SIGINT, SIGTERM,
+  // SIGHUP) sees the rename either not begun or done (io/interrupt_cleanup.h).
   bool Commit(std::string* error);
 
  private:
