@@ -35,12 +35,17 @@ WatcherState& State() {
   return *state;
 }
 
+// The signals to watch: SIGINT, SIGTERM and SIGHUP, less those the parent left ignored
+// (nohup ignores SIGHUP, a script's background job SIGINT): blocked and taken by
+// sigwait they would end the run after all.
 sigset_t Signals() {
   sigset_t set;
   sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGHUP);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction action;
+    if (sigaction(sig, nullptr, &action) == 0 && action.sa_handler == SIG_IGN) continue;
+    sigaddset(&set, sig);
+  }
   return set;
 }
 
@@ -86,8 +91,7 @@ void WriteAll(int fd, const std::string& text) {
   }
 }
 
-void Watch() {
-  const sigset_t set = Signals();
+void Watch(sigset_t set) {
   int sig = 0;
   if (sigwait(&set, &sig) != 0) return;
   WatcherState& state = State();
@@ -116,7 +120,7 @@ void InstallInterruptCleanup() {
     if (copy >= 0) State().stderr_fd = copy;
     const sigset_t set = Signals();
     pthread_sigmask(SIG_BLOCK, &set, nullptr);
-    std::thread(Watch).detach();
+    std::thread(Watch, set).detach();
   });
 }
 

@@ -2,7 +2,8 @@
 // blocked in every thread and taken by one watcher thread (sigwait), which removes the
 // temporary directories of every open OutputDir, prints one line saying what is on disk
 // and exits with 128 + signal. Doing the cleanup in an ordinary thread, not a signal
-// handler, keeps it free of async-signal-safety traps.
+// handler, keeps it free of async-signal-safety traps. A signal the parent left ignored
+// (nohup's SIGHUP) stays ignored.
 #ifndef BORESIGHT_IO_INTERRUPT_CLEANUP_H_
 #define BORESIGHT_IO_INTERRUPT_CLEANUP_H_
 
