@@ -74,9 +74,11 @@ void RemoveStaleTemporaries(const std::string& clean, const fs::path& parent) {
     if (name.compare(0, prefix.size(), prefix) != 0 ||
         !ParsePid(name.substr(prefix.size()), &pid) || pid == ::getpid())
       continue;
-    const std::string path = (parent / name).string();
+    // Spelled as --out was (no "./" added), as the line on stderr names it.
+    const std::string path = clean + ".tmp-" + name.substr(prefix.size());
     struct stat st;
-    if (::lstat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::geteuid())
+    if (::lstat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) ||
+        st.st_uid != ::geteuid())
       continue;
     if (::kill(pid, 0) == 0 || errno != ESRCH) continue;
     // remove_all deletes symbolic links inside, never what they point to.

@@ -50,14 +50,14 @@ double SecondsSince(Clock::time_point start) {
 // Starts the job (simulate's campaign set: seven files in two folders, ~20 ms) with
 // --out=`out`, stdout and stderr into files of `log_dir`; -1 when it cannot start.
 pid_t StartJob(const std::string& out, const std::string& log_dir) {
-  std::vector<std::string> args = {
-      BORESIGHT_BINARY,
-      "simulate",
-      "--flagfile=" + std::string(BORESIGHT_SOURCE_DIR) + "/data/experiments/table1.flags",
-      "--object_grid=4",
-      "--check_points=500,300,0",
-      "--seed=1",
-      "--out=" + out};
+  std::vector<std::string> args = {BORESIGHT_BINARY,
+                                   "simulate",
+                                   "--flagfile=" + std::string(BORESIGHT_SOURCE_DIR) +
+                                       "/data/experiments/table1.flags",
+                                   "--object_grid=4",
+                                   "--check_points=500,300,0",
+                                   "--seed=1",
+                                   "--out=" + out};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -147,7 +147,8 @@ void ReadEvents(int fd, int* creates, bool* renamed) {
 // Whether `pid` has exited, without reaping it (so its pid cannot be reused yet).
 bool HasExited(pid_t pid) {
   siginfo_t info{};
-  return waitid(P_PID, pid, &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid;
+  return waitid(P_PID, pid, &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+         info.si_pid == pid;
 }
 
 // One uninterrupted run in `dir`/work with its timeline; the tree of its --out and its
@@ -209,7 +210,9 @@ struct Shot {
 
 // A uniform draw in [0, 1) from the generator's 53 high bits: the same on every
 // standard library, unlike std::uniform_real_distribution.
-double Uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double Uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 // Trial k: SIGINT or SIGTERM; k % 3 == 0 over [0, 1.2 x run] from the start, 1 from the
 // temporary's creation over 1.2 x the writing (some land past the commit), 2 from the
@@ -241,7 +244,8 @@ std::vector<Shot> Schedule(const Timeline& t, int n, uint64_t seed) {
 
 // Waits (until `deadline`) for the anchor of `shot` in the events of `fd`: the
 // `creates`-th temporary, or the rename. False when the run ended or time ran out first.
-bool AwaitAnchor(int fd, Anchor anchor, int creates, pid_t pid, Clock::time_point deadline) {
+bool AwaitAnchor(int fd, Anchor anchor, int creates, pid_t pid,
+                 Clock::time_point deadline) {
   int seen_creates = 0;
   bool renamed = false;
   while (Clock::now() < deadline) {
@@ -276,7 +280,8 @@ Outcome Judge(int status, int sig, const std::string& err, const std::string& wo
   const std::string head =
       "boresight: interrupted by signal " + std::to_string(sig) + " (" + Name(sig) + ")";
   const std::string nothing_line = head + ": no output written\n";
-  const std::string whole_line = head + " after the output was complete: " + out + " is whole\n";
+  const std::string whole_line =
+      head + " after the output was complete: " + out + " is whole\n";
   // The interrupt line ends stderr; before it, what the reference printed (all or part).
   auto ends_with = [&](const std::string& line) {
     return err.size() >= line.size() &&
@@ -298,9 +303,12 @@ Outcome Judge(int status, int sig, const std::string& err, const std::string& wo
   const int code = WEXITSTATUS(status);
   if (code == 0) {
     if (complete && err == reference_err) return Outcome::kFinished;
-    *why = std::string("exit 0, expected a complete out and the reference's stderr, found ") +
-           (complete ? "" : has_out ? "an incomplete out, " : "no out, ") + "stderr '" + err +
-           "'";
+    *why = std::string(
+               "exit 0, expected a complete out and the reference's stderr, found ") +
+           (complete  ? ""
+            : has_out ? "an incomplete out, "
+                      : "no out, ") +
+           "stderr '" + err + "'";
     return Outcome::kWrong;
   }
   if (code != 128 + sig) {
@@ -328,6 +336,10 @@ Outcome Judge(int status, int sig, const std::string& err, const std::string& wo
 TEST(InterruptScheduleTest, EverySignalLeavesNothingOrAWholeOutputAndSaysWhich) {
   const std::string base = MakeTempDir("signals");
   ASSERT_FALSE(base.empty());
+  struct RemoveAtEnd {
+    std::string path;
+    ~RemoveAtEnd() { fs::remove_all(path); }
+  } remove_at_end{base};
   // Three reference runs: their trees must agree (the byte check needs a reproducible
   // job) and the median of each time stands for the run.
   std::vector<Timeline> timelines(3);
@@ -336,7 +348,8 @@ TEST(InterruptScheduleTest, EverySignalLeavesNothingOrAWholeOutputAndSaysWhich) 
   for (size_t i = 0; i < timelines.size(); ++i) {
     std::map<std::string, std::string> tree;
     std::string err, why;
-    ASSERT_TRUE(RunReference(base + "/reference", &timelines[i], &tree, &err, &why)) << why;
+    ASSERT_TRUE(RunReference(base + "/reference", &timelines[i], &tree, &err, &why))
+        << why;
     if (i == 0) {
       reference = tree;
       reference_err = err;
@@ -403,18 +416,22 @@ TEST(InterruptScheduleTest, EverySignalLeavesNothingOrAWholeOutputAndSaysWhich) 
                     << "): " << why;
     fs::remove_all(trial);
   }
-  fs::remove_all(base);
   std::printf(
       "%d trials (run %.1f ms: temporary at %.1f, commit at %.1f; %d anchors seen): %d "
-      "finished first, %d interrupted with no output, %d interrupted after the output was "
+      "finished first, %d interrupted with no output, %d interrupted after the output "
+      "was "
       "whole, %d ended before main, %d wrong\n",
       kTrials, t.exit_s * 1e3, t.open_s * 1e3, t.commit_s * 1e3, anchors_seen,
       count[Outcome::kFinished], count[Outcome::kNothing], count[Outcome::kWhole],
       count[Outcome::kBeforeMain], count[Outcome::kWrong]);
   for (int a = 0; a < 3; ++a)
-    std::printf("  from the %s: finished %d, nothing %d, whole %d, before main %d, wrong %d\n",
-                a == 0 ? "start" : a == 1 ? "temporary" : "rename", by_anchor[a][0],
-                by_anchor[a][1], by_anchor[a][2], by_anchor[a][3], by_anchor[a][4]);
+    std::printf(
+        "  from the %s: finished %d, nothing %d, whole %d, before main %d, wrong %d\n",
+        a == 0   ? "start"
+        : a == 1 ? "temporary"
+                 : "rename",
+        by_anchor[a][0], by_anchor[a][1], by_anchor[a][2], by_anchor[a][3],
+        by_anchor[a][4]);
   EXPECT_EQ(count[Outcome::kWrong], 0);
   // The schedule must reach both sides of the commit, or it tested little.
   EXPECT_GT(count[Outcome::kNothing], 0);

@@ -69,12 +69,12 @@ TEST_F(StaleTemporaryAppTest, RemovesTheTemporaryOfAGoneRunOnly) {
   // The temporary of a live process (this test's), and lookalikes that are not ours.
   const std::vector<std::string> kept = {
       out + ".tmp-" + std::to_string(getpid()),
-      out + ".tmp-0" + std::to_string(dead),        // not how a pid is written
-      out + ".tmp-" + std::to_string(dead) + "x",   // more than the pid
-      out + ".tmp-",                                // no pid
-      out + "x.tmp-" + std::to_string(dead),        // another output's name
-      out + ".tmp-" + std::to_string(dead_file),    // a file, not a directory
-      out + ".tmp-" + std::to_string(dead_link)};   // a link to a directory
+      out + ".tmp-0" + std::to_string(dead),       // not how a pid is written
+      out + ".tmp-" + std::to_string(dead) + "x",  // more than the pid
+      out + ".tmp-",                               // no pid
+      out + "x.tmp-" + std::to_string(dead),       // another output's name
+      out + ".tmp-" + std::to_string(dead_file),   // a file, not a directory
+      out + ".tmp-" + std::to_string(dead_link)};  // a link to a directory
   for (size_t i = 0; i + 2 < kept.size(); ++i) {
     fs::create_directory(kept[i]);
     WriteFile(kept[i] + "/a.csv", "keep");
@@ -82,17 +82,18 @@ TEST_F(StaleTemporaryAppTest, RemovesTheTemporaryOfAGoneRunOnly) {
   WriteFile(kept[kept.size() - 2], "keep");
   fs::create_directory_symlink(dir_ + "/keep", kept.back());
 
-  const CommandResult r = RunBoresight(
-      "simulate --flagfile=" + kSource + "/data/experiments/table1.flags --seed=1 --out=" +
-      out);
+  const CommandResult r =
+      RunBoresight("simulate --flagfile=" + kSource +
+                   "/data/experiments/table1.flags --seed=1 --out=" + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(fs::symlink_status(stale))) << stale << " was not removed";
   EXPECT_TRUE(fs::is_directory(out));
   // One line, naming the removed path and only it.
   const std::vector<std::string> lines = LinesWith(r.err, "stale");
   ASSERT_EQ(lines.size(), 1u) << r.err;
-  EXPECT_EQ(lines[0], "boresight: removed stale temporary output of runs that are gone: " +
-                          stale + " (pid " + std::to_string(dead) + ")");
+  EXPECT_EQ(lines[0],
+            "boresight: removed stale temporary output of runs that are gone: " + stale +
+                " (pid " + std::to_string(dead) + ")");
   for (const std::string& path : kept)
     EXPECT_TRUE(fs::exists(fs::symlink_status(path))) << path << " was removed";
   EXPECT_EQ(ReadFile(dir_ + "/keep/precious.txt"), "precious")
@@ -107,9 +108,9 @@ TEST_F(StaleTemporaryAppTest, RemovesTheTemporaryOfAGoneFileWrite) {
   const std::string stale = out + ".tmp-" + std::to_string(dead);
   fs::create_directory(stale);
   WriteFile(stale + "/camera.csv", "partial");
-  const CommandResult r = RunBoresight(
-      "camera --from_opencv=" + kSource +
-      "/tests/data/opencv/calibration.yaml --pixel_m=3.45e-6 --out=" + out);
+  const CommandResult r =
+      RunBoresight("camera --from_opencv=" + kSource +
+                   "/tests/data/opencv/calibration.yaml --pixel_m=3.45e-6 --out=" + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(fs::symlink_status(stale)));
   EXPECT_FALSE(ReadFile(out).empty());
@@ -125,9 +126,9 @@ TEST_F(StaleTemporaryAppTest, RemovesTheTemporaryOfAGoneFileWrite) {
 }
 
 TEST_F(StaleTemporaryAppTest, SaysNothingWhenThereIsNothingStale) {
-  const CommandResult r = RunBoresight("simulate --flagfile=" + kSource +
-                                       "/data/experiments/table1.flags --seed=1 --out=" +
-                                       dir_ + "/out");
+  const CommandResult r =
+      RunBoresight("simulate --flagfile=" + kSource +
+                   "/data/experiments/table1.flags --seed=1 --out=" + dir_ + "/out");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
 }

@@ -85,7 +85,8 @@ TEST(InterruptCleanupDeathTest, TermAfterCommitKeepsTheOutputAndSaysItIsWhole) {
   const std::string final_dir = scratch.path() + "/out";
   EXPECT_EXIT(CommitAndGetKilled(final_dir), ::testing::ExitedWithCode(128 + SIGTERM),
               "^boresight: interrupted by signal 15 \\(SIGTERM\\) after the output was "
-              "complete: " + final_dir + " is whole\n$");
+              "complete: " +
+                  final_dir + " is whole\n$");
   EXPECT_EQ(ReadWholeFile(final_dir + "/a.csv"), "a\n");
   EXPECT_EQ(ReadWholeFile(final_dir + "/report.md"), "# r\n");
   EXPECT_FALSE(fs::exists(final_dir + ".tmp-" + std::to_string(getpid())));
@@ -106,7 +107,8 @@ TEST(InterruptCleanupDeathTest, IntAfterWriteNewFileSaysTheFileIsWhole) {
   const std::string file = scratch.path() + "/camera.csv";
   EXPECT_EXIT(WriteFileAndGetInterrupted(file), ::testing::ExitedWithCode(128 + SIGINT),
               "^boresight: interrupted by signal 2 \\(SIGINT\\) after the output was "
-              "complete: " + file + " is whole\n$");
+              "complete: " +
+                  file + " is whole\n$");
   EXPECT_EQ(ReadWholeFile(file), "x\n");
 }
 
