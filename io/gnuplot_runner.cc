@@ -1,6 +1,9 @@
 // fork + exec rather than std::system: no shell parses the directory name. The child
-// unblocks every signal (the interrupt watcher blocks them in this process, and gnuplot
-// should stop on Ctrl-C like any child) before it execs.
+// unblocks every signal but the interrupt watcher's (SIGINT, SIGTERM, SIGHUP, blocked in
+// this process): were a Ctrl-C to kill gnuplot, this process could go on to commit a
+// report saying the plot failed before its watcher acted, a whole output that is not the
+// run's. So the watcher alone decides; a gnuplot it outlives ends within its plot,
+// writing into the removed temporary fails.
 #include "io/gnuplot_runner.h"
 
 #include <fcntl.h>
@@ -36,9 +39,12 @@ bool RunGnuplot(const std::string& dir, const std::string& script) {
   const pid_t pid = fork();
   if (pid < 0) return false;
   if (pid == 0) {
-    sigset_t all;
-    sigfillset(&all);
-    sigprocmask(SIG_UNBLOCK, &all, nullptr);
+    sigset_t others;
+    sigfillset(&others);
+    sigdelset(&others, SIGINT);
+    sigdelset(&others, SIGTERM);
+    sigdelset(&others, SIGHUP);
+    sigprocmask(SIG_UNBLOCK, &others, nullptr);
     const int null = open("/dev/null", O_WRONLY);
     if (null >= 0) {
       dup2(null, STDOUT_FILENO);
