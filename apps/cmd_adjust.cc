@@ -13,6 +13,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/telemetry_flags.h"
 #include "apps/convergence_flags.h"
 #include "apps/interior_flags.h"
 #include "apps/robust_flags.h"
@@ -43,6 +44,10 @@ constexpr char kName[] = "adjust";
 
 int RunAdjustCommand() {
   if (FLAGS_dataset.empty()) return UsageError(kName, "missing --dataset=DIR");
+  {
+    std::string flag_error;
+    if (!TelemetryFlagsValid(&flag_error)) return UsageError(kName, flag_error);
+  }
   if (FLAGS_out.empty()) return UsageError(kName, "missing --out=DIR");
   std::error_code ec;
   if (std::filesystem::exists(FLAGS_out, ec))
@@ -76,7 +81,7 @@ int RunAdjustCommand() {
 
   ImageSet set;
   TerrainGrid terrain;
-  if (!io::ReadImageSet(FLAGS_dataset, &set, &error) ||
+  if (!ReadDatasetWithFlags(FLAGS_dataset, &set, &error) ||
       (!terrain_file.empty() && !io::ReadTerrainGrid(terrain_file, &terrain, &error))) {
     std::cerr << error << "\n";
     return kExitBadData;
@@ -153,7 +158,7 @@ const Registrar kRegistrar({
         "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
         "terrain:FILE] [--noadjust_focal] [--robust=none|huber|cauchy] "
         "[--robust_scale_px=PX] [--reject_sigma=K]",
-    .flag_files = {"apps/cmd_adjust.cc", "apps/robust_flags.cc", "apps/interior_flags.cc",
+    .flag_files = {"apps/cmd_adjust.cc", "apps/telemetry_flags.cc", "apps/robust_flags.cc", "apps/interior_flags.cc",
                    "apps/convergence_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunAdjustCommand,

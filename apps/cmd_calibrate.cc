@@ -15,6 +15,7 @@
 #include "apps/calibration_flags.h"
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/telemetry_flags.h"
 #include "apps/convergence_flags.h"
 #include "ba/calib/calibrate.h"
 #include "io/calibration_io.h"
@@ -64,6 +65,10 @@ std::vector<io::PointEstimate> PointEstimates(const CalibrationData& data,
 
 int RunCalibrate() {
   if (FLAGS_dataset.empty()) return UsageError(kName, "missing --dataset=DIR");
+  {
+    std::string flag_error;
+    if (!TelemetryFlagsValid(&flag_error)) return UsageError(kName, flag_error);
+  }
   if (FLAGS_out.empty()) return UsageError(kName, "missing --out=DIR");
   std::error_code ec;
   if (std::filesystem::exists(FLAGS_out, ec))
@@ -75,7 +80,7 @@ int RunCalibrate() {
 
   ImageSet set;
   std::string error;
-  if (!io::ReadImageSet(FLAGS_dataset, &set, &error)) {
+  if (!ReadDatasetWithFlags(FLAGS_dataset, &set, &error)) {
     std::cerr << error << "\n";
     return kExitBadData;
   }
@@ -147,6 +152,15 @@ int RunCalibrate() {
           std::cout << buf;
         }
       }
+      if (cal.clock_estimated) {
+        char buf[96];
+        std::snprintf(buf, sizeof(buf), " clock %+.6f ms", cal.time_offset_s * 1e3);
+        std::cout << buf;
+        if (cal.sd_time_offset_s) {
+          std::snprintf(buf, sizeof(buf), " ± %.6f ms", *cal.sd_time_offset_s * 1e3);
+          std::cout << buf;
+        }
+      }
       std::cout << "\n";
     }
   std::cout << "wrote " << FLAGS_out << "/{calibration.csv,residuals.csv,points.csv,report.md}\n";
@@ -164,7 +178,7 @@ const Registrar kRegistrar({
     .summary = "estimate the boresight angles of each camera from control points",
     .usage = "boresight calibrate --dataset=DIR --solver=ceres|iterated|linear|fuzzy|all "
              "--out=DIR",
-    .flag_files = {"apps/cmd_calibrate.cc", "apps/calibration_flags.cc", "apps/robust_flags.cc",
+    .flag_files = {"apps/cmd_calibrate.cc", "apps/telemetry_flags.cc", "apps/calibration_flags.cc", "apps/robust_flags.cc",
                    "apps/interior_flags.cc", "apps/convergence_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunCalibrate,

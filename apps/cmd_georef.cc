@@ -12,6 +12,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/telemetry_flags.h"
 #include "ba/georef/georef.h"
 #include "io/calibration_io.h"
 #include "io/georef_io.h"
@@ -132,6 +133,10 @@ bool OptionsFromFlags(GeorefOptions* o, std::string* terrain_file, std::string* 
 
 int RunGeorefCommand() {
   if (FLAGS_dataset.empty()) return UsageError(kName, "missing --dataset=DIR");
+  {
+    std::string flag_error;
+    if (!TelemetryFlagsValid(&flag_error)) return UsageError(kName, flag_error);
+  }
   if (FLAGS_calibration.empty()) return UsageError(kName, "missing --calibration=FILE");
   if (FLAGS_out.empty()) return UsageError(kName, "missing --out=DIR");
   std::error_code ec;
@@ -149,7 +154,7 @@ int RunGeorefCommand() {
   TerrainGrid terrain;
   GeorefContext context;
   GeorefResult result;
-  if (!io::ReadImageSet(FLAGS_dataset, &set, &error) ||
+  if (!ReadDatasetWithFlags(FLAGS_dataset, &set, &error) ||
       !io::ReadCalibrationCsv(FLAGS_calibration, &records, &error) ||
       !io::CalibrationInputsFromRecords(set, records, FLAGS_calibration, &calibration,
                                         &error) ||
@@ -224,7 +229,7 @@ const Registrar kRegistrar({
     .usage =
         "boresight georef --dataset=DIR --calibration=FILE --out=DIR "
         "[--method=auto|multi|single] [--height_source=ellipsoid|points|terrain:FILE]",
-    .flag_files = {"apps/cmd_georef.cc"},
+    .flag_files = {"apps/cmd_georef.cc", "apps/telemetry_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunGeorefCommand,
 });

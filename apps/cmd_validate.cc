@@ -10,6 +10,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/telemetry_flags.h"
 #include "ba/model/image_set.h"
 #include "ba/model/summary.h"
 #include "ba/model/units.h"
@@ -98,12 +99,7 @@ void Print(const std::string& dataset, const ImageSet& set, const ImageSetSummar
     out << "  time: " << s.first_t_utc << " to " << s.last_t_utc << " ("
         << Fixed(s.time_span_s, 3) << " s)\n";
   }
-  if (set.telemetry.has_value()) {
-    // Summarize() takes each image's own pose, which a stream set leaves empty; the
-    // angle needs the poses interpolated at the exposures.
-    out << "  off-nadir angle: not computed (the poses are interpolated from the "
-           "streams)\n";
-  } else if (s.off_nadir_error.empty()) {
+  if (s.off_nadir_error.empty()) {
     out << "  off-nadir angle: " << Fixed(s.off_nadir_min_rad * kRadToDeg, 3) << " to "
         << Fixed(s.off_nadir_max_rad * kRadToDeg, 3) << " deg\n";
   } else {
@@ -138,13 +134,24 @@ void Print(const std::string& dataset, const ImageSet& set, const ImageSetSummar
 
 int RunValidate() {
   if (FLAGS_dataset.empty()) return UsageError("validate", "missing --dataset=DIR");
+  {
+    std::string flag_error;
+    if (!TelemetryFlagsValid(&flag_error)) return UsageError("validate", flag_error);
+  }
   ImageSet set;
   std::string error;
-  if (!io::ReadImageSet(FLAGS_dataset, &set, &error)) {
+  if (!ReadDatasetWithFlags(FLAGS_dataset, &set, &error)) {
     std::cerr << error << "\n";
     return kExitBadData;
   }
-  Print(FLAGS_dataset, set, Summarize(set), std::cout);
+  const ImageSetSummary summary = Summarize(set);
+  // A stream set whose exposures cannot be interpolated (outside a stream, in a gap)
+  // cannot be solved: that is a refusal, not a line of the summary.
+  if (set.telemetry && !summary.off_nadir_error.empty()) {
+    std::cerr << FLAGS_dataset << "/" << summary.off_nadir_error << "\n";
+    return kExitBadData;
+  }
+  Print(FLAGS_dataset, set, summary, std::cout);
   return kExitOk;
 }
 
@@ -152,7 +159,7 @@ const Registrar kRegistrar({
     .name = "validate",
     .summary = "check an image set strictly and print a summary of it",
     .usage = "boresight validate --dataset=DIR",
-    .flag_files = {"apps/cmd_validate.cc"},
+    .flag_files = {"apps/cmd_validate.cc", "apps/telemetry_flags.cc"},
     .common_flags = {"dataset"},
     .run = RunValidate,
 });

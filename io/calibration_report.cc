@@ -155,6 +155,18 @@ std::string CalibrationReportMarkdown(
          << " m";
       if (cal.sd_focal_m) md << " ± " << F("%.3g", *cal.sd_focal_m) << " m";
       md << "\n";
+      if (cal.clock_estimated) {
+        // The total offset and the correction the images found (ms: the scale of a
+        // camera clock's error; at 7 km/s one ms is 7 m on the ground).
+        const double model_s = set.cameras[cal.camera].time_offset_s;
+        md << "- " << set.cameras[cal.camera].id << ": clock offset time_offset_s "
+           << F("%.6f", cal.time_offset_s * 1e3) << " ms";
+        if (cal.sd_time_offset_s) md << " ± " << F("%.3g", *cal.sd_time_offset_s * 1e3) << " ms";
+        md << " (camera.csv " << F("%.6f", model_s * 1e3) << " ms, prior sd "
+           << F("%.3g", set.cameras[cal.camera].sigma_time_offset_s * 1e3)
+           << " ms; correction dt " << F("%+.6f", (cal.time_offset_s - model_s) * 1e3)
+           << " ms)\n";
+      }
     }
     if (r.sigma0) {
       md << "- a-posteriori sigma0 = " << F("%.4f", *r.sigma0) << " with "
