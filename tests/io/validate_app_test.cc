@@ -62,7 +62,7 @@ TEST(ValidateAppTest, TelemetrySetSummarisesTheStreams) {
             "  CAM2: focal 0.75 m, pixel 5.5 um, sensor 2048 x 2048 px\n"
             "images: 4 (poses from the telemetry streams)\n"
             "  time: 2026-06-21T10:15:03.250000Z to 2026-06-21T10:15:24.250000Z (21.000 s)\n"
-            "  off-nadir angle: not computed (the poses are interpolated from the streams)\n"
+            "  off-nadir angle: 0.000 to 2.929 deg\n"
             "points: 5 (2 control, 1 check, 2 object, of which 1 with an initial position)\n"
             "observations: 8; per image min 0, median 2.5, max 3\n"
             "points seen in fewer than two images: 2 (O1, O2)\n"
@@ -84,9 +84,9 @@ TEST(ValidateAppTest, TelemetrySetSummarisesTheStreams) {
             "  attitude_noise.csv: Gauss-Markov sd 1, 1, 5 arcsec, tau 300 s\n");
 }
 
-// A stream that misses an exposure is not a read error (the interpolation refuses it):
-// validate says how many fall outside.
-TEST(ValidateAppTest, TelemetrySetCountsExposuresOutsideAStream) {
+// A stream that misses an exposure reads (each file is well formed), but the set cannot
+// be solved: validate refuses it with the interpolation's message, naming the image.
+TEST(ValidateAppTest, TelemetrySetRefusesAnExposureOutsideAStream) {
   ScratchDir scratch("app_telemetry_outside");
   const std::string dir = scratch.path() + "/set";
   std::filesystem::copy(testing::DataDir() + "/good_telemetry", dir);
@@ -94,19 +94,15 @@ TEST(ValidateAppTest, TelemetrySetCountsExposuresOutsideAStream) {
   // Drop the last window (I4's exposure at 10:15:24.262).
   attitude.erase(attitude.find("2026-06-21T10:15:22.250000Z"));
   testing::WriteWholeFile(dir + "/attitude.csv", attitude);
-  std::remove((dir + "/attitude_noise.csv").c_str());
   const AppRun run = RunBoresight("validate --dataset=" + dir, scratch);
-  EXPECT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.out.find("  attitude.csv: 51 samples (Earth-fixed C_JE), 4.000 Hz (median "
-                         "interval 0.250 s), largest gap 3.000 s, 2 intervals above 5 "
-                         "median intervals\n"
-                         "    span: 2026-06-21T10:15:01.250000Z to "
-                         "2026-06-21T10:15:19.250000Z (18.000 s), exposures outside it: 1\n"),
-            std::string::npos)
-      << run.out;
-  EXPECT_NE(run.out.find("  attitude_noise.csv: absent (white attitude noise only)\n"),
-            std::string::npos)
-      << run.out;
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err, dir +
+                         "/images.csv: image 'I4' at 2026-06-21T10:15:24.262000Z (t_utc "
+                         "2026-06-21T10:15:24.250000Z + time_offset_s 0.012 s): expected an "
+                         "epoch within attitude.csv (2026-06-21T10:15:01.250000Z to "
+                         "2026-06-21T10:15:19.250000Z), found one after its last sample (no "
+                         "extrapolation)\n");
 }
 
 TEST(ValidateAppTest, BadSetExitsOneWithOneLine) {
