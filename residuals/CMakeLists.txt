@@ -6,6 +6,7 @@
 boresight_add_library(residuals SOURCES
   collinearity_residual.cc
   clocked_collinearity_residual.cc
+  joint_attitude_prior_residual.cc
   direction_residual.cc
   prior_residuals.cc
   height_residual.cc)

@@ -14,6 +14,7 @@
 #include "residuals/direction_residual.h"
 #include "residuals/gaussian_prior_residual.h"
 #include "residuals/height_residual.h"
+#include "residuals/joint_attitude_prior_residual.h"
 #include "residuals/prior_residuals.h"
 
 namespace boresight {
@@ -215,10 +216,47 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
       problem.SetParameterBlockConstant(p.interior(c));
     }
   }
+  // Joint attitude priors: the used images' rows and columns (the marginal of the
+  // others), one residual over their blocks.
+  std::vector<bool> in_group(p.ni_, false);
+  for (const AttitudeGroupPrior& group : s.attitude_groups) {
+    std::vector<int> used;
+    for (int i : group.images)
+      if (p.image_used_[i]) used.push_back(i);
+    if (used.empty()) continue;
+    const Eigen::Index n = 3 * static_cast<Eigen::Index>(used.size());
+    Eigen::MatrixXd covariance(n, n);
+    for (size_t a = 0; a < used.size(); ++a)
+      for (size_t b = 0; b < used.size(); ++b) {
+        const auto ia = std::find(group.images.begin(), group.images.end(), used[a]) -
+                        group.images.begin();
+        const auto ib = std::find(group.images.begin(), group.images.end(), used[b]) -
+                        group.images.begin();
+        covariance.block<3, 3>(3 * a, 3 * b) = group.covariance.block<3, 3>(3 * ia, 3 * ib);
+      }
+    Eigen::MatrixXd w;
+    int floored = 0;
+    if (!JointSqrtInformation(covariance, group.floor_variance, &w, &floored)) {
+      *error = "the joint star-tracker covariance of image '" + s.images[used[0]].name +
+               "' and " + std::to_string(used.size() - 1) +
+               " other(s) is not a covariance (not symmetric, or a negative eigenvalue)";
+      return false;
+    }
+    std::vector<double*> blocks;
+    for (int i : used) {
+      blocks.push_back(p.attitude(i));
+      in_group[i] = true;
+    }
+    problem.AddResidualBlock(new JointAttitudePriorResidual(w), nullptr, blocks);
+    residuals += static_cast<int>(n);
+    free += static_cast<int>(n);
+  }
   for (size_t i = 0; i < p.ni_; ++i) {
     if (!p.image_used_[i]) continue;
     const ImageSpec& image = s.images[i];
-    if (image.attitude_sigma_rad) {
+    if (in_group[i]) {
+      // Free, with the group's prior.
+    } else if (image.attitude_sigma_rad) {
       problem.AddResidualBlock(new AttitudePriorResidual(*image.attitude_sigma_rad), nullptr,
                                p.attitude(i));
       residuals += 3;

@@ -69,6 +69,26 @@ bool ProblemSpec::IsValid(std::string* why) const {
       return false;
     }
   }
+  std::vector<int> group_of(images.size(), -1);
+  for (size_t g = 0; g < attitude_groups.size(); ++g) {
+    const AttitudeGroupPrior& group = attitude_groups[g];
+    const Eigen::Index n = 3 * static_cast<Eigen::Index>(group.images.size());
+    if (group.images.empty() || group.covariance.rows() != n || group.covariance.cols() != n ||
+        !group.covariance.allFinite() || !Positive(group.floor_variance)) {
+      *why = "attitude group #" + std::to_string(g) +
+             ": expected images, a finite 3n x 3n covariance and a floor > 0";
+      return false;
+    }
+    for (int i : group.images) {
+      if (i < 0 || i >= static_cast<int>(images.size()) || group_of[i] >= 0 ||
+          images[i].attitude_sigma_rad) {
+        *why = "attitude group #" + std::to_string(g) +
+               ": an image out of range, in two groups or with its own attitude prior";
+        return false;
+      }
+      group_of[i] = static_cast<int>(g);
+    }
+  }
   for (size_t i = 0; i < images.size(); ++i) {
     const ImageSpec& im = images[i];
     if ((im.attitude_sigma_rad && !(im.attitude_sigma_rad->minCoeff() > 0.0)) ||

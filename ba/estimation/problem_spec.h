@@ -98,10 +98,22 @@ struct MeasurementSpec {
   bool excluded = false;            // left out of the problem (rejected as an outlier)
 };
 
+// A joint Gaussian prior N(0, covariance) on the stacked attitude corrections
+// [delta_images[0]; delta_images[1]; ...] (rad): star-tracker errors correlated between
+// exposures (residuals/joint_attitude_prior_residual.h). Its images have no
+// attitude_sigma_rad of their own. The builder keeps the rows and columns of the images
+// the problem uses (a Gaussian's marginal) and raises eigenvalues below floor_variance.
+struct AttitudeGroupPrior {
+  std::vector<int> images;     // indices into ProblemSpec::images
+  Eigen::MatrixXd covariance;  // 3n x 3n, rad^2
+  double floor_variance = 0.0;  // > 0
+};
+
 struct ProblemSpec {
   MeasurementModel model = MeasurementModel::kCollinearity;
   std::vector<CameraSpec> cameras;
   std::vector<ImageSpec> images;
+  std::vector<AttitudeGroupPrior> attitude_groups;
   std::vector<PointSpec> points;
   std::vector<MeasurementSpec> measurements;
   RobustLoss robust = RobustLoss::kNone;  // on the measurements only, never the priors

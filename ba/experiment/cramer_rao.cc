@@ -12,6 +12,7 @@
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/estimation_problem.h"
 #include "ba/geometry/rotation.h"
+#include "residuals/joint_attitude_prior_residual.h"
 #include "residuals/prior_residuals.h"
 
 namespace boresight {
@@ -66,7 +67,9 @@ ProblemSpec CalibrationSpecAtTruth(const CalibrationData& data,
 namespace {
 
 BoundSource SourceOf(const ceres::CostFunction* f) {
-  if (dynamic_cast<const AttitudePriorResidual*>(f)) return BoundSource::kStarTracker;
+  if (dynamic_cast<const AttitudePriorResidual*>(f) ||
+      dynamic_cast<const JointAttitudePriorResidual*>(f))
+    return BoundSource::kStarTracker;
   if (dynamic_cast<const PositionPriorResidual*>(f)) return BoundSource::kGps;
   if (dynamic_cast<const PointPriorResidual*>(f)) return BoundSource::kMarkers;
   if (dynamic_cast<const FocalPriorResidual*>(f)) return BoundSource::kFocal;

@@ -8,6 +8,7 @@
 
 #include "ba/calib/problem_terms.h"
 #include "ba/calib/spec_entries.h"
+#include "ba/calib/star_tracker_correlation.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/estimation_problem.h"
 #include "residuals/gaussian_prior_residual.h"
@@ -54,6 +55,7 @@ ProblemSpec LocateSpec(const GeorefContext& context, const std::vector<int>& obs
     spec.images.push_back(ImageEntry(set, context.exposures, i, options.estimate_attitudes,
                                      options.estimate_positions));
   }
+  CorrelateStarTrackerErrors(set, context.exposures, &spec);
   PointSpec point;
   point.name = observations.empty() ? "" : set.observations[observations.front()].point_id;
   point.source = observations.empty() ? -1 : set.observations[observations.front()].point;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "ba/calib/spec_entries.h"
+#include "ba/calib/star_tracker_correlation.h"
 #include "ba/geometry/rotation.h"
 #include "ba/model/exposure.h"
 #include "ba/model/units.h"
@@ -132,6 +134,45 @@ TEST(TelemetryExposureTest, AClockOffsetWithImagesCsvPosesIsRefused) {
             "camera.csv: camera 'CAM2': expected no time_offset_s or sigma_time_offset_s "
             "without telemetry streams (attitude.csv, ephemeris.csv), found a clock offset "
             "with images.csv poses");
+}
+
+}  // namespace
+}  // namespace boresight::io::testing
+
+namespace boresight::io::testing {
+namespace {
+
+// The joint star-tracker prior of good_telemetry: its windows share no samples, so two
+// exposures are correlated by the Gauss-Markov part alone, 1, 1, 5 arcsec with tau 300 s:
+// gm^2 exp(-dt / 300) between exposures dt apart; the diagonal is each exposure's sigma.
+TEST(StarTrackerCorrelationTest, GaussMarkovAcrossExposuresWhiteWithinOne) {
+  const ImageSet set = Read("good_telemetry");
+  std::vector<Exposure> e;
+  std::string error;
+  ASSERT_TRUE(ComputeExposures(set, &e, &error)) << error;
+  const std::vector<int> images = {0, 1, 2, 3};
+  const Eigen::MatrixXd cov = StarTrackerCovariance(set, e, images);
+  const Eigen::Vector3d gm = Eigen::Vector3d(1.0, 1.0, 5.0) * kArcsecToRad;
+  for (int a = 0; a < 4; ++a) {
+    for (int b = 0; b < 4; ++b) {
+      const Eigen::Matrix3d block = cov.block<3, 3>(3 * a, 3 * b);
+      if (a == b) {
+        EXPECT_LT((block.diagonal().cwiseSqrt() - e[a].sigma_st_rad).norm(), 1e-15);
+        continue;
+      }
+      const double dt = std::abs(SecondsBetween(e[a].epoch, e[b].epoch));
+      const Eigen::Matrix3d expected =
+          std::exp(-dt / 300.0) * Eigen::Matrix3d(gm.array().square().matrix().asDiagonal());
+      EXPECT_LT((block - expected).norm(), 1e-12 * expected.norm()) << a << " " << b;
+    }
+  }
+  // In a problem the four independent priors become one group of 12 residuals.
+  ProblemSpec spec;
+  AddCameraAndImageEntries(set, e, {}, false, InteriorSelection{}, true, true, &spec);
+  ASSERT_EQ(spec.attitude_groups.size(), 1u);
+  EXPECT_EQ(spec.attitude_groups[0].images, images);
+  for (const ImageSpec& im : spec.images) EXPECT_FALSE(im.attitude_sigma_rad.has_value());
+  EXPECT_LT((spec.attitude_groups[0].covariance - cov).norm(), 1e-30);
 }
 
 }  // namespace
