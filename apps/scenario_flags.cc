@@ -128,6 +128,26 @@ DEFINE_uint64(error_pass, 0,
               "independent measurement errors (pointing, star tracker, GPS, catalogue, "
               "image) for the same --seed/--run and camera truth: e.g. a geo-referencing "
               "set after calibrating on pass 0");
+// Telemetry streams.
+DEFINE_bool(telemetry, false,
+            "write attitude.csv + ephemeris.csv (the camera tracking the aim point "
+            "continuously) instead of a pose per image; needs --pointing_error_m=0 and no "
+            "--rolls_deg");
+DEFINE_double(attitude_rate_hz, 4.0,
+              "--telemetry: star-tracker samples per second, 1/60 to 1000 Hz");
+DEFINE_double(ephemeris_rate_hz, 1.0,
+              "--telemetry: GPS/orbit samples per second, 1/60 to 1000 Hz");
+DEFINE_double(clock_offset_true_s, 0.0,
+              "--telemetry: the camera clock's error, s (|.| < 10): true exposure epoch = "
+              "t_utc + camera time_offset_s (0) + this");
+DEFINE_double(sigma_time_offset_s, 0.0,
+              "--telemetry: camera.csv sigma_time_offset_s, the prior sd of the clock "
+              "correction dt, s (0 to 1; 0 = held)");
+DEFINE_string(gm_sigma_arcsec, "0,0,0",
+              "--telemetry: 's1,s2,s3' stationary sds of a first-order Gauss-Markov "
+              "star-tracker error, arcsec (0 to 3600; any > 0 writes attitude_noise.csv)");
+DEFINE_double(gm_tau_s, 100.0,
+              "--telemetry: correlation time of the Gauss-Markov error, s (0, 1e6]");
 
 namespace boresight::app {
 namespace {
@@ -312,7 +332,22 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
   o->outlier_fraction = FLAGS_outlier_fraction;
   o->outlier_px = FLAGS_outlier_px;
   o->error_pass = FLAGS_error_pass;
-  return o->IsValid(why);
+
+  o->telemetry = FLAGS_telemetry;
+  o->attitude_rate_hz = FLAGS_attitude_rate_hz;
+  o->ephemeris_rate_hz = FLAGS_ephemeris_rate_hz;
+  o->clock_offset_true_s = FLAGS_clock_offset_true_s;
+  o->sigma_time_offset_s = FLAGS_sigma_time_offset_s;
+  if (!ParseList("gm_sigma_arcsec", FLAGS_gm_sigma_arcsec, 3, &v, why)) return false;
+  o->gm_sigma_rad = Eigen::Vector3d(v[0], v[1], v[2]) * kArcsecToRad;
+  o->gm_tau_s = FLAGS_gm_tau_s;
+  if (!o->IsValid(why)) {
+    // IsValid names fields; the telemetry refusals name the flags that clash.
+    if (why->rfind("telemetry/", 0) == 0)
+      *why = "--telemetry with --" + why->substr(std::string("telemetry/").size());
+    return false;
+  }
+  return true;
 }
 
 }  // namespace

@@ -36,7 +36,8 @@ bool ReadCameras(const std::string& path, const ImageSet& set, Truth* truth,
                  std::string* error) {
   const CsvSchema schema{"truth/cameras.csv",
                          {"camera_id", "t1_arcsec", "t2_arcsec", "t3_arcsec", "focal_m"},
-                         {"cx_px", "cy_px", "k1", "k2", "k3", "p1", "p2"}};
+                         {"cx_px", "cy_px", "k1", "k2", "k3", "p1", "p2",
+                          "time_offset_s"}};
   CsvTable csv;
   if (!csv.Read(path, schema, error)) return false;
   std::map<std::string, int> seen;
@@ -62,6 +63,12 @@ bool ReadCameras(const std::string& path, const ImageSet& set, Truth* truth,
           !row.Number("p1", NumberRule::kAny, &d.p1, error) ||
           !row.Number("p2", NumberRule::kAny, &d.p2, error))
         return false;
+    }
+    // Empty for a camera without a simulated clock (a merged set).
+    if (csv.Has("time_offset_s") && !row.Text("time_offset_s").empty()) {
+      double offset_s = 0.0;
+      if (!row.Number("time_offset_s", NumberRule::kAny, &offset_s, error)) return false;
+      c.time_offset_s = offset_s;
     }
     truth->cameras.push_back(c);
   }
@@ -133,6 +140,10 @@ bool WriteTruth(const Truth& truth, const std::string& truth_dir, std::string* e
   if (interior)
     camera_columns.insert(camera_columns.end(),
                           {"cx_px", "cy_px", "k1", "k2", "k3", "p1", "p2"});
+  const bool clock =
+      std::any_of(truth.cameras.begin(), truth.cameras.end(),
+                  [](const Truth::CameraTruth& c) { return c.time_offset_s.has_value(); });
+  if (clock) camera_columns.push_back("time_offset_s");
   CsvWriter cameras(cameras_path, camera_columns);
   for (const Truth::CameraTruth& c : truth.cameras) {
     cameras.Id(c.camera_id);
@@ -146,6 +157,10 @@ bool WriteTruth(const Truth& truth, const std::string& truth_dir, std::string* e
         if (c.has_interior) cameras.Number(v);
         else cameras.Empty();
       }
+    if (clock) {
+      if (c.time_offset_s) cameras.Number(*c.time_offset_s);
+      else cameras.Empty();
+    }
     cameras.EndRow();
   }
   CsvWriter points(points_path, {"point_id", "lat_deg", "lon_deg", "h_m"});

@@ -107,6 +107,9 @@ struct Truth {
     bool has_interior = false;
     double cx_px = 0.0, cy_px = 0.0;
     BrownConrady distortion;
+    // The true total clock offset (FLIGHT-DATA.md: true epoch = t_utc + this), s, when
+    // the simulator drew a clock (telemetry sets).
+    std::optional<double> time_offset_s;
   };
   struct PointTruth {
     std::string point_id;

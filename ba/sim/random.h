@@ -19,6 +19,8 @@ enum class StreamPurpose : uint64_t {
   kImages = 2,        // pointing error, star tracker, GPS (per image, in image order)
   kPoints = 3,        // catalogue errors of markers and check points (in point order)
   kObservations = 4,  // centroid noise, outliers (in observation order)
+  kAttitudeSamples = 5,   // telemetry: star-tracker white and Gauss-Markov errors
+  kEphemerisSamples = 6,  // telemetry: GPS errors of the ephemeris samples
 };
 
 class RandomStream {

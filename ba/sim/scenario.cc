@@ -162,6 +162,48 @@ bool ScenarioOptions::IsValid(std::string* why) const {
   if (!(outlier_fraction >= 0.0 && outlier_fraction <= 0.5))
     return Fail(why, "outlier_fraction", "0 to 0.5", outlier_fraction);
   if (!(outlier_px > 0.0)) return Fail(why, "outlier_px", "> 0", outlier_px);
+  return IsValidTelemetry(why);
+}
+
+bool ScenarioOptions::IsValidTelemetry(std::string* why) const {
+  // Rates from one sample per minute to 1 kHz: beyond either the streams are not those
+  // of a star tracker or a GPS receiver (and the files would grow without purpose).
+  if (!(attitude_rate_hz >= 1.0 / 60.0 && attitude_rate_hz <= 1000.0))
+    return Fail(why, "attitude_rate_hz", "1/60 to 1000 Hz", attitude_rate_hz);
+  if (!(ephemeris_rate_hz >= 1.0 / 60.0 && ephemeris_rate_hz <= 1000.0))
+    return Fail(why, "ephemeris_rate_hz", "1/60 to 1000 Hz", ephemeris_rate_hz);
+  // The reader's limits (io/image_set_reader.cc): |time_offset_s| < 10 s, sigma <= 1 s.
+  if (!(std::abs(clock_offset_true_s) < 10.0))
+    return Fail(why, "clock_offset_true_s", "|offset| < 10 s", clock_offset_true_s);
+  if (!(sigma_time_offset_s >= 0.0 && sigma_time_offset_s <= 1.0))
+    return Fail(why, "sigma_time_offset_s", "0 to 1 s", sigma_time_offset_s);
+  for (double s : {gm_sigma_rad.x(), gm_sigma_rad.y(), gm_sigma_rad.z()})
+    if (!(s >= 0.0 && s <= 1.0 * kDegToRad))
+      return Fail(why, "gm_sigma_arcsec", "each 0 to 3600 arcsec", s * kRadToArcsec);
+  if (!(gm_tau_s > 0.0 && gm_tau_s <= 1e6))
+    return Fail(why, "gm_tau_s", "in (0, 1e6] s", gm_tau_s);
+  if (telemetry) {
+    // A per-image pointing error or roll would make the tracked attitude jump between
+    // exposures: no smooth stream could carry it, and ignoring it would be a lie.
+    if (pointing_error_m != 0.0)
+      return Fail(why, "telemetry/pointing_error_m",
+                  "0 with --telemetry (a per-image aiming error cannot be smooth)",
+                  pointing_error_m);
+    if (!rolls_rad.empty())
+      return Fail(why, "telemetry/rolls_deg",
+                  "no rolls with --telemetry (a per-image roll cannot be smooth)",
+                  static_cast<double>(rolls_rad.size()));
+    return true;
+  }
+  // Without streams a pose is given per image: a clock offset would need the motion the
+  // streams carry (ComputeExposures refuses it), and the noise file has no stream.
+  if (clock_offset_true_s != 0.0)
+    return Fail(why, "clock_offset_true_s", "0 without --telemetry", clock_offset_true_s);
+  if (sigma_time_offset_s != 0.0)
+    return Fail(why, "sigma_time_offset_s", "0 without --telemetry", sigma_time_offset_s);
+  if (!gm_sigma_rad.isZero(0.0))
+    return Fail(why, "gm_sigma_arcsec", "0 without --telemetry",
+                gm_sigma_rad.maxCoeff() * kRadToArcsec);
   return true;
 }
 
@@ -236,6 +278,13 @@ std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
       (o.outlier_fraction > 0.0 ? "; outliers " + Num(o.outlier_fraction * 100) +
                                       " % of " + Num(o.outlier_px) + " px"
                                 : std::string()));
+  if (o.telemetry)
+    add("telemetry: attitude " + Num(o.attitude_rate_hz) + " Hz, ephemeris " +
+        Num(o.ephemeris_rate_hz) + " Hz; camera tracking the aim point; clock error " +
+        Num(o.clock_offset_true_s) + " s, prior sd " + Num(o.sigma_time_offset_s) +
+        " s; Gauss-Markov " + Num(o.gm_sigma_rad.x() * kRadToArcsec) + "\", " +
+        Num(o.gm_sigma_rad.y() * kRadToArcsec) + "\", " +
+        Num(o.gm_sigma_rad.z() * kRadToArcsec) + "\", tau " + Num(o.gm_tau_s) + " s");
   return lines;
 }
 

@@ -142,9 +142,32 @@ struct ScenarioOptions {
   uint64_t error_pass = 0;
   double outlier_px = 20.0;       // their displacement (random direction), px
 
+  // --- Telemetry streams (FLIGHT-DATA.md "Telemetry streams") ---------------------------
+  // Write attitude.csv and ephemeris.csv (images.csv then has only the exposure times)
+  // instead of one pose per image. The true attitude is then a smooth function of time:
+  // the camera tracks the aim point continuously, so per-image pointing errors and rolls
+  // are refused (they would make it jump between exposures).
+  bool telemetry = false;
+  double attitude_rate_hz = 4.0;   // star-tracker samples per second, > 0
+  double ephemeris_rate_hz = 1.0;  // GPS/orbit samples per second, > 0
+  // The camera clock's error (s): the true exposure epoch is t_utc + camera.csv
+  // time_offset_s (0 here) + this, so images.csv's t_utc are the true epochs minus it.
+  double clock_offset_true_s = 0.0;
+  // Written to camera.csv as sigma_time_offset_s: the prior sd of the clock correction
+  // dt (s); 0 = the clock is held at its model value.
+  double sigma_time_offset_s = 0.0;
+  // First-order Gauss-Markov star-tracker error per E axis (rad, stationary sd; 0 =
+  // none) with correlation time gm_tau_s (s), added to the white noise sigma_st_rad of
+  // each sample; attitude_noise.csv is written when any sd is > 0. Applied only with
+  // star_tracker_error, and written either way, like the white sigmas.
+  Eigen::Vector3d gm_sigma_rad = Eigen::Vector3d::Zero();
+  double gm_tau_s = 100.0;
+
   // True if the options describe a scenario the simulator can build; otherwise false
   // with *why naming the field, what was expected and what was found.
   bool IsValid(std::string* why) const;
+  // The telemetry fields' part of IsValid.
+  bool IsValidTelemetry(std::string* why) const;
 
   // Model focal length (m) implied by the resolution.
   double ModelFocalM() const { return pixel_m * altitude_m / ground_resolution_m; }

@@ -19,6 +19,10 @@ namespace {
 // Window of the pitch solve around t0: 300 s of flight covers |pitch| up to ~60 deg
 // from 670 km while staying on this side of the horizon.
 constexpr double kPitchWindowS = 300.0;
+// Telemetry samples beyond the first and last epoch: the 8-point Lagrange position
+// interpolant needs 4 on each side, the attitude one 2; 6 leave room for a clock
+// correction to move an epoch by more than an interval.
+constexpr long kMarginSamples = 6;
 
 Eigen::Quaterniond CanonicalQuaternion(const Eigen::Matrix3d& m) {
   Eigen::Quaterniond q(m);
@@ -51,7 +55,7 @@ class Simulation {
 
   bool Run(std::string* error) {
     return Setup(error) && PlanExposures(error) && MakeCamera(error) &&
-           MakeImages(error) && MakePoints() && MakeObservations();
+           MakeImages(error) && MakeTelemetry(error) && MakePoints() && MakeObservations();
   }
 
  private:
@@ -152,12 +156,17 @@ class Simulation {
       char id[16];
       std::snprintf(id, sizeof(id), n < 100 ? "I%02d" : "I%04d", k + 1);
       image.id = id;
-      image.t_utc = FormatIsoUtc(AddSeconds(t0_, offsets[k]), 6);
+      // With a clock, t_utc is the camera's time: the true epoch minus the true total
+      // offset; the epoch is then rebuilt from the parsed t_utc as a reader does.
+      const double clock_s = TrueClockOffsetS();
+      image.t_utc = FormatIsoUtc(AddSeconds(t0_, offsets[k] - clock_s), 6);
       if (!ParseIsoUtc(image.t_utc, &image.time, error)) return false;
+      const UtcTime epoch = o_.telemetry ? AddSeconds(image.time, clock_s) : image.time;
       EarthOrientation eop;
-      if (!EopAt(image.time, &eop, error)) return false;
-      states_.push_back(StateAt(r_->orbit, image.time, eop));
-      r_->time_offset_s.push_back(SecondsBetween(t0_, image.time));
+      if (!EopAt(epoch, &eop, error)) return false;
+      states_.push_back(StateAt(r_->orbit, epoch, eop));
+      epochs_.push_back(epoch);
+      r_->time_offset_s.push_back(SecondsBetween(t0_, epoch));
       r_->pitch_rad.push_back(PitchTo(states_.back(), r_->aim_point_j));
       out_->images.push_back(image);
     }
@@ -198,6 +207,8 @@ class Simulation {
     camera.sigma_k3 = o_.sigma_interior[4];
     camera.sigma_p1 = o_.sigma_interior[5];
     camera.sigma_p2 = o_.sigma_interior[6];
+    // The model clock offset stays 0: the simulated clock error is all in dt.
+    camera.sigma_time_offset_s = o_.sigma_time_offset_s;
     if (o_.sensor_cols > 0) {
       camera.cols = o_.sensor_cols;
       camera.rows = o_.sensor_rows;
@@ -232,6 +243,7 @@ class Simulation {
     ct.t2_arcsec = theta.y() * kRadToArcsec;
     ct.t3_arcsec = theta.z() * kRadToArcsec;
     ct.focal_m = camera.focal_m * (1.0 + (o_.focal_error ? focal_draw : 0.0));
+    if (o_.telemetry) ct.time_offset_s = camera.time_offset_s + TrueClockOffsetS();
     // Interior draws after the others, so that the angle and focal draws of a seed are
     // the same with and without interior orientation.
     Eigen::Matrix<double, 7, 1> interior_error;
@@ -275,6 +287,15 @@ class Simulation {
     return r_->aim_point_j + o_.altitude_m * std::tan(o_.rolls_rad.at(k)) * r_->track.cross_j;
   }
 
+  // The true total clock offset (s): camera.csv's model value (0) plus the error.
+  double TrueClockOffsetS() const { return o_.telemetry ? o_.clock_offset_true_s : 0.0; }
+
+  // True C_JE of a camera that tracks `aim_j` from `state` (the truth of both modes).
+  Eigen::Quaterniond TrueAttitude(const EarthFixedState& state,
+                                  const Eigen::Vector3d& aim_j) const {
+    return CanonicalQuaternion(CameraAimedAt(state, aim_j) * r_->truth.c_ek.transpose());
+  }
+
   bool MakeImages(std::string*) {
     RandomStream rng(seed_, run_, StreamPurpose::kImages, o_.error_pass);
     const Geodetic aim = GeodeticFromEcef(r_->aim_point_j);
@@ -287,19 +308,29 @@ class Simulation {
       Eigen::Vector3d delta, gps;
       for (int i = 0; i < 3; ++i) delta[i] = rng.Gaussian() * o_.sigma_st_rad[i];
       for (int i = 0; i < 3; ++i) gps[i] = rng.Gaussian() * o_.sigma_gps_m;
-      if (!o_.star_tracker_error) delta.setZero();
-      if (!o_.gps_error) gps.setZero();
+      // Telemetry: the exposures' errors are those of the stream samples (the draws are
+      // still made, so the other streams' numbers do not depend on the mode).
+      if (!o_.star_tracker_error || o_.telemetry) delta.setZero();
+      if (!o_.gps_error || o_.telemetry) gps.setZero();
       const Eigen::Vector2d pointing = o_.pointing_error_m * Eigen::Vector2d(ue, un);
 
       const Eigen::Vector3d aim_j =
           RolledAimPoint(k) + pointing.x() * enu.col(0) + pointing.y() * enu.col(1);
-      const Eigen::Matrix3d c_jk = CameraAimedAt(s, aim_j);
       // The truth is what the written quaternion gives back.
-      const Eigen::Quaterniond q_je = CanonicalQuaternion(c_jk * t.c_ek.transpose());
+      const Eigen::Quaterniond q_je = TrueAttitude(s, aim_j);
       const Eigen::Matrix3d c_je = q_je.toRotationMatrix();
       const Eigen::Matrix3d measured_error = ExpRotation(-delta);
       image.camera_id = out_->cameras[0].id;
       image.camera = 0;
+      truth_.images.push_back({image.id, s.r_j, q_je});
+      t.image_position_j.push_back(s.r_j);
+      t.image_c_je.push_back(c_je);
+      t.image_c_ji.push_back(s.c_ji);
+      t.star_tracker_error_rad.push_back(delta);
+      t.gps_error_m.push_back(gps);
+      t.pointing_error_en_m.push_back(pointing);
+      // Telemetry images carry only id, camera and time (ba/model/image_set.h).
+      if (o_.telemetry) continue;
       image.position_m = s.r_j + gps;
       image.sigma_pos_m = o_.sigma_gps_m;
       image.attitude_frame = o_.attitude_frame;
@@ -310,14 +341,106 @@ class Simulation {
       image.sigma_st_arcsec = Eigen::Vector3d(CleanArcsec(o_.sigma_st_rad.x()),
                                               CleanArcsec(o_.sigma_st_rad.y()),
                                               CleanArcsec(o_.sigma_st_rad.z()));
-      truth_.images.push_back({image.id, s.r_j, q_je});
-      t.image_position_j.push_back(s.r_j);
-      t.image_c_je.push_back(c_je);
-      t.image_c_ji.push_back(s.c_ji);
-      t.star_tracker_error_rad.push_back(delta);
-      t.gps_error_m.push_back(gps);
-      t.pointing_error_en_m.push_back(pointing);
     }
+    return true;
+  }
+
+  // Sample times (s from t0) on a grid of `interval_s`, offset by half an interval from
+  // multiples of it, covering every true and model epoch with kMarginSamples to spare.
+  std::vector<double> SampleGrid(double interval_s) const {
+    double first = 1e300, last = -1e300;
+    for (size_t k = 0; k < epochs_.size(); ++k) {
+      const double model_s = SecondsBetween(t0_, out_->images[k].time);
+      const double true_s = r_->time_offset_s[k];
+      first = std::min({first, model_s, true_s});
+      last = std::max({last, model_s, true_s});
+    }
+    const long k0 = static_cast<long>(std::floor(first / interval_s - 0.5)) - kMarginSamples;
+    const long k1 = static_cast<long>(std::ceil(last / interval_s - 0.5)) + kMarginSamples;
+    std::vector<double> t;
+    for (long k = k0; k <= k1; ++k) t.push_back((k + 0.5) * interval_s);
+    return t;
+  }
+
+  // A sample time as the file keeps it (1 us) and as a reader parses it.
+  bool SampleTime(double offset_s, std::string* t_utc, UtcTime* time,
+                  EarthFixedState* state, std::string* error) const {
+    *t_utc = FormatIsoUtc(AddSeconds(t0_, offset_s), 6);
+    if (!ParseIsoUtc(*t_utc, time, error)) return false;
+    EarthOrientation eop;
+    if (!EopAt(*time, &eop, error)) return false;
+    *state = StateAt(r_->orbit, *time, eop);
+    return true;
+  }
+
+  // attitude.csv, ephemeris.csv and attitude_noise.csv of the telemetry mode. The true
+  // attitude at every sample is the tracking camera's (TrueAttitude at the aim point);
+  // the measured one carries white noise N(0, sigma_st) plus the Gauss-Markov process,
+  // propagated exactly between samples: x' = phi x + sigma sqrt(1 - phi^2) w with
+  // phi = exp(-dt / tau), started from its stationary law.
+  bool MakeTelemetry(std::string* error) {
+    if (!o_.telemetry) return true;
+    SimTruth& t = r_->truth;
+    Telemetry tm;
+    tm.attitude.frame = o_.attitude_frame;
+    const Eigen::Vector3d sigma_st_arcsec(CleanArcsec(o_.sigma_st_rad.x()),
+                                          CleanArcsec(o_.sigma_st_rad.y()),
+                                          CleanArcsec(o_.sigma_st_rad.z()));
+    RandomStream att_rng(seed_, run_, StreamPurpose::kAttitudeSamples, o_.error_pass);
+    Eigen::Vector3d gm = Eigen::Vector3d::Zero();
+    double previous_s = 0.0;
+    bool first = true;
+    for (double offset_s : SampleGrid(1.0 / o_.attitude_rate_hz)) {
+      AttitudeSample sample;
+      EarthFixedState s;
+      if (!SampleTime(offset_s, &sample.t_utc, &sample.time, &s, error)) return false;
+      const double at_s = SecondsBetween(t0_, sample.time);
+      Eigen::Vector3d white, w;
+      for (int i = 0; i < 3; ++i) white[i] = att_rng.Gaussian() * o_.sigma_st_rad[i];
+      for (int i = 0; i < 3; ++i) w[i] = att_rng.Gaussian();
+      const double phi = first ? 0.0 : std::exp(-(at_s - previous_s) / o_.gm_tau_s);
+      gm = phi * gm + std::sqrt(1.0 - phi * phi) * o_.gm_sigma_rad.cwiseProduct(w);
+      first = false;
+      previous_s = at_s;
+      const Eigen::Vector3d delta =
+          o_.star_tracker_error ? Eigen::Vector3d(white + gm) : Eigen::Vector3d::Zero();
+      const Eigen::Matrix3d measured =
+          TrueAttitude(s, r_->aim_point_j).toRotationMatrix() * ExpRotation(-delta);
+      sample.q = CanonicalQuaternion(o_.attitude_frame == AttitudeFrame::kInertial
+                                         ? Eigen::Matrix3d(s.c_ji.transpose() * measured)
+                                         : measured);
+      // The reader keeps consecutive samples in one hemisphere; so does the set here,
+      // so that it equals the set read back.
+      if (!tm.attitude.samples.empty() && tm.attitude.samples.back().q.dot(sample.q) < 0.0)
+        sample.q.coeffs() = -sample.q.coeffs();
+      sample.sigma_st_arcsec = sigma_st_arcsec;
+      tm.attitude.samples.push_back(sample);
+      t.attitude_sample_error_rad.push_back(delta);
+    }
+    RandomStream eph_rng(seed_, run_, StreamPurpose::kEphemerisSamples, o_.error_pass);
+    for (double offset_s : SampleGrid(1.0 / o_.ephemeris_rate_hz)) {
+      EphemerisSample sample;
+      EarthFixedState s;
+      if (!SampleTime(offset_s, &sample.t_utc, &sample.time, &s, error)) return false;
+      Eigen::Vector3d gps;
+      for (int i = 0; i < 3; ++i) gps[i] = eph_rng.Gaussian() * o_.sigma_gps_m;
+      if (!o_.gps_error) gps.setZero();
+      sample.position_m = s.r_j + gps;
+      sample.sigma_pos_m = o_.sigma_gps_m;
+      tm.ephemeris.samples.push_back(sample);
+      t.ephemeris_sample_error_m.push_back(gps);
+    }
+    if (!o_.gm_sigma_rad.isZero(0.0)) {
+      AttitudeNoise noise;
+      noise.gm_sigma_arcsec = Eigen::Vector3d(CleanArcsec(o_.gm_sigma_rad.x()),
+                                              CleanArcsec(o_.gm_sigma_rad.y()),
+                                              CleanArcsec(o_.gm_sigma_rad.z()));
+      noise.gm_tau_s = o_.gm_tau_s;
+      tm.noise = noise;
+    }
+    out_->telemetry = std::move(tm);
+    t.time_offset_s = TrueClockOffsetS();
+    t.image_epoch = epochs_;
     return true;
   }
 
@@ -423,7 +546,8 @@ class Simulation {
   UtcTime t0_;
   std::vector<ScenePoint> scene_;
   std::vector<FilePosition> file_truth_;  // per scene point, as truth/points.csv gives it
-  std::vector<EarthFixedState> states_;   // per image, at the rounded time
+  std::vector<EarthFixedState> states_;   // per image, at the true epoch
+  std::vector<UtcTime> epochs_;           // per image, the true epoch
   Truth truth_;
 };
 

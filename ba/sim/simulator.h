@@ -37,6 +37,15 @@ struct SimTruth {
   std::vector<Eigen::Vector2d> pointing_error_en_m;     // aim offset east, north
   std::vector<Eigen::Vector3d> catalogue_error_enu_m;   // per point (0 for objects)
   std::vector<int> outlier_observations;                // indices into observations
+  // Telemetry mode (ScenarioOptions::telemetry): the true exposure epochs (t_utc + the
+  // true total clock offset, time_offset_s), and per stream sample the error drawn:
+  // attitude (white + Gauss-Markov, E axes; measured C = true C Exp(-error)) and
+  // position (measured - true, ITRS). The per-image star_tracker_error_rad and
+  // gps_error_m are then zero: the exposures' errors are the interpolated samples'.
+  double time_offset_s = 0.0;
+  std::vector<UtcTime> image_epoch;
+  std::vector<Eigen::Vector3d> attitude_sample_error_rad;
+  std::vector<Eigen::Vector3d> ephemeris_sample_error_m;
 };
 
 struct SimulationReport {
