@@ -4,6 +4,7 @@
 
 #include "ba/calib/direction_equations.h"
 #include "ba/calib/spec_entries.h"
+#include "ba/calib/star_tracker_correlation.h"
 
 namespace boresight {
 
@@ -20,6 +21,7 @@ ProblemSpec CalibrationSpec(const CalibrationData& data, const CeresCalibrationO
   AddCameraAndImageEntries(set, data.exposures, options.held, options.estimate_focal,
                            interior, options.estimate_attitudes, options.estimate_positions,
                            &spec);
+  if (options.correlate_star_tracker) CorrelateStarTrackerErrors(set, data.exposures, &spec);
   for (size_t k = 0; k < set.points.size(); ++k)
     spec.points.push_back(
         MarkerEntry(set, static_cast<int>(k), data.points_m[k], options.estimate_points));

@@ -22,6 +22,10 @@ struct CeresCalibrationOptions {
   // Nuisance blocks, each estimated with its prior when on (and the set gives a sigma).
   bool estimate_points = true;     // marker coordinates (ENU sigmas of points.csv)
   bool estimate_attitudes = true;  // per-image star-tracker error (sigma_st*)
+  // Telemetry sets: the star-tracker corrections with their joint prior (shared samples,
+  // Gauss-Markov; ba/calib/star_tracker_correlation.h). false: each exposure with its
+  // own sigma as if independent, the naive estimator, kept for comparisons only.
+  bool correlate_star_tracker = true;
   bool estimate_positions = true;  // per-image GPS error (sigma_pos_m)
   bool estimate_focal = true;      // per camera, only when sigma_focal_rel > 0
   // Interior parameters, each only when camera.csv gives it a prior sigma.

@@ -3,7 +3,6 @@
 
 #include "ba/calib/calibration_result.h"
 #include "ba/calib/problem_terms.h"
-#include "ba/calib/star_tracker_correlation.h"
 
 namespace boresight {
 
@@ -55,7 +54,6 @@ void AddCameraAndImageEntries(const ImageSet& set, const std::vector<Exposure>& 
   for (size_t i = 0; i < set.images.size(); ++i)
     spec->images.push_back(ImageEntry(set, exposures, static_cast<int>(i), estimate_attitudes,
                                       estimate_positions));
-  CorrelateStarTrackerErrors(set, exposures, spec);
 }
 
 PointSpec MarkerEntry(const ImageSet& set, int k, const Eigen::Vector3d& catalogue_m,

@@ -29,8 +29,8 @@ ImageSpec ImageEntry(const ImageSet& set, const std::vector<Exposure>& exposures
                      bool estimate_attitude, bool estimate_position);
 
 // Every camera and image of the set as above, appended to spec->cameras and
-// spec->images (spec indices are the set's); for a telemetry set the star-tracker priors
-// as one joint prior (ba/calib/star_tracker_correlation.h).
+// spec->images (spec indices are the set's), the star-tracker priors independent (for
+// a telemetry set the caller makes them joint: ba/calib/star_tracker_correlation.h).
 void AddCameraAndImageEntries(const ImageSet& set, const std::vector<Exposure>& exposures,
                               const std::vector<Eigen::Vector3i>& held, bool estimate_focal,
                               const InteriorSelection& interior, bool estimate_attitudes, bool estimate_positions,

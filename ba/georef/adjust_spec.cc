@@ -5,6 +5,7 @@
 #include <set>
 
 #include "ba/calib/spec_entries.h"
+#include "ba/calib/star_tracker_correlation.h"
 #include "ba/estimation/outlier_rejection.h"
 #include "ba/georef/line_of_sight.h"
 
@@ -73,6 +74,7 @@ ProblemSpec AdjustmentSpec(const ImageSet& set, const std::vector<Exposure>& exp
   AddCameraAndImageEntries(set, exposures, options.held, options.estimate_focal,
                            options.estimate_interior, options.estimate_attitudes,
                            options.estimate_positions, &spec);
+  CorrelateStarTrackerErrors(set, exposures, &spec);
   for (size_t k = 0; k < set.points.size(); ++k) {
     const Point& point = set.points[k];
     // Markers as everywhere; objects free, with the height prior of a single image.

@@ -169,6 +169,7 @@ TEST(StarTrackerCorrelationTest, GaussMarkovAcrossExposuresWhiteWithinOne) {
   // In a problem the four independent priors become one group of 12 residuals.
   ProblemSpec spec;
   AddCameraAndImageEntries(set, e, {}, false, InteriorSelection{}, true, true, &spec);
+  CorrelateStarTrackerErrors(set, e, &spec);
   ASSERT_EQ(spec.attitude_groups.size(), 1u);
   EXPECT_EQ(spec.attitude_groups[0].images, images);
   for (const ImageSpec& im : spec.images) EXPECT_FALSE(im.attitude_sigma_rad.has_value());
