@@ -79,4 +79,26 @@ bool ReadLongitudeDeg(const CsvRow& row, const std::string& column, double* lon_
   return true;
 }
 
+bool ReadSigma(const CsvRow& row, const std::string& column, double max,
+               const std::string& unit_why, double* sigma, std::string* error) {
+  if (!row.Number(column, NumberRule::kPositive, sigma, error)) return false;
+  if (*sigma >= kMinSigma && *sigma <= max) return true;
+  *error = row.ColumnError(column,
+                           "a sigma within [" + FormatNumber(kMinSigma) + ", " +
+                               FormatNumber(max) + "] (" + unit_why + ")",
+                           Quote(row.Text(column)));
+  return false;
+}
+
+bool CheckSpacecraftRadius(const CsvRow& row, const Eigen::Vector3d& position_m,
+                           std::string* error) {
+  const double radius = position_m.norm();
+  if (radius >= kMinOrbitRadiusM && radius <= kMaxOrbitRadiusM) return true;
+  *error = row.RowError(
+      "a position x_m, y_m, z_m at a radius within [6350, 50000] km (from the Earth's "
+      "surface to beyond geostationary orbit)",
+      "radius " + FormatWith("%.3f", radius / 1000.0) + " km");
+  return false;
+}
+
 }  // namespace boresight::io

@@ -28,6 +28,26 @@ bool ReadUnitQuaternion(const CsvRow& row, const std::array<std::string, 4>& col
 bool ReadAttitudeColumns(const CsvTable& csv, std::array<std::string, 4>* columns,
                          AttitudeFrame* frame, std::string* error);
 
+// Physical ranges shared by images.csv and the telemetry streams: outside them a value
+// is a unit or column mistake, not a measurement (docs/format.md gives the reasons).
+constexpr double kMinOrbitRadiusM = 6.35e6;       // just inside the polar radius
+constexpr double kMaxOrbitRadiusM = 5.0e7;        // beyond geostationary (42,164 km)
+constexpr double kMaxSigmaPosM = 1.0e4;           // 10 km: no GPS or orbit fit
+constexpr double kMaxSigmaAttitudeArcsec = 3600;  // 1 deg: no star tracker
+// A sigma below a millionth of its unit (px, arcsec, m) is no measurement's either: its
+// weight would overflow the whitened residuals (1e-300 px gives NaN sds, not an error).
+constexpr double kMinSigma = 1e-6;
+
+// A sigma column in [kMinSigma, max]; `unit_why` names the unit and why the ceiling
+// ("arcsec: a sigma above 1 deg is no star tracker's").
+bool ReadSigma(const CsvRow& row, const std::string& column, double max,
+               const std::string& unit_why, double* sigma, std::string* error);
+
+// A spacecraft position (ITRS, m) at a radius within [kMinOrbitRadiusM,
+// kMaxOrbitRadiusM]: from the Earth's surface to beyond geostationary orbit.
+bool CheckSpacecraftRadius(const CsvRow& row, const Eigen::Vector3d& position_m,
+                           std::string* error);
+
 // Latitude in [-90, 90] deg, longitude in [-180, 180] deg.
 bool ReadLatitudeDeg(const CsvRow& row, const std::string& column, double* lat_deg,
                      std::string* error);

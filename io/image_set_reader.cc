@@ -3,6 +3,7 @@
 // row so that the first problem is reported as one line "path:line: [column c: ]expected
 // ..., found ...". The CSV layer (and why it is our own rather than libfccp's) is
 // io/csv_table.cc.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -19,11 +20,17 @@
 #include "io/eop_io.h"
 #include "io/field_readers.h"
 #include "io/image_set_io.h"
+#include "io/number_format.h"
 #include "io/telemetry_io.h"
 #include "io/truth_io.h"
 
 namespace boresight::io {
 namespace {
+
+// The margin around a sensor within which a measured pixel is still read (see
+// ReadObservations), as a share of its larger side.
+constexpr double kPixelMarginFraction = 0.1;
+
 
 // id -> (index, line where it was defined), for duplicate and reference checks.
 using IdIndex = std::unordered_map<std::string, std::pair<int, int>>;
@@ -244,17 +251,22 @@ bool ReadImages(const std::string& path, const IdIndex& camera_ids, ImageSet* se
         return false;
       }
     }
+    // The same physical ranges as the telemetry streams' (io/field_readers.h).
+    const std::string st_why = "arcsec: a sigma above 1 deg is no star tracker's";
     if (!row.Number("x_m", NumberRule::kAny, &im.position_m.x(), error) ||
         !row.Number("y_m", NumberRule::kAny, &im.position_m.y(), error) ||
         !row.Number("z_m", NumberRule::kAny, &im.position_m.z(), error) ||
-        !row.Number("sigma_pos_m", NumberRule::kPositive, &im.sigma_pos_m, error) ||
+        !CheckSpacecraftRadius(row, im.position_m, error) ||
+        !ReadSigma(row, "sigma_pos_m", kMaxSigmaPosM,
+                   "m: a position sigma above 10 km is no GPS or orbit fit's", &im.sigma_pos_m,
+                   error) ||
         !ReadUnitQuaternion(row, q_columns, &im.q_attitude, error) ||
-        !row.Number("sigma_st1_arcsec", NumberRule::kPositive, &im.sigma_st_arcsec[0],
-                    error) ||
-        !row.Number("sigma_st2_arcsec", NumberRule::kPositive, &im.sigma_st_arcsec[1],
-                    error) ||
-        !row.Number("sigma_st3_arcsec", NumberRule::kPositive, &im.sigma_st_arcsec[2],
-                    error))
+        !ReadSigma(row, "sigma_st1_arcsec", kMaxSigmaAttitudeArcsec, st_why,
+                   &im.sigma_st_arcsec[0], error) ||
+        !ReadSigma(row, "sigma_st2_arcsec", kMaxSigmaAttitudeArcsec, st_why,
+                   &im.sigma_st_arcsec[1], error) ||
+        !ReadSigma(row, "sigma_st3_arcsec", kMaxSigmaAttitudeArcsec, st_why,
+                   &im.sigma_st_arcsec[2], error))
       return false;
     set->images.push_back(std::move(im));
   }
@@ -377,9 +389,29 @@ bool ReadObservations(const std::string& path, const IdIndex& image_ids,
                                 ")");
       return false;
     }
+    // A measured pixel lies on its camera's sensor, [-0.5, cols - 0.5] x [-0.5, rows -
+    // 0.5]; one within a margin of a tenth of the larger side outside is kept (calibrate
+    // warns of it, it may be a principal-point or size mistake to look at); one beyond
+    // it is no measurement. A sigma above the larger side says nothing about the pixel.
+    const Camera& camera = set->cameras[set->images[o.image].camera];
+    const double side = std::max(camera.cols, camera.rows);
+    const double margin = kPixelMarginFraction * side;
+    const auto within = [&](const char* column, double value, int size) {
+      if (value >= -0.5 - margin && value <= size - 0.5 + margin) return true;
+      *error = row.ColumnError(
+          column,
+          "a pixel on the sensor of camera " + Quote(camera.id) + " (" +
+              std::to_string(size) + " px) or within " + FormatNumber(margin) +
+              " px of it",
+          Quote(row.Text(column)));
+      return false;
+    };
     if (!row.Number("col_px", NumberRule::kAny, &o.col_px, error) ||
+        !within("col_px", o.col_px, camera.cols) ||
         !row.Number("row_px", NumberRule::kAny, &o.row_px, error) ||
-        !row.Number("sigma_px", NumberRule::kPositive, &o.sigma_px, error))
+        !within("row_px", o.row_px, camera.rows) ||
+        !ReadSigma(row, "sigma_px", side, "px: a sigma above the sensor's larger side",
+                   &o.sigma_px, error))
       return false;
     set->observations.push_back(std::move(o));
   }

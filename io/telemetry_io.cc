@@ -140,10 +140,9 @@ bool ReadAttitudeCsv(const std::string& path, const EopTable& eop, AttitudeStrea
     if (!stream->samples.empty() && stream->samples.back().q.dot(s.q) < 0.0)
       s.q.coeffs() = -s.q.coeffs();
     for (int i = 0; i < 3; ++i) {
-      if (!row.Number(kSigmaStColumns[i], NumberRule::kPositive, &s.sigma_st_arcsec[i],
-                      error) ||
-          !AtMost(row, kSigmaStColumns[i], s.sigma_st_arcsec[i], kMaxSigmaAttitudeArcsec,
-                  "arcsec: a sigma above 1 deg is no star tracker's", error))
+      if (!ReadSigma(row, kSigmaStColumns[i], kMaxSigmaAttitudeArcsec,
+                     "arcsec: a sigma above 1 deg is no star tracker's", &s.sigma_st_arcsec[i],
+                     error))
         return false;
     }
     stream->samples.push_back(std::move(s));
@@ -183,15 +182,7 @@ bool ReadEphemerisCsv(const std::string& path, EphemerisStream* stream,
     for (int i = 0; i < 3; ++i)
       if (!row.Number(kPositionColumns[i], NumberRule::kAny, &s.position_m[i], error))
         return false;
-    const double radius = s.position_m.norm();
-    if (!(radius >= kMinOrbitRadiusM && radius <= kMaxOrbitRadiusM)) {
-      *error = row.RowError(
-          "a position x_m, y_m, z_m at a radius within [6350, 50000] km (from the "
-          "Earth's "
-          "surface to beyond geostationary orbit)",
-          "radius " + FormatWith("%.3f", radius / 1000.0) + " km");
-      return false;
-    }
+    if (!CheckSpacecraftRadius(row, s.position_m, error)) return false;
     if (stream->has_velocity) {
       for (int i = 0; i < 3; ++i)
         if (!row.Number(kVelocityColumns[i], NumberRule::kAny, &s.velocity_mps[i], error))
@@ -205,9 +196,9 @@ bool ReadEphemerisCsv(const std::string& path, EphemerisStream* stream,
         return false;
       }
     }
-    if (!row.Number("sigma_pos_m", NumberRule::kPositive, &s.sigma_pos_m, error) ||
-        !AtMost(row, "sigma_pos_m", s.sigma_pos_m, kMaxSigmaPosM,
-                "m: a position sigma above 10 km is no GPS or orbit fit's", error))
+    if (!ReadSigma(row, "sigma_pos_m", kMaxSigmaPosM,
+                   "m: a position sigma above 10 km is no GPS or orbit fit's", &s.sigma_pos_m,
+                   error))
       return false;
     stream->samples.push_back(std::move(s));
   }

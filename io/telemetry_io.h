@@ -15,13 +15,9 @@
 
 namespace boresight::io {
 
-// Physical ranges of the stream values: outside them a value is a unit or column
-// mistake, not a measurement (docs/format.md gives the reasons).
-constexpr double kMinOrbitRadiusM = 6.35e6;       // just inside the polar radius
-constexpr double kMaxOrbitRadiusM = 5.0e7;        // beyond geostationary (42,164 km)
-constexpr double kMaxSpeedMps = 12000.0;          // above escape speed near the Earth
-constexpr double kMaxSigmaPosM = 1.0e4;           // 10 km: no GPS or orbit fit
-constexpr double kMaxSigmaAttitudeArcsec = 3600;  // 1 deg: no star tracker
+// The physical ranges of the values (kMinOrbitRadiusM ...) are io/field_readers.h's,
+// shared with images.csv.
+constexpr double kMaxSpeedMps = 12000.0;  // above escape speed near the Earth
 
 // attitude.csv at `path`. With an inertial (_ie) stream and a non-empty `eop`, every
 // sample time must lie within the table (C_JI is never extrapolated).

@@ -252,7 +252,9 @@ TEST(ImageSetRoundTripTest, AwkwardNumbersSurvive) {
   set.observations[0].row_px = std::nextafter(1000.0, 2000.0);
   set.points[0].h_m = -1e-300;
   set.points[0].lat_deg = std::numeric_limits<double>::denorm_min();
-  set.images[0].position_m.x() = 1.2345678901234567e22;
+  // A long shortest decimal at an orbit's radius (images.csv refuses a radius beyond
+  // 50,000 km).
+  set.images[0].position_m.x() = std::nextafter(7048137.0, 1e7);
   set.cameras[0].q_ek = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
   ScratchDir scratch("awkward");
   std::string error;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -188,6 +189,18 @@ TEST(OpenCvCameraTest, WrittenCameraCsvIsReadAsPartOfAWholeSet) {
   cameras[0] = imported;
   ASSERT_TRUE(CameraCsvText(cameras, dir + "/camera.csv", &text, &error)) << error;
   testing::WriteWholeFile(dir + "/camera.csv", text);
+  // The imported sensor is 2048 x 1536: the good set's measurements beyond it (up to a
+  // tenth of its side) are dropped, as the reader refuses them.
+  std::istringstream in(testing::ReadWholeFile(dir + "/observations.csv"));
+  std::string kept, line;
+  while (std::getline(in, line)) {
+    double col = 0.0, row = 0.0;
+    if (std::sscanf(line.c_str(), "%*[^,],%*[^,],%lf,%lf", &col, &row) == 2 &&
+        (col > 1.1 * kWidth || row > kHeight + 0.1 * kWidth))
+      continue;
+    kept += line + "\n";
+  }
+  testing::WriteWholeFile(dir + "/observations.csv", kept);
   ImageSet set;
   ASSERT_TRUE(ReadImageSet(dir, &set, &error)) << error;
   const Camera& c = set.cameras[0];
