@@ -108,11 +108,12 @@ DEFINE_string(
 DEFINE_string(star_tracker, "cmos",
               "star-tracker class: cmos (0.4\",0.4\",4\")|bokz (2\",2\",30\")");
 DEFINE_string(sigma_st_arcsec, "",
-              "'s1,s2,s3' star-tracker sigmas, arcsec (overrides --star_tracker)");
+              "'s1,s2,s3' star-tracker sigmas, arcsec, each 1e-6 to 3600 (overrides "
+              "--star_tracker)");
 DEFINE_bool(star_tracker_error, true,
             "apply the star-tracker error (sigmas are written either way)");
 DEFINE_bool(gps_error, true, "apply the GPS error (sigma is written either way)");
-DEFINE_double(sigma_gps_m, 2.0, "GPS sigma per axis, m (> 0)");
+DEFINE_double(sigma_gps_m, 2.0, "GPS sigma per axis, m (1e-6 to 1e4)");
 DEFINE_bool(marker_error, true, "apply the marker (and check-point) catalogue error");
 DEFINE_double(sigma_marker_m, 1.0,
               "marker catalogue sigma per east/north/up axis, m (> 0)");
@@ -121,7 +122,7 @@ DEFINE_bool(rounding, true,
 DEFINE_double(centroid_sigma_px, 0.0,
               "Gaussian centroid noise before rounding, px (0 = none)");
 DEFINE_double(sigma_px_floor, 1e-3,
-              "sigma_px written when there is no rounding and no noise, px");
+              "sigma_px written when there is no rounding and no noise, px (1e-6 to 100)");
 DEFINE_double(outlier_fraction, 0.0, "share of observations made gross outliers, 0..0.5");
 DEFINE_double(outlier_px, 20.0, "outlier displacement, px (random direction)");
 DEFINE_uint64(error_pass, 0,

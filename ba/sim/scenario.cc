@@ -149,16 +149,19 @@ bool ScenarioOptions::IsValid(std::string* why) const {
   if (aim == AimMode::kObject && (aim_object < 1 || aim_object > n_objects))
     return Fail(why, "aim", "object:K with K in 1.." + std::to_string(n_objects),
                 aim_object);
+  // The sigmas the set's files will carry: within the ranges the reader accepts
+  // (docs/format.md), so that a simulated set always reads back.
   for (double s : {sigma_st_rad.x(), sigma_st_rad.y(), sigma_st_rad.z()})
-    if (!(s > 0.0 && s <= 1.0 * kDegToRad))
-      return Fail(why, "sigma_st_arcsec", "each in (0, 3600] arcsec", s * kRadToArcsec);
-  if (!(sigma_gps_m > 0.0 && sigma_gps_m <= 1e4))
-    return Fail(why, "sigma_gps_m", "in (0, 10000] m", sigma_gps_m);
+    if (!(s >= 1e-6 * kArcsecToRad && s <= 1.0 * kDegToRad))
+      return Fail(why, "sigma_st_arcsec", "each in [1e-6, 3600] arcsec", s * kRadToArcsec);
+  if (!(sigma_gps_m >= 1e-6 && sigma_gps_m <= 1e4))
+    return Fail(why, "sigma_gps_m", "in [1e-6, 10000] m", sigma_gps_m);
   if (!(sigma_marker_m > 0.0 && sigma_marker_m <= 1e4))
     return Fail(why, "sigma_marker_m", "in (0, 10000] m", sigma_marker_m);
   if (!(centroid_sigma_px >= 0.0 && centroid_sigma_px <= 100.0))
     return Fail(why, "centroid_sigma_px", "0 to 100 px", centroid_sigma_px);
-  if (!(sigma_px_floor > 0.0)) return Fail(why, "sigma_px_floor", "> 0", sigma_px_floor);
+  if (!(sigma_px_floor >= 1e-6 && sigma_px_floor <= 100.0))
+    return Fail(why, "sigma_px_floor", "in [1e-6, 100] px", sigma_px_floor);
   if (!(outlier_fraction >= 0.0 && outlier_fraction <= 0.5))
     return Fail(why, "outlier_fraction", "0 to 0.5", outlier_fraction);
   if (!(outlier_px > 0.0)) return Fail(why, "outlier_px", "> 0", outlier_px);
