@@ -7,6 +7,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -128,10 +129,13 @@ void InstallInterruptCleanup() {
   });
 }
 
-void RegisterTemporaryDir(const std::string& path) {
+bool CreateTemporaryDir(const std::string& path) {
   WatcherState& state = State();
+  // Blocks for good when the watcher has begun (as PublishOutput does).
   std::lock_guard<std::mutex> lock(state.mutex);
+  if (::mkdir(path.c_str(), 0777) != 0) return false;
   state.temporaries.push_back(path);
+  return true;
 }
 
 void UnregisterTemporaryDir(const std::string& path) {

@@ -17,7 +17,11 @@ namespace boresight::io {
 void InstallInterruptCleanup();
 
 // The OutputDir registry the watcher clears (called by OutputDir itself).
-void RegisterTemporaryDir(const std::string& path);
+// CreateTemporaryDir makes the directory and registers it as one step for the watcher
+// (it either removes the directory or sees it never made), false with errno set when
+// mkdir fails; a directory registered first and made after would outlive a watcher that
+// ran in between.
+bool CreateTemporaryDir(const std::string& path);
 void UnregisterTemporaryDir(const std::string& path);
 
 // Runs `publish` (the rename that makes `final_path` appear, whole; true on success)

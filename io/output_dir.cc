@@ -133,11 +133,8 @@ bool OutputDir::Open(const std::string& final_dir, std::string* error) {
   // A temporary with our pid can only be left over from a crashed run (pids repeat, e.g.
   // in containers): it is ours to remove.
   fs::remove_all(temp, ec);
-  // Registered before it exists, so a signal between mkdir and registration cannot
-  // leave it behind.
-  RegisterTemporaryDir(temp);
-  if (::mkdir(temp.c_str(), 0777) != 0) {
-    UnregisterTemporaryDir(temp);
+  // Made and registered in one step, so that no signal can leave it behind.
+  if (!CreateTemporaryDir(temp)) {
     *error = clean + ": expected a writable parent directory " + parent.string() +
              ", found " + std::strerror(errno);
     return false;

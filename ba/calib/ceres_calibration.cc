@@ -64,6 +64,10 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
   result->degrees_of_freedom = fit.degrees_of_freedom;
   result->sigma0 = fit.sigma0;
   result->chi2_p_value = fit.chi2_p_value;
+  // One policy with the adjustment: a rejected chi-square test is said, not only
+  // printed as a p-value (calibrate repeats every warning on stderr).
+  const std::string verdict = ChiSquareVerdict(fit);
+  if (!verdict.empty()) result->warnings.push_back(verdict);
 
   // Covariance of every camera's blocks, all other free blocks marginalised.
   CovarianceRequest angles;
