@@ -220,20 +220,20 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
   // others), one residual over their blocks.
   std::vector<bool> in_group(p.ni_, false);
   for (const AttitudeGroupPrior& group : s.attitude_groups) {
-    std::vector<int> used;
-    for (int i : group.images)
-      if (p.image_used_[i]) used.push_back(i);
+    std::vector<int> used;               // spec image indices
+    std::vector<Eigen::Index> position;  // their places in the group
+    for (size_t k = 0; k < group.images.size(); ++k)
+      if (p.image_used_[group.images[k]]) {
+        used.push_back(group.images[k]);
+        position.push_back(static_cast<Eigen::Index>(k));
+      }
     if (used.empty()) continue;
     const Eigen::Index n = 3 * static_cast<Eigen::Index>(used.size());
     Eigen::MatrixXd covariance(n, n);
     for (size_t a = 0; a < used.size(); ++a)
-      for (size_t b = 0; b < used.size(); ++b) {
-        const auto ia = std::find(group.images.begin(), group.images.end(), used[a]) -
-                        group.images.begin();
-        const auto ib = std::find(group.images.begin(), group.images.end(), used[b]) -
-                        group.images.begin();
-        covariance.block<3, 3>(3 * a, 3 * b) = group.covariance.block<3, 3>(3 * ia, 3 * ib);
-      }
+      for (size_t b = 0; b < used.size(); ++b)
+        covariance.block<3, 3>(3 * a, 3 * b) =
+            group.covariance.block<3, 3>(3 * position[a], 3 * position[b]);
     Eigen::MatrixXd w;
     int floored = 0;
     if (!JointSqrtInformation(covariance, group.floor_variance, &w, &floored)) {
