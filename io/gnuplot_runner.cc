@@ -15,6 +15,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "io/interrupt_cleanup.h"
+
 namespace boresight::io {
 
 std::string GnuplotString(const std::string& text) {
@@ -39,11 +41,12 @@ bool RunGnuplot(const std::string& dir, const std::string& script) {
   const pid_t pid = fork();
   if (pid < 0) return false;
   if (pid == 0) {
+    // Everything but the watcher's own signals (async-signal-safe calls only).
+    const sigset_t watched = InterruptSignals();
     sigset_t others;
     sigfillset(&others);
-    sigdelset(&others, SIGINT);
-    sigdelset(&others, SIGTERM);
-    sigdelset(&others, SIGHUP);
+    for (int sig = 1; sig < NSIG; ++sig)
+      if (sigismember(&watched, sig) == 1) sigdelset(&others, sig);
     sigprocmask(SIG_UNBLOCK, &others, nullptr);
     const int null = open("/dev/null", O_WRONLY);
     if (null >= 0) {

@@ -36,20 +36,6 @@ WatcherState& State() {
   return *state;
 }
 
-// The signals to watch: SIGINT, SIGTERM and SIGHUP, less those the parent left ignored
-// (nohup ignores SIGHUP, a script's background job SIGINT): blocked and taken by
-// sigwait they would end the run after all.
-sigset_t Signals() {
-  sigset_t set;
-  sigemptyset(&set);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
-    struct sigaction action;
-    if (sigaction(sig, nullptr, &action) == 0 && action.sa_handler == SIG_IGN) continue;
-    sigaddset(&set, sig);
-  }
-  return set;
-}
-
 const char* SignalName(int sig) {
   switch (sig) {
     case SIGINT:
@@ -117,13 +103,27 @@ void Watch(sigset_t set) {
 
 }  // namespace
 
+// The signals to watch: SIGINT, SIGTERM and SIGHUP, less those the parent left ignored
+// (nohup ignores SIGHUP, a script's background job SIGINT): blocked and taken by
+// sigwait they would end the run after all.
+sigset_t InterruptSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction action;
+    if (sigaction(sig, nullptr, &action) == 0 && action.sa_handler == SIG_IGN) continue;
+    sigaddset(&set, sig);
+  }
+  return set;
+}
+
 void InstallInterruptCleanup() {
   static std::once_flag once;
   std::call_once(once, [] {
     // Close-on-exec, so that a child (gnuplot) does not hold it.
     const int copy = ::fcntl(STDERR_FILENO, F_DUPFD_CLOEXEC, 3);
     if (copy >= 0) State().stderr_fd = copy;
-    const sigset_t set = Signals();
+    const sigset_t set = InterruptSignals();
     pthread_sigmask(SIG_BLOCK, &set, nullptr);
     std::thread(Watch, set).detach();
   });

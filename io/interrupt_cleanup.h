@@ -7,10 +7,16 @@
 #ifndef BORESIGHT_IO_INTERRUPT_CLEANUP_H_
 #define BORESIGHT_IO_INTERRUPT_CLEANUP_H_
 
+#include <signal.h>
+
 #include <functional>
 #include <string>
 
 namespace boresight::io {
+
+// The signals the watcher takes: SIGINT, SIGTERM and SIGHUP, less those the parent left
+// ignored (nohup's SIGHUP stays ignored). A child process keeps them blocked.
+sigset_t InterruptSignals();
 
 // Call once at the start of main, before any other thread exists (threads inherit the
 // signal mask). Idempotent.

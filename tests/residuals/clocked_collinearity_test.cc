@@ -62,6 +62,19 @@ struct Parameters {
   double dt = 0.0;
 };
 
+// The scene's true corrections with the point at `pixel` and clock dt (pinhole).
+Parameters AtPixel(const Scene& scene, const Eigen::Vector2d& pixel, double range_m,
+                   double dt) {
+  Parameters p;
+  p.theta = scene.theta;
+  p.focal_rel = scene.focal_rel;
+  p.delta = scene.delta;
+  p.dr = scene.position_correction;
+  p.point = scene.PointAtPixel(pixel, range_m);
+  p.dt = dt;
+  return p;
+}
+
 // A low-orbit pose in motion: 7.5 km/s with gravity's 8 m/s^2, a pitch manoeuvre of
 // 0.5 deg/s with 0.05 deg/s^2 on top of the orbital rate.
 MeasuredPose Moving(MeasuredPose pose) {
@@ -99,13 +112,7 @@ TEST(ClockedCollinearityTest, MatchesTwinAndGradientCheckerOverClockOffsets) {
       for (const Eigen::Vector2d& pixel : wide ? WideEdgePixels() : EdgePixels()) {
         SCOPED_TRACE("dt " + std::to_string(dt) + (wide ? " wide" : " narrow") + " pixel " +
                      std::to_string(pixel.x()) + "," + std::to_string(pixel.y()));
-        Parameters p;
-        p.theta = scene.theta;
-        p.focal_rel = scene.focal_rel;
-        p.delta = scene.delta;
-        p.dr = scene.position_correction;
-        p.point = scene.PointAtPixel(pixel, kRangeM);
-        p.dt = dt;
+        Parameters p = AtPixel(scene, pixel, kRangeM, dt);
         if (wide) p.interior << 1.7, -2.3, -0.12, -0.08, -0.025, 5e-4, -3e-4;
         const PixelObservation obs{pixel.x() + 0.4, pixel.y() - 0.25, kSigmaPx};
         const ClockedCollinearityResidual residual(scene.camera, pose, obs);
@@ -128,12 +135,7 @@ TEST(ClockedCollinearityTest, ZeroClockIsThePlainResidualBitForBit) {
                                 Eigen::Vector3d(2, -3, 5) * kArcsec,
                                 Eigen::Vector3d(1.5, -2.0, 0.7));
   const MeasuredPose pose = Moving(scene.pose);
-  Parameters p;
-  p.theta = scene.theta;
-  p.focal_rel = scene.focal_rel;
-  p.delta = scene.delta;
-  p.dr = scene.position_correction;
-  p.point = scene.PointAtPixel(Eigen::Vector2d(10, 11000), kRangeM);
+  const Parameters p = AtPixel(scene, Eigen::Vector2d(10, 11000), kRangeM, 0.0);
   const PixelObservation obs{12.0, 10990.0, kSigmaPx};
   const ClockedCollinearityResidual clocked(scene.camera, pose, obs);
   const CollinearityResidual plain(scene.camera, pose, obs);
@@ -151,13 +153,7 @@ TEST(ClockedCollinearityTest, PartialJacobianRequestsMatchFullOnes) {
                                 Eigen::Vector3d(2, -3, 5) * kArcsec,
                                 Eigen::Vector3d(1.5, -2.0, 0.7));
   const MeasuredPose pose = Moving(scene.pose);
-  Parameters p;
-  p.theta = scene.theta;
-  p.focal_rel = scene.focal_rel;
-  p.delta = scene.delta;
-  p.dr = scene.position_correction;
-  p.point = scene.PointAtPixel(Eigen::Vector2d(5000, 300), kRangeM);
-  p.dt = 4e-3;
+  const Parameters p = AtPixel(scene, Eigen::Vector2d(5000, 300), kRangeM, 4e-3);
   const ClockedCollinearityResidual residual(scene.camera, pose, {5001.0, 299.0, kSigmaPx});
   const Evaluation full = EvaluateAll(residual, p.Blocks());
   for (int k = 0; k < 7; ++k) {
