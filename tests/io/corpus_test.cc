@@ -1,8 +1,13 @@
 // The malformed-input corpus: each tests/data/bad/<case>/ replaces (or, via remove.txt,
 // deletes) files of tests/data/good (or of the set its base.txt names, such as
 // good_telemetry), and expected_error.txt holds the exact one-line message, with DIR
-// standing for the set's directory.
+// standing for the set's directory. Each case is read twice: by the reader, and by the
+// real executable (`boresight validate`), so that `make test-sanitize` runs the whole
+// corpus through the command a user runs, under ASan and UBSan.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
 
 #include <algorithm>
 #include <filesystem>
@@ -41,6 +46,26 @@ TEST_P(CorpusTest, RejectsWithTheExactMessage) {
   std::string expected = testing::ReadWholeFile(case_dir + "/expected_error.txt");
   while (!expected.empty() && expected.back() == '\n') expected.pop_back();
   EXPECT_EQ(message, expected);
+}
+
+// The same message from the command, alone on stderr, exit 1, nothing on stdout.
+TEST_P(CorpusTest, ValidateRefusesWithTheSameMessage) {
+  const std::string case_dir = DataDir() + "/bad/" + GetParam();
+  testing::ScratchDir scratch("corpus_app_" + GetParam());
+  const std::string dir = scratch.path() + "/set";
+  testing::MakeOverlaySet(case_dir, dir);
+  const std::string out = scratch.path() + "/stdout", err = scratch.path() + "/stderr";
+  const std::string command = std::string(BORESIGHT_BINARY) + " validate --dataset='" +
+                              dir + "' >" + out + " 2>" + err;
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << GetParam() << ": killed by a signal";
+  EXPECT_EQ(WEXITSTATUS(status), 1) << GetParam();
+  EXPECT_EQ(testing::ReadWholeFile(out), "");
+  std::string expected = testing::ReadWholeFile(case_dir + "/expected_error.txt");
+  while (!expected.empty() && expected.back() == '\n') expected.pop_back();
+  const std::string found = testing::ReadWholeFile(err);
+  ASSERT_EQ(found.rfind(dir, 0), 0u) << "stderr does not start with the path: " << found;
+  EXPECT_EQ("DIR" + found.substr(dir.size()), expected + "\n");
 }
 
 INSTANTIATE_TEST_SUITE_P(Bad, CorpusTest, ::testing::ValuesIn(CaseNames()),
