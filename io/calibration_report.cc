@@ -121,6 +121,15 @@ std::string CalibrationReportMarkdown(
       if (run.held[cam][i])
         md << "- " << set.cameras[cam].id << ": " << kAngle[i]
            << " held at the model value (0) by every solver; no number is reported for it.\n";
+  // The clock: what the data tell of dt, and what separates it from the angles and the
+  // GPS's along-track error (ba/calib/clock_observability.h).
+  for (const CameraClockObservability& o : run.clock_observability)
+    md << "- " << (o.unobservable ? "**" + o.diagnostic + "**" : o.summary) << ".\n";
+  for (size_t cam = 0; cam < run.held_clock.size(); ++cam)
+    if (run.held_clock[cam])
+      md << "- " << set.cameras[cam].id << ": clock offset held at camera.csv's "
+         << "time_offset_s (" << F("%.6f", set.cameras[cam].time_offset_s * 1e3)
+         << " ms) by every solver.\n";
   md << InteriorReportMarkdown(set, run, interior_plot_lines);
   md << "\n## Results\n\n";
   // No wall times here: the files of a run are byte-identical for the same inputs; the

@@ -161,6 +161,33 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
       return false;
     }
   }
+  // The clock offset: the ceres solver estimates it (the reference solvers take the
+  // model epochs); one the data tell less well than its prior is refused or held.
+  run->held_clock.assign(n_cameras, false);
+  if (std::find(options.solvers.begin(), options.solvers.end(), SolverKind::kCeres) !=
+      options.solvers.end()) {
+    run->clock_observability =
+        AnalyseClockObservability(data, run->held, options.ceres.estimate_positions);
+    for (const CameraClockObservability& o : run->clock_observability) {
+      if (!o.unobservable) continue;
+      if (!options.hold_unobservable) {
+        refused += (refused.empty() ? "" : "; ") + o.diagnostic;
+        continue;
+      }
+      run->held_clock[o.camera] = true;
+      run->warnings.push_back(
+          o.diagnostic + ": held at camera.csv's time_offset_s (--hold_unobservable); its "
+          "prior sd is left out of the angles' sds");
+    }
+    if (!refused.empty()) {
+      *error = refused +
+               ". Add images taken during a pitch manoeuvre or seen from other directions "
+               "(dt moves every exposure along the orbit, as the GPS's along-track error "
+               "and a pitch angle do), or rerun with --hold_unobservable to hold it at "
+               "camera.csv's time_offset_s";
+      return false;
+    }
+  }
   // The reference solvers are the paper's pinhole model: with a distorted lens their
   // angles would carry the distortion, so they are left out, and said so.
   std::string distorted;
@@ -179,6 +206,7 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
       case SolverKind::kCeres: {
         CeresCalibrationOptions o = options.ceres;
         o.held = run->held;
+        o.held_clock = run->held_clock;
         ok = SolveCeres(data, o, &result, error);
         break;
       }

@@ -9,6 +9,7 @@
 
 #include "ba/calib/calibration_result.h"
 #include "ba/calib/ceres_calibration.h"
+#include "ba/calib/clock_observability.h"
 #include "ba/calib/fuzzy_observer.h"
 #include "ba/calib/interior_correlation.h"
 #include "ba/calib/observability.h"
@@ -31,7 +32,8 @@ struct CalibrateOptions {
   InteriorCorrelationOptions interior_correlation;
   // Angles the user holds, per camera (empty: none).
   std::vector<Eigen::Vector3i> held;
-  // Angles found unobservable: hold them at 0 (true) or refuse to calibrate (false).
+  // Angles (and clock offsets) found unobservable: hold them at 0 (at camera.csv's
+  // time_offset_s) (true) or refuse to calibrate (false).
   bool hold_unobservable = false;
 };
 
@@ -39,6 +41,10 @@ struct CalibrationRun {
   std::vector<CameraObservability> observability;
   // Cameras whose interior orientation ceres estimates: the joint correlations.
   std::vector<CameraCorrelation> interior_correlations;
+  // Cameras whose clock offset ceres estimates: what the data tell of it.
+  std::vector<CameraClockObservability> clock_observability;
+  // Per camera: the clock offset held at camera.csv's value (unobservable, held).
+  std::vector<bool> held_clock;
   // Named findings about the data and the result (images without markers, markers off
   // the sensor, angles beyond the small-angle regime), one line each.
   std::vector<std::string> warnings;
@@ -49,7 +55,8 @@ struct CalibrationRun {
 // False with *error when a marker lies behind the camera (named), when an angle is
 // unobservable and not held (the error names the camera, the angle and the figure), when
 // a combination of angles and interior parameters is determined by neither the data nor
-// the priors (named), or when a solver fails. Strongly correlated pairs are warnings.
+// the priors (named), when a clock offset is unobservable and not held (named, with its
+// figures), or when a solver fails. Strongly correlated pairs are warnings.
 bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options,
                     CalibrationRun* run, std::string* error);
 

@@ -21,6 +21,8 @@ ProblemSpec CalibrationSpec(const CalibrationData& data, const CeresCalibrationO
   AddCameraAndImageEntries(set, data.exposures, options.held, options.estimate_focal,
                            interior, options.estimate_attitudes, options.estimate_positions,
                            &spec);
+  for (size_t c = 0; c < options.held_clock.size() && c < spec.cameras.size(); ++c)
+    if (options.held_clock[c]) spec.cameras[c].clock_sigma_s.reset();
   if (options.correlate_star_tracker) CorrelateStarTrackerErrors(set, data.exposures, &spec);
   for (size_t k = 0; k < set.points.size(); ++k)
     spec.points.push_back(

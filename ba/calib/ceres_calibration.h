@@ -35,6 +35,9 @@ struct CeresCalibrationOptions {
   // Per camera (empty = none held): angles (t1, t2, t3) held at 0, set by the
   // observability check or by the user.
   std::vector<Eigen::Vector3i> held;
+  // Per camera (empty = none held): the clock offset held at camera.csv's time_offset_s
+  // although sigma_time_offset_s > 0 (the clock observability check, --hold_unobservable).
+  std::vector<bool> held_clock;
   // Iterations, tolerances, threads and the linear-solver rule (ba/estimation/solve.h).
   SolverSettings solver;
   bool compute_covariance = true;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "residuals/clocked_collinearity_residual.h"
 #include "residuals/collinearity_residual.h"
 #include "residuals/direction_residual.h"
 
@@ -77,6 +78,29 @@ bool CollinearityJacobianCamera(const CalibrationData& data, const Sighting& s,
                           nullptr,        nullptr,        nullptr};
   if (!cost->Evaluate(parameters, residuals, jacobians)) return false;
   *jacobian << j_theta, j_focal, j_interior;
+  return true;
+}
+
+bool CollinearityJacobianClock(const CalibrationData& data, const Sighting& s,
+                               ClockJacobian* jacobian) {
+  const Camera& camera = data.set->cameras[s.camera];
+  const ClockedCollinearityResidual cost(ToPinhole(camera), PoseOf(data.exposures[s.image]),
+                                         PixelObservation{s.col_px, s.row_px, s.sigma_px});
+  const double theta[3] = {0.0, 0.0, 0.0};
+  const double focal = 0.0, dt = 0.0;
+  const double zero3[3] = {0.0, 0.0, 0.0};
+  const InteriorVector interior = InteriorBlockOf(camera);
+  const double point[3] = {s.point_m.x(), s.point_m.y(), s.point_m.z()};
+  const double* parameters[7] = {theta, &focal, interior.data(), zero3, zero3, point, &dt};
+  double residuals[2];
+  Eigen::Matrix<double, 2, 3, Eigen::RowMajor> j_theta, j_position;
+  Eigen::Vector2d j_dt;
+  double* jacobians[7] = {j_theta.data(), nullptr, nullptr, nullptr, j_position.data(),
+                          nullptr,        j_dt.data()};
+  if (!cost.Evaluate(parameters, residuals, jacobians)) return false;
+  jacobian->theta = j_theta;
+  jacobian->dt = j_dt;
+  jacobian->position = j_position;
   return true;
 }
 

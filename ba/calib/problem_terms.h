@@ -42,6 +42,18 @@ bool CollinearityJacobianTheta(const CalibrationData& data, const Sighting& sigh
                                const Eigen::Vector3d& theta_rad,
                                Eigen::Matrix<double, 2, 3>* jacobian);
 
+// The clock's view of a sighting (residuals/clocked_collinearity_residual.h) at the
+// model (theta 0, df 0, dt 0, nuisance at their measured values, the exposure's motion):
+// d(whitened pixel residual)/d theta, d dt (s) and d dR (position correction, m). False
+// when the marker is not in front of the camera.
+struct ClockJacobian {
+  Eigen::Matrix<double, 2, 3> theta;
+  Eigen::Vector2d dt;
+  Eigen::Matrix<double, 2, 3> position;
+};
+bool CollinearityJacobianClock(const CalibrationData& data, const Sighting& sighting,
+                               ClockJacobian* jacobian);
+
 // Pixel residual (predicted - measured) of a sighting at the given parameter values.
 // False when the marker is not in front of the camera.
 bool PixelResidual(const CalibrationData& data, const Sighting& sighting,
