@@ -28,6 +28,10 @@ DEFINE_bool(estimate_points, true, "ceres: estimate marker coordinates with thei
 DEFINE_bool(estimate_attitudes, true,
             "ceres: estimate each image's star-tracker error with its prior");
 DEFINE_bool(estimate_positions, true, "ceres: estimate each image's GPS error with its prior");
+DEFINE_bool(correlate_star_tracker, true,
+            "ceres, telemetry sets: the star-tracker corrections with their joint prior "
+            "(shared samples, attitude_noise.csv's Gauss-Markov part); false: each exposure "
+            "alone with its own sigma, the naive estimator, for comparisons");
 DEFINE_bool(estimate_focal, true,
             "ceres: estimate the focal length where camera.csv gives sigma_focal_rel > 0");
 DEFINE_int32(max_iterations, 100, "ceres: maximum Levenberg-Marquardt iterations (>= 1)");
@@ -67,6 +71,7 @@ void NuisanceFromFlags(CeresCalibrationOptions* c) {
   c->estimate_points = FLAGS_estimate_points;
   c->estimate_attitudes = FLAGS_estimate_attitudes;
   c->estimate_positions = FLAGS_estimate_positions;
+  c->correlate_star_tracker = FLAGS_correlate_star_tracker;
   c->estimate_focal = FLAGS_estimate_focal;
   c->solver.max_iterations = FLAGS_max_iterations;
 }

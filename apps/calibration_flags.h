@@ -11,6 +11,7 @@
 #include "ba/calib/calibrate.h"
 
 DECLARE_bool(trace);
+DECLARE_bool(correlate_star_tracker);
 
 namespace boresight::app {
 

@@ -114,6 +114,9 @@ std::string ConfigFlags(const std::string& rows, const std::string& paper) {
     gflags::GetCommandLineOption(name, &value);
     out << "--" << name << "=" << value << "\n";
   }
+  // Written only when off, so that the files of the experiments before it stay as they
+  // were (merge reads a missing line as the default).
+  if (!FLAGS_correlate_star_tracker) out << "--correlate_star_tracker=false\n";
   return out.str();
 }
 

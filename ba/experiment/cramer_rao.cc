@@ -12,6 +12,7 @@
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/estimation_problem.h"
 #include "ba/geometry/rotation.h"
+#include "residuals/clocked_collinearity_residual.h"
 #include "residuals/joint_attitude_prior_residual.h"
 #include "residuals/prior_residuals.h"
 
@@ -36,7 +37,20 @@ CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& 
   t.focal_rel.resize(set.cameras.size());
   for (size_t c = 0; c < set.cameras.size(); ++c)
     t.focal_rel[c] = truth.focal_m / set.cameras[c].focal_m - 1.0;
-  TrueImageCorrections(data.exposures, truth, &t.attitude_rad, &t.position_m);
+  // An estimated clock's truth, and the exposures where the true epochs put them.
+  t.clock_s.assign(set.cameras.size(), 0.0);
+  std::vector<Exposure> at_true_epochs = data.exposures;
+  for (size_t c = 0; c < set.cameras.size(); ++c)
+    if (set.cameras[c].sigma_time_offset_s > 0.0)
+      t.clock_s[c] = truth.time_offset_s - set.cameras[c].time_offset_s;
+  for (size_t i = 0; i < at_true_epochs.size(); ++i) {
+    const double dt = t.clock_s[set.images[i].camera];
+    if (dt == 0.0) continue;
+    const MeasuredPose moved = ShiftedPose(PoseOf(data.exposures[i]), dt);
+    at_true_epochs[i].c_je = moved.c_je_measured;
+    at_true_epochs[i].position_m = moved.position_m;
+  }
+  TrueImageCorrections(at_true_epochs, truth, &t.attitude_rad, &t.position_m);
   t.point_m = truth.point_position_j;
   for (const Camera& camera : set.cameras)
     t.interior.push_back(InteriorBlockOf(camera, truth.interior));
@@ -54,6 +68,8 @@ ProblemSpec CalibrationSpecAtTruth(const CalibrationData& data,
     spec.cameras[c].theta_rad = truth.theta_rad.at(c);
     spec.cameras[c].focal_rel = truth.focal_rel.at(c);
     if (c < truth.interior.size()) spec.cameras[c].interior = truth.interior[c];
+    if (c < truth.clock_s.size() && spec.cameras[c].clock_sigma_s)
+      spec.cameras[c].clock_s = truth.clock_s[c];
   }
   for (size_t i = 0; i < spec.images.size(); ++i) {
     spec.images[i].attitude_rad = truth.attitude_rad.at(i);

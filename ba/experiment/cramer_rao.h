@@ -28,6 +28,10 @@ struct CalibrationTruth {
   // Per camera, the true interior block [dcx, dcy, k1, k2, k3, p1, p2] (dcx = true cx -
   // camera.csv's); empty: the camera.csv values are the truth.
   std::vector<InteriorVector> interior;
+  // Per camera, the true clock correction dt (s: true offset - camera.csv's), for the
+  // cameras whose clock is estimated (0 otherwise); their images' corrections above are
+  // then taken from the poses moved by it, as the clocked residual sees them.
+  std::vector<double> clock_s;
 };
 
 // Per image, the true corrections to the measured pose of `exposures` (delta: C_JE =

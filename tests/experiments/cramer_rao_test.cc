@@ -9,7 +9,9 @@
 
 #include "ba/calib/problem_terms.h"
 #include "ba/calib/sightings.h"
+#include "ba/estimation/estimation_problem.h"
 #include "ba/experiment/cramer_rao.h"
+#include "ba/sim/paper_scenarios.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/model/units.h"
 #include "ba/sim/simulator.h"
@@ -136,6 +138,52 @@ TEST(CramerRaoTest, StarTrackerOnlyIsSigmaOverSqrtImages) {
       EXPECT_NEAR(std::sqrt(bound[0](i, i)) / expected[i], 1.0, 0.01)
           << images << " images, axis " << i + 1;
   }
+}
+
+// The bound is the information at the truth, so the truth must be the model's: on a
+// noise-free telemetry set whose camera clock is 10 ms late, the truth in the problem's
+// terms is the true dt and, for the images, corrections of zero (the streams carry no
+// error): the poses moved by dt are the true ones. Taken from the unmoved poses, the
+// corrections would be the 75 m the orbit moves in 10 ms, and the priors at the truth
+// would weigh an error that is not there. The spec at the truth fits every marker.
+TEST(CramerRaoTest, TheTruthOfAClockedTelemetrySetIsTheModels) {
+  ScenarioOptions o = PaperTable2();
+  o.star_tracker_error = o.gps_error = o.marker_error = o.rounding = o.focal_error = false;
+  o.pointing_error_m = 0.0;
+  o.marker_grid_n = 3;
+  o.marker_grid_side_m = 5000.0;
+  o.telemetry = true;
+  o.clock_offset_true_s = 0.010;
+  o.sigma_time_offset_s = 0.020;
+  Case c;
+  Make(o, 0, &c);
+  const CalibrationTruth truth = TruthOfSimulation(c.data, c.report.truth);
+  ASSERT_EQ(truth.clock_s.size(), 1u);
+  EXPECT_NEAR(truth.clock_s[0], 0.010, 1e-15);
+  double attitude = 0.0, position = 0.0;
+  for (size_t i = 0; i < truth.attitude_rad.size(); ++i) {
+    attitude = std::max(attitude, truth.attitude_rad[i].norm());
+    position = std::max(position, truth.position_m[i].norm());
+  }
+  // The second-order shift's floor: jerk dt^3 / 6 (~1e-7 m) and the interpolants' (1e-8
+  // m, 6e-5 arcsec = 3e-10 rad at worst, docs/telemetry.md).
+  EXPECT_LT(position, 1e-5);
+  EXPECT_LT(attitude, 1e-9);
+  std::vector<Eigen::Vector3d> unmoved_attitude, unmoved_position;
+  TrueImageCorrections(c.data.exposures, c.report.truth, &unmoved_attitude, &unmoved_position);
+  EXPECT_GT(unmoved_position[0].norm(), 70.0);
+  EstimationProblem p;
+  std::string error;
+  ASSERT_TRUE(BuildProblem(CalibrationSpecAtTruth(c.data, CeresCalibrationOptions{}, truth),
+                           &p, &error))
+      << error;
+  double worst = 0.0;
+  for (const ObservationResidual& r : p.PixelResiduals())
+    worst = std::max({worst, std::fabs(r.res_col_px), std::fabs(r.res_row_px)});
+  // 1e-4 px is 0.3 mm on the ground here (3 m pixels).
+  EXPECT_LT(worst, 1e-4);
+  RecordProperty("max_position_correction_m", std::to_string(position));
+  RecordProperty("max_residual_px", std::to_string(worst));
 }
 
 }  // namespace
