@@ -149,6 +149,10 @@ DEFINE_string(gm_sigma_arcsec, "0,0,0",
               "star-tracker error, arcsec (0 to 3600; any > 0 writes attitude_noise.csv)");
 DEFINE_double(gm_tau_s, 100.0,
               "--telemetry: correlation time of the Gauss-Markov error, s (0, 1e6]");
+DEFINE_double(wobble_rate_deg_s, 0.0,
+              "--telemetry: a sinusoidal pitch manoeuvre about the tracking attitude whose "
+              "rate departs from tracking by up to this, deg/s (0 to 1; 0 = pure tracking)");
+DEFINE_double(wobble_period_s, 60.0, "--telemetry: period of that manoeuvre, s (1 to 86400)");
 
 namespace boresight::app {
 namespace {
@@ -342,6 +346,8 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
   if (!ParseList("gm_sigma_arcsec", FLAGS_gm_sigma_arcsec, 3, &v, why)) return false;
   o->gm_sigma_rad = Eigen::Vector3d(v[0], v[1], v[2]) * kArcsecToRad;
   o->gm_tau_s = FLAGS_gm_tau_s;
+  o->wobble_rate_rad_s = FLAGS_wobble_rate_deg_s * kDegToRad;
+  o->wobble_period_s = FLAGS_wobble_period_s;
   if (!o->IsValid(why)) {
     // IsValid names fields; the telemetry refusals name the flags that clash.
     if (why->rfind("telemetry/", 0) == 0)

@@ -185,6 +185,12 @@ bool ScenarioOptions::IsValidTelemetry(std::string* why) const {
       return Fail(why, "gm_sigma_arcsec", "each 0 to 3600 arcsec", s * kRadToArcsec);
   if (!(gm_tau_s > 0.0 && gm_tau_s <= 1e6))
     return Fail(why, "gm_tau_s", "in (0, 1e6] s", gm_tau_s);
+  // Up to 1 deg/s beyond the tracking rate (an agile platform's slew), over periods
+  // from 1 s (above the 4 Hz streams' Nyquist limit at the default rate) to a day.
+  if (!(wobble_rate_rad_s >= 0.0 && wobble_rate_rad_s <= 1.0 * kDegToRad))
+    return Fail(why, "wobble_rate_deg_s", "0 to 1 deg/s", wobble_rate_rad_s * kRadToDeg);
+  if (!(wobble_period_s >= 1.0 && wobble_period_s <= 86400.0))
+    return Fail(why, "wobble_period_s", "1 to 86400 s", wobble_period_s);
   if (telemetry) {
     // A per-image pointing error or roll would make the tracked attitude jump between
     // exposures: no smooth stream could carry it, and ignoring it would be a lie.
@@ -207,7 +213,16 @@ bool ScenarioOptions::IsValidTelemetry(std::string* why) const {
   if (!gm_sigma_rad.isZero(0.0))
     return Fail(why, "gm_sigma_arcsec", "0 without --telemetry",
                 gm_sigma_rad.maxCoeff() * kRadToArcsec);
+  if (wobble_rate_rad_s != 0.0)
+    return Fail(why, "wobble_rate_deg_s", "0 without --telemetry",
+                wobble_rate_rad_s * kRadToDeg);
   return true;
+}
+
+double ScenarioOptions::WobbleRad(double t_s) const {
+  if (wobble_rate_rad_s == 0.0) return 0.0;
+  const double omega = 2.0 * M_PI / wobble_period_s;
+  return wobble_rate_rad_s / omega * std::sin(omega * t_s);
 }
 
 std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
@@ -287,7 +302,12 @@ std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
         Num(o.clock_offset_true_s) + " s, prior sd " + Num(o.sigma_time_offset_s) +
         " s; Gauss-Markov " + Num(o.gm_sigma_rad.x() * kRadToArcsec) + "\", " +
         Num(o.gm_sigma_rad.y() * kRadToArcsec) + "\", " +
-        Num(o.gm_sigma_rad.z() * kRadToArcsec) + "\", tau " + Num(o.gm_tau_s) + " s");
+        Num(o.gm_sigma_rad.z() * kRadToArcsec) + "\", tau " + Num(o.gm_tau_s) + " s" +
+        (o.wobble_rate_rad_s > 0.0
+             ? "; pitch manoeuvre about the tracking attitude, rate up to " +
+                   Num(o.wobble_rate_rad_s * kRadToDeg) + " deg/s, period " +
+                   Num(o.wobble_period_s) + " s"
+             : std::string()));
   return lines;
 }
 

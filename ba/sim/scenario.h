@@ -162,6 +162,16 @@ struct ScenarioOptions {
   // star_tracker_error, and written either way, like the white sigmas.
   Eigen::Vector3d gm_sigma_rad = Eigen::Vector3d::Zero();
   double gm_tau_s = 100.0;
+  // A pitch manoeuvre about the tracking attitude (telemetry only): the camera turns
+  // about its cross-track axis K2 by a(t) = A sin(2 pi t / wobble_period_s), t from the
+  // epoch, A = wobble_rate_rad_s wobble_period_s / (2 pi), so its pitch rate departs
+  // from the tracking rate by up to wobble_rate_rad_s (0 = pure tracking). A clock error
+  // dt then turns the line of sight by (that departure) dt, different in every image:
+  // what a tracking camera hides (its aim at t and t + dt is the same point).
+  double wobble_rate_rad_s = 0.0;
+  double wobble_period_s = 60.0;
+  // The manoeuvre's pitch (rad) at `t_s` seconds from the epoch.
+  double WobbleRad(double t_s) const;
 
   // True if the options describe a scenario the simulator can build; otherwise false
   // with *why naming the field, what was expected and what was found.

@@ -179,7 +179,7 @@ class Simulation {
     Eigen::Vector2d half = Eigen::Vector2d::Zero();
     for (size_t k = 0; k < states_.size(); ++k) {
       const EarthFixedState& s = states_[k];
-      const Eigen::Matrix3d c_jk = CameraAimedAt(s, RolledAimPoint(k));
+      const Eigen::Matrix3d c_jk = CameraAt(s, RolledAimPoint(k), r_->time_offset_s[k]);
       for (const FilePosition& p : file_truth_) {
         Eigen::Vector2d px;
         if (!ProjectToPixel(camera, camera.focal_m, c_jk.transpose() * (p.ecef - s.r_j),
@@ -290,10 +290,19 @@ class Simulation {
   // The true total clock offset (s): camera.csv's model value (0) plus the error.
   double TrueClockOffsetS() const { return o_.telemetry ? o_.clock_offset_true_s : 0.0; }
 
-  // True C_JE of a camera that tracks `aim_j` from `state` (the truth of both modes).
-  Eigen::Quaterniond TrueAttitude(const EarthFixedState& state,
-                                  const Eigen::Vector3d& aim_j) const {
-    return CanonicalQuaternion(CameraAimedAt(state, aim_j) * r_->truth.c_ek.transpose());
+  // C_JK of the camera at `t_s` seconds from the epoch: aimed at `aim_j` from `state`,
+  // turned about its cross-track axis K2 by the manoeuvre's pitch.
+  Eigen::Matrix3d CameraAt(const EarthFixedState& state, const Eigen::Vector3d& aim_j,
+                           double t_s) const {
+    const Eigen::Matrix3d c_jk = CameraAimedAt(state, aim_j);
+    const double pitch = o_.WobbleRad(t_s);
+    return pitch == 0.0 ? c_jk : Eigen::Matrix3d(c_jk * ExpRotation(pitch * Eigen::Vector3d::UnitY()));
+  }
+
+  // True C_JE of that camera (the truth of both modes).
+  Eigen::Quaterniond TrueAttitude(const EarthFixedState& state, const Eigen::Vector3d& aim_j,
+                                  double t_s) const {
+    return CanonicalQuaternion(CameraAt(state, aim_j, t_s) * r_->truth.c_ek.transpose());
   }
 
   bool MakeImages(std::string*) {
@@ -317,7 +326,7 @@ class Simulation {
       const Eigen::Vector3d aim_j =
           RolledAimPoint(k) + pointing.x() * enu.col(0) + pointing.y() * enu.col(1);
       // The truth is what the written quaternion gives back.
-      const Eigen::Quaterniond q_je = TrueAttitude(s, aim_j);
+      const Eigen::Quaterniond q_je = TrueAttitude(s, aim_j, r_->time_offset_s[k]);
       const Eigen::Matrix3d c_je = q_je.toRotationMatrix();
       const Eigen::Matrix3d measured_error = ExpRotation(-delta);
       image.camera_id = out_->cameras[0].id;
@@ -405,7 +414,7 @@ class Simulation {
       const Eigen::Vector3d delta =
           o_.star_tracker_error ? Eigen::Vector3d(white + gm) : Eigen::Vector3d::Zero();
       const Eigen::Matrix3d measured =
-          TrueAttitude(s, r_->aim_point_j).toRotationMatrix() * ExpRotation(-delta);
+          TrueAttitude(s, r_->aim_point_j, at_s).toRotationMatrix() * ExpRotation(-delta);
       sample.q = CanonicalQuaternion(o_.attitude_frame == AttitudeFrame::kInertial
                                          ? Eigen::Matrix3d(s.c_ji.transpose() * measured)
                                          : measured);

@@ -86,6 +86,45 @@ TEST(TelemetrySimTest, ClockOffsetGridAndGaussMarkov) {
   EXPECT_LT(rms, 5.0 * o.gm_sigma_rad.z());
 }
 
+// The pitch manoeuvre turns the tracking camera about its cross-track axis K2 by a(t) =
+// A sin(2 pi t / P): against the same pass without it (same seed, same epochs), each
+// exposure's true C_JE differs by exactly that rotation (about C_EK K2 in E), and the
+// body rate the streams give is tracking's turned by it plus a'(t) = rate cos(2 pi t /
+// P) about that axis (to 2e-3 of the rate: the 4 Hz cubic's error on a 20 s swing).
+TEST(TelemetrySimTest, AManoeuvreSwingsTheCameraAboutItsCrossTrackAxis) {
+  ScenarioOptions o = TelemetryScenario();
+  o.star_tracker_error = o.gps_error = false;
+  ScenarioOptions wobbling = o;
+  wobbling.wobble_rate_rad_s = 0.2 * kDegToRad;
+  wobbling.wobble_period_s = 20.0;
+  ImageSet set, set_w;
+  SimulationReport r, r_w;
+  std::string error;
+  ASSERT_TRUE(Simulate(o, 5, 0, &set, &error, &r)) << error;
+  ASSERT_TRUE(Simulate(wobbling, 5, 0, &set_w, &error, &r_w)) << error;
+  std::vector<Exposure> e, e_w;
+  ASSERT_TRUE(ComputeExposures(set, &e, &error)) << error;
+  ASSERT_TRUE(ComputeExposures(set_w, &e_w, &error)) << error;
+  const Eigen::Vector3d axis_e = r.truth.c_ek * Eigen::Vector3d::UnitY();
+  const double omega = 2.0 * M_PI / wobbling.wobble_period_s;
+  for (size_t k = 0; k < set.images.size(); ++k) {
+    ASSERT_EQ(SecondsBetween(r.truth.image_epoch[k], r_w.truth.image_epoch[k]), 0.0);
+    const double t = r.time_offset_s[k];
+    const Eigen::Vector3d turn =
+        LogRotation(r.truth.image_c_je[k].transpose() * r_w.truth.image_c_je[k]);
+    EXPECT_LT((turn - wobbling.WobbleRad(t) * axis_e).norm(), 1e-12) << k;
+    // C_JE' = C_JE Exp(a n): body rate' = Exp(-a n) rate + a' n.
+    const double a = wobbling.WobbleRad(t);
+    const Eigen::Vector3d expected =
+        ExpRotation(-a * axis_e) * e[k].rate_rad_s +
+        wobbling.wobble_rate_rad_s * std::cos(omega * t) * axis_e;
+    EXPECT_LT((e_w[k].rate_rad_s - expected).norm(), 2e-3 * wobbling.wobble_rate_rad_s) << k;
+  }
+  wobbling.telemetry = false;
+  EXPECT_FALSE(wobbling.IsValid(&error));
+  EXPECT_NE(error.find("wobble_rate_deg_s"), std::string::npos) << error;
+}
+
 TEST(TelemetrySimTest, NonSmoothCombinationsAndStrayClockRefused) {
   std::string why;
   ScenarioOptions o = TelemetryScenario();
