@@ -113,14 +113,6 @@ bool CalibrateOptionsFromFlags(CalibrateOptions* o, std::string* why) {
   }
   o->held.assign(64, hold);  // every camera (HeldAngles reads past the end as none)
   o->hold_unobservable = FLAGS_hold_unobservable;
-  if (!(FLAGS_max_condition > 1.0)) {
-    *why = "--max_condition: expected > 1";
-    return false;
-  }
-  if (!(FLAGS_max_sd_arcsec > 0.0)) {
-    *why = "--max_sd_arcsec: expected > 0";
-    return false;
-  }
   o->observability.max_condition = FLAGS_max_condition;
   o->observability.max_sd_rad = FLAGS_max_sd_arcsec * kArcsecToRad;
   // Each solver validates its own options; report the first problem as a usage error.

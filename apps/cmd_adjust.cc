@@ -15,6 +15,7 @@
 #include "apps/common_flags.h"
 #include "apps/telemetry_flags.h"
 #include "apps/convergence_flags.h"
+#include "apps/finite_results.h"
 #include "apps/interior_flags.h"
 #include "apps/robust_flags.h"
 #include "ba/georef/adjust.h"
@@ -44,10 +45,6 @@ constexpr char kName[] = "adjust";
 
 int RunAdjustCommand() {
   if (FLAGS_dataset.empty()) return UsageError(kName, "missing --dataset=DIR");
-  {
-    std::string flag_error;
-    if (!TelemetryFlagsValid(&flag_error)) return UsageError(kName, flag_error);
-  }
   if (FLAGS_out.empty()) return UsageError(kName, "missing --out=DIR");
   std::error_code ec;
   if (std::filesystem::exists(FLAGS_out, ec))
@@ -101,6 +98,13 @@ int RunAdjustCommand() {
               << " (rerun with --allow_unconverged to write it anyway)\n";
     return kExitBadData;
   }
+  // A diverged solve is named by its quantity before anything is written.
+  for (const std::string& bad : {NonFiniteCalibration(set, result.calibration),
+                                 NonFinitePoints(set, result.points)})
+    if (!bad.empty()) {
+      std::cerr << "boresight adjust: " << bad << "\n";
+      return kExitBadData;
+    }
   std::optional<TwoStepComparison> two_step;
   if (FLAGS_compare) two_step = RunTwoStep(set, options.height);
   CalibrationRun run;

@@ -17,6 +17,7 @@
 #include "apps/common_flags.h"
 #include "apps/telemetry_flags.h"
 #include "apps/convergence_flags.h"
+#include "apps/finite_results.h"
 #include "ba/calib/calibrate.h"
 #include "io/calibration_io.h"
 #include "io/calibration_report.h"
@@ -63,12 +64,46 @@ std::vector<io::PointEstimate> PointEstimates(const CalibrationData& data,
   return out;
 }
 
+// With --trace every pass keeps a row of theta in memory until trace.csv is written:
+// per camera and pass, and for the fuzzy observer's image order per image and pass. A
+// run whose rows could exceed this (about 100 MB held, as much written) is refused
+// before it starts; the passes' own limits (apps/flag_ranges.cc) are far larger.
+constexpr double kMaxTraceRows = 1e6;
+
+// "" or the usage error of a trace that could be too long for `set`.
+std::string TraceTooLong(const CalibrateOptions& o, const ImageSet& set) {
+  if (!FLAGS_trace) return "";
+  const double images = static_cast<double>(set.images.size());
+  const double cameras = static_cast<double>(set.cameras.size());
+  double rows = 0.0;
+  std::string terms;
+  auto add = [&](const std::string& flag, int passes, double per_pass,
+                 const std::string& what) {
+    rows += passes * per_pass;
+    terms += (terms.empty() ? "" : " + ") + ("--" + flag + "=" + std::to_string(passes)) +
+             " x " + std::to_string(static_cast<long long>(per_pass)) + " " + what;
+  };
+  for (SolverKind kind : o.solvers) {
+    if (kind == SolverKind::kFuzzy) {
+      const bool by_image = o.fuzzy.loop_order == FuzzyLoopOrder::kImage;
+      add("fuzzy_passes", o.fuzzy.passes, by_image ? images : cameras,
+          by_image ? "images" : "cameras");
+    } else if (kind == SolverKind::kIterated) {
+      add("iterations", o.iterated.iterations, cameras, "cameras");
+    } else if (kind == SolverKind::kCeres) {
+      add("max_iterations", o.ceres.solver.max_iterations + 1, cameras, "cameras");
+    }
+  }
+  if (rows <= kMaxTraceRows) return "";
+  char found[32];
+  std::snprintf(found, sizeof(found), "%.0f", rows);
+  return "--trace: expected at most 1000000 trace rows (each pass keeps one in memory), "
+         "found up to " + std::string(found) + " (" + terms +
+         "): lower the passes or drop --trace";
+}
+
 int RunCalibrate() {
   if (FLAGS_dataset.empty()) return UsageError(kName, "missing --dataset=DIR");
-  {
-    std::string flag_error;
-    if (!TelemetryFlagsValid(&flag_error)) return UsageError(kName, flag_error);
-  }
   if (FLAGS_out.empty()) return UsageError(kName, "missing --out=DIR");
   std::error_code ec;
   if (std::filesystem::exists(FLAGS_out, ec))
@@ -89,6 +124,8 @@ int RunCalibrate() {
     std::cerr << FLAGS_dataset << "/" << error << "\n";
     return kExitBadData;
   }
+  if (const std::string why = TraceTooLong(options, set); !why.empty())
+    return UsageError(kName, why);
   CalibrationRun run;
   if (!RunCalibration(data, options, &run, &error)) {
     std::cerr << "boresight calibrate: " << error << "\n";
@@ -103,6 +140,12 @@ int RunCalibrate() {
       return kExitBadData;
     }
   }
+  // A diverged solve is named by its quantity before anything is written.
+  for (const CalibrationResult& r : run.results)
+    if (const std::string bad = NonFiniteCalibration(set, r); !bad.empty()) {
+      std::cerr << "boresight calibrate: " << bad << "\n";
+      return kExitBadData;
+    }
   // Every finding also on stderr: a user who does not open report.md must see it.
   for (const std::string& w : run.warnings)
     std::cerr << "boresight calibrate: warning: " << w << "\n";

@@ -103,15 +103,7 @@ int FromOpenCv() {
     return UsageError(kName,
                       "missing --pixel_m=M (the pixel pitch, m: OpenCV's K is in "
                       "pixels, focal_m = fx * pixel_m)");
-  if (!(FLAGS_pixel_m > 0.0) || !std::isfinite(FLAGS_pixel_m))
-    return UsageError(kName, "--pixel_m: expected a pitch in metres > 0, found " +
-                                 Shown(FLAGS_pixel_m));
-  for (const Prior& p : kPriors) {
-    if (!(*p.value >= 0.0) || !std::isfinite(*p.value))
-      return UsageError(kName, "--" + std::string(p.flag) +
-                                   ": expected a sigma >= 0 (0 = known), found " +
-                                   Shown(*p.value));
-  }
+  // --pixel_m and the prior sigmas are within their ranges (apps/flag_ranges.cc).
   const Eigen::Quaterniond q(FLAGS_qw_ek, FLAGS_qx_ek, FLAGS_qy_ek, FLAGS_qz_ek);
   // As camera.csv's reader: a unit quaternion to 1e-6, normalised.
   if (!(std::fabs(q.norm() - 1.0) <= io::kQuaternionNormTolerance))

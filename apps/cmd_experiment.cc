@@ -217,8 +217,7 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
   int shard_k, shard_n;
   if (!ParseShard(FLAGS_shard, &shard_k, &shard_n))
     return UsageError(command, "--shard: expected K/N with 1 <= K <= N, found '" + FLAGS_shard + "'");
-  if (FLAGS_runs < 1) return UsageError(command, "--runs: expected >= 1");
-  if (FLAGS_threads < 0) return UsageError(command, "--threads: expected >= 0");
+  // --runs and --threads are within their ranges (apps/flag_ranges.cc).
   if (FLAGS_progress != "auto" && FLAGS_progress != "never")
     return UsageError(command, "--progress: expected auto|never, found '" + FLAGS_progress + "'");
 
@@ -238,6 +237,24 @@ int ExperimentMain(const std::string& command, const RecordLoader& loader) {
     if (!wanted.empty())
       return UsageError(command, "--only_rows: no row '" + *wanted.begin() + "' in " + rows_path);
     specs = kept;
+  }
+  // Every run's record of every row is held until the summaries are written (about half
+  // a kB each, more with objects): a series that could not fit is refused before it
+  // starts. A shard holds only its runs; merge holds them all.
+  {
+    constexpr long long kMaxRecords = 1000000;
+    const long long runs = loader ? FLAGS_runs
+                           : FLAGS_runs >= shard_k
+                               ? (FLAGS_runs - shard_k) / shard_n + 1
+                               : 0;
+    const long long records = runs * static_cast<long long>(specs.size());
+    if (records > kMaxRecords)
+      return UsageError(command, "--runs: expected at most " + std::to_string(kMaxRecords) +
+                                     " runs in all (each one's record is kept in memory), "
+                                     "found " + std::to_string(runs) + " x " +
+                                     std::to_string(specs.size()) + " rows = " +
+                                     std::to_string(records) +
+                                     " (use --shard=K/N or fewer --runs)");
   }
   ScenarioOptions base;
   std::string why;

@@ -12,6 +12,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/finite_results.h"
 #include "apps/telemetry_flags.h"
 #include "ba/georef/georef.h"
 #include "io/calibration_io.h"
@@ -101,16 +102,7 @@ bool OptionsFromFlags(GeorefOptions* o, std::string* terrain_file, std::string* 
     return false;
   }
   o->height.label = *terrain_file;
-  if (!(FLAGS_height_sigma_m > 0.0)) {
-    *why =
-        "--height_sigma_m: expected > 0, found " + std::to_string(FLAGS_height_sigma_m);
-    return false;
-  }
   o->height.sigma_m = FLAGS_height_sigma_m;
-  if (!(FLAGS_min_convergence_deg >= 0.0)) {
-    *why = "--min_convergence_deg: expected >= 0";
-    return false;
-  }
   o->min_convergence_rad = FLAGS_min_convergence_deg * kDegToRad;
   o->fuzzy.passes = FLAGS_passes;
   if (FLAGS_eq4_sign == "derived")
@@ -133,10 +125,6 @@ bool OptionsFromFlags(GeorefOptions* o, std::string* terrain_file, std::string* 
 
 int RunGeorefCommand() {
   if (FLAGS_dataset.empty()) return UsageError(kName, "missing --dataset=DIR");
-  {
-    std::string flag_error;
-    if (!TelemetryFlagsValid(&flag_error)) return UsageError(kName, flag_error);
-  }
   if (FLAGS_calibration.empty()) return UsageError(kName, "missing --calibration=FILE");
   if (FLAGS_out.empty()) return UsageError(kName, "missing --out=DIR");
   std::error_code ec;
@@ -177,6 +165,13 @@ int RunGeorefCommand() {
     std::cerr << "boresight georef: " << error << "\n";
     return kExitBadData;
   }
+  // A diverged solve is named by its quantity before anything is written.
+  for (const std::string& bad :
+       {NonFinitePoints(set, result.points), NonFiniteResiduals(set, result.residuals)})
+    if (!bad.empty()) {
+      std::cerr << "boresight georef: " << bad << "\n";
+      return kExitBadData;
+    }
   for (const io::CameraCalibrationRecord& r : records)
     if (std::any_of(r.interior_sd.begin(), r.interior_sd.end(),
                     [](const std::optional<double>& sd) { return sd.has_value(); }))

@@ -16,6 +16,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/flag_ranges.h"
 #include "apps/row_flags.h"
 #include "apps/scenario_flags.h"
 #include "ba/experiment/planner.h"
@@ -137,9 +138,7 @@ class PlanTable {
 };
 
 int RunPlan() {
-  if (FLAGS_draws < 1) return UsageError(kName, "--draws: expected >= 1");
-  if (!(FLAGS_plan_height_sigma_m > 0.0))
-    return UsageError(kName, "--plan_height_sigma_m: expected > 0");
+  // --draws and --plan_height_sigma_m are within their ranges (apps/flag_ranges.cc).
   PlanOptions options;
   options.draws = FLAGS_draws;
   options.seed = FLAGS_seed;
@@ -171,6 +170,16 @@ int RunPlan() {
     values.clear();
     std::stringstream in(list);
     for (std::string v; std::getline(in, v, sep);) values.push_back(v);
+    // Every value before the first line is printed: each parses as the flag's type and
+    // lies within its range (apps/flag_ranges.h), as on the command line.
+    gflags::FlagSaver saver;
+    for (const std::string& v : values) {
+      if (gflags::SetCommandLineOption(flag.c_str(), v.c_str()).empty())
+        return UsageError(kName, "--sweep: expected a valid value of --" + flag +
+                                     ", found '" + v + "'");
+      if (const std::string bad = CheckFlagValue(flag, v); !bad.empty())
+        return UsageError(kName, "--sweep: " + bad);
+    }
   }
 
   // The row (its scenario overrides, and the calibration before a geo-referencing row),

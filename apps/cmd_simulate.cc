@@ -91,8 +91,6 @@ int RunSimulate() {
   if (std::filesystem::exists(FLAGS_out, ec))
     return UsageError(
         kName, "--out: expected a directory that does not exist yet, found " + FLAGS_out);
-  if (FLAGS_run < 0)
-    return UsageError(kName, "--run: expected >= 0, found " + std::to_string(FLAGS_run));
   ScenarioOptions options;
   std::string why;
   bool bad_data = false;

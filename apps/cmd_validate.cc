@@ -134,10 +134,6 @@ void Print(const std::string& dataset, const ImageSet& set, const ImageSetSummar
 
 int RunValidate() {
   if (FLAGS_dataset.empty()) return UsageError("validate", "missing --dataset=DIR");
-  {
-    std::string flag_error;
-    if (!TelemetryFlagsValid(&flag_error)) return UsageError("validate", flag_error);
-  }
   ImageSet set;
   std::string error;
   if (!ReadDatasetWithFlags(FLAGS_dataset, &set, &error)) {

@@ -22,6 +22,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/flag_ranges.h"
 #include "boresight/version.h"
 #include "io/interrupt_cleanup.h"
 #include "io/output_dir.h"
@@ -131,6 +132,10 @@ std::string CheckFlag(const Command& command, const std::string& written, bool i
     return "--" + name + ": expected " + (info.type[0] == 'i' ? "an " : "a ") + info.type +
            " value, found '" + value + "'";
   }
+  // The flag's range (apps/flag_ranges.h): a value is refused where it is written, so a
+  // flagfile's line is named, and before any work.
+  if (eq != std::string::npos)
+    if (std::string why = CheckFlagValue(name, value); !why.empty()) return why;
   return "";
 }
 
@@ -399,6 +404,20 @@ bool WantsVersion(const std::vector<std::string>& args) {
 
 void PrintVersion() { std::cout << "boresight " BORESIGHT_VERSION "\n"; }
 
+// Every numeric flag's current value within its range: CheckFlag has checked each value
+// written on the command line and in flagfiles; this also covers what gflags set itself
+// (--fromenv, --tryfromenv), so that no command starts with a value out of range.
+int CheckFlagRanges(const Command& command) {
+  std::vector<gflags::CommandLineFlagInfo> flags;
+  gflags::GetAllFlags(&flags);
+  for (const gflags::CommandLineFlagInfo& f : flags) {
+    if (f.is_default) continue;
+    if (const std::string why = CheckFlagValue(f.name, f.current_value); !why.empty())
+      return UsageError(command.name, why);
+  }
+  return kExitOk;
+}
+
 // Whether --out can be created, checked before the command's work (a long solve or
 // Monte-Carlo series must not end in "cannot write"). OutputDir::Open checks again.
 int CheckOut(const Command& command) {
@@ -490,6 +509,7 @@ int RunCommandLine(int argc, char** argv) {
   // Set only now: gflags reads a FLAGS_flagfile set before parsing.
   if (has_flagfile) FLAGS_flagfile = flagfile;
   if (n > 1) return UsageError(name, std::string("unexpected argument '") + data[1] + "'");
+  if (int rc = CheckFlagRanges(*command); rc != kExitOk) return rc;
   if (int rc = CheckOut(*command); rc != kExitOk) return rc;
   google::InitGoogleLogging(argv[0]);
   return command->run();

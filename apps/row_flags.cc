@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "apps/command.h"
+#include "apps/flag_ranges.h"
 #include "apps/scenario_flags.h"
 
 namespace boresight::app {
@@ -70,6 +71,10 @@ bool SetScenarioFlags(const std::vector<std::string>& flags, const std::string& 
     if (gflags::SetCommandLineOption(name.c_str(), value.c_str()).empty()) {
       *error =
           where + ": expected a valid value of --" + name + ", found '" + value + "'";
+      return false;
+    }
+    if (const std::string why = CheckFlagValue(name, value); !why.empty()) {
+      *error = where + ": " + why;  // the range a flag has on the command line
       return false;
     }
   }

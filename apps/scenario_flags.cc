@@ -226,11 +226,7 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
           (FLAGS_pitch_from_deg + f * (FLAGS_pitch_to_deg - FLAGS_pitch_from_deg)) *
           kDegToRad);
     }
-  } else if (FLAGS_n_images < 0) {
-    *why = "--n_images: expected 0 (use --pitches_deg) or a positive count, found " +
-           std::to_string(FLAGS_n_images);
-    return false;
-  } else {
+  } else {  // 0: the list (a negative count is refused by its range)
     if (!ParseList("pitches_deg", FLAGS_pitches_deg, -1, &v, why)) return false;
     for (double p : v) o->pitches_rad.push_back(p * kDegToRad);
   }

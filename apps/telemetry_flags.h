@@ -1,7 +1,7 @@
 // --max_gap_s, shared by the commands that read an image set (each lists
 // apps/telemetry_flags.cc among its flag files): the longest telemetry sample interval
 // an exposure may fall in (FLIGHT-DATA.md "Telemetry streams"). ReadDatasetWithFlags
-// reads the set and gives it the flag's value.
+// reads the set and gives it the flag's value (its range is apps/flag_ranges.cc's).
 #ifndef BORESIGHT_APPS_TELEMETRY_FLAGS_H_
 #define BORESIGHT_APPS_TELEMETRY_FLAGS_H_
 
@@ -14,9 +14,6 @@
 DECLARE_double(max_gap_s);
 
 namespace boresight::app {
-
-// Whether --max_gap_s is usable (finite, 0 or in (0, 86400]); *why names the flag.
-bool TelemetryFlagsValid(std::string* why);
 
 // io::ReadImageSet, then --max_gap_s onto the set's telemetry (when it has streams).
 bool ReadDatasetWithFlags(const std::string& dir, ImageSet* set, std::string* error);

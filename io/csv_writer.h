@@ -1,7 +1,8 @@
 // Builds the text of one CSV file for the writer: a header row, then rows of fields,
 // each checked so that the strict reader reads back exactly what was written (ids must
 // be readable text without commas, quotes or surrounding spaces; numbers finite). The
-// first problem is kept and reported as "file: row n: column c: expected ..., found ...".
+// first problem is kept and reported as "file: row n: column c: expected ..., found ...",
+// the file named as committed (out/points.csv, never the temporary out.tmp-PID/).
 #ifndef BORESIGHT_IO_CSV_WRITER_H_
 #define BORESIGHT_IO_CSV_WRITER_H_
 

@@ -1,5 +1,5 @@
 boresight_add_test(NAME test_io
-  SOURCES csv_table_test.cc image_set_io_test.cc corpus_test.cc output_dir_test.cc
+  SOURCES csv_table_test.cc csv_writer_test.cc image_set_io_test.cc corpus_test.cc output_dir_test.cc
           summary_test.cc validate_app_test.cc test_dirs.cc
           interrupt_cleanup_test.cc ellipse_plot_test.cc opencv_camera_test.cc
           interior_plot_test.cc telemetry_io_test.cc telemetry_summary_test.cc
