@@ -19,7 +19,9 @@ class FirstNonFinite {
   void Check(const std::string& what, double value) {
     if (!message_.empty() || std::isfinite(value)) return;
     message_ = owner_ + ": expected a finite " + what + ", found " +
-               (std::isnan(value) ? "nan" : value > 0 ? "inf" : "-inf") +
+               (std::isnan(value) ? "nan"
+                : value > 0       ? "inf"
+                                  : "-inf") +
                " (the solve diverged: no output written)";
   }
   void Check(const std::string& what, const std::optional<double>& value) {
@@ -52,7 +54,8 @@ std::string NonFiniteCalibration(const ImageSet& set, const CalibrationResult& r
             ? set.cameras[c.camera].id
             : std::to_string(c.camera);
     FirstNonFinite check(result.solver + ": camera " + Quoted(id));
-    for (int i = 0; i < 3; ++i) check.Check("theta t" + std::to_string(i + 1), c.theta_rad[i]);
+    for (int i = 0; i < 3; ++i)
+      check.Check("theta t" + std::to_string(i + 1), c.theta_rad[i]);
     check.CheckAll("theta covariance", c.covariance_rad2);
     check.Check("focal_m", c.focal_m);
     check.Check("sd_focal_m", c.sd_focal_m);
@@ -66,11 +69,13 @@ std::string NonFiniteCalibration(const ImageSet& set, const CalibrationResult& r
   check.Check("final cost", result.final_cost);
   check.Check("sigma0", result.sigma0);
   for (const PassTrace& t : result.trace)
-    check.CheckAll("theta in pass " + std::to_string(t.pass) + " of the trace", t.theta_rad);
+    check.CheckAll("theta in pass " + std::to_string(t.pass) + " of the trace",
+                   t.theta_rad);
   if (!check.message().empty()) return check.message();
   for (size_t k = 0; k < result.points_m.size(); ++k) {
-    FirstNonFinite point(result.solver + ": point " +
-                         Quoted(k < set.points.size() ? set.points[k].id : std::to_string(k)));
+    FirstNonFinite point(
+        result.solver + ": point " +
+        Quoted(k < set.points.size() ? set.points[k].id : std::to_string(k)));
     point.CheckAll("position", result.points_m[k]);
     if (k < result.point_covariances_m2.size())
       point.CheckAll("position covariance", result.point_covariances_m2[k]);
@@ -79,14 +84,14 @@ std::string NonFiniteCalibration(const ImageSet& set, const CalibrationResult& r
   return NonFiniteResiduals(set, result.residuals);
 }
 
-std::string NonFinitePoints(const ImageSet& set, const std::vector<LocatedPoint>& points) {
+std::string NonFinitePoints(const ImageSet& set,
+                            const std::vector<LocatedPoint>& points) {
   for (const LocatedPoint& p : points) {
     if (!p.located) continue;  // written without a position
     FirstNonFinite check(
-        "point " +
-        Quoted(p.point >= 0 && p.point < static_cast<int>(set.points.size())
-                   ? set.points[p.point].id
-                   : std::to_string(p.point)));
+        "point " + Quoted(p.point >= 0 && p.point < static_cast<int>(set.points.size())
+                              ? set.points[p.point].id
+                              : std::to_string(p.point)));
     check.CheckAll("position", p.position_m);
     check.Check("latitude", p.geodetic.lat_rad);
     check.Check("longitude", p.geodetic.lon_rad);
@@ -108,12 +113,13 @@ std::string NonFinitePoints(const ImageSet& set, const std::vector<LocatedPoint>
 std::string NonFiniteResiduals(const ImageSet& set,
                                const std::vector<ObservationResidual>& residuals) {
   for (const ObservationResidual& r : residuals) {
-    const bool known = r.observation >= 0 &&
-                       r.observation < static_cast<int>(set.observations.size());
-    FirstNonFinite check(
-        known ? "observation of point " + Quoted(set.observations[r.observation].point_id) +
-                    " in image " + Quoted(set.observations[r.observation].image_id)
-              : "observation " + std::to_string(r.observation));
+    const bool known =
+        r.observation >= 0 && r.observation < static_cast<int>(set.observations.size());
+    FirstNonFinite check(known ? "observation of point " +
+                                     Quoted(set.observations[r.observation].point_id) +
+                                     " in image " +
+                                     Quoted(set.observations[r.observation].image_id)
+                               : "observation " + std::to_string(r.observation));
     check.Check("residual res_col_px", r.res_col_px);
     check.Check("residual res_row_px", r.res_row_px);
     check.Check("residual norm_res", r.norm_res);

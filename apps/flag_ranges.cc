@@ -23,7 +23,8 @@ constexpr double kSigmaFloor = 1e-6;
 // Passes and iterations: the rows files' N_L limit (io/experiment_io.cc), far beyond the
 // paper's 50000; the time (and, with --trace, the rows kept) grows with it.
 constexpr double kMaxPasses = 1e6;
-constexpr char kPassesWhy[] = "the rows files' N_L limit; time and trace rows grow with it";
+constexpr char kPassesWhy[] =
+    "the rows files' N_L limit; time and trace rows grow with it";
 constexpr char kIterationsWhy[] = "Ceres keeps a summary per iteration";
 
 std::vector<FlagRange> MakeTable() {
@@ -160,10 +161,9 @@ const std::vector<FlagRange>& FlagRanges() {
 
 const FlagRange* FindFlagRange(const std::string& name) {
   const std::vector<FlagRange>& t = FlagRanges();
-  auto it = std::lower_bound(t.begin(), t.end(), name, [](const FlagRange& r,
-                                                          const std::string& n) {
-    return r.name < n;
-  });
+  auto it = std::lower_bound(
+      t.begin(), t.end(), name,
+      [](const FlagRange& r, const std::string& n) { return r.name < n; });
   return it != t.end() && it->name == name ? &*it : nullptr;
 }
 
@@ -180,15 +180,14 @@ std::string ExpectedText(const FlagRange& r) {
   std::string text = r.kind == FlagKind::kInteger ? "an integer" : "a finite number";
   const bool has_min = std::isfinite(r.min), has_max = std::isfinite(r.max);
   if (has_min && has_max) {
-    text += std::string(" in ") + (r.min_inclusive ? "[" : "(") + BoundText(r.min) + ", " +
-            BoundText(r.max) + (r.max_inclusive ? "]" : ")");
+    text += std::string(" in ") + (r.min_inclusive ? "[" : "(") + BoundText(r.min) +
+            ", " + BoundText(r.max) + (r.max_inclusive ? "]" : ")");
   } else if (has_min) {
     text += std::string(r.min_inclusive ? " >= " : " > ") + BoundText(r.min);
   } else if (has_max) {
     text += std::string(r.max_inclusive ? " <= " : " < ") + BoundText(r.max);
   }
-  if (r.special)
-    text = BoundText(*r.special) + " (" + r.special_meaning + ") or " + text;
+  if (r.special) text = BoundText(*r.special) + " (" + r.special_meaning + ") or " + text;
   return text;
 }
 

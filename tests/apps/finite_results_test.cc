@@ -53,9 +53,10 @@ TEST(FiniteResultsTest, NamesTheAngle) {
 TEST(FiniteResultsTest, NamesTheCovarianceAndTheResidual) {
   CalibrationResult r = FiniteResult();
   (*r.cameras[0].covariance_rad2)(2, 2) = INFINITY;
-  EXPECT_EQ(NonFiniteCalibration(TwoPointSet(), r),
-            "ceres: camera 'CAM1': expected a finite theta covariance, found inf (the solve "
-            "diverged: no output written)");
+  EXPECT_EQ(
+      NonFiniteCalibration(TwoPointSet(), r),
+      "ceres: camera 'CAM1': expected a finite theta covariance, found inf (the solve "
+      "diverged: no output written)");
   r = FiniteResult();
   r.residuals[0].norm_res = kNan;
   EXPECT_EQ(NonFiniteCalibration(TwoPointSet(), r),

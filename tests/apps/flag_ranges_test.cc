@@ -25,7 +25,8 @@ std::vector<std::string> CommandNames() {
   std::istringstream in(testing::RunBoresight("help").out);
   bool listing = false;
   for (std::string line; std::getline(in, line);) {
-    if (line == "commands:") listing = true;
+    if (line == "commands:")
+      listing = true;
     else if (listing && line.rfind("  ", 0) == 0)
       names.push_back(line.substr(2, line.find(' ', 2) - 2));
   }
@@ -41,7 +42,8 @@ std::map<std::string, HelpFlag> HelpFlags(const std::string& command) {
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("  --", 0) == 0) {
       name = line.substr(4, line.find(' ', 4) - 4);
-    } else if (const size_t t = line.find("type: "); t != std::string::npos && !name.empty()) {
+    } else if (const size_t t = line.find("type: ");
+               t != std::string::npos && !name.empty()) {
       const size_t d = line.find("  default: ");
       flags[name] = {line.substr(t + 6, d - t - 6), line.substr(d + 11)};
       name.clear();
@@ -69,8 +71,8 @@ TEST(FlagRangesTest, EveryNumericFlagOfEveryCommandHasItsRange) {
       }
       seen.insert(name);
       const FlagRange* range = FindFlagRange(name);
-      ASSERT_NE(range, nullptr) << "--" << name << " (" << command
-                                << ") has no entry in apps/flag_ranges.cc";
+      ASSERT_NE(range, nullptr)
+          << "--" << name << " (" << command << ") has no entry in apps/flag_ranges.cc";
       EXPECT_EQ(range->kind == FlagKind::kNumber, flag.type == "double") << name;
       // camera's --pixel_m defaults to 0, "required": the value given is checked.
       if (command == "camera" && name == "pixel_m") continue;
@@ -84,7 +86,8 @@ TEST(FlagRangesTest, EveryNumericFlagOfEveryCommandHasItsRange) {
 
 TEST(FlagRangesTest, DocsTableIsTheCodeTable) {
   // docs/flags.md: "| `--name` | accepted values | why the limit |", one row per entry.
-  const std::string doc = testing::ReadFile(std::string(BORESIGHT_SOURCE_DIR) + "/docs/flags.md");
+  const std::string doc =
+      testing::ReadFile(std::string(BORESIGHT_SOURCE_DIR) + "/docs/flags.md");
   ASSERT_FALSE(doc.empty());
   std::map<std::string, std::string> rows;
   std::istringstream in(doc);
@@ -94,20 +97,23 @@ TEST(FlagRangesTest, DocsTableIsTheCodeTable) {
     rows[line.substr(5, end - 5)] = line;
   }
   for (const FlagRange& r : FlagRanges()) {
-    const std::string expected = std::string("| `--") + r.name + "` | " + ExpectedText(r) +
-                                 " | " + r.why + " |";
+    const std::string expected =
+        std::string("| `--") + r.name + "` | " + ExpectedText(r) + " | " + r.why + " |";
     auto it = rows.find(r.name);
     ASSERT_NE(it, rows.end()) << "docs/flags.md has no row\n" << expected;
     EXPECT_EQ(it->second, expected);
     rows.erase(it);
   }
-  for (const auto& [name, line] : rows) ADD_FAILURE() << "docs/flags.md: no flag --" << name;
+  for (const auto& [name, line] : rows)
+    ADD_FAILURE() << "docs/flags.md: no flag --" << name;
 }
 
 TEST(FlagRangesTest, Messages) {
   // Non-finite doubles, whatever the range; the value as written.
-  EXPECT_EQ(CheckFlagValue("qw_ek", "nan"), "--qw_ek: expected a finite number, found nan");
-  EXPECT_EQ(CheckFlagValue("qw_ek", "-inf"), "--qw_ek: expected a finite number, found -inf");
+  EXPECT_EQ(CheckFlagValue("qw_ek", "nan"),
+            "--qw_ek: expected a finite number, found nan");
+  EXPECT_EQ(CheckFlagValue("qw_ek", "-inf"),
+            "--qw_ek: expected a finite number, found -inf");
   EXPECT_EQ(CheckFlagValue("qw_ek", "0.5"), "");
   // A sigma's floor refuses zero, subnormals and squares that underflow.
   const std::string sigma =
@@ -121,8 +127,9 @@ TEST(FlagRangesTest, Messages) {
   EXPECT_EQ(CheckFlagValue("fuzzy_lambda", "2"),
             "--fuzzy_lambda: expected a finite number in (0, 2), found 2");
   EXPECT_EQ(CheckFlagValue("reject_sigma", "0"), "");
-  EXPECT_EQ(CheckFlagValue("reject_sigma", "1"),
-            "--reject_sigma: expected 0 (off) or a finite number in [2, 1000000], found 1");
+  EXPECT_EQ(
+      CheckFlagValue("reject_sigma", "1"),
+      "--reject_sigma: expected 0 (off) or a finite number in [2, 1000000], found 1");
   EXPECT_EQ(CheckFlagValue("max_condition", "1"),
             "--max_condition: expected a finite number > 1, found 1");
   EXPECT_EQ(CheckFlagValue("threads", "0"), "");
@@ -132,9 +139,10 @@ TEST(FlagRangesTest, Messages) {
             "--runs: expected an integer in [1, 100000], found 2147483647 (every run's "
             "record is kept in memory for the summaries)");
   EXPECT_EQ(CheckFlagValue("seed", "18446744073709551615"), "");
-  EXPECT_EQ(CheckFlagValue("n_images", "-3"),
-            "--n_images: expected 0 (use --pitches_deg) or an integer in [1, 1000], found -3 "
-            "(every image observes every point)");
+  EXPECT_EQ(
+      CheckFlagValue("n_images", "-3"),
+      "--n_images: expected 0 (use --pitches_deg) or an integer in [1, 1000], found -3 "
+      "(every image observes every point)");
   EXPECT_EQ(CheckFlagValue("no_such_flag", "inf"), "");
 }
 

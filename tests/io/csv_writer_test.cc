@@ -27,8 +27,9 @@ TEST(CsvWriterTest, LabelsWithoutATemporaryAreKept) {
     CsvWriter out(label, {"x_m"});
     out.Number(INFINITY);
     out.EndRow();
-    EXPECT_EQ(out.error(),
-              std::string(label) + ": row 1: column x_m: expected a finite number, found inf");
+    EXPECT_EQ(
+        out.error(),
+        std::string(label) + ": row 1: column x_m: expected a finite number, found inf");
   }
 }
 
