@@ -43,7 +43,9 @@ TEST_F(ClockAppTest, AClockTheDataCannotTellIsRefusedOrHeld) {
                               0),
             0u)
       << refused.err;
-  EXPECT_NE(refused.err.find("above its prior sd 1 ms"), std::string::npos) << refused.err;
+  // The figure docs/telemetry.md quotes.
+  EXPECT_NE(refused.err.find("would be 233 ms, above its prior sd 1 ms"), std::string::npos)
+      << refused.err;
   EXPECT_FALSE(fs::exists(dir_ + "/cal"));
   const CommandResult held = RunBoresight("calibrate --dataset=" + dir_ +
                                           "/set --hold_unobservable --out=" + dir_ + "/cal");
