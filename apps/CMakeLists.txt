@@ -3,7 +3,7 @@
 # *_flags.cc files define the flags several commands share and parse them (and rows
 # files) into ba/'s option structs.
 file(GLOB BORESIGHT_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
-add_executable(boresight main.cc common_flags.cc scenario_flags.cc calibration_flags.cc robust_flags.cc
+add_executable(boresight main.cc log_filter.cc common_flags.cc scenario_flags.cc calibration_flags.cc robust_flags.cc
   interior_flags.cc convergence_flags.cc telemetry_flags.cc
   row_flags.cc ${BORESIGHT_COMMANDS})
 # "apps/command.h" and "boresight/version.h" (the libraries bring the rest).

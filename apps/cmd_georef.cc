@@ -151,13 +151,14 @@ int RunGeorefCommand() {
   std::string error;
   std::vector<io::CameraCalibrationRecord> records;
   std::vector<CameraCalibrationInput> calibration;
+  std::vector<std::string> calibration_warnings;  // report.md lists them first
   TerrainGrid terrain;
   GeorefContext context;
   GeorefResult result;
   if (!ReadDatasetWithFlags(FLAGS_dataset, &set, &error) ||
       !io::ReadCalibrationCsv(FLAGS_calibration, &records, &error) ||
       !io::CalibrationInputsFromRecords(set, records, FLAGS_calibration, &calibration,
-                                        &error) ||
+                                        &calibration_warnings, &error) ||
       (!terrain_file.empty() && !io::ReadTerrainGrid(terrain_file, &terrain, &error))) {
     std::cerr << error << "\n";
     return kExitBadData;
@@ -177,6 +178,8 @@ int RunGeorefCommand() {
     std::cerr << "boresight georef: " << error << "\n";
     return kExitBadData;
   }
+  result.warnings.insert(result.warnings.begin(), calibration_warnings.begin(),
+                         calibration_warnings.end());
   for (const io::CameraCalibrationRecord& r : records)
     if (std::any_of(r.interior_sd.begin(), r.interior_sd.end(),
                     [](const std::optional<double>& sd) { return sd.has_value(); }))

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -22,6 +23,7 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
+#include "apps/log_filter.h"
 #include "boresight/version.h"
 #include "io/interrupt_cleanup.h"
 #include "io/output_dir.h"
@@ -407,11 +409,33 @@ int CheckOut(const Command& command) {
       FLAGS_out.empty())
     return kExitOk;
   std::error_code ec;
+  // An error other than "not found" (a name too long, say) is OutputDir's to explain.
   if (std::filesystem::symlink_status(FLAGS_out, ec).type() !=
-      std::filesystem::file_type::not_found)
+          std::filesystem::file_type::not_found &&
+      !ec)
     return UsageError(command.name, std::string("--out: expected a ") +
                                         (command.out_is_file ? "file" : "directory") +
                                         " that does not exist yet, found " + FLAGS_out);
+  // Inside the set, the output would become part of it (or replace truth/ files) and the
+  // next run would read it: compared as resolved paths, so "..", "." and symbolic links
+  // cannot hide it.
+  const bool reads_dataset = std::find(command.common_flags.begin(),
+                                       command.common_flags.end(),
+                                       "dataset") != command.common_flags.end();
+  if (reads_dataset && !FLAGS_dataset.empty()) {
+    const std::filesystem::path set = std::filesystem::weakly_canonical(FLAGS_dataset, ec);
+    const std::filesystem::path out =
+        ec ? std::filesystem::path() : std::filesystem::weakly_canonical(FLAGS_out, ec);
+    if (!ec) {
+      const auto mismatch = std::mismatch(set.begin(), set.end(), out.begin(), out.end());
+      if (mismatch.first == set.end() ||
+          (std::next(mismatch.first) == set.end() && mismatch.first->empty()))
+        return UsageError(command.name, "--out: expected a path outside the dataset " +
+                                            FLAGS_dataset + ", found " + FLAGS_out +
+                                            " (inside it: writing there would change the "
+                                            "set)");
+    }
+  }
   std::string error;
   if (!io::OutputDir::CheckCreatable(FLAGS_out, &error)) {
     std::cerr << "boresight " << command.name << ": " << error << "\n";
@@ -428,7 +452,9 @@ namespace {
 // main without the interrupt handling around it.
 int RunCommandLine(int argc, char** argv) {
   using namespace boresight::app;
-  FLAGS_logtostderr = true;
+  // stderr is written by apps/log_filter.h's sink after InitGoogleLogging (an explicit
+  // --logtostderr gives glog's own, unfiltered output instead).
+  FLAGS_logtostderr = false;
   // Milestones (INFO) only on request (--minloglevel=0 or -v=N): by default stderr carries
   // warnings and the one-line error a script can rely on.
   FLAGS_minloglevel = 1;
@@ -492,6 +518,7 @@ int RunCommandLine(int argc, char** argv) {
   if (n > 1) return UsageError(name, std::string("unexpected argument '") + data[1] + "'");
   if (int rc = CheckOut(*command); rc != kExitOk) return rc;
   google::InitGoogleLogging(argv[0]);
+  InstallStderrLogFilter();
   return command->run();
 }
 

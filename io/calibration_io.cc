@@ -4,13 +4,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iterator>
+#include <map>
+#include <utility>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
 
 #include "ba/geometry/rotation.h"
 #include "ba/stats/accuracy.h"
 #include "io/csv_table.h"
 #include "io/csv_writer.h"
+#include "io/field_readers.h"
 #include "io/point_fields.h"
 #include "io/text_file.h"
 
@@ -61,6 +67,129 @@ bool ReadInterior(const CsvTable& table, const CsvRow& row, CameraCalibrationRec
   }
   r->interior = InteriorOrientation{v[0], v[1], BrownConrady::FromArray(v + 2)};
   return true;
+}
+
+
+// Theta, its sds and correlations: angles and sds within 1 deg, the estimated angles'
+// correlation matrix positive semi-definite (else the covariance georef propagates
+// would give negative variances: NaN object sds).
+bool ReadAngles(const CsvRow& row, CameraCalibrationRecord* r, std::string* error) {
+  const char* names[3] = {"t1_arcsec", "t2_arcsec", "t3_arcsec"};
+  const char* sd_names[3] = {"sd1_arcsec", "sd2_arcsec", "sd3_arcsec"};
+  std::optional<double> sd[3];
+  bool all_sd = true;
+  for (int i = 0; i < 3; ++i) {
+    std::optional<double> t;
+    if (!row.OptionalNumber(names[i], NumberRule::kAny, &t, error)) return false;
+    if (t && !(std::fabs(*t) <= kMaxCalibrationAngleArcsec)) {
+      *error = row.ColumnError(names[i],
+                               "a boresight angle within +-3600 arcsec (1 deg: the model's "
+                               "small angles; a larger one is a q_ek mistake in camera.csv)",
+                               Quote(row.Text(names[i])));
+      return false;
+    }
+    r->held[i] = t.has_value() ? 0 : 1;
+    r->theta_rad[i] = t.value_or(0.0) * kArcsecToRad;
+    if (!row.OptionalNumber(sd_names[i], NumberRule::kNonNegative, &sd[i], error))
+      return false;
+    if (sd[i] && !(*sd[i] <= kMaxCalibrationSdArcsec)) {
+      *error = row.ColumnError(sd_names[i],
+                               "an sd of at most 3600 arcsec (1 deg: beyond it the angle is "
+                               "not determined and the small-angle model does not hold)",
+                               Quote(row.Text(sd_names[i])));
+      return false;
+    }
+    if (!r->held[i] && !sd[i]) all_sd = false;
+  }
+  const char* corr_names[3] = {"corr12", "corr13", "corr23"};
+  const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  Eigen::Matrix3d corr = Eigen::Matrix3d::Identity();
+  for (int k = 0; k < 3; ++k) {
+    std::optional<double> c;
+    if (!row.OptionalNumber(corr_names[k], NumberRule::kAny, &c, error)) return false;
+    if (c && std::fabs(*c) > 1.0) {
+      *error = row.ColumnError(corr_names[k], "a correlation in [-1, 1]", std::to_string(*c));
+      return false;
+    }
+    const int i = pairs[k][0], j = pairs[k][1];
+    if (c && !r->held[i] && !r->held[j]) corr(i, j) = corr(j, i) = *c;
+  }
+  if (!all_sd) return true;
+  // The held angles' rows and columns are zero: the estimated ones' block decides.
+  const double min_eigenvalue = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
+                                    corr, Eigen::EigenvaluesOnly)
+                                    .eigenvalues()
+                                    .minCoeff();
+  if (!(min_eigenvalue >= kMinCorrelationEigenvalue)) {
+    char found[96];
+    std::snprintf(found, sizeof(found),
+                  "a correlation matrix with smallest eigenvalue %.6g", min_eigenvalue);
+    *error = row.RowError(
+        "corr12, corr13, corr23 of a covariance (a positive semi-definite correlation "
+        "matrix)",
+        found);
+    return false;
+  }
+  Eigen::Vector3d sd_rad = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i)
+    if (!r->held[i]) sd_rad[i] = *sd[i] * kArcsecToRad;
+  r->covariance_rad2 = sd_rad.asDiagonal() * corr * sd_rad.asDiagonal();
+  return true;
+}
+
+// The focal length and its sd (below kMaxSdFocalRel of it: a focal known worse than
+// that is no calibration).
+bool ReadFocal(const CsvRow& row, CameraCalibrationRecord* r, std::string* error) {
+  if (!row.Number("focal_m", NumberRule::kPositive, &r->focal_m, error) ||
+      !row.OptionalNumber("sd_focal_m", NumberRule::kNonNegative, &r->sd_focal_m, error))
+    return false;
+  if (r->sd_focal_m && !(*r->sd_focal_m <= kMaxSdFocalRel * r->focal_m)) {
+    *error = row.ColumnError("sd_focal_m",
+                             "an sd of at most 10 % of focal_m " +
+                                 std::string(row.Text("focal_m")) +
+                                 " (a focal length known worse is no calibration)",
+                             Quote(row.Text("sd_focal_m")));
+    return false;
+  }
+  return true;
+}
+
+// The clock columns, in camera.csv's ranges (field_readers.h); converged 0 or 1.
+bool ReadClockAndStatus(const CsvRow& row, CameraCalibrationRecord* r, std::string* error) {
+  if (!row.OptionalNumber("time_offset_s", NumberRule::kAny, &r->time_offset_s, error) ||
+      !row.OptionalNumber("sd_time_offset_s", NumberRule::kNonNegative,
+                          &r->sd_time_offset_s, error))
+    return false;
+  if (r->time_offset_s && !(std::fabs(*r->time_offset_s) < kMaxTimeOffsetS)) {
+    *error = row.ColumnError("time_offset_s",
+                             "a clock offset within +-10 s (a larger one is a wrong column "
+                             "or unit, not an offset)",
+                             Quote(row.Text("time_offset_s")));
+    return false;
+  }
+  if (r->sd_time_offset_s && !(*r->sd_time_offset_s <= kMaxSigmaTimeOffsetS)) {
+    *error = row.ColumnError("sd_time_offset_s",
+                             "an sd of at most 1 s (a clock known worse than 1 s is a wrong "
+                             "column or unit)",
+                             Quote(row.Text("sd_time_offset_s")));
+    return false;
+  }
+  const std::string_view converged = row.Text("converged");
+  if (converged == "0" || converged == "1") {
+    r->converged = converged == "1";
+  } else if (!converged.empty()) {
+    *error = row.ColumnError("converged", "0 or 1", Quote(converged));
+    return false;
+  }
+  return true;
+}
+
+bool ReadCalibrationRow(const CsvTable& table, const CsvRow& row, CameraCalibrationRecord* r,
+                        std::string* error) {
+  r->line = row.line();
+  return row.Id("camera_id", &r->camera_id, error) && row.Id("solver", &r->solver, error) &&
+         ReadAngles(row, r, error) && ReadFocal(row, r, error) &&
+         ReadInterior(table, row, r, error) && ReadClockAndStatus(row, r, error);
 }
 
 }  // namespace
@@ -215,54 +344,25 @@ bool ReadCalibrationCsv(const std::string& path,
   CsvTable table;
   if (!table.Read(path, schema, error)) return false;
   records->clear();
+  // (camera, solver) -> line of its row: a second row would be a merge of two files,
+  // and which one georef took would be an accident of their order.
+  std::map<std::pair<std::string, std::string>, int> rows_seen;
   for (const CsvRow& row : table.rows()) {
     CameraCalibrationRecord r;
-    if (!row.Id("camera_id", &r.camera_id, error) || !row.Id("solver", &r.solver, error))
+    if (!ReadCalibrationRow(table, row, &r, error)) return false;
+    const auto [at, inserted] = rows_seen.emplace(std::pair{r.camera_id, r.solver}, row.line());
+    if (!inserted) {
+      *error = row.RowError("one row per camera and solver",
+                            "camera '" + r.camera_id + "' solver '" + r.solver +
+                                "' again (first at line " + std::to_string(at->second) +
+                                ")");
       return false;
-    bool seen = false;
-    for (const auto& existing : *records) seen |= existing.camera_id == r.camera_id;
-    if (seen) continue;  // a later solver's row of a camera already read
-    const char* names[3] = {"t1_arcsec", "t2_arcsec", "t3_arcsec"};
-    const char* sd_names[3] = {"sd1_arcsec", "sd2_arcsec", "sd3_arcsec"};
-    std::optional<double> sd[3];
-    bool all_sd = true;
-    for (int i = 0; i < 3; ++i) {
-      std::optional<double> t;
-      if (!row.OptionalNumber(names[i], NumberRule::kAny, &t, error)) return false;
-      r.held[i] = t.has_value() ? 0 : 1;
-      r.theta_rad[i] = t.value_or(0.0) * kArcsecToRad;
-      if (!row.OptionalNumber(sd_names[i], NumberRule::kNonNegative, &sd[i], error))
-        return false;
-      if (!r.held[i] && !sd[i]) all_sd = false;
     }
-    if (!row.Number("focal_m", NumberRule::kPositive, &r.focal_m, error)) return false;
-    if (!row.OptionalNumber("sd_focal_m", NumberRule::kNonNegative, &r.sd_focal_m, error))
-      return false;
-    if (all_sd) {
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (int i = 0; i < 3; ++i)
-        if (!r.held[i]) cov(i, i) = std::pow(*sd[i] * kArcsecToRad, 2);
-      const char* corr_names[3] = {"corr12", "corr13", "corr23"};
-      const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
-      for (int k = 0; k < 3; ++k) {
-        std::optional<double> corr;
-        if (!row.OptionalNumber(corr_names[k], NumberRule::kAny, &corr, error)) return false;
-        if (corr && std::fabs(*corr) > 1.0) {
-          *error = row.ColumnError(corr_names[k], "a correlation in [-1, 1]",
-                                   std::to_string(*corr));
-          return false;
-        }
-        const int i = pairs[k][0], j = pairs[k][1];
-        if (corr) cov(i, j) = cov(j, i) = *corr * std::sqrt(cov(i, i) * cov(j, j));
-      }
-      r.covariance_rad2 = cov;
-    }
-    if (!ReadInterior(table, row, &r, error)) return false;
-    if (!row.OptionalNumber("time_offset_s", NumberRule::kAny, &r.time_offset_s, error) ||
-        !row.OptionalNumber("sd_time_offset_s", NumberRule::kNonNegative,
-                            &r.sd_time_offset_s, error))
-      return false;
-    records->push_back(r);
+    auto first = std::find_if(records->begin(), records->end(), [&](const auto& e) {
+      return e.camera_id == r.camera_id;
+    });
+    if (first != records->end()) first->other_solvers.push_back(r.solver);
+    else records->push_back(std::move(r));
   }
   if (records->empty()) {
     *error = path + ": expected at least one calibration row, found none";

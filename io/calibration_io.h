@@ -39,6 +39,15 @@ struct PointEstimate {
 bool WritePointsCsv(const ImageSet& set, const std::vector<PointEstimate>& estimates,
                     const std::string& path, std::string* error);
 
+// What a calibration.csv row may hold (docs/format.md gives the reasons): boresight
+// angles and their sds within 1 deg, the model's small angles (a larger boresight error
+// is a q_ek mistake in camera.csv, not a calibration); an sd of the focal length below
+// 10 % of it; correlations whose matrix is positive semi-definite down to rounding.
+constexpr double kMaxCalibrationAngleArcsec = 3600.0;
+constexpr double kMaxCalibrationSdArcsec = 3600.0;
+constexpr double kMaxSdFocalRel = 0.1;
+constexpr double kMinCorrelationEigenvalue = -1e-9;
+
 // A calibration as read back (for georef): per camera id, theta (rad; held angles 0),
 // its covariance when the file has the sds, and the focal length.
 struct CameraCalibrationRecord {
@@ -55,10 +64,15 @@ struct CameraCalibrationRecord {
   std::array<std::optional<double>, 7> interior_sd;
   // The camera's calibrated clock offset (model + dt) and its sd, when the file has them.
   std::optional<double> time_offset_s, sd_time_offset_s;
+  int line = 0;                         // of the row in calibration.csv, for messages
+  std::optional<bool> converged;        // the writer's column, when the file has it
+  std::vector<std::string> other_solvers;  // of the camera's later rows (not used)
 };
 
-// Reads calibration.csv; with several solvers per camera, keeps the first row of each
-// camera (the writer puts ceres first). Errors are "path:line: expected ..., found ...".
+// Reads calibration.csv; every row is checked (docs/format.md's ranges, one row per
+// camera and solver); with several solvers per camera, keeps the first row of each
+// camera (the writer puts ceres first) and lists the others' solvers. Errors are
+// "path:line: column c: expected ..., found ...".
 bool ReadCalibrationCsv(const std::string& path,
                         std::vector<CameraCalibrationRecord>* records, std::string* error);
 

@@ -38,6 +38,12 @@ constexpr double kMaxSigmaAttitudeArcsec = 3600;  // 1 deg: no star tracker
 // weight would overflow the whitened residuals (1e-300 px gives NaN sds, not an error).
 constexpr double kMinSigma = 1e-6;
 
+// A camera clock (camera.csv, calibration.csv): an offset of 10 s or more is a wrong column
+// or unit (ms for s), not a clock error: the attitude would be taken 10 s (tens of km of
+// track) from the exposure. An sd above 1 s would let the offset wander as far.
+constexpr double kMaxTimeOffsetS = 10.0;
+constexpr double kMaxSigmaTimeOffsetS = 1.0;
+
 // A sigma column in [kMinSigma, max]; `unit_why` names the unit and why the ceiling
 // ("arcsec: a sigma above 1 deg is no star tracker's").
 bool ReadSigma(const CsvRow& row, const std::string& column, double max,

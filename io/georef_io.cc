@@ -2,7 +2,9 @@
 // and the check-point summary line.
 #include "io/georef_io.h"
 
+#include <cmath>
 #include <cstdio>
+#include <charconv>
 #include <set>
 
 #include "io/csv_writer.h"
@@ -10,12 +12,88 @@
 
 namespace boresight::io {
 
+namespace {
+
+// The shortest decimal that reads back as v ("150", not "1.5e+02").
+std::string Shortest(double v) {
+  char buf[32];
+  const auto result = std::to_chars(buf, buf + sizeof(buf), v);
+  return std::string(buf, result.ptr);
+}
+
+// |rel| in per cent, to 3 digits: "2 %".
+std::string Percent(double rel) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3g %%", std::fabs(rel) * 100.0);
+  return buf;
+}
+
+// "'a', 'b'" for messages.
+std::string JoinQuoted(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "'" : ", '") + n + "'";
+  return out;
+}
+
+// "path:line: column c: expected ..., found ..." for a record's row.
+std::string RecordError(const std::string& path, const CameraCalibrationRecord& r,
+                        const std::string& column, const std::string& expected,
+                        const std::string& found) {
+  return path + ":" + std::to_string(r.line) + ": column " + column + ": expected " +
+         expected + ", found " + found;
+}
+
+// What the camera itself says about its calibration: the focal length near camera.csv's
+// (10 % off is another camera's calibration or a unit mistake, refused; beyond 5 sigma
+// of its prior a doubt, warned), the principal point on the sensor.
+bool CheckRecordAgainstCamera(const Camera& camera, const CameraCalibrationRecord& r,
+                              const std::string& path, std::vector<std::string>* warnings,
+                              std::string* error) {
+  const double departure = r.focal_m / camera.focal_m - 1.0;
+  if (!(std::fabs(departure) <= kMaxFocalDepartureRel)) {
+    *error = RecordError(path, r, "focal_m",
+                         "a focal length within 10 % of camera.csv's " +
+                             Shortest(camera.focal_m) + " m of camera '" + camera.id +
+                             "' (another camera's calibration?)",
+                         Shortest(r.focal_m));
+    return false;
+  }
+  if (std::fabs(departure) > kFocalWarnSigmas * camera.sigma_focal_rel &&
+      std::fabs(departure) > 1e-12)
+    warnings->push_back(
+        path + ":" + std::to_string(r.line) + ": camera '" + camera.id + "': focal_m " +
+        Shortest(r.focal_m) + " is " + Percent(departure) +
+        " off camera.csv's " + Shortest(camera.focal_m) + " m, beyond 5 sigma of its " +
+        "prior (sigma_focal_rel " + Shortest(camera.sigma_focal_rel) + "): is it this "
+        "camera's calibration?");
+  if (r.interior) {
+    const double c[2] = {r.interior->cx_px, r.interior->cy_px};
+    const int size[2] = {camera.cols, camera.rows};
+    const char* names[2] = {"cx_px", "cy_px"};
+    for (int k = 0; k < 2; ++k)
+      if (!(c[k] >= 0.0 && c[k] <= size[k])) {
+        *error = RecordError(path, r, names[k],
+                             "a principal point on the sensor of camera '" + camera.id + "', in [0, " +
+                                 std::to_string(size[k]) + "] px",
+                             Shortest(c[k]));
+        return false;
+      }
+  }
+  return true;
+}
+
+}  // namespace
+
 bool CalibrationInputsFromRecords(const ImageSet& set,
                                   const std::vector<CameraCalibrationRecord>& records,
                                   const std::string& path,
                                   std::vector<CameraCalibrationInput>* inputs,
-                                  std::string* error) {
+                                  std::vector<std::string>* warnings, std::string* error) {
   inputs->assign(set.cameras.size(), CameraCalibrationInput{});
+  for (const CameraCalibrationRecord& r : records)
+    if (set.CameraIndex(r.camera_id) < 0)
+      warnings->push_back(path + ":" + std::to_string(r.line) + ": camera '" + r.camera_id +
+                          "' is not in the dataset's camera.csv: its row is not used");
   for (size_t c = 0; c < set.cameras.size(); ++c) {
     const CameraCalibrationRecord* found = nullptr;
     for (const CameraCalibrationRecord& r : records)
@@ -25,6 +103,20 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
           path + ": expected a row for camera '" + set.cameras[c].id + "', found none";
       return false;
     }
+    if (!CheckRecordAgainstCamera(set.cameras[c], *found, path, warnings, error))
+      return false;
+    if (found->converged && !*found->converged)
+      warnings->push_back(path + ":" + std::to_string(found->line) + ": camera '" +
+                          found->camera_id + "': solver '" + found->solver +
+                          "' did not converge (converged 0): its calibration is used as "
+                          "it stands");
+    // The writer puts ceres, the production solver, first: another solver first means
+    // a file written or edited otherwise, and the choice is worth a line.
+    if (!found->other_solvers.empty() && found->solver != "ceres")
+      warnings->push_back(path + ":" + std::to_string(found->line) + ": camera '" +
+                          found->camera_id + "': using the first of its rows, solver '" +
+                          found->solver + "', not the later " +
+                          JoinQuoted(found->other_solvers));
     CameraCalibrationInput& in = (*inputs)[c];
     in.theta_rad = found->theta_rad;
     in.held = found->held;
@@ -35,7 +127,8 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
     std::string why;
     if (in.interior &&
         !DistortionInvertibleOverFrame(WithInterior(set.cameras[c], *in.interior), &why)) {
-      *error = path + ": expected a calibrated distortion with a unique inverse over the "
+      *error = path + ":" + std::to_string(found->line) +
+               ": expected a calibrated distortion with a unique inverse over the "
                "frame, found " + why;
       return false;
     }

@@ -15,12 +15,19 @@
 namespace boresight::io {
 
 // Per camera of the set, the calibration of the record with its id. A camera without a
-// record is an error "path: expected a row for camera 'id', found none".
+// record is an error "path: expected a row for camera 'id', found none"; so is a record
+// that cannot be this camera's (focal length more than kMaxFocalDepartureRel off
+// camera.csv's, principal point outside the sensor: "path:line: column c: ..."). Less
+// certain doubts are `warnings` (for stderr and report.md): a focal length beyond
+// kFocalWarnSigmas of camera.csv's prior, a run that did not converge, a record of a
+// camera the set does not have.
+constexpr double kMaxFocalDepartureRel = 0.1;
+constexpr double kFocalWarnSigmas = 5.0;
 bool CalibrationInputsFromRecords(const ImageSet& set,
                                   const std::vector<CameraCalibrationRecord>& records,
                                   const std::string& path,
                                   std::vector<CameraCalibrationInput>* inputs,
-                                  std::string* error);
+                                  std::vector<std::string>* warnings, std::string* error);
 
 // objects.csv columns: point_id, role, method, solver, located, n_images,
 // n_observations, x_m, y_m, z_m, lat_deg, lon_deg, h_m, cov_xx_m2, cov_xy_m2, cov_xz_m2,

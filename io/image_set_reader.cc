@@ -93,12 +93,8 @@ bool ReadInterior(const CsvTable& csv, const CsvRow& row, Camera* c, std::string
   return true;
 }
 
-// The camera clock (FLIGHT-DATA.md "camera.csv"): both optional, default 0. An offset of
-// 10 s or more is a wrong column or unit (ms for s), not a clock error: the attitude
-// would be taken 10 s (tens of km of track) from the exposure. A prior sd above 1 s
-// would let dt wander as far, so it is refused too.
-constexpr double kMaxTimeOffsetS = 10.0;
-constexpr double kMaxSigmaTimeOffsetS = 1.0;
+// The camera clock (FLIGHT-DATA.md "camera.csv"): both optional, default 0, within
+// field_readers.h's kMaxTimeOffsetS and kMaxSigmaTimeOffsetS.
 
 bool ReadClock(const CsvTable& csv, const CsvRow& row, Camera* c, std::string* error) {
   if (!OptionalColumnNumber(csv, row, "time_offset_s", NumberRule::kAny,

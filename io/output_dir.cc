@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <climits>
 #include <cstdio>
 #include <cstring>
@@ -41,6 +42,32 @@ int RenameNoReplace(const std::string& from, const std::string& to) {
   return rc;
 }
 
+// Linux's NAME_MAX: the longest name a directory entry holds, in bytes.
+constexpr size_t kMaxNameBytes = 255;
+constexpr char kTempInfix[] = ".tmp-";
+constexpr size_t kMaxPidDigits = 10;  // INT_MAX has 10 digits
+
+// The name of `name`'s temporary sibling up to its pid: "name.tmp-" when a pid fits after
+// it within kMaxNameBytes; else the name's first bytes, '~' and a hash of the whole name
+// (so that long names sharing a beginning keep apart). Deterministic, so that the next
+// run's RemoveStaleTemporaries finds a killed run's temporary.
+std::string TemporaryPrefix(const std::string& name) {
+  const size_t infix = sizeof(kTempInfix) - 1;
+  if (name.size() + infix + kMaxPidDigits <= kMaxNameBytes) return name + kTempInfix;
+  uint64_t hash = 14695981039346656037ull;  // FNV-1a, 64 bits
+  for (const unsigned char c : name) hash = (hash ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));
+  const size_t keep = kMaxNameBytes - infix - kMaxPidDigits - 1 - 16;
+  return name.substr(0, keep) + "~" + hex + kTempInfix;
+}
+
+// `clean` (no trailing '/') with its last component replaced by `name`, spelled as given.
+std::string Sibling(const std::string& clean, const std::string& name) {
+  const size_t slash = clean.rfind('/');
+  return (slash == std::string::npos ? std::string() : clean.substr(0, slash + 1)) + name;
+}
+
 // The pid of a temporary's name suffix as Open writes it (std::to_string of a positive
 // pid: digits, no sign, no leading zero); false for anything else.
 bool ParsePid(const std::string& digits, pid_t* pid) {
@@ -63,7 +90,7 @@ bool ParsePid(const std::string& digits, pid_t* pid) {
 // delays its removal. A pid of another pid namespace sharing the folder cannot be told
 // apart and would be taken for gone.
 void RemoveStaleTemporaries(const std::string& clean, const fs::path& parent) {
-  const std::string prefix = fs::path(clean).filename().string() + ".tmp-";
+  const std::string prefix = TemporaryPrefix(fs::path(clean).filename().string());
   std::error_code ec;
   fs::directory_iterator it(parent, ec);
   if (ec) return;  // Open reports an unusable parent itself
@@ -75,7 +102,7 @@ void RemoveStaleTemporaries(const std::string& clean, const fs::path& parent) {
         !ParsePid(name.substr(prefix.size()), &pid) || pid == ::getpid())
       continue;
     // Spelled as --out was (no "./" added), as the line on stderr names it.
-    const std::string path = clean + ".tmp-" + name.substr(prefix.size());
+    const std::string path = Sibling(clean, name);
     struct stat st;
     if (::lstat(path.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) ||
         st.st_uid != ::geteuid())
@@ -114,6 +141,22 @@ bool OutputDir::Open(const std::string& final_dir, std::string* error) {
     *error = "expected an output directory path, found an empty one";
     return false;
   }
+  // Said before any system call would say "File name too long" about the temporary.
+  for (const fs::path& part : fs::path(clean)) {
+    if (part.native().size() <= kMaxNameBytes) continue;
+    *error = clean + ": expected a file name of at most " +
+             std::to_string(kMaxNameBytes) + " bytes, found " +
+             std::to_string(part.native().size());
+    return false;
+  }
+  const std::string name = fs::path(clean).filename().string();
+  const size_t max_path = PATH_MAX - 1 - (sizeof(kTempInfix) - 1) - kMaxPidDigits;
+  if (clean.size() > max_path) {
+    *error = clean.substr(0, 40) + "...: expected a path of at most " +
+             std::to_string(max_path) + " bytes (PATH_MAX less the temporary's suffix), " +
+             "found " + std::to_string(clean.size());
+    return false;
+  }
   std::error_code ec;
   if (fs::symlink_status(clean, ec).type() != fs::file_type::not_found) {
     *error = clean + ": expected a directory that does not exist yet, found one "
@@ -129,7 +172,7 @@ bool OutputDir::Open(const std::string& final_dir, std::string* error) {
     return false;
   }
   RemoveStaleTemporaries(clean, parent);
-  const std::string temp = clean + ".tmp-" + std::to_string(::getpid());
+  const std::string temp = Sibling(clean, TemporaryPrefix(name) + std::to_string(::getpid()));
   // A temporary with our pid can only be left over from a crashed run (pids repeat, e.g.
   // in containers): it is ours to remove.
   fs::remove_all(temp, ec);

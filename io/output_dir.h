@@ -1,6 +1,8 @@
 // Output directories that appear whole or not at all: files are written into a
 // temporary sibling (DIR.tmp-<pid>) that is renamed to DIR by Commit(); destroying an
-// uncommitted OutputDir removes the temporary. A DIR that already exists is refused.
+// uncommitted OutputDir removes the temporary. A DIR that already exists is refused, so
+// is a name longer than NAME_MAX (255 bytes); a name too long for ".tmp-<pid>" to be
+// added gets a temporary named by its first bytes and a hash of the whole name.
 // WriteNewFile gives one output file the same guarantee.
 #ifndef BORESIGHT_IO_OUTPUT_DIR_H_
 #define BORESIGHT_IO_OUTPUT_DIR_H_

@@ -1,5 +1,6 @@
 boresight_add_test(NAME test_io
   SOURCES csv_table_test.cc image_set_io_test.cc corpus_test.cc output_dir_test.cc
+          output_dir_name_test.cc calibration_read_test.cc
           summary_test.cc validate_app_test.cc test_dirs.cc
           interrupt_cleanup_test.cc ellipse_plot_test.cc opencv_camera_test.cc
           interior_plot_test.cc telemetry_io_test.cc telemetry_summary_test.cc
