@@ -3,6 +3,9 @@
 
 #include <ceres/ceres.h>
 
+#include <cmath>
+#include <string>
+
 namespace boresight {
 
 bool SolverSettings::IsValid(std::string* why) const {
@@ -108,6 +111,14 @@ bool SolveProblem(EstimationProblem* p, const SolverSettings& settings,
                         std::string(": ") + summary.message;
   if (summary.termination_type == ceres::FAILURE) {
     *error = "ceres failed: " + summary.message;
+    return false;
+  }
+  // A NaN or infinite cost (a weight beyond double range, a robust scale of 1e-300) is
+  // no solution: said here, not later by a writer refusing the file's final_cost.
+  if (!std::isfinite(summary.final_cost)) {
+    *error = "expected a finite final cost, found " +
+             std::to_string(summary.final_cost) +
+             " (a sigma or robust scale too small for double precision)";
     return false;
   }
   report->iterations = static_cast<int>(summary.iterations.size()) - 1;
