@@ -419,11 +419,12 @@ int CheckOut(const Command& command) {
   // Inside the set, the output would become part of it (or replace truth/ files) and the
   // next run would read it: compared as resolved paths, so "..", "." and symbolic links
   // cannot hide it.
-  const bool reads_dataset = std::find(command.common_flags.begin(),
-                                       command.common_flags.end(),
-                                       "dataset") != command.common_flags.end();
+  const bool reads_dataset =
+      std::find(command.common_flags.begin(), command.common_flags.end(), "dataset") !=
+      command.common_flags.end();
   if (reads_dataset && !FLAGS_dataset.empty()) {
-    const std::filesystem::path set = std::filesystem::weakly_canonical(FLAGS_dataset, ec);
+    const std::filesystem::path set =
+        std::filesystem::weakly_canonical(FLAGS_dataset, ec);
     const std::filesystem::path out =
         ec ? std::filesystem::path() : std::filesystem::weakly_canonical(FLAGS_out, ec);
     if (!ec) {

@@ -69,7 +69,6 @@ bool ReadInterior(const CsvTable& table, const CsvRow& row, CameraCalibrationRec
   return true;
 }
 
-
 // Theta, its sds and correlations: angles and sds within 1 deg, the estimated angles'
 // correlation matrix positive semi-definite (else the covariance georef propagates
 // would give negative variances: NaN object sds).
@@ -82,10 +81,11 @@ bool ReadAngles(const CsvRow& row, CameraCalibrationRecord* r, std::string* erro
     std::optional<double> t;
     if (!row.OptionalNumber(names[i], NumberRule::kAny, &t, error)) return false;
     if (t && !(std::fabs(*t) <= kMaxCalibrationAngleArcsec)) {
-      *error = row.ColumnError(names[i],
-                               "a boresight angle within +-3600 arcsec (1 deg: the model's "
-                               "small angles; a larger one is a q_ek mistake in camera.csv)",
-                               Quote(row.Text(names[i])));
+      *error =
+          row.ColumnError(names[i],
+                          "a boresight angle within +-3600 arcsec (1 deg: the model's "
+                          "small angles; a larger one is a q_ek mistake in camera.csv)",
+                          Quote(row.Text(names[i])));
       return false;
     }
     r->held[i] = t.has_value() ? 0 : 1;
@@ -93,10 +93,11 @@ bool ReadAngles(const CsvRow& row, CameraCalibrationRecord* r, std::string* erro
     if (!row.OptionalNumber(sd_names[i], NumberRule::kNonNegative, &sd[i], error))
       return false;
     if (sd[i] && !(*sd[i] <= kMaxCalibrationSdArcsec)) {
-      *error = row.ColumnError(sd_names[i],
-                               "an sd of at most 3600 arcsec (1 deg: beyond it the angle is "
-                               "not determined and the small-angle model does not hold)",
-                               Quote(row.Text(sd_names[i])));
+      *error =
+          row.ColumnError(sd_names[i],
+                          "an sd of at most 3600 arcsec (1 deg: beyond it the angle is "
+                          "not determined and the small-angle model does not hold)",
+                          Quote(row.Text(sd_names[i])));
       return false;
     }
     if (!r->held[i] && !sd[i]) all_sd = false;
@@ -108,7 +109,8 @@ bool ReadAngles(const CsvRow& row, CameraCalibrationRecord* r, std::string* erro
     std::optional<double> c;
     if (!row.OptionalNumber(corr_names[k], NumberRule::kAny, &c, error)) return false;
     if (c && std::fabs(*c) > 1.0) {
-      *error = row.ColumnError(corr_names[k], "a correlation in [-1, 1]", std::to_string(*c));
+      *error =
+          row.ColumnError(corr_names[k], "a correlation in [-1, 1]", std::to_string(*c));
       return false;
     }
     const int i = pairs[k][0], j = pairs[k][1];
@@ -116,10 +118,10 @@ bool ReadAngles(const CsvRow& row, CameraCalibrationRecord* r, std::string* erro
   }
   if (!all_sd) return true;
   // The held angles' rows and columns are zero: the estimated ones' block decides.
-  const double min_eigenvalue = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
-                                    corr, Eigen::EigenvaluesOnly)
-                                    .eigenvalues()
-                                    .minCoeff();
+  const double min_eigenvalue =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(corr, Eigen::EigenvaluesOnly)
+          .eigenvalues()
+          .minCoeff();
   if (!(min_eigenvalue >= kMinCorrelationEigenvalue)) {
     char found[96];
     std::snprintf(found, sizeof(found),
@@ -155,23 +157,26 @@ bool ReadFocal(const CsvRow& row, CameraCalibrationRecord* r, std::string* error
 }
 
 // The clock columns, in camera.csv's ranges (field_readers.h); converged 0 or 1.
-bool ReadClockAndStatus(const CsvRow& row, CameraCalibrationRecord* r, std::string* error) {
+bool ReadClockAndStatus(const CsvRow& row, CameraCalibrationRecord* r,
+                        std::string* error) {
   if (!row.OptionalNumber("time_offset_s", NumberRule::kAny, &r->time_offset_s, error) ||
       !row.OptionalNumber("sd_time_offset_s", NumberRule::kNonNegative,
                           &r->sd_time_offset_s, error))
     return false;
   if (r->time_offset_s && !(std::fabs(*r->time_offset_s) < kMaxTimeOffsetS)) {
-    *error = row.ColumnError("time_offset_s",
-                             "a clock offset within +-10 s (a larger one is a wrong column "
-                             "or unit, not an offset)",
-                             Quote(row.Text("time_offset_s")));
+    *error =
+        row.ColumnError("time_offset_s",
+                        "a clock offset within +-10 s (a larger one is a wrong column "
+                        "or unit, not an offset)",
+                        Quote(row.Text("time_offset_s")));
     return false;
   }
   if (r->sd_time_offset_s && !(*r->sd_time_offset_s <= kMaxSigmaTimeOffsetS)) {
-    *error = row.ColumnError("sd_time_offset_s",
-                             "an sd of at most 1 s (a clock known worse than 1 s is a wrong "
-                             "column or unit)",
-                             Quote(row.Text("sd_time_offset_s")));
+    *error =
+        row.ColumnError("sd_time_offset_s",
+                        "an sd of at most 1 s (a clock known worse than 1 s is a wrong "
+                        "column or unit)",
+                        Quote(row.Text("sd_time_offset_s")));
     return false;
   }
   const std::string_view converged = row.Text("converged");
@@ -184,12 +189,13 @@ bool ReadClockAndStatus(const CsvRow& row, CameraCalibrationRecord* r, std::stri
   return true;
 }
 
-bool ReadCalibrationRow(const CsvTable& table, const CsvRow& row, CameraCalibrationRecord* r,
-                        std::string* error) {
+bool ReadCalibrationRow(const CsvTable& table, const CsvRow& row,
+                        CameraCalibrationRecord* r, std::string* error) {
   r->line = row.line();
-  return row.Id("camera_id", &r->camera_id, error) && row.Id("solver", &r->solver, error) &&
-         ReadAngles(row, r, error) && ReadFocal(row, r, error) &&
-         ReadInterior(table, row, r, error) && ReadClockAndStatus(row, r, error);
+  return row.Id("camera_id", &r->camera_id, error) &&
+         row.Id("solver", &r->solver, error) && ReadAngles(row, r, error) &&
+         ReadFocal(row, r, error) && ReadInterior(table, row, r, error) &&
+         ReadClockAndStatus(row, r, error);
 }
 
 }  // namespace
@@ -350,19 +356,21 @@ bool ReadCalibrationCsv(const std::string& path,
   for (const CsvRow& row : table.rows()) {
     CameraCalibrationRecord r;
     if (!ReadCalibrationRow(table, row, &r, error)) return false;
-    const auto [at, inserted] = rows_seen.emplace(std::pair{r.camera_id, r.solver}, row.line());
+    const auto [at, inserted] =
+        rows_seen.emplace(std::pair{r.camera_id, r.solver}, row.line());
     if (!inserted) {
-      *error = row.RowError("one row per camera and solver",
-                            "camera '" + r.camera_id + "' solver '" + r.solver +
-                                "' again (first at line " + std::to_string(at->second) +
-                                ")");
+      *error =
+          row.RowError("one row per camera and solver",
+                       "camera '" + r.camera_id + "' solver '" + r.solver +
+                           "' again (first at line " + std::to_string(at->second) + ")");
       return false;
     }
-    auto first = std::find_if(records->begin(), records->end(), [&](const auto& e) {
-      return e.camera_id == r.camera_id;
-    });
-    if (first != records->end()) first->other_solvers.push_back(r.solver);
-    else records->push_back(std::move(r));
+    auto first = std::find_if(records->begin(), records->end(),
+                              [&](const auto& e) { return e.camera_id == r.camera_id; });
+    if (first != records->end())
+      first->other_solvers.push_back(r.solver);
+    else
+      records->push_back(std::move(r));
   }
   if (records->empty()) {
     *error = path + ": expected at least one calibration row, found none";

@@ -64,8 +64,8 @@ struct CameraCalibrationRecord {
   std::array<std::optional<double>, 7> interior_sd;
   // The camera's calibrated clock offset (model + dt) and its sd, when the file has them.
   std::optional<double> time_offset_s, sd_time_offset_s;
-  int line = 0;                         // of the row in calibration.csv, for messages
-  std::optional<bool> converged;        // the writer's column, when the file has it
+  int line = 0;                            // of the row in calibration.csv, for messages
+  std::optional<bool> converged;           // the writer's column, when the file has it
   std::vector<std::string> other_solvers;  // of the camera's later rows (not used)
 };
 

@@ -38,9 +38,9 @@ constexpr double kMaxSigmaAttitudeArcsec = 3600;  // 1 deg: no star tracker
 // weight would overflow the whitened residuals (1e-300 px gives NaN sds, not an error).
 constexpr double kMinSigma = 1e-6;
 
-// A camera clock (camera.csv, calibration.csv): an offset of 10 s or more is a wrong column
-// or unit (ms for s), not a clock error: the attitude would be taken 10 s (tens of km of
-// track) from the exposure. An sd above 1 s would let the offset wander as far.
+// A camera clock (camera.csv, calibration.csv): an offset of 10 s or more is a wrong
+// column or unit (ms for s), not a clock error: the attitude would be taken 10 s (tens of
+// km of track) from the exposure. An sd above 1 s would let the offset wander as far.
 constexpr double kMaxTimeOffsetS = 10.0;
 constexpr double kMaxSigmaTimeOffsetS = 1.0;
 

@@ -2,9 +2,9 @@
 // and the check-point summary line.
 #include "io/georef_io.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <charconv>
 #include <set>
 
 #include "io/csv_writer.h"
@@ -60,12 +60,13 @@ bool CheckRecordAgainstCamera(const Camera& camera, const CameraCalibrationRecor
   }
   if (std::fabs(departure) > kFocalWarnSigmas * camera.sigma_focal_rel &&
       std::fabs(departure) > 1e-12)
-    warnings->push_back(
-        path + ":" + std::to_string(r.line) + ": camera '" + camera.id + "': focal_m " +
-        Shortest(r.focal_m) + " is " + Percent(departure) +
-        " off camera.csv's " + Shortest(camera.focal_m) + " m, beyond 5 sigma of its " +
-        "prior (sigma_focal_rel " + Shortest(camera.sigma_focal_rel) + "): is it this "
-        "camera's calibration?");
+    warnings->push_back(path + ":" + std::to_string(r.line) + ": camera '" + camera.id +
+                        "': focal_m " + Shortest(r.focal_m) + " is " +
+                        Percent(departure) + " off camera.csv's " +
+                        Shortest(camera.focal_m) + " m, beyond 5 sigma of its " +
+                        "prior (sigma_focal_rel " + Shortest(camera.sigma_focal_rel) +
+                        "): is it this "
+                        "camera's calibration?");
   if (r.interior) {
     const double c[2] = {r.interior->cx_px, r.interior->cy_px};
     const int size[2] = {camera.cols, camera.rows};
@@ -73,8 +74,8 @@ bool CheckRecordAgainstCamera(const Camera& camera, const CameraCalibrationRecor
     for (int k = 0; k < 2; ++k)
       if (!(c[k] >= 0.0 && c[k] <= size[k])) {
         *error = RecordError(path, r, names[k],
-                             "a principal point on the sensor of camera '" + camera.id + "', in [0, " +
-                                 std::to_string(size[k]) + "] px",
+                             "a principal point on the sensor of camera '" + camera.id +
+                                 "', in [0, " + std::to_string(size[k]) + "] px",
                              Shortest(c[k]));
         return false;
       }
@@ -88,11 +89,13 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
                                   const std::vector<CameraCalibrationRecord>& records,
                                   const std::string& path,
                                   std::vector<CameraCalibrationInput>* inputs,
-                                  std::vector<std::string>* warnings, std::string* error) {
+                                  std::vector<std::string>* warnings,
+                                  std::string* error) {
   inputs->assign(set.cameras.size(), CameraCalibrationInput{});
   for (const CameraCalibrationRecord& r : records)
     if (set.CameraIndex(r.camera_id) < 0)
-      warnings->push_back(path + ":" + std::to_string(r.line) + ": camera '" + r.camera_id +
+      warnings->push_back(path + ":" + std::to_string(r.line) + ": camera '" +
+                          r.camera_id +
                           "' is not in the dataset's camera.csv: its row is not used");
   for (size_t c = 0; c < set.cameras.size(); ++c) {
     const CameraCalibrationRecord* found = nullptr;
@@ -129,7 +132,8 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
         !DistortionInvertibleOverFrame(WithInterior(set.cameras[c], *in.interior), &why)) {
       *error = path + ":" + std::to_string(found->line) +
                ": expected a calibrated distortion with a unique inverse over the "
-               "frame, found " + why;
+               "frame, found " +
+               why;
       return false;
     }
   }

@@ -286,6 +286,11 @@ bool ReadRole(const CsvRow& row, PointRole* role, std::string* error) {
   return false;
 }
 
+// A point's prior sigmas as the GPS position's: below 1e-6 m the weight overflows (1e-300
+// gave a rank-deficient covariance, not a refusal), above 10 km no survey's.
+constexpr char kPointSigmaWhy[] =
+    "m: below, the weight would overflow; above 10 km no survey's";
+
 bool ReadPoint(const CsvRow& row, Point* p, std::string* error) {
   if (!ReadRole(row, &p->role, error)) return false;
   const char* role = PointRoleName(p->role);
@@ -310,8 +315,12 @@ bool ReadPoint(const CsvRow& row, Point* p, std::string* error) {
         return false;
       }
     }
-    if (!row.OptionalNumber("sigma_u_m", NumberRule::kPositive, &p->sigma_u_m, error))
-      return false;
+    if (!row.Text("sigma_u_m").empty()) {
+      double u = 0;
+      if (!ReadSigma(row, "sigma_u_m", kMaxSigmaPosM, kPointSigmaWhy, &u, error))
+        return false;
+      p->sigma_u_m = u;
+    }
   } else {
     p->has_position = true;
     const std::string need = std::string(" (a ") + role + " point needs it)";
@@ -325,9 +334,9 @@ bool ReadPoint(const CsvRow& row, Point* p, std::string* error) {
       }
     }
     double e = 0, n = 0, u = 0;
-    if (!row.Number("sigma_e_m", NumberRule::kPositive, &e, error) ||
-        !row.Number("sigma_n_m", NumberRule::kPositive, &n, error) ||
-        !row.Number("sigma_u_m", NumberRule::kPositive, &u, error))
+    if (!ReadSigma(row, "sigma_e_m", kMaxSigmaPosM, kPointSigmaWhy, &e, error) ||
+        !ReadSigma(row, "sigma_n_m", kMaxSigmaPosM, kPointSigmaWhy, &n, error) ||
+        !ReadSigma(row, "sigma_u_m", kMaxSigmaPosM, kPointSigmaWhy, &u, error))
       return false;
     p->sigma_e_m = e;
     p->sigma_n_m = n;

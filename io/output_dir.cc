@@ -5,9 +5,6 @@
 // racing it. Temporaries of runs killed outright (SIGKILL) are swept by the next Open.
 #include "io/output_dir.h"
 
-#include "io/interrupt_cleanup.h"
-#include "io/text_file.h"
-
 #include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
@@ -15,13 +12,16 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdint>
 #include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
 #include <vector>
+
+#include "io/interrupt_cleanup.h"
+#include "io/text_file.h"
 
 namespace boresight::io {
 namespace fs = std::filesystem;
@@ -153,8 +153,9 @@ bool OutputDir::Open(const std::string& final_dir, std::string* error) {
   const size_t max_path = PATH_MAX - 1 - (sizeof(kTempInfix) - 1) - kMaxPidDigits;
   if (clean.size() > max_path) {
     *error = clean.substr(0, 40) + "...: expected a path of at most " +
-             std::to_string(max_path) + " bytes (PATH_MAX less the temporary's suffix), " +
-             "found " + std::to_string(clean.size());
+             std::to_string(max_path) +
+             " bytes (PATH_MAX less the temporary's suffix), " + "found " +
+             std::to_string(clean.size());
     return false;
   }
   std::error_code ec;
@@ -172,7 +173,8 @@ bool OutputDir::Open(const std::string& final_dir, std::string* error) {
     return false;
   }
   RemoveStaleTemporaries(clean, parent);
-  const std::string temp = Sibling(clean, TemporaryPrefix(name) + std::to_string(::getpid()));
+  const std::string temp =
+      Sibling(clean, TemporaryPrefix(name) + std::to_string(::getpid()));
   // A temporary with our pid can only be left over from a crashed run (pids repeat, e.g.
   // in containers): it is ours to remove.
   fs::remove_all(temp, ec);

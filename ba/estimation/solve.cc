@@ -116,8 +116,7 @@ bool SolveProblem(EstimationProblem* p, const SolverSettings& settings,
   // A NaN or infinite cost (a weight beyond double range, a robust scale of 1e-300) is
   // no solution: said here, not later by a writer refusing the file's final_cost.
   if (!std::isfinite(summary.final_cost)) {
-    *error = "expected a finite final cost, found " +
-             std::to_string(summary.final_cost) +
+    *error = "expected a finite final cost, found " + std::to_string(summary.final_cost) +
              " (a sigma or robust scale too small for double precision)";
     return false;
   }

@@ -68,14 +68,15 @@ TEST(LogFilterTest, OwnWarningsStillPrint) {
   {
     FILE* f = std::fopen(cal.c_str(), "w");
     ASSERT_NE(f, nullptr);
-    std::fputs("camera_id,solver,t1_arcsec,t2_arcsec,t3_arcsec,focal_m\n"
-               "CAM1,ceres,1,2,3,1.5\nCAM2,ceres,1,1,1,0.75\nCAM9,ceres,1,1,1,0.75\n",
-               f);
+    std::fputs(
+        "camera_id,solver,t1_arcsec,t2_arcsec,t3_arcsec,focal_m\n"
+        "CAM1,ceres,1,2,3,1.5\nCAM2,ceres,1,1,1,0.75\nCAM9,ceres,1,1,1,0.75\n",
+        f);
     std::fclose(f);
   }
-  const CommandResult r = RunBoresight("georef --dataset=" + kSource +
-                                       "/tests/data/good --method=single --calibration=" +
-                                       cal + " --out=" + dir + "/out");
+  const CommandResult r = RunBoresight(
+      "georef --dataset=" + kSource +
+      "/tests/data/good --method=single --calibration=" + cal + " --out=" + dir + "/out");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("cmd_georef.cc:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("] 1 warning(s), see report.md\n"), std::string::npos) << r.err;

@@ -22,12 +22,13 @@ class OutPathAppTest : public ::testing::Test {
 };
 
 TEST_F(OutPathAppTest, ANameOf255BytesIsWritten) {
-  const CommandResult sim = RunBoresight("simulate --flagfile=" + kSource +
-                                         "/data/experiments/table1.flags --seed=1 --out=" +
-                                         dir_ + "/set");
+  const CommandResult sim =
+      RunBoresight("simulate --flagfile=" + kSource +
+                   "/data/experiments/table1.flags --seed=1 --out=" + dir_ + "/set");
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   const std::string out = dir_ + "/" + std::string(255, 'c');
-  const CommandResult r = RunBoresight("calibrate --dataset=" + dir_ + "/set --out=" + out);
+  const CommandResult r =
+      RunBoresight("calibrate --dataset=" + dir_ + "/set --out=" + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(out + "/calibration.csv"));
   // The set and the output only: the shortened temporary was renamed, not left.
@@ -45,8 +46,8 @@ TEST_F(OutPathAppTest, AnOutThroughALinkIntoTheDatasetIsRefused) {
                        "/link/run (inside it: writing there would change the set)\n");
   EXPECT_FALSE(fs::exists(dir_ + "/set/truth/run"));
   // The dataset named through a link, the --out by its real path: the same refusal.
-  const CommandResult r2 = RunBoresight("calibrate --dataset=" + dir_ + "/link/.. --out=" +
-                                        dir_ + "/set/run");
+  const CommandResult r2 =
+      RunBoresight("calibrate --dataset=" + dir_ + "/link/.. --out=" + dir_ + "/set/run");
   EXPECT_EQ(r2.exit_code, 2) << r2.err;
 }
 

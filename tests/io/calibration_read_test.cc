@@ -49,14 +49,16 @@ TEST(CalibrationReadTest, AcceptsWhatCalibrateWrites) {
 }
 
 TEST(CalibrationReadTest, RefusesValuesOutsideTheirRanges) {
-  EXPECT_EQ(ReadRows("CAM1,ceres,3600.5,2,3,0.5,0.5,100,0,0,0,1.5,,1\n"),
-            "calibration.csv:2: column t1_arcsec: expected a boresight angle within +-3600 "
-            "arcsec (1 deg: the model's small angles; a larger one is a q_ek mistake in "
-            "camera.csv), found '3600.5'");
-  EXPECT_EQ(ReadRows("CAM1,ceres,1,2,3,0.5,1e300,100,0,0,0,1.5,,1\n"),
-            "calibration.csv:2: column sd2_arcsec: expected an sd of at most 3600 arcsec "
-            "(1 deg: beyond it the angle is not determined and the small-angle model does "
-            "not hold), found '1e300'");
+  EXPECT_EQ(
+      ReadRows("CAM1,ceres,3600.5,2,3,0.5,0.5,100,0,0,0,1.5,,1\n"),
+      "calibration.csv:2: column t1_arcsec: expected a boresight angle within +-3600 "
+      "arcsec (1 deg: the model's small angles; a larger one is a q_ek mistake in "
+      "camera.csv), found '3600.5'");
+  EXPECT_EQ(
+      ReadRows("CAM1,ceres,1,2,3,0.5,1e300,100,0,0,0,1.5,,1\n"),
+      "calibration.csv:2: column sd2_arcsec: expected an sd of at most 3600 arcsec "
+      "(1 deg: beyond it the angle is not determined and the small-angle model does "
+      "not hold), found '1e300'");
   EXPECT_EQ(ReadRows("CAM1,ceres,1,2,3,0.5,0.5,100,0,0,0,1.5,0.2,1\n"),
             "calibration.csv:2: column sd_focal_m: expected an sd of at most 10 % of "
             "focal_m 1.5 (a focal length known worse is no calibration), found '0.2'");
@@ -66,20 +68,22 @@ TEST(CalibrationReadTest, RefusesValuesOutsideTheirRanges) {
 
 TEST(CalibrationReadTest, RefusesCorrelationsOfNoCovariance) {
   // Each correlation is in [-1, 1], the three together are not: eigenvalue 1 - 1.8.
-  EXPECT_EQ(ReadRows("CAM1,ceres,1,2,3,0.5,0.5,100,0.9,0.9,-0.9,1.5,,1\n"),
-            "calibration.csv:2: expected corr12, corr13, corr23 of a covariance (a positive "
-            "semi-definite correlation matrix), found a correlation matrix with smallest "
-            "eigenvalue -0.8");
+  EXPECT_EQ(
+      ReadRows("CAM1,ceres,1,2,3,0.5,0.5,100,0.9,0.9,-0.9,1.5,,1\n"),
+      "calibration.csv:2: expected corr12, corr13, corr23 of a covariance (a positive "
+      "semi-definite correlation matrix), found a correlation matrix with smallest "
+      "eigenvalue -0.8");
   // A held angle's correlations do not count: the estimated pair decides.
   EXPECT_EQ(ReadRows("CAM1,ceres,1,2,,0.5,0.5,,1,0.9,-0.9,1.5,,1\n"), "");
 }
 
 TEST(CalibrationReadTest, RefusesASecondRowOfOneCameraAndSolver) {
-  EXPECT_EQ(ReadRows("CAM1,ceres,1,2,3,0.5,0.5,100,0,0,0,1.5,,1\n"
-                     "CAM1,linear,1,2,3,,,,,,,1.5,,1\n"
-                     "CAM1,ceres,9,9,9,0.5,0.5,100,0,0,0,1.5,,1\n"),
-            "calibration.csv:4: expected one row per camera and solver, found camera 'CAM1' "
-            "solver 'ceres' again (first at line 2)");
+  EXPECT_EQ(
+      ReadRows("CAM1,ceres,1,2,3,0.5,0.5,100,0,0,0,1.5,,1\n"
+               "CAM1,linear,1,2,3,,,,,,,1.5,,1\n"
+               "CAM1,ceres,9,9,9,0.5,0.5,100,0,0,0,1.5,,1\n"),
+      "calibration.csv:4: expected one row per camera and solver, found camera 'CAM1' "
+      "solver 'ceres' again (first at line 2)");
 }
 
 // The good set: CAM1 (focal 1.5 m, sigma_focal_rel 0.0025, 4096 x 3072 px) and CAM2
@@ -107,37 +111,42 @@ Checked CheckAgainstGoodSet(const std::string& rows) {
 }
 
 TEST(CalibrationInputsTest, RefusesAnotherCamerasFocalLength) {
-  const Checked c = CheckAgainstGoodSet("CAM1,ceres,1,2,3,,,,,,,150,,1\n"
-                                        "CAM2,ceres,1,2,3,,,,,,,0.75,,1\n");
+  const Checked c = CheckAgainstGoodSet(
+      "CAM1,ceres,1,2,3,,,,,,,150,,1\n"
+      "CAM2,ceres,1,2,3,,,,,,,0.75,,1\n");
   EXPECT_FALSE(c.ok);
-  EXPECT_EQ(c.error,
-            "cal.csv:2: column focal_m: expected a focal length within 10 % of camera.csv's "
-            "1.5 m of camera 'CAM1' (another camera's calibration?), found 150");
+  EXPECT_EQ(
+      c.error,
+      "cal.csv:2: column focal_m: expected a focal length within 10 % of camera.csv's "
+      "1.5 m of camera 'CAM1' (another camera's calibration?), found 150");
 }
 
 TEST(CalibrationInputsTest, WarnsOfDoubtfulRows) {
-  const Checked c = CheckAgainstGoodSet("CAM1,linear,1,2,3,,,,,,,1.53,,0\n"
-                                        "CAM1,ceres,1,2,3,,,,,,,1.5,,1\n"
-                                        "CAM2,ceres,1,2,3,,,,,,,0.75,,1\n"
-                                        "CAM9,ceres,1,2,3,,,,,,,0.75,,1\n");
+  const Checked c = CheckAgainstGoodSet(
+      "CAM1,linear,1,2,3,,,,,,,1.53,,0\n"
+      "CAM1,ceres,1,2,3,,,,,,,1.5,,1\n"
+      "CAM2,ceres,1,2,3,,,,,,,0.75,,1\n"
+      "CAM9,ceres,1,2,3,,,,,,,0.75,,1\n");
   ASSERT_TRUE(c.ok) << c.error;
-  EXPECT_EQ(c.warnings,
-            (std::vector<std::string>{
-                "cal.csv:5: camera 'CAM9' is not in the dataset's camera.csv: its row is not "
-                "used",
-                "cal.csv:2: camera 'CAM1': focal_m 1.53 is 2 % off camera.csv's 1.5 m, beyond "
-                "5 sigma of its prior (sigma_focal_rel 0.0025): is it this camera's "
-                "calibration?",
-                "cal.csv:2: camera 'CAM1': solver 'linear' did not converge (converged 0): its "
-                "calibration is used as it stands",
-                "cal.csv:2: camera 'CAM1': using the first of its rows, solver 'linear', not "
-                "the later 'ceres'"}));
+  EXPECT_EQ(
+      c.warnings,
+      (std::vector<std::string>{
+          "cal.csv:5: camera 'CAM9' is not in the dataset's camera.csv: its row is not "
+          "used",
+          "cal.csv:2: camera 'CAM1': focal_m 1.53 is 2 % off camera.csv's 1.5 m, beyond "
+          "5 sigma of its prior (sigma_focal_rel 0.0025): is it this camera's "
+          "calibration?",
+          "cal.csv:2: camera 'CAM1': solver 'linear' did not converge (converged 0): its "
+          "calibration is used as it stands",
+          "cal.csv:2: camera 'CAM1': using the first of its rows, solver 'linear', not "
+          "the later 'ceres'"}));
 }
 
 TEST(CalibrationInputsTest, CalibrateOwnRowsGiveNoWarning) {
-  const Checked c = CheckAgainstGoodSet("CAM1,ceres,1,2,3,,,,,,,1.5001,,1\n"
-                                        "CAM1,linear,1,2,3,,,,,,,1.5,,1\n"
-                                        "CAM2,ceres,1,2,3,,,,,,,0.75,,1\n");
+  const Checked c = CheckAgainstGoodSet(
+      "CAM1,ceres,1,2,3,,,,,,,1.5001,,1\n"
+      "CAM1,linear,1,2,3,,,,,,,1.5,,1\n"
+      "CAM2,ceres,1,2,3,,,,,,,0.75,,1\n");
   ASSERT_TRUE(c.ok) << c.error;
   EXPECT_TRUE(c.warnings.empty()) << c.warnings.front();
 }

@@ -32,8 +32,8 @@ TEST(OutputDirNameTest, ANameOfNameMaxBytesIsCommitted) {
     EXPECT_TRUE(fs::exists(final_dir + "/report.md"));
   }
   // Only the four outputs: no temporary left.
-  EXPECT_EQ(std::distance(fs::directory_iterator(scratch.path()), fs::directory_iterator()),
-            4);
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(scratch.path()), fs::directory_iterator()), 4);
 }
 
 TEST(OutputDirNameTest, LongNamesKeepDistinctTemporaries) {
@@ -63,7 +63,8 @@ TEST(OutputDirNameTest, AStaleTemporaryOfALongNameIsRemoved) {
   waitpid(child, nullptr, 0);
   const std::string own = std::to_string(getpid());
   ASSERT_EQ(temp.substr(temp.size() - own.size()), own);
-  const std::string stale = temp.substr(0, temp.size() - own.size()) + std::to_string(child);
+  const std::string stale =
+      temp.substr(0, temp.size() - own.size()) + std::to_string(child);
   ASSERT_TRUE(fs::create_directory(stale));
   OutputDir out;
   ASSERT_TRUE(out.Open(final_dir, &error)) << error;
@@ -91,7 +92,8 @@ TEST(OutputDirNameTest, RefusesAPathOverPathMax) {
   std::string error;
   EXPECT_FALSE(out.Open(path, &error));
   EXPECT_NE(error.find(": expected a path of at most 4080 bytes (PATH_MAX less the "
-                       "temporary's suffix), found " + std::to_string(path.size())),
+                       "temporary's suffix), found " +
+                       std::to_string(path.size())),
             std::string::npos)
       << error;
 }
