@@ -26,6 +26,22 @@ TEST(DegenerateTest, MarkerBehindTheCameraIsRefusedByName) {
   EXPECT_NE(error.find("behind"), std::string::npos) << error;
 }
 
+// A robust scale whose square underflows makes the Cauchy cost NaN: the solve fails in
+// one line naming it, not later as a writer refusing the NaN of calibration.csv (the
+// command refuses such a --robust_scale_px before any work; this is the library's own
+// guard, for callers that build the options themselves).
+TEST(DegenerateTest, ANonFiniteCostIsAFailedSolve) {
+  auto c = testing::Simulated(testing::Table1(), 8, 0);
+  CeresCalibrationOptions options;
+  options.robust = RobustLoss::kCauchy;
+  options.robust_scale_px = 1e-300;
+  CalibrationResult result;
+  std::string error;
+  EXPECT_FALSE(SolveCeres(c->data, options, &result, &error));
+  EXPECT_NE(error.find("expected a finite final cost, found "), std::string::npos) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+}
+
 TEST(DegenerateTest, ImageWithoutMarkersIsNamed) {
   auto c = testing::Simulated(testing::Table2(), 8, 0);
   Image extra = c->set.images[0];
