@@ -58,6 +58,19 @@ bool ReadAttitudeColumns(const CsvTable& csv, std::array<std::string, 4>* column
   return true;
 }
 
+bool ReadHeightM(const CsvRow& row, const std::string& column, double* h_m,
+                 std::string* error) {
+  if (!row.Number(column, NumberRule::kAny, h_m, error)) return false;
+  if (!(std::fabs(*h_m) <= kMaxAbsHeightM)) {
+    *error = row.ColumnError(column,
+                             "an ellipsoidal height within 20000 m of the ellipsoid (m, "
+                             "not mm or cm)",
+                             Quote(row.Text(column)));
+    return false;
+  }
+  return true;
+}
+
 bool ReadLatitudeDeg(const CsvRow& row, const std::string& column, double* lat_deg,
                      std::string* error) {
   if (!row.Number(column, NumberRule::kAny, lat_deg, error)) return false;

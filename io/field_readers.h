@@ -54,6 +54,13 @@ bool ReadSigma(const CsvRow& row, const std::string& column, double max,
 bool CheckSpacecraftRadius(const CsvRow& row, const Eigen::Vector3d& position_m,
                            std::string* error);
 
+// A point's ellipsoidal height within kMaxAbsHeightM of the ellipsoid: Everest is 8.8 km
+// above it and the Dead Sea shore 0.4 km below; 20 km keeps any ground point (and the
+// simulator's markers with their relief) and refuses heights in mm or cm.
+constexpr double kMaxAbsHeightM = 2.0e4;
+bool ReadHeightM(const CsvRow& row, const std::string& column, double* h_m,
+                 std::string* error);
+
 // Latitude in [-90, 90] deg, longitude in [-180, 180] deg.
 bool ReadLatitudeDeg(const CsvRow& row, const std::string& column, double* lat_deg,
                      std::string* error);

@@ -345,7 +345,7 @@ bool ReadPoint(const CsvRow& row, Point* p, std::string* error) {
   if (p->has_position) {
     if (!ReadLatitudeDeg(row, "lat_deg", &p->lat_deg, error) ||
         !ReadLongitudeDeg(row, "lon_deg", &p->lon_deg, error) ||
-        !row.Number("h_m", NumberRule::kAny, &p->h_m, error))
+        !ReadHeightM(row, "h_m", &p->h_m, error))
       return false;
   }
   return true;
