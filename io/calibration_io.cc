@@ -132,10 +132,17 @@ bool ReadAngles(const CsvRow& row, CameraCalibrationRecord* r, std::string* erro
         found);
     return false;
   }
-  Eigen::Vector3d sd_rad = Eigen::Vector3d::Zero();
+  // Variances as pow(sd, 2) and covariances as corr sqrt(var_i var_j), the arithmetic of
+  // the reader before the checks, so that georef's outputs stay bit for bit.
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (int i = 0; i < 3; ++i)
-    if (!r->held[i]) sd_rad[i] = *sd[i] * kArcsecToRad;
-  r->covariance_rad2 = sd_rad.asDiagonal() * corr * sd_rad.asDiagonal();
+    if (!r->held[i]) cov(i, i) = std::pow(*sd[i] * kArcsecToRad, 2);
+  for (int k = 0; k < 3; ++k) {
+    const int i = pairs[k][0], j = pairs[k][1];
+    if (!r->held[i] && !r->held[j])
+      cov(i, j) = cov(j, i) = corr(i, j) * std::sqrt(cov(i, i) * cov(j, j));
+  }
+  r->covariance_rad2 = cov;
   return true;
 }
 
