@@ -1,11 +1,13 @@
 # The two README commands: `make run` (main job on bundled data) and `make test`.
+# `make run` builds only the executable it runs; `make build` and `make test` build
+# everything (libraries, tests, benchmarks).
 BUILD ?= build
 JOBS ?= $(shell nproc)
 # WERROR=1: compiler warnings are errors (-DBORESIGHT_WERROR=ON; CI sets it).
 WERROR ?= 0
 CMAKE_FLAGS = -DBORESIGHT_WERROR=$(if $(filter 1,$(WERROR)),ON,OFF)
 
-.PHONY: deps configure build run test test-sanitize clean
+.PHONY: deps configure build build-tool run test test-sanitize clean
 
 deps:
 	@scripts/install-deps.sh
@@ -16,7 +18,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+build-tool: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target boresight
+
+run: build-tool
 	@scripts/run-main.sh $(BUILD)
 
 test: build

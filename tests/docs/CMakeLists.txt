@@ -1,0 +1,8 @@
+# The commands README.md and docs/*.md show, run against the build's executable, and the
+# links of the Markdown pages, resolved inside the repository. One test per page: the
+# pages are listed when ctest runs (PRE_TEST), so a page added later is tested without
+# relinking test_docs.
+set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
+boresight_add_test(NAME test_docs SOURCES doc_commands.cc doc_commands_test.cc
+                   ../apps/app_test_util.cc)
+add_dependencies(test_docs boresight)
