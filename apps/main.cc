@@ -45,12 +45,28 @@ int UsageError(const std::string& command, const std::string& message) {
 
 namespace {
 
+// The flags every command takes (gflags' and glog's own), in both help texts. Indented
+// by four so that a "  --name" line of `<command> --help` is always the command's flag.
+void PrintGlobalFlags(std::ostream& out) {
+  out << "global flags (every command):\n"
+         "    --flagfile=F     read flags from F, one --name=value a line (# comments);\n"
+         "                     a bad line is F:LINE, exit 2\n"
+         "    --minloglevel=N  stderr from level N: 0 adds progress milestones\n"
+         "                     (default 1: warnings and errors only)\n"
+         "    -v=N             detail on stderr (VLOG), 1 or more\n"
+         "    --help, --version\n"
+         "  A value follows '=' in the same argument (--solver=fuzzy, not --solver\n"
+         "  fuzzy); a bool may also be --name or --noname.\n";
+}
+
 void PrintCommands(std::ostream& out) {
   auto commands = Commands();
   std::sort(commands.begin(), commands.end(),
             [](const Command& a, const Command& b) { return a.name < b.name; });
   out << "usage: boresight <command> [--flags]   (boresight <command> --help for its "
-         "flags)\n       boresight --version\n\ncommands:\n";
+         "flags)\n       boresight --version\n\n";
+  PrintGlobalFlags(out);
+  out << "\ncommands:\n";
   for (const Command& c : commands) {
     out << "  " << c.name << std::string(c.name.size() < 12 ? 12 - c.name.size() : 1, ' ')
         << c.summary << "\n";
@@ -88,13 +104,18 @@ void PrintCommandHelp(const Command& command) {
               << "  default: " << (f.default_value.empty() ? "\"\"" : f.default_value)
               << "\n";
   }
+  std::cout << "\n";
+  PrintGlobalFlags(std::cout);
 }
 
 // Checks one flag as written (-name, --name, --name=value, --noNAME for a bool NAME) and
-// returns what is wrong with it, or "" when it is fine. A flag in a flagfile may belong to
-// another command (the table flagfiles are shared by simulate, experiment and plan; a
-// command ignores the flags it does not read), but it must exist and its value must parse.
-std::string CheckFlag(const Command& command, const std::string& written, bool in_flagfile) {
+// returns what is wrong with it, or "" when it is fine. A flag in a flagfile may belong
+// to another command (the table flagfiles are shared by simulate, experiment and plan; a
+// command ignores the flags it does not read), but it must exist and its value must
+// parse. `next` is the argument after `written` on the command line (nullptr: none, or a
+// flagfile line), named in the message when it looks like a value given after a space.
+std::string CheckFlag(const Command& command, const std::string& written,
+                      bool in_flagfile, const char* next = nullptr) {
   std::string arg = written.substr(written.rfind("--", 0) == 0 ? 2 : 1);
   const size_t eq = arg.find('=');
   std::string name = arg.substr(0, eq);
@@ -122,8 +143,13 @@ std::string CheckFlag(const Command& command, const std::string& written, bool i
     return "--no" + name + ": expected no value (it means --" + name + "=false), found '" +
            value + "'";
   // gflags would take the next argument as the value (or, in a flagfile, skip the line).
-  if (eq == std::string::npos && info.type != "bool")
+  if (eq == std::string::npos && info.type != "bool") {
+    // gflags' own reading would take the next argument ("--solver fuzzy"); ours does not.
+    if (next != nullptr && next[0] != '-')
+      return "--" + name + ": expected --" + name + "=VALUE in one argument, found '--" +
+             name + " " + next + "' (write --" + name + "=" + next + ")";
     return "--" + name + ": expected --" + name + "=VALUE, found no value";
+  }
   // gflags would reject a bad number itself, but with exit 1 and its own wording.
   // Setting the value now is harmless (the parse sets every flag again, in order);
   // strings are skipped because --flagfile=F or --fromenv=... would act here.
@@ -331,7 +357,9 @@ int ExpandFlags(const Command& command, int argc, char** argv, std::vector<std::
       }
       continue;
     }
-    if (const std::string why = CheckFlag(command, arg, /*in_flagfile=*/false); !why.empty())
+    const char* next = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (const std::string why = CheckFlag(command, arg, /*in_flagfile=*/false, next);
+        !why.empty())
       return UsageError(command.name, why);
     reader.flags.push_back(arg);
   }
