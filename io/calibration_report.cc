@@ -44,7 +44,7 @@ std::string DescribeSolver(const CalibrationResult& r, const CalibrateOptions& o
   if (r.solver == "linear") return "one least-squares step of equation (1) (the paper's N_L = 1)";
   const FuzzyOptions& f = o.fuzzy;
   return std::string("fuzzy observer (a RECONSTRUCTION of the paper's solver, see "
-                     "fuzzy-observer.md): gain ") +
+                     "docs/fuzzy-observer.md): gain ") +
          (f.gain == FuzzyGain::kKalman ? "kalman" : "projection") + ", loop order " +
          (f.loop_order == FuzzyLoopOrder::kImage ? "image" : "sweep") + ", N_L = " +
          std::to_string(f.passes);

@@ -642,7 +642,7 @@ std::string MarkdownTable(const ExperimentReport& r) {
   }
   InteriorMarkdown(r, md);
   md << "\nSolvers: fuzzy observer = our reconstruction of the paper's fuzzy state observer "
-        "(gain kalman, P carried over passes; shared/paper/fuzzy-observer.md), N_L passes; "
+        "(gain kalman, P carried over passes; docs/fuzzy-observer.md), N_L passes; "
         "iterated LS = the paper's least squares of eq. (1), N_L linearise-and-solve steps "
         "(N_L = 1: one linear step); Ceres = collinearity residuals with every nuisance "
         "quantity (star-tracker attitude, GPS position, marker coordinates, focal length) "

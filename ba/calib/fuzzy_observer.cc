@@ -1,4 +1,4 @@
-// Reconstruction of the fuzzy observer (see fuzzy_observer.h and fuzzy-observer.md).
+// Reconstruction of the fuzzy observer (see fuzzy_observer.h and docs/fuzzy-observer.md).
 // kalman:     K = P G^T (G P G^T + R)^-1, dtheta = K z, P <- Joseph form, R = r^2 I.
 // projection: dtheta = lambda G^T (G G^T + eps I)^+ z (pseudo-inverse: G has rank 2).
 // Every elementary correction is applied at once; the next equation is evaluated at the

@@ -1,5 +1,5 @@
 // The paper's "fuzzy state observer" (razmytyi nablyudatel sostoyaniya), as a
-// RECONSTRUCTION (shared/paper/fuzzy-observer.md): the paper gives its behaviour, not
+// RECONSTRUCTION (docs/fuzzy-observer.md): the paper gives its behaviour, not
 // its formulas. It processes equation (1) one marker sighting at a time, applies a small
 // "elementary correction" of theta at once, and repeats N_L passes. Gain `kalman`: a
 // recursive estimator whose covariance P is carried over passes; gain `projection`: a

@@ -65,7 +65,7 @@ bool IntersectSurface(const LineOfSight& line, double height_m, Eigen::Vector3d*
                       std::string* error, int* newton_steps = nullptr);
 
 // Options of the paper's single-image method (eqs. 4-5 with the fuzzy observer, as
-// reconstructed in shared/paper/fuzzy-observer.md: a recursive estimator of the error
+// reconstructed in docs/fuzzy-observer.md: a recursive estimator of the error
 // dr of the approximation r* = r + dr, covariance P carried over the passes).
 struct FuzzySingleOptions {
   int passes = 50000;    // N_L (the paper: 50,000), >= 1

@@ -3,6 +3,6 @@
 # pages are listed when ctest runs (PRE_TEST), so a page added later is tested without
 # relinking test_docs.
 set(CMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE PRE_TEST)
-boresight_add_test(NAME test_docs SOURCES doc_commands.cc doc_commands_test.cc
+boresight_add_test(NAME test_docs SOURCES doc_commands.cc doc_commands_test.cc doc_links_test.cc
                    ../apps/app_test_util.cc)
 add_dependencies(test_docs boresight)
