@@ -10,16 +10,13 @@
 #include <Eigen/Dense>
 
 #include "ba/calib/calibration_result.h"
+#include "ba/calib/figure_text.h"
 #include "ba/calib/problem_terms.h"
 
 namespace boresight {
 namespace {
 
-std::string F(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, v);
-  return buf;
-}
+const auto F = FigureText;
 
 std::string Ms(double seconds) {
   return std::isfinite(seconds) ? F("%.3g", seconds * 1e3) + " ms" : std::string("inf");

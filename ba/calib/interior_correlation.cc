@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "ba/calib/calibration_result.h"
+#include "ba/calib/figure_text.h"
 #include "ba/calib/interior_selection.h"
 #include "ba/calib/problem_terms.h"
 #include "ba/model/units.h"
@@ -18,11 +19,7 @@
 namespace boresight {
 namespace {
 
-std::string F(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, v);
-  return buf;
-}
+const auto F = FigureText;
 
 std::string WithUnit(double v, const std::string& unit) {
   return F("%.3g", v) + (unit.empty() ? "" : " " + unit);
