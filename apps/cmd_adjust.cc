@@ -13,11 +13,12 @@
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
-#include "apps/telemetry_flags.h"
 #include "apps/convergence_flags.h"
 #include "apps/finite_results.h"
 #include "apps/interior_flags.h"
 #include "apps/robust_flags.h"
+#include "apps/telemetry_flags.h"
+#include "apps/terrain_flags.h"
 #include "ba/georef/adjust.h"
 #include "ba/georef/two_step.h"
 #include "io/adjust_report.h"
@@ -25,12 +26,12 @@
 #include "io/georef_io.h"
 #include "io/image_set_io.h"
 #include "io/output_dir.h"
-#include "io/terrain_io.h"
 #include "io/text_file.h"
 
 DEFINE_string(objects_height, "ellipsoid",
               "height prior for objects seen in one image: ellipsoid (h = 0) | points "
-              "(points.csv h_m, sigma_u_m) | terrain:FILE");
+              "(points.csv h_m, sigma_u_m) | terrain:FILE | dem:FILE (a raster GDAL "
+              "reads; --dem_vertical, --dem_sigma_m)");
 DEFINE_double(objects_height_sigma_m, 1.0, "sd of that height prior, m (> 0)");
 DEFINE_bool(adjust_focal, true,
             "estimate each camera's focal length where camera.csv gives sigma_focal_rel > 0 "
@@ -51,25 +52,30 @@ int RunAdjustCommand() {
     return UsageError(
         kName, "--out: expected a directory that does not exist yet, found " + FLAGS_out);
   AdjustOptions options;
-  std::string terrain_file;
+  TerrainInput terrain_input;
   const std::string& hs = FLAGS_objects_height;
   if (hs == "ellipsoid")
     options.height.kind = HeightSourceKind::kEllipsoid;
   else if (hs == "points")
     options.height.kind = HeightSourceKind::kPoints;
-  else if (hs.rfind("terrain:", 0) == 0 && hs.size() > 8) {
+  else if (ParseTerrainInput(hs, &terrain_input)) {
     options.height.kind = HeightSourceKind::kTerrain;
-    terrain_file = hs.substr(8);
-    options.height.label = terrain_file;
+    options.height.label = terrain_input.path;
   } else {
     return UsageError(
         kName,
-        "--objects_height: expected ellipsoid|points|terrain:FILE, found '" + hs + "'");
+        "--objects_height: expected ellipsoid|points|terrain:FILE|dem:FILE, "
+        "found '" +
+            hs + "'");
   }
-  options.height.sigma_m = FLAGS_objects_height_sigma_m;
+  // A DEM's own height error is the height prior of the objects located on it.
+  options.height.sigma_m = terrain_input.kind == TerrainInput::Kind::kDem
+                               ? FLAGS_dem_sigma_m
+                               : FLAGS_objects_height_sigma_m;
   options.estimate_focal = FLAGS_adjust_focal;
   options.solver.max_iterations = FLAGS_adjust_max_iterations;
   std::string error;
+  if (!DemVerticalFlagValid(&error)) return UsageError(kName, error);
   if (!RobustFromFlags(&options.robust, &options.robust_scale_px, &options.reject_sigma,
                        &error) ||
       !InteriorFromFlags(&options.estimate_interior, &error))
@@ -79,11 +85,11 @@ int RunAdjustCommand() {
   ImageSet set;
   TerrainGrid terrain;
   if (!ReadDatasetWithFlags(FLAGS_dataset, &set, &error) ||
-      (!terrain_file.empty() && !io::ReadTerrainGrid(terrain_file, &terrain, &error))) {
+      !ReadTerrainInput(terrain_input, &terrain, &error)) {
     std::cerr << error << "\n";
     return kExitBadData;
   }
-  if (!terrain_file.empty()) options.height.terrain = &terrain;
+  if (terrain_input.kind != TerrainInput::Kind::kNone) options.height.terrain = &terrain;
   AdjustResult result;
   if (!RunAdjustment(set, options, &result, &error)) {
     std::cerr << "boresight adjust: " << error << "\n";
@@ -160,10 +166,11 @@ const Registrar kRegistrar({
     .summary = "one bundle adjustment over everything (angles, points, per-image errors)",
     .usage =
         "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
-        "terrain:FILE] [--noadjust_focal] [--robust=none|huber|cauchy] "
+        "terrain:FILE|dem:FILE] [--noadjust_focal] [--robust=none|huber|cauchy] "
         "[--robust_scale_px=PX] [--reject_sigma=K]",
-    .flag_files = {"apps/cmd_adjust.cc", "apps/telemetry_flags.cc", "apps/robust_flags.cc", "apps/interior_flags.cc",
-                   "apps/convergence_flags.cc"},
+    .flag_files = {"apps/cmd_adjust.cc", "apps/telemetry_flags.cc",
+                   "apps/robust_flags.cc", "apps/interior_flags.cc",
+                   "apps/convergence_flags.cc", "apps/terrain_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunAdjustCommand,
 });

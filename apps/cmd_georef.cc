@@ -14,13 +14,13 @@
 #include "apps/common_flags.h"
 #include "apps/finite_results.h"
 #include "apps/telemetry_flags.h"
+#include "apps/terrain_flags.h"
 #include "ba/georef/georef.h"
 #include "io/calibration_io.h"
 #include "io/georef_io.h"
 #include "io/georef_report.h"
 #include "io/image_set_io.h"
 #include "io/output_dir.h"
-#include "io/terrain_io.h"
 #include "io/text_file.h"
 
 DEFINE_string(calibration, "",
@@ -36,9 +36,12 @@ DEFINE_string(
     "paper's eqs. 4-5 with the fuzzy observer)");
 DEFINE_string(height_source, "ellipsoid",
               "height for one-image points: ellipsoid (h = 0) | points (points.csv h_m, "
-              "sigma_u_m) | terrain:FILE (a lat_deg,lon_deg,h_m grid, io/terrain_io.h)");
+              "sigma_u_m) | terrain:FILE (a lat_deg,lon_deg,h_m grid, io/terrain_io.h) | "
+              "dem:FILE (any raster GDAL reads, in its own reference system; "
+              "--dem_vertical, --dem_sigma_m)");
 DEFINE_double(height_sigma_m, 1.0,
-              "sd of the height source, m (> 0; points: where sigma_u_m is empty)");
+              "sd of the height source, m (> 0; points: where sigma_u_m is empty; a DEM "
+              "takes --dem_sigma_m)");
 DEFINE_double(min_convergence_deg, 1.0,
               "lines of sight converging below this angle (deg, >= 0) are near-parallel");
 DEFINE_int32(passes, 50000, "fuzzy single-image solver: N_L passes (>= 1; paper 50,000)");
@@ -58,23 +61,21 @@ namespace {
 
 constexpr char kName[] = "georef";
 
-// Parses --height_source; the terrain grid (if any) is read later, as data.
+// Parses --height_source; the terrain (if any) is read later, as data.
 bool ParseHeightSource(const std::string& text, HeightSourceKind* kind,
-                       std::string* file) {
+                       TerrainInput* terrain) {
   if (text == "ellipsoid")
     *kind = HeightSourceKind::kEllipsoid;
   else if (text == "points")
     *kind = HeightSourceKind::kPoints;
-  else if (text.rfind("terrain:", 0) == 0 && text.size() > 8) {
+  else if (ParseTerrainInput(text, terrain))
     *kind = HeightSourceKind::kTerrain;
-    *file = text.substr(8);
-  } else {
+  else
     return false;
-  }
   return true;
 }
 
-bool OptionsFromFlags(GeorefOptions* o, std::string* terrain_file, std::string* why) {
+bool OptionsFromFlags(GeorefOptions* o, TerrainInput* terrain, std::string* why) {
   if (FLAGS_method == "auto")
     o->method = GeorefMethod::kAuto;
   else if (FLAGS_method == "multi")
@@ -96,13 +97,16 @@ bool OptionsFromFlags(GeorefOptions* o, std::string* terrain_file, std::string* 
            FLAGS_single_solver + "'";
     return false;
   }
-  if (!ParseHeightSource(FLAGS_height_source, &o->height.kind, terrain_file)) {
-    *why = "--height_source: expected ellipsoid|points|terrain:FILE, found '" +
+  if (!ParseHeightSource(FLAGS_height_source, &o->height.kind, terrain)) {
+    *why = "--height_source: expected ellipsoid|points|terrain:FILE|dem:FILE, found '" +
            FLAGS_height_source + "'";
     return false;
   }
-  o->height.label = *terrain_file;
-  o->height.sigma_m = FLAGS_height_sigma_m;
+  if (!DemVerticalFlagValid(why)) return false;
+  o->height.label = terrain->path;
+  // A DEM's own height error is the height prior of the points located on it.
+  o->height.sigma_m = terrain->kind == TerrainInput::Kind::kDem ? FLAGS_dem_sigma_m
+                                                                : FLAGS_height_sigma_m;
   o->min_convergence_rad = FLAGS_min_convergence_deg * kDegToRad;
   o->fuzzy.passes = FLAGS_passes;
   if (FLAGS_eq4_sign == "derived")
@@ -132,8 +136,9 @@ int RunGeorefCommand() {
     return UsageError(
         kName, "--out: expected a directory that does not exist yet, found " + FLAGS_out);
   GeorefOptions options;
-  std::string terrain_file, why;
-  if (!OptionsFromFlags(&options, &terrain_file, &why)) return UsageError(kName, why);
+  TerrainInput terrain_input;
+  std::string why;
+  if (!OptionsFromFlags(&options, &terrain_input, &why)) return UsageError(kName, why);
 
   ImageSet set;
   std::string error;
@@ -146,11 +151,11 @@ int RunGeorefCommand() {
       !io::ReadCalibrationCsv(FLAGS_calibration, &records, &error) ||
       !io::CalibrationInputsFromRecords(set, records, FLAGS_calibration, &calibration,
                                         &error) ||
-      (!terrain_file.empty() && !io::ReadTerrainGrid(terrain_file, &terrain, &error))) {
+      !ReadTerrainInput(terrain_input, &terrain, &error)) {
     std::cerr << error << "\n";
     return kExitBadData;
   }
-  if (!terrain_file.empty()) options.height.terrain = &terrain;
+  if (terrain_input.kind != TerrainInput::Kind::kNone) options.height.terrain = &terrain;
   // The calibrated clock offset replaces camera.csv's: the exposures are interpolated at
   // the epochs the calibration found.
   for (const io::CameraCalibrationRecord& r : records) {
@@ -221,10 +226,11 @@ const Registrar kRegistrar({
     .name = kName,
     .summary = "locate object points with a calibration (lines of sight, or one image "
                "and a height)",
-    .usage =
-        "boresight georef --dataset=DIR --calibration=FILE --out=DIR "
-        "[--method=auto|multi|single] [--height_source=ellipsoid|points|terrain:FILE]",
-    .flag_files = {"apps/cmd_georef.cc", "apps/telemetry_flags.cc"},
+    .usage = "boresight georef --dataset=DIR --calibration=FILE --out=DIR "
+             "[--method=auto|multi|single] "
+             "[--height_source=ellipsoid|points|terrain:FILE|dem:FILE]",
+    .flag_files = {"apps/cmd_georef.cc", "apps/telemetry_flags.cc",
+                   "apps/terrain_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunGeorefCommand,
 });

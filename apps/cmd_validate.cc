@@ -14,6 +14,7 @@
 #include "ba/model/image_set.h"
 #include "ba/model/summary.h"
 #include "ba/model/units.h"
+#include "io/crs_summary.h"
 #include "io/image_set_io.h"
 #include "io/telemetry_summary.h"
 
@@ -147,7 +148,13 @@ int RunValidate() {
     std::cerr << FLAGS_dataset << "/" << summary.off_nadir_error << "\n";
     return kExitBadData;
   }
+  std::string crs_text;
+  if (!io::CrsSummaryText(set, &crs_text, &error)) {
+    std::cerr << FLAGS_dataset << "/crs.txt: " << error << "\n";
+    return kExitBadData;
+  }
   Print(FLAGS_dataset, set, summary, std::cout);
+  std::cout << crs_text;
   return kExitOk;
 }
 

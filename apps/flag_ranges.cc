@@ -57,6 +57,8 @@ std::vector<FlagRange> MakeTable() {
       {"min_convergence_deg", kNum, 0, 90},
       {"passes", kInt, 1, kMaxPasses, true, true, std::nullopt, "",
        "20 x the paper's 50000; the time grows with it"},
+      {"dem_sigma_m", kNum, kSigmaFloor, 1e4, true, true, std::nullopt, "",
+       "a sigma, m: from the readers' floor to 10 km"},
       {"objects_height_sigma_m", kNum, kSigmaFloor, 1e4, true, true, std::nullopt, "",
        "a sigma, m: from the readers' floor to 10 km"},
       {"adjust_max_iterations", kInt, 1, 1e5, true, true, std::nullopt, "",

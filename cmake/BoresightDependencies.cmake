@@ -39,3 +39,8 @@ boresight_find_package(nlohmann_json nlohmann-json3-dev 3.2)
 # No CMake package for either (DESIGN.md, Build notes): their pkg-config files.
 boresight_pkg_check_module(ERFA erfa liberfa-dev)
 boresight_pkg_check_module(GEOGRAPHICLIB geographiclib libgeographiclib-dev)
+# Reference systems and DEM rasters (io/crs_transform.cc, io/dem_io.cc): PROJ converts
+# crs.txt's coordinates (its geoid grids come with proj-data), GDAL reads the rasters.
+# Both ship CMake config packages (PROJ::proj, GDAL::GDAL).
+boresight_find_package(PROJ "libproj-dev proj-data" CONFIG)
+boresight_find_package(GDAL libgdal-dev CONFIG)

@@ -18,6 +18,10 @@ target_sources(boresight_io PRIVATE interrupt_cleanup.cc)
 target_link_libraries(boresight_io PRIVATE Threads::Threads)
 # Outputs of georef and adjust: objects.csv, the terrain grid reader, report.md.
 target_sources(boresight_io PRIVATE georef_io.cc terrain_io.cc georef_report.cc adjust_report.cc)
+# crs.txt through PROJ (converted to WGS 84 on read, outputs back) and DEM rasters
+# through GDAL, both into the in-memory types of ba/ (which never sees either library).
+target_sources(boresight_io PRIVATE crs_transform.cc crs_io.cc crs_summary.cc dem_io.cc)
+target_link_libraries(boresight_io PRIVATE PROJ::proj GDAL::GDAL)
 target_link_libraries(boresight_io PUBLIC ba_georef)
 target_sources(boresight_io PRIVATE point_fields.cc)
 # What validate reports of the telemetry streams (sampling, spans, rates).

@@ -151,7 +151,10 @@ bool WriteResidualsCsv(const ImageSet& set, const CalibrationResult& result,
 
 bool WritePointsCsv(const ImageSet& set, const std::vector<PointEstimate>& estimates,
                     const std::string& path, std::string* error) {
-  std::vector<std::string> columns = PointInputColumns();
+  // A crs.txt set's points in both systems: its own columns, then WGS 84.
+  const bool crs = !set.crs.empty();
+  std::vector<std::string> columns = PointInputColumns(crs);
+  if (crs) columns.insert(columns.end(), {"lat_deg", "lon_deg", "h_m"});
   for (const char* c : {"x_m", "y_m", "z_m", "sd_e_m", "sd_n_m", "sd_u_m", "ce90_m", "le90_m",
                         "n_images", "err_e_m", "err_n_m", "err_u_m"})
     columns.push_back(c);
@@ -159,7 +162,8 @@ bool WritePointsCsv(const ImageSet& set, const std::vector<PointEstimate>& estim
   for (size_t k = 0; k < set.points.size(); ++k) {
     const Point& p = set.points[k];
     const PointEstimate& e = estimates.at(k);
-    WritePointInputFields(p, &out);
+    WritePointInputFields(p, &out, crs);
+    if (crs) WritePointWgs84Fields(p, &out);
     if (e.position_m) {
       out.Number(e.position_m->x());
       out.Number(e.position_m->y());

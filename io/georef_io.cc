@@ -2,9 +2,12 @@
 // and the check-point summary line.
 #include "io/georef_io.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <set>
 
+#include "io/crs_transform.h"
 #include "io/csv_writer.h"
 #include "io/text_file.h"
 
@@ -46,40 +49,53 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
 bool WriteObjectsCsv(const ImageSet& set, const std::vector<LocatedPoint>& points,
                      const std::string& height_source, const std::string& path,
                      std::string* error) {
-  CsvWriter out(path, {"point_id",
-                       "role",
-                       "method",
-                       "solver",
-                       "located",
-                       "n_images",
-                       "n_observations",
-                       "x_m",
-                       "y_m",
-                       "z_m",
-                       "lat_deg",
-                       "lon_deg",
-                       "h_m",
-                       "cov_xx_m2",
-                       "cov_xy_m2",
-                       "cov_xz_m2",
-                       "cov_yy_m2",
-                       "cov_yz_m2",
-                       "cov_zz_m2",
-                       "sd_e_m",
-                       "sd_n_m",
-                       "sd_u_m",
-                       "ce90_m",
-                       "le90_m",
-                       "convergence_deg",
-                       "near_parallel",
-                       "height_source",
-                       "height_used_m",
-                       "height_sigma_m",
-                       "iterations",
-                       "err_e_m",
-                       "err_n_m",
-                       "err_u_m",
-                       "note"});
+  // A crs.txt set's objects in both systems: WGS 84, then x_crs, y_crs, h_crs.
+  std::unique_ptr<CrsTransform> crs;
+  if (!set.crs.empty()) {
+    crs = CrsTransform::Create(set.crs, "", error);
+    if (!crs) {
+      *error = path + ": " + *error;
+      return false;
+    }
+  }
+  std::vector<std::string> columns = {"point_id",
+                                      "role",
+                                      "method",
+                                      "solver",
+                                      "located",
+                                      "n_images",
+                                      "n_observations",
+                                      "x_m",
+                                      "y_m",
+                                      "z_m",
+                                      "lat_deg",
+                                      "lon_deg",
+                                      "h_m",
+                                      "cov_xx_m2",
+                                      "cov_xy_m2",
+                                      "cov_xz_m2",
+                                      "cov_yy_m2",
+                                      "cov_yz_m2",
+                                      "cov_zz_m2",
+                                      "sd_e_m",
+                                      "sd_n_m",
+                                      "sd_u_m",
+                                      "ce90_m",
+                                      "le90_m",
+                                      "convergence_deg",
+                                      "near_parallel",
+                                      "height_source",
+                                      "height_used_m",
+                                      "height_sigma_m",
+                                      "iterations",
+                                      "err_e_m",
+                                      "err_n_m",
+                                      "err_u_m",
+                                      "note"};
+  if (crs)
+    columns.insert(std::find(columns.begin(), columns.end(), "h_m") + 1,
+                   {"x_crs", "y_crs", "h_crs"});
+  CsvWriter out(path, columns);
   auto empty = [&](int n) {
     for (int i = 0; i < n; ++i) out.Empty();
   };
@@ -103,8 +119,20 @@ bool WriteObjectsCsv(const ImageSet& set, const std::vector<LocatedPoint>& point
       out.Number(p.geodetic.lat_rad * kRadToDeg);
       out.Number(p.geodetic.lon_rad * kRadToDeg);
       out.Number(p.geodetic.h_m);
+      if (crs) {
+        double x = 0, y = 0, h = 0;
+        if (!crs->FromWgs84(p.geodetic.lat_rad * kRadToDeg,
+                            p.geodetic.lon_rad * kRadToDeg, p.geodetic.h_m, &x, &y, &h,
+                            error)) {
+          *error = path + ": point '" + point.id + "': " + *error;
+          return false;
+        }
+        out.Number(x);
+        out.Number(y);
+        out.Number(h);
+      }
     } else {
-      empty(6);
+      empty(crs ? 9 : 6);
     }
     if (p.located && p.covariance_m2) {
       const Eigen::Matrix3d& c = *p.covariance_m2;

@@ -26,7 +26,8 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
 // n_observations, x_m, y_m, z_m, lat_deg, lon_deg, h_m, cov_xx_m2, cov_xy_m2, cov_xz_m2,
 // cov_yy_m2, cov_yz_m2, cov_zz_m2, sd_e_m, sd_n_m, sd_u_m, ce90_m, le90_m,
 // convergence_deg, near_parallel, height_source, height_used_m, height_sigma_m,
-// iterations, err_e_m, err_n_m, err_u_m, note. Empty fields where not applicable.
+// iterations, err_e_m, err_n_m, err_u_m, note. Empty fields where not applicable. A set
+// with crs.txt adds x_crs, y_crs, h_crs after h_m: the position in crs.txt's system.
 // "check points: n, RMSE E/N/U a/b/c m, CE90 x m, LE90 y m" for stdout and reports.
 std::string CheckPointLine(const CheckPointStats& checks);
 

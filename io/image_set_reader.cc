@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -16,6 +17,7 @@
 
 #include "ba/geometry/utc_time.h"
 #include "ba/model/camera_model.h"
+#include "io/crs_io.h"
 #include "io/csv_table.h"
 #include "io/eop_io.h"
 #include "io/field_readers.h"
@@ -290,18 +292,57 @@ bool ReadRole(const CsvRow& row, PointRole* role, std::string* error) {
   return false;
 }
 
-bool ReadPoint(const CsvRow& row, Point* p, std::string* error) {
+// The position columns: WGS 84, or crs.txt's system (then converted once, here).
+struct PositionColumns {
+  const char* names[3];
+  const char* all_or_none;
+  const CrsTransform* crs;  // null: lat_deg, lon_deg, h_m
+};
+PositionColumns PositionColumnsOf(const CrsTransform* crs) {
+  if (crs != nullptr)
+    return {{"x_crs", "y_crs", "h_crs"},
+            "x_crs, y_crs and h_crs all given or all empty "
+            "for an object",
+            crs};
+  return {{"lat_deg", "lon_deg", "h_m"},
+          "lat_deg, lon_deg and h_m all given or all empty "
+          "for an object",
+          nullptr};
+}
+
+bool ReadPosition(const CsvRow& row, const PositionColumns& cols, Point* p,
+                  std::string* error) {
+  if (cols.crs == nullptr)
+    return ReadLatitudeDeg(row, "lat_deg", &p->lat_deg, error) &&
+           ReadLongitudeDeg(row, "lon_deg", &p->lon_deg, error) &&
+           row.Number("h_m", NumberRule::kAny, &p->h_m, error);
+  Eigen::Vector3d xyh;
+  for (int i = 0; i < 3; ++i)
+    if (!row.Number(cols.names[i], NumberRule::kAny, &xyh[i], error)) return false;
+  std::string why;
+  if (!cols.crs->ToWgs84(xyh.x(), xyh.y(), xyh.z(), &p->lat_deg, &p->lon_deg, &p->h_m,
+                         &why)) {
+    *error = row.ColumnError(
+        "x_crs", "a position in '" + cols.crs->name() + "'",
+        Quote(row.Text("x_crs")) + ", " + Quote(row.Text("y_crs")) + ": " + why);
+    return false;
+  }
+  p->crs_xyh = xyh;
+  return true;
+}
+
+bool ReadPoint(const CsvRow& row, const PositionColumns& cols, Point* p,
+               std::string* error) {
   if (!ReadRole(row, &p->role, error)) return false;
   const char* role = PointRoleName(p->role);
   if (p->role == PointRole::kObject) {
     // An object's position is only an initial approximation: all three or none.
-    const int given = !row.Text("lat_deg").empty() + !row.Text("lon_deg").empty() +
-                      !row.Text("h_m").empty();
+    const int given = !row.Text(cols.names[0]).empty() +
+                      !row.Text(cols.names[1]).empty() + !row.Text(cols.names[2]).empty();
     if (given != 0 && given != 3) {
-      for (const char* c : {"lat_deg", "lon_deg", "h_m"}) {
+      for (const char* c : cols.names) {
         if (row.Text(c).empty()) {
-          *error = row.ColumnError(c, "lat_deg, lon_deg and h_m all given or all empty "
-                                      "for an object", "an empty field");
+          *error = row.ColumnError(c, cols.all_or_none, "an empty field");
           return false;
         }
       }
@@ -319,8 +360,8 @@ bool ReadPoint(const CsvRow& row, Point* p, std::string* error) {
   } else {
     p->has_position = true;
     const std::string need = std::string(" (a ") + role + " point needs it)";
-    for (const char* c : {"lat_deg", "lon_deg", "h_m", "sigma_e_m", "sigma_n_m",
-                          "sigma_u_m"}) {
+    for (const char* c : {cols.names[0], cols.names[1], cols.names[2], "sigma_e_m",
+                          "sigma_n_m", "sigma_u_m"}) {
       if (row.Text(c).empty()) {
         *error = row.ColumnError(
             c, std::string(c).rfind("sigma", 0) == 0 ? "a number > 0" + need : "a number" + need,
@@ -337,19 +378,24 @@ bool ReadPoint(const CsvRow& row, Point* p, std::string* error) {
     p->sigma_n_m = n;
     p->sigma_u_m = u;
   }
-  if (p->has_position) {
-    if (!ReadLatitudeDeg(row, "lat_deg", &p->lat_deg, error) ||
-        !ReadLongitudeDeg(row, "lon_deg", &p->lon_deg, error) ||
-        !row.Number("h_m", NumberRule::kAny, &p->h_m, error))
-      return false;
-  }
-  return true;
+  return !p->has_position || ReadPosition(row, cols, p, error);
 }
 
-bool ReadPoints(const std::string& path, ImageSet* set, IdIndex* ids, std::string* error) {
-  const CsvSchema schema{"points.csv",
-                         {"point_id", "role", "lat_deg", "lon_deg", "h_m", "sigma_e_m",
-                          "sigma_n_m", "sigma_u_m"},
+// crs.txt when the set has one: the system its points.csv is in.
+bool ReadCrs(const std::string& dir, ImageSet* set, std::unique_ptr<CrsTransform>* crs,
+             std::string* error) {
+  const std::string path = JoinPath(dir, "crs.txt");
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return true;
+  return ReadCrsFile(path, &set->crs, crs, error);
+}
+
+bool ReadPoints(const std::string& path, const CrsTransform* crs, ImageSet* set,
+                IdIndex* ids, std::string* error) {
+  const PositionColumns cols = PositionColumnsOf(crs);
+  const CsvSchema schema{crs != nullptr ? "points.csv with crs.txt" : "points.csv",
+                         {"point_id", "role", cols.names[0], cols.names[1], cols.names[2],
+                          "sigma_e_m", "sigma_n_m", "sigma_u_m"},
                          {}};
   CsvTable csv;
   if (!csv.Read(path, schema, error)) return false;
@@ -358,7 +404,7 @@ bool ReadPoints(const std::string& path, ImageSet* set, IdIndex* ids, std::strin
     if (!row.Id("point_id", &p.id, error) ||
         !AddUniqueId(row, "point_id", p.id, static_cast<int>(set->points.size()), ids,
                      error) ||
-        !ReadPoint(row, &p, error))
+        !ReadPoint(row, cols, &p, error))
       return false;
     set->points.push_back(std::move(p));
   }
@@ -430,13 +476,15 @@ bool ReadImageSet(const std::string& dir, ImageSet* set, std::string* error) {
     return false;
   }
   IdIndex camera_ids, image_ids, point_ids;
+  std::unique_ptr<CrsTransform> crs;
   if (!ReadCameras(JoinPath(dir, "camera.csv"), set, &camera_ids, error)) return false;
   const std::string eop_path = JoinPath(dir, "eop.csv");
   if (fs::exists(eop_path, ec) && !ReadEopCsv(eop_path, &set->eop, error)) return false;
   // The streams before images.csv: whether they are there decides its columns.
   if (!ReadTelemetry(dir, set->eop, &set->telemetry, error)) return false;
   if (!ReadImages(JoinPath(dir, "images.csv"), camera_ids, set, &image_ids, error) ||
-      !ReadPoints(JoinPath(dir, "points.csv"), set, &point_ids, error) ||
+      !ReadCrs(dir, set, &crs, error) ||
+      !ReadPoints(JoinPath(dir, "points.csv"), crs.get(), set, &point_ids, error) ||
       !ReadObservations(JoinPath(dir, "observations.csv"), image_ids, point_ids, set,
                         error))
     return false;

@@ -131,9 +131,10 @@ bool WriteImages(const ImageSet& set, const std::string& path, std::string* erro
 }
 
 bool WritePoints(const ImageSet& set, const std::string& path, std::string* error) {
-  CsvWriter out(path, PointInputColumns());
+  const bool crs = !set.crs.empty();
+  CsvWriter out(path, PointInputColumns(crs));
   for (const Point& p : set.points) {
-    WritePointInputFields(p, &out);
+    WritePointInputFields(p, &out, crs);
     out.EndRow();
   }
   return Finish(out, path, error);
@@ -161,6 +162,9 @@ bool WriteImageSet(const ImageSet& set, const std::string& dir, std::string* err
       !WriteObservations(set, JoinPath(dir, "observations.csv"), error))
     return false;
   if (!set.eop.empty() && !WriteEopCsv(set.eop, JoinPath(dir, "eop.csv"), error))
+    return false;
+  // The points' own system beside their x_crs, y_crs, h_crs, so the set reads back.
+  if (!set.crs.empty() && !WriteTextFile(JoinPath(dir, "crs.txt"), set.crs + "\n", error))
     return false;
   if (set.telemetry.has_value() && !WriteTelemetry(*set.telemetry, dir, error))
     return false;

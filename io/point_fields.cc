@@ -3,15 +3,20 @@
 
 namespace boresight::io {
 
-std::vector<std::string> PointInputColumns() {
-  return {"point_id", "role", "lat_deg", "lon_deg", "h_m", "sigma_e_m", "sigma_n_m",
-          "sigma_u_m"};
+std::vector<std::string> PointInputColumns(bool crs) {
+  if (crs)
+    return {"point_id", "role",      "x_crs",     "y_crs",
+            "h_crs",    "sigma_e_m", "sigma_n_m", "sigma_u_m"};
+  return {"point_id", "role",      "lat_deg",   "lon_deg",
+          "h_m",      "sigma_e_m", "sigma_n_m", "sigma_u_m"};
 }
 
-void WritePointInputFields(const Point& p, CsvWriter* out) {
+void WritePointInputFields(const Point& p, CsvWriter* out, bool crs) {
   out->Id(p.id);
   out->Text(PointRoleName(p.role));
-  if (p.has_position) {
+  if (p.has_position && crs && p.crs_xyh) {
+    for (int i = 0; i < 3; ++i) out->Number((*p.crs_xyh)[i]);
+  } else if (p.has_position && !crs) {
     out->Number(p.lat_deg);
     out->Number(p.lon_deg);
     out->Number(p.h_m);
@@ -23,6 +28,18 @@ void WritePointInputFields(const Point& p, CsvWriter* out) {
   out->OptionalNumber(p.sigma_e_m);
   out->OptionalNumber(p.sigma_n_m);
   out->OptionalNumber(p.sigma_u_m);
+}
+
+void WritePointWgs84Fields(const Point& p, CsvWriter* out) {
+  if (p.has_position) {
+    out->Number(p.lat_deg);
+    out->Number(p.lon_deg);
+    out->Number(p.h_m);
+  } else {
+    out->Empty();
+    out->Empty();
+    out->Empty();
+  }
 }
 
 }  // namespace boresight::io

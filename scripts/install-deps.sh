@@ -5,7 +5,7 @@ set -euo pipefail
 pkgs=(cmake g++ make pkg-config libceres-dev libsuitesparse-dev libeigen3-dev
       libgeographiclib-dev libgoogle-glog-dev libgflags-dev libgtest-dev libgmock-dev
       libbenchmark-dev liberfa-dev libfccp-dev libyaml-cpp-dev nlohmann-json3-dev
-      gnuplot-nox)
+      gnuplot-nox libgdal-dev libproj-dev proj-data gdal-bin proj-bin)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

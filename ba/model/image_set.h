@@ -83,6 +83,11 @@ struct Point {
   // Prior sigmas in local east/north/up. Controls and checks have all three; objects at
   // most sigma_u_m (a height prior).
   std::optional<double> sigma_e_m, sigma_n_m, sigma_u_m;
+  // A set with crs.txt (FLIGHT-DATA.md "Coordinates in other reference systems"): the
+  // x_crs, y_crs, h_crs as read, written back as read; lat_deg, lon_deg, h_m above are
+  // their WGS 84 conversion, which is all the solvers use. Empty where has_position is
+  // false and in a set without crs.txt.
+  std::optional<Eigen::Vector3d> crs_xyh;
 
   Geodetic GeodeticRad() const { return {lat_deg * kDegToRad, lon_deg * kDegToRad, h_m}; }
   Eigen::Vector3d EcefM() const { return EcefFromGeodetic(GeodeticRad()); }
@@ -135,6 +140,9 @@ struct ImageSet {
   // these streams instead of images.csv's pose columns.
   std::optional<Telemetry> telemetry;
   std::optional<Truth> truth;
+  // crs.txt's one line (e.g. "EPSG:32636+5773"), the system of points.csv's x_crs,
+  // y_crs, h_crs; empty for a set with lat_deg, lon_deg, h_m (WGS 84).
+  std::string crs;
 
   // Index lookups by id; -1 when absent.
   int CameraIndex(const std::string& id) const;
