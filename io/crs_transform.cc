@@ -118,6 +118,18 @@ std::unique_ptr<CrsTransform> CrsTransform::Create(const std::string& definition
   }
   const bool has_vertical = proj_get_type(crs.get()) == PJ_TYPE_COMPOUND_CRS;
   const std::string name = NameOf(crs.get());
+  std::string vertical_unit = "metre";
+  double vertical_unit_m = 1.0;
+  if (has_vertical) {
+    Pj vert(proj_crs_get_sub_crs(ctx, crs.get(), 1));
+    Pj cs(vert ? proj_crs_get_coordinate_system(ctx, vert.get()) : nullptr);
+    const char* unit = nullptr;
+    if (cs &&
+        proj_cs_get_axis_info(ctx, cs.get(), 0, nullptr, nullptr, nullptr,
+                              &vertical_unit_m, &unit, nullptr, nullptr) &&
+        unit != nullptr)
+      vertical_unit = unit;
+  }
   crs = To3D(ctx, std::move(crs));
   Pj wgs84(proj_create(ctx, "EPSG:4979"));
   std::unique_ptr<PJ_OPERATION_FACTORY_CONTEXT, FactoryDeleter> factory(
@@ -170,6 +182,8 @@ std::unique_ptr<CrsTransform> CrsTransform::Create(const std::string& definition
   t->name_ = name;
   t->operation_ = NameOf(op.get());
   t->has_vertical_ = has_vertical;
+  t->vertical_unit_ = vertical_unit;
+  t->vertical_unit_m_ = vertical_unit_m;
   return t;
 }
 

@@ -37,6 +37,10 @@ class CrsTransform {
 
   const std::string& name() const { return name_; }    // the system's name, for reports
   bool has_vertical() const { return has_vertical_; }  // a vertical system was given
+  // The vertical system's height unit ("metre", factor 1; "US survey foot", 0.3048006):
+  // h in ToWgs84 / FromWgs84 is in it; "metre" for a system without a vertical part.
+  const std::string& vertical_unit() const { return vertical_unit_; }
+  double vertical_unit_m() const { return vertical_unit_m_; }
   // What PROJ does, e.g. "Inverse of WGS 84 to EGM96 height (1) + UTM zone 36N".
   const std::string& operation() const { return operation_; }
 
@@ -44,8 +48,9 @@ class CrsTransform {
   struct Impl;
   explicit CrsTransform(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
-  std::string name_, operation_;
+  std::string name_, operation_, vertical_unit_ = "metre";
   bool has_vertical_ = false;
+  double vertical_unit_m_ = 1.0;
 };
 
 }  // namespace boresight::io

@@ -66,14 +66,16 @@ class DemFrame : public TerrainFrame {
     if (!crs_->FromWgs84(lat_rad * kRadToDeg, lon_rad * kRadToDeg, 0.0, east, north, &h,
                          error)) {
       char buf[128];
-      std::snprintf(buf, sizeof(buf), "point at lat %.6f, lon %.6f deg: ",
-                    lat_rad * kRadToDeg, lon_rad * kRadToDeg);
+      std::snprintf(buf, sizeof(buf),
+                    "point at lat %.6f, lon %.6f deg: ", lat_rad * kRadToDeg,
+                    lon_rad * kRadToDeg);
       *error = buf + ("expected a point the reference system of the DEM " + path_ +
                       " takes, found " + *error);
       return false;
     }
-    // h is the raster's height of the ellipsoid point: its height 0 lies -h above it.
-    *zero_height_m = -h;
+    // h is the raster's height of the ellipsoid point (in its vertical unit): its height
+    // 0 lies -h above it.
+    *zero_height_m = -h * crs_->vertical_unit_m();
     return true;
   }
 
@@ -160,6 +162,9 @@ bool ReadDem(const std::string& path, DemVertical vertical, TerrainGrid* grid,
     *error = where + why;
     return false;
   }
+  // Posts in the vertical system's unit (a NAVD88 height in US feet, say) become metres
+  // here; the frame's offset likewise.
+  const double unit_m = crs->vertical_unit_m();
   GDALRasterBandH band = GDALGetRasterBand(ds.get(), 1);
   const std::string unit = GDALGetRasterUnitType(band);
   if (!unit.empty() && unit != "m" && unit != "metre" && unit != "meter" &&
@@ -204,7 +209,7 @@ bool ReadDem(const std::string& path, DemVertical vertical, TerrainGrid* grid,
                  " (from 0 at the top left)";
         return false;
       }
-      h = v * scale + offset;
+      h = (v * scale + offset) * unit_m;
     }
   g.frame = std::make_shared<DemFrame>(crs, path);
   g.name = path;

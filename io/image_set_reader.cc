@@ -387,6 +387,12 @@ bool ReadCrs(const std::string& dir, ImageSet* set, std::unique_ptr<CrsTransform
   const std::string path = JoinPath(dir, "crs.txt");
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return true;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    *error = path +
+             ": expected a file of one line naming a reference system, found a "
+             "directory";
+    return false;
+  }
   return ReadCrsFile(path, &set->crs, crs, error);
 }
 

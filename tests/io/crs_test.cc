@@ -53,6 +53,8 @@ TEST(CrsTransformTest, UtmRoundTripAgreesWithCs2cs) {
   std::string error;
   const auto crs = CrsTransform::Create("EPSG:32631+5773", "", &error);
   ASSERT_NE(crs, nullptr) << error;
+  EXPECT_EQ(crs->vertical_unit(), "metre");
+  EXPECT_EQ(crs->vertical_unit_m(), 1.0);
   const std::vector<Triple> llh = {{0.01, -0.005, 120.0}, {-0.015, 0.01, 95.5}};
   const std::vector<Triple> xyh = Cs2cs("EPSG:4979", "EPSG:32631+5773", llh);
   ASSERT_EQ(xyh.size(), llh.size());
