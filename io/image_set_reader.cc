@@ -301,12 +301,10 @@ struct PositionColumns {
 PositionColumns PositionColumnsOf(const CrsTransform* crs) {
   if (crs != nullptr)
     return {{"x_crs", "y_crs", "h_crs"},
-            "x_crs, y_crs and h_crs all given or all empty "
-            "for an object",
+            "x_crs, y_crs and h_crs all given or all empty for an object",
             crs};
   return {{"lat_deg", "lon_deg", "h_m"},
-          "lat_deg, lon_deg and h_m all given or all empty "
-          "for an object",
+          "lat_deg, lon_deg and h_m all given or all empty for an object",
           nullptr};
 }
 
@@ -389,8 +387,7 @@ bool ReadCrs(const std::string& dir, ImageSet* set, std::unique_ptr<CrsTransform
   if (!std::filesystem::exists(path, ec)) return true;
   if (!std::filesystem::is_regular_file(path, ec)) {
     *error = path +
-             ": expected a file of one line naming a reference system, found a "
-             "directory";
+             ": expected a file of one line naming a reference system, found a directory";
     return false;
   }
   return ReadCrsFile(path, &set->crs, crs, error);
