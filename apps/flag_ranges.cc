@@ -6,9 +6,10 @@
 #include "apps/flag_ranges.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
+
+#include "io/number_format.h"
 
 namespace boresight::app {
 namespace {
@@ -176,9 +177,7 @@ std::string BoundText(double value) {
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   if (value == std::floor(value) && std::fabs(value) < 1e15)
     return std::to_string(static_cast<long long>(value));
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
+  return io::FormatNumber(value);
 }
 
 std::string ExpectedText(const FlagRange& r) {

@@ -6,29 +6,12 @@
 
 #include "io/csv_table.h"
 #include "io/number_format.h"
+#include "io/output_dir.h"
 
 namespace boresight::io {
-namespace {
-
-// A file in OutputDir's temporary directory (DIR.tmp-<pid>/..., io/output_dir.h) is named
-// as it would be once committed: the temporary is removed when the run fails, so a
-// message naming it would point at nothing the user ever sees.
-std::string AsCommitted(const std::string& label) {
-  const std::string kMark = ".tmp-";
-  for (size_t at = label.find(kMark); at != std::string::npos;
-       at = label.find(kMark, at + 1)) {
-    size_t end = at + kMark.size();
-    while (end < label.size() && label[end] >= '0' && label[end] <= '9') ++end;
-    if (end > at + kMark.size() && end < label.size() && label[end] == '/')
-      return label.substr(0, at) + label.substr(end);
-  }
-  return label;
-}
-
-}  // namespace
 
 CsvWriter::CsvWriter(std::string file_label, std::vector<std::string> columns)
-    : file_label_(AsCommitted(file_label)), columns_(std::move(columns)) {
+    : file_label_(CommittedName(file_label)), columns_(std::move(columns)) {
   for (size_t i = 0; i < columns_.size(); ++i)
     content_ += (i == 0 ? "" : ",") + columns_[i];
   content_ += "\n";

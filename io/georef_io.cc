@@ -3,7 +3,6 @@
 #include "io/georef_io.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -11,6 +10,7 @@
 
 #include "io/crs_transform.h"
 #include "io/csv_writer.h"
+#include "io/number_format.h"
 #include "io/text_file.h"
 
 namespace boresight::io {
@@ -18,18 +18,10 @@ namespace boresight::io {
 namespace {
 
 // The shortest decimal that reads back as v ("150", not "1.5e+02").
-std::string Shortest(double v) {
-  char buf[32];
-  const auto result = std::to_chars(buf, buf + sizeof(buf), v);
-  return std::string(buf, result.ptr);
-}
+std::string Shortest(double v) { return FormatNumber(v); }
 
 // |rel| in per cent, to 3 digits: "2 %".
-std::string Percent(double rel) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.3g %%", std::fabs(rel) * 100.0);
-  return buf;
-}
+std::string Percent(double rel) { return FormatWith("%.3g %%", std::fabs(rel) * 100.0); }
 
 // "'a', 'b'" for messages.
 std::string JoinQuoted(const std::vector<std::string>& names) {

@@ -121,6 +121,18 @@ void RemoveStaleTemporaries(const std::string& clean, const fs::path& parent) {
 
 }  // namespace
 
+std::string CommittedName(const std::string& label) {
+  const std::string kMark = kTempInfix;
+  for (size_t at = label.find(kMark); at != std::string::npos;
+       at = label.find(kMark, at + 1)) {
+    size_t end = at + kMark.size();
+    while (end < label.size() && label[end] >= '0' && label[end] <= '9') ++end;
+    if (end > at + kMark.size() && end < label.size() && label[end] == '/')
+      return label.substr(0, at) + label.substr(end);
+  }
+  return label;
+}
+
 OutputDir::~OutputDir() {
   if (!committed_ && !temp_dir_.empty()) {
     std::error_code ec;

@@ -50,6 +50,11 @@ class OutputDir {
 bool WriteNewFile(const std::string& path, const std::string& content,
                   std::string* error);
 
+// A path inside an OutputDir's temporary (DIR.tmp-<pid>/file) as it is named once
+// committed (DIR/file); any other path unchanged. For messages: the temporary is removed
+// when the run fails, so naming it would point at nothing the user ever sees.
+std::string CommittedName(const std::string& path);
+
 }  // namespace boresight::io
 
 #endif  // BORESIGHT_IO_OUTPUT_DIR_H_

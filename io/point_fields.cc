@@ -11,25 +11,6 @@ std::vector<std::string> PointInputColumns(bool crs) {
           "h_m",      "sigma_e_m", "sigma_n_m", "sigma_u_m"};
 }
 
-void WritePointInputFields(const Point& p, CsvWriter* out, bool crs) {
-  out->Id(p.id);
-  out->Text(PointRoleName(p.role));
-  if (p.has_position && crs && p.crs_xyh) {
-    for (int i = 0; i < 3; ++i) out->Number((*p.crs_xyh)[i]);
-  } else if (p.has_position && !crs) {
-    out->Number(p.lat_deg);
-    out->Number(p.lon_deg);
-    out->Number(p.h_m);
-  } else {
-    out->Empty();
-    out->Empty();
-    out->Empty();
-  }
-  out->OptionalNumber(p.sigma_e_m);
-  out->OptionalNumber(p.sigma_n_m);
-  out->OptionalNumber(p.sigma_u_m);
-}
-
 void WritePointWgs84Fields(const Point& p, CsvWriter* out) {
   if (p.has_position) {
     out->Number(p.lat_deg);
@@ -40,6 +21,23 @@ void WritePointWgs84Fields(const Point& p, CsvWriter* out) {
     out->Empty();
     out->Empty();
   }
+}
+
+void WritePointInputFields(const Point& p, CsvWriter* out, bool crs) {
+  out->Id(p.id);
+  out->Text(PointRoleName(p.role));
+  if (!crs) {
+    WritePointWgs84Fields(p, out);
+  } else if (p.has_position && p.crs_xyh) {
+    for (int i = 0; i < 3; ++i) out->Number((*p.crs_xyh)[i]);
+  } else {
+    out->Empty();
+    out->Empty();
+    out->Empty();
+  }
+  out->OptionalNumber(p.sigma_e_m);
+  out->OptionalNumber(p.sigma_n_m);
+  out->OptionalNumber(p.sigma_u_m);
 }
 
 }  // namespace boresight::io
