@@ -43,6 +43,13 @@ DEFINE_double(max_condition, 1e10,
 DEFINE_double(max_sd_arcsec, 600.0,
               "observability: an angle whose sd from the data alone exceeds this (arcsec) "
               "is unobservable");
+DEFINE_string(theta_model, "constant",
+              "ceres: how theta changes over the set's exposures: constant, drift (a rate "
+              "per day), orbital:K (K harmonics of the argument of latitude, 1 to 4) or "
+              "drift+orbital:K; writes theta_model.csv and theta_per_image.csv");
+DEFINE_double(model_alpha, 0.01,
+              "--theta_model: level of the likelihood-ratio test between the nested "
+              "models (0 to 0.5)");
 DEFINE_bool(trace, false, "write trace.csv: theta after every pass/iteration of each solver");
 
 namespace boresight::app {
@@ -118,6 +125,12 @@ bool CalibrateOptionsFromFlags(CalibrateOptions* o, std::string* why) {
   }
   o->held.assign(64, hold);  // every camera (HeldAngles reads past the end as none)
   o->hold_unobservable = FLAGS_hold_unobservable;
+  std::string model_why;
+  if (!ParseThetaModel(FLAGS_theta_model, &o->ceres.theta_model, &model_why)) {
+    *why = "--theta_model: " + model_why;
+    return false;
+  }
+  o->model_alpha = FLAGS_model_alpha;
   o->observability.max_condition = FLAGS_max_condition;
   o->observability.max_sd_rad = FLAGS_max_sd_arcsec * kArcsecToRad;
   // Each solver validates its own options; report the first problem as a usage error.

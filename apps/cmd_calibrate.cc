@@ -7,6 +7,8 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -26,6 +28,7 @@
 #include "io/image_set_io.h"
 #include "io/interior_plot.h"
 #include "io/output_dir.h"
+#include "io/theta_model_io.h"
 #include "io/text_file.h"
 
 namespace boresight::app {
@@ -102,6 +105,28 @@ std::string TraceTooLong(const CalibrateOptions& o, const ImageSet& set) {
          "): lower the passes or drop --trace";
 }
 
+// A time-varying theta: the headline's angles are theta0 (at the first exposure); the
+// further terms follow, one line each.
+void PrintThetaTerms(const ImageSet& set, const ThetaModel& model, const CameraCalibration& cal) {
+  const std::vector<std::string> names = model.TermNames();
+  for (size_t j = 0; j < names.size() && j < cal.theta_terms_rad.size(); ++j) {
+    std::cout << "  " << set.cameras[cal.camera].id << " " << names[j] << ":";
+    for (int i = 0; i < 3; ++i) {
+      char buf[64];
+      std::snprintf(buf, sizeof(buf), " t%d %+.4f\"", i + 1, cal.theta_terms_rad[j][i] * kRadToArcsec);
+      std::cout << buf;
+      if (cal.theta_model_covariance_rad2) {
+        const int k = static_cast<int>(3 * (j + 1)) + i;
+        std::snprintf(buf, sizeof(buf), " ± %.4f\"",
+                      std::sqrt(std::max(0.0, (*cal.theta_model_covariance_rad2)(k, k))) *
+                          kRadToArcsec);
+        std::cout << buf;
+      }
+    }
+    std::cout << (names[j] == "rate_per_day" ? " per day\n" : "\n");
+  }
+}
+
 int RunCalibrate() {
   if (FLAGS_dataset.empty()) return UsageError(kName, "missing --dataset=DIR");
   if (FLAGS_out.empty()) return UsageError(kName, "missing --out=DIR");
@@ -153,6 +178,7 @@ int RunCalibrate() {
     for (const std::string& w : r.warnings)
       std::cerr << "boresight calibrate: warning: " << r.solver << ": " << w << "\n";
   const CalibrationResult& primary = run.results.front();
+  const ThetaModel& model = options.ceres.theta_model;
   io::OutputDir dir;
   // The plots before report.md, which says whether their PNGs were drawn; a set of
   // pinhole cameras has none, and its directory is as it was without them.
@@ -172,6 +198,11 @@ int RunCalibrate() {
                          &error) ||
       (FLAGS_trace &&
        !io::WriteTextFile(dir.path() + "/trace.csv", TraceCsv(set, run), &error)) ||
+      (!model.IsConstant() &&
+       (!io::WriteThetaModelCsv(set, primary, model, dir.path() + "/theta_model.csv",
+                                &error) ||
+        !io::WriteThetaPerImageCsv(data, primary, model,
+                                   dir.path() + "/theta_per_image.csv", &error))) ||
       !dir.Commit(&error)) {
     std::cerr << "boresight calibrate: " << error << "\n";
     return kExitBadData;
@@ -205,8 +236,10 @@ int RunCalibrate() {
         }
       }
       std::cout << "\n";
+      PrintThetaTerms(set, model, cal);
     }
-  std::cout << "wrote " << FLAGS_out << "/{calibration.csv,residuals.csv,points.csv,report.md}\n";
+  std::cout << "wrote " << FLAGS_out << "/{calibration.csv,residuals.csv,points.csv,report.md"
+            << (model.IsConstant() ? "" : ",theta_model.csv,theta_per_image.csv") << "}\n";
   if (!plot_files.files.empty()) {
     std::cout << "wrote " << FLAGS_out << "/{";
     for (size_t k = 0; k < plot_files.files.size(); ++k)

@@ -5,6 +5,7 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,9 +16,11 @@
 #include <vector>
 
 #include "apps/command.h"
+#include "apps/campaign_flags.h"
 #include "apps/common_flags.h"
 #include "apps/scenario_flags.h"
 #include "ba/model/units.h"
+#include "ba/sim/campaign.h"
 #include "ba/sim/scenario.h"
 #include "ba/sim/simulator.h"
 #include "io/image_set_io.h"
@@ -76,13 +79,55 @@ void PrintSummary(const ScenarioOptions& o, const ImageSet& set,
 
 // truth/outliers.csv (image_id, point_id): only when there are outliers; the format's
 // truth/ has no place for them, and nothing in the adjustment reads truth/.
-bool WriteOutliers(const ImageSet& set, const SimulationReport& r, const std::string& dir,
+bool WriteOutliers(const ImageSet& set, const SimTruth& truth, const std::string& dir,
                    std::string* error) {
-  if (r.truth.outlier_observations.empty()) return true;
+  if (truth.outlier_observations.empty()) return true;
   std::string text = "image_id,point_id\n";
-  for (int i : r.truth.outlier_observations)
+  for (int i : truth.outlier_observations)
     text += set.observations[i].image_id + "," + set.observations[i].point_id + "\n";
   return io::WriteTextFile(dir + "/truth/outliers.csv", text, error);
+}
+
+void PrintThetaModel(const ImageSet& set) {
+  if (!set.truth || set.truth->theta_terms.empty()) return;
+  std::cout << "truth theta model (arcsec; rate arcsec/day):\n";
+  for (const Truth::ThetaTermTruth& t : set.truth->theta_terms)
+    std::cout << "  " << t.term << "  " << Num(t.arcsec.x(), "%.4f") << ", "
+              << Num(t.arcsec.y(), "%.4f") << ", " << Num(t.arcsec.z(), "%.4f") << "\n";
+}
+
+// Many passes merged into one set (ba/sim/campaign.h).
+int RunCampaign(const ScenarioOptions& options, const CampaignOptions& campaign) {
+  ImageSet set;
+  CampaignReport report;
+  std::string why;
+  if (!SimulateCampaign(options, campaign, FLAGS_seed, FLAGS_run, &set, &why, &report))
+    return UsageError(kName, why);
+  if (report.n_off_sensor + report.n_behind > 0)
+    LOG(WARNING) << "skipped " << report.n_off_sensor << " observations off the sensor and "
+                 << report.n_behind << " behind the camera";
+  io::OutputDir dir;
+  std::string error;
+  if (!dir.Open(FLAGS_out, &error) || !io::WriteImageSet(set, dir.path(), &error) ||
+      !WriteOutliers(set, report.truth, dir.path(), &error) || !dir.Commit(&error)) {
+    std::cerr << "boresight simulate: " << error << "\n";
+    return kExitBadData;
+  }
+  std::cout << "simulated " << FLAGS_out << " (seed " << FLAGS_seed << ", run " << FLAGS_run
+            << "): a campaign of " << campaign.passes << " passes over "
+            << Num(campaign.span_days) << " days, "
+            << (campaign.sites.empty() ? 1 : campaign.sites.size()) << " site(s)\n";
+  std::cout << "images: " << set.images.size() << ", points: " << set.points.size()
+            << ", observations: " << set.observations.size() << "\n";
+  double u_min = 360.0, u_max = 0.0;
+  for (double u : report.truth.image_u_rad) {
+    u_min = std::min(u_min, u * kRadToDeg);
+    u_max = std::max(u_max, u * kRadToDeg);
+  }
+  std::cout << "argument of latitude: " << Num(u_min, "%.2f") << " to " << Num(u_max, "%.2f")
+            << " deg\n";
+  PrintThetaModel(set);
+  return kExitOk;
 }
 
 int RunSimulate() {
@@ -99,6 +144,9 @@ int RunSimulate() {
     std::cerr << why << "\n";
     return kExitBadData;
   }
+  CampaignOptions campaign;
+  if (!CampaignFromFlags(&campaign, &why)) return UsageError(kName, why);
+  if (IsCampaign(campaign)) return RunCampaign(options, campaign);
   ImageSet set;
   SimulationReport report;
   if (!Simulate(options, FLAGS_seed, FLAGS_run, &set, &why, &report))
@@ -111,11 +159,12 @@ int RunSimulate() {
   io::OutputDir dir;
   std::string error;
   if (!dir.Open(FLAGS_out, &error) || !io::WriteImageSet(set, dir.path(), &error) ||
-      !WriteOutliers(set, report, dir.path(), &error) || !dir.Commit(&error)) {
+      !WriteOutliers(set, report.truth, dir.path(), &error) || !dir.Commit(&error)) {
     std::cerr << "boresight simulate: " << error << "\n";
     return kExitBadData;
   }
   PrintSummary(options, set, report, FLAGS_out);
+  PrintThetaModel(set);
   return kExitOk;
 }
 
@@ -124,7 +173,7 @@ const Registrar kRegistrar({
     .summary = "simulate an image set with truth (the paper's scenario, every assumption "
                "a flag)",
     .usage = "boresight simulate --flagfile=F --out=DIR --seed=N [--run=K]",
-    .flag_files = {"apps/cmd_simulate.cc", "apps/scenario_flags.cc"},
+    .flag_files = {"apps/cmd_simulate.cc", "apps/scenario_flags.cc", "apps/campaign_flags.cc"},
     .common_flags = {"out", "seed", "run"},
     .run = RunSimulate,
 });

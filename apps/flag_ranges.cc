@@ -145,6 +145,13 @@ std::vector<FlagRange> MakeTable() {
       {"wobble_rate_deg_s", kNum, 0, 1, true, true, std::nullopt, "",
        "0 = pure tracking; 1 deg/s beyond it is an agile platform's slew"},
       {"wobble_period_s", kNum, 1, 86400},
+      {"model_alpha", kNum, 0, 0.5, false, true, std::nullopt, "",
+       "a test level; above 0.5 a term is kept more often than not by chance"},
+      // A campaign of passes (apps/campaign_flags.cc).
+      {"campaign_passes", kInt, 1, 1000, true, true, std::nullopt, "",
+       "each pass is a whole simulated set"},
+      {"campaign_days", kNum, 0, 3650, true, true, std::nullopt, "",
+       "ten years; passes also need 0.01 day between them"},
   };
   std::sort(t.begin(), t.end(), [](const FlagRange& a, const FlagRange& b) {
     return std::string(a.name) < b.name;

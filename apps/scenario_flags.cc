@@ -65,6 +65,14 @@ DEFINE_string(model_mount_deg, "0,0,0",
 DEFINE_bool(boresight_error, true, "draw the true boresight angles theta ~ N(0, sigma)");
 DEFINE_string(theta_true_arcsec, "",
               "true boresight angles t1,t2,t3 in arcsec instead of a random draw (empty: draw)");
+DEFINE_string(theta_model_true, "constant",
+              "the true boresight's change over time: constant, drift, orbital:K or "
+              "drift+orbital:K (K 1 to 4), with --theta_terms_true_arcsec (images.csv "
+              "poses only)");
+DEFINE_string(theta_terms_true_arcsec, "",
+              "the true terms after theta0 of --theta_model_true, t1,t2,t3 per term in "
+              "its order (rate_per_day in arcsec/day, then cos1, sin1, ... in arcsec), "
+              "terms separated by ';'");
 DEFINE_double(sigma_boresight_arcmin, 10.0,
               "sigma of the true boresight angles, arcmin per axis");
 DEFINE_bool(focal_error, true, "true focal = model * (1 + N(0, sigma_focal_rel))");
@@ -281,6 +289,23 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
     if (!ParseList("theta_true_arcsec", FLAGS_theta_true_arcsec, 3, &t, why)) return false;
     o->theta_true_rad = Eigen::Vector3d(t[0], t[1], t[2]) * kArcsecToRad;
   }
+  std::string model_why;
+  if (!ParseThetaModel(FLAGS_theta_model_true, &o->theta_model_true, &model_why)) {
+    *why = "--theta_model_true: " + model_why;
+    return false;
+  }
+  std::vector<Eigen::Vector3d> terms;
+  if (!ParseTriples("theta_terms_true_arcsec", FLAGS_theta_terms_true_arcsec, &terms, why))
+    return false;
+  if (static_cast<int>(terms.size()) != o->theta_model_true.TermCount()) {
+    *why = "--theta_terms_true_arcsec: expected " +
+           std::to_string(o->theta_model_true.TermCount()) + " terms (t1,t2,t3 each) for "
+           "--theta_model_true=" + FLAGS_theta_model_true + ", found " +
+           std::to_string(terms.size());
+    return false;
+  }
+  o->theta_terms_true_rad.clear();
+  for (const Eigen::Vector3d& t : terms) o->theta_terms_true_rad.push_back(t * kArcsecToRad);
   o->focal_error = FLAGS_focal_error;
   o->sigma_focal_rel = FLAGS_sigma_focal_rel;
   if (!ParseList("distortion", FLAGS_distortion, 5, &v, why)) return false;

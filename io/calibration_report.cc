@@ -1,5 +1,6 @@
 // Markdown for people: numbers rounded for reading (the CSV files keep full precision).
 #include "io/calibration_report.h"
+#include "io/theta_model_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -189,6 +190,8 @@ std::string CalibrationReportMarkdown(
          << "): sigma0 cannot be estimated.\n";
     }
   }
+
+  md << ThetaModelReportMarkdown(data, options, run);
 
   md << "\n## Residuals (pixels, predicted - measured)\n\n| solver | observations | "
         "rejected | RMS col | RMS row | max |res|/sigma |\n|---|---|---|---|---|---|\n";

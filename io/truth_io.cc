@@ -3,6 +3,7 @@
 #include "io/truth_io.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -118,6 +119,35 @@ bool ReadImages(const std::string& path, const ImageSet& set, Truth* truth,
   return true;
 }
 
+// truth/theta_model.csv when present: rows of known cameras, each term of a camera
+// once, theta0 first.
+bool ReadThetaModel(const std::string& path, const ImageSet& set, Truth* truth,
+                    std::string* error) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return true;
+  const CsvSchema schema{"truth/theta_model.csv",
+                         {"camera_id", "term", "t1_arcsec", "t2_arcsec", "t3_arcsec"}, {}};
+  CsvTable csv;
+  if (!csv.Read(path, schema, error)) return false;
+  std::map<std::string, int> seen;
+  for (const CsvRow& row : csv.rows()) {
+    Truth::ThetaTermTruth t;
+    if (!row.Id("camera_id", &t.camera_id, error)) return false;
+    if (set.CameraIndex(t.camera_id) < 0) {
+      *error = row.ColumnError("camera_id", "a camera of camera.csv", Quote(t.camera_id));
+      return false;
+    }
+    if (!row.Id("term", &t.term, error) ||
+        !CheckReference(row, "term", t.camera_id + "/" + t.term, 0, "", &seen, error) ||
+        !row.Number("t1_arcsec", NumberRule::kAny, &t.arcsec.x(), error) ||
+        !row.Number("t2_arcsec", NumberRule::kAny, &t.arcsec.y(), error) ||
+        !row.Number("t3_arcsec", NumberRule::kAny, &t.arcsec.z(), error))
+      return false;
+    truth->theta_terms.push_back(t);
+  }
+  return true;
+}
+
 }  // namespace
 
 bool ReadTruth(const std::string& truth_dir, const ImageSet& set, Truth* truth,
@@ -125,7 +155,8 @@ bool ReadTruth(const std::string& truth_dir, const ImageSet& set, Truth* truth,
   *truth = Truth{};
   return ReadCameras(JoinPath(truth_dir, "cameras.csv"), set, truth, error) &&
          ReadPoints(JoinPath(truth_dir, "points.csv"), set, truth, error) &&
-         ReadImages(JoinPath(truth_dir, "images.csv"), set, truth, error);
+         ReadImages(JoinPath(truth_dir, "images.csv"), set, truth, error) &&
+         ReadThetaModel(JoinPath(truth_dir, "theta_model.csv"), set, truth, error);
 }
 
 bool WriteTruth(const Truth& truth, const std::string& truth_dir, std::string* error) {
@@ -188,9 +219,24 @@ bool WriteTruth(const Truth& truth, const std::string& truth_dir, std::string* e
       return false;
     }
   }
-  return WriteTextFile(cameras_path, cameras.content(), error) &&
-         WriteTextFile(points_path, points.content(), error) &&
-         WriteTextFile(images_path, images.content(), error);
+  if (!WriteTextFile(cameras_path, cameras.content(), error) ||
+      !WriteTextFile(points_path, points.content(), error) ||
+      !WriteTextFile(images_path, images.content(), error))
+    return false;
+  if (truth.theta_terms.empty()) return true;
+  const std::string model_path = JoinPath(truth_dir, "theta_model.csv");
+  CsvWriter model(model_path, {"camera_id", "term", "t1_arcsec", "t2_arcsec", "t3_arcsec"});
+  for (const Truth::ThetaTermTruth& t : truth.theta_terms) {
+    model.Id(t.camera_id);
+    model.Id(t.term);
+    for (int i = 0; i < 3; ++i) model.Number(t.arcsec[i]);
+    model.EndRow();
+  }
+  if (!model.ok()) {
+    *error = model.error();
+    return false;
+  }
+  return WriteTextFile(model_path, model.content(), error);
 }
 
 }  // namespace boresight::io

@@ -9,7 +9,8 @@ boresight_add_library(residuals SOURCES
   joint_attitude_prior_residual.cc
   direction_residual.cc
   prior_residuals.cc
-  height_residual.cc)
+  height_residual.cc
+  theta_model_residual.cc)
 target_link_libraries(residuals PUBLIC ba_geometry Ceres::ceres Eigen3::Eigen
                       PRIVATE glog::glog)
 # Gaussian prior on a 3-vector (calibrated theta with its covariance, for georef).

@@ -5,5 +5,6 @@ boresight_add_library(ba_calib SOURCES sightings.cc direction_equations.cc probl
             reference_solvers.cc fuzzy_observer.cc ceres_calibration.cc calibration_spec.cc spec_entries.cc
             interior_selection.cc interior_correlation.cc camera_record.cc
             star_tracker_correlation.cc
-            observability.cc clock_observability.cc calibrate.cc)
+            observability.cc clock_observability.cc calibrate.cc
+            theta_model_observability.cc theta_model_choice.cc)
 target_link_libraries(ba_calib PUBLIC ba_estimation ba_model residuals ba_stats Ceres::ceres)

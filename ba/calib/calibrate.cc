@@ -188,6 +188,30 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
       return false;
     }
   }
+  // A time-varying theta: the ceres solver's alone, its orbital terms need every
+  // image's argument of latitude, and a term the data cannot tell apart is refused.
+  const ThetaModel& model = options.ceres.theta_model;
+  if (!model.IsConstant()) {
+    for (SolverKind kind : options.solvers)
+      if (kind != SolverKind::kCeres) {
+        *error = "--theta_model=" + ThetaModelName(model) + " is estimated by the ceres "
+                 "solver only (solver '" + SolverName(kind) + "' estimates one constant "
+                 "theta): use --solver=ceres";
+        return false;
+      }
+    if (!ThetaModelApplies(data, model, error)) return false;
+    run->theta_observability = AnalyseThetaModelObservability(
+        data, model, run->held, options.observability.max_condition);
+    for (const ThetaModelObservability& o : run->theta_observability)
+      if (!o.diagnostic.empty()) refused += (refused.empty() ? "" : "; ") + o.diagnostic;
+    if (!refused.empty()) {
+      *error = refused +
+               ". Spread the passes over more days (a rate) or over the orbit (orbital "
+               "terms: sites at other latitudes, ascending and descending passes), or "
+               "choose a smaller --theta_model";
+      return false;
+    }
+  }
   // The reference solvers are the paper's pinhole model: with a distorted lens their
   // angles would carry the distortion, so they are left out, and said so.
   std::string distorted;
@@ -239,6 +263,22 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
     return false;
   }
   CheckSmallAngles(*run, *data.set, &run->warnings);
+  if (!model.IsConstant()) {
+    CeresCalibrationOptions o = options.ceres;
+    o.held = run->held;
+    o.held_clock = run->held_clock;
+    ThetaModelChoice choice;
+    if (!CompareThetaModels(data, o, run->results.front(), options.model_alpha, &choice,
+                            error))
+      return false;
+    if (ThetaModelName(choice.supported) != ThetaModelName(model))
+      run->warnings.push_back(
+          "the likelihood-ratio test supports --theta_model=" +
+          ThetaModelName(choice.supported) + ", not the requested " + ThetaModelName(model) +
+          " (level " + std::to_string(options.model_alpha).substr(0, 6) +
+          "): its further terms are not significant; report.md lists each step");
+    run->theta_model_choice = choice;
+  }
   return true;
 }
 

@@ -15,6 +15,8 @@
 #include "ba/calib/observability.h"
 #include "ba/calib/reference_solvers.h"
 #include "ba/calib/sightings.h"
+#include "ba/calib/theta_model_choice.h"
+#include "ba/calib/theta_model_observability.h"
 
 namespace boresight {
 
@@ -35,6 +37,9 @@ struct CalibrateOptions {
   // Angles (and clock offsets) found unobservable: hold them at 0 (at camera.csv's
   // time_offset_s) (true) or refuse to calibrate (false).
   bool hold_unobservable = false;
+  // A time-varying theta (ceres.theta_model not constant): the level of the model-choice
+  // test (ba/calib/theta_model_choice.h).
+  double model_alpha = 0.01;
 };
 
 struct CalibrationRun {
@@ -50,6 +55,10 @@ struct CalibrationRun {
   std::vector<std::string> warnings;
   std::vector<Eigen::Vector3i> held;        // per camera, what every solver held
   std::vector<CalibrationResult> results;   // one per solver, in the requested order
+  // A time-varying theta: what the data tell of its terms, and the nested models'
+  // likelihood-ratio test.
+  std::vector<ThetaModelObservability> theta_observability;
+  std::optional<ThetaModelChoice> theta_model_choice;
 };
 
 // False with *error when a marker lies behind the camera (named), when an angle is

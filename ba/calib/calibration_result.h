@@ -22,6 +22,10 @@ struct CameraCalibration {
   // Angles held at their initial value because the data cannot determine them.
   Eigen::Vector3i held = Eigen::Vector3i::Zero();
   std::optional<Eigen::Matrix3d> covariance_rad2;  // of theta (rows of held angles zero)
+  // A theta model (ba/model/theta_model.h): theta_rad is theta0, these the further terms
+  // (rad, the rate rad per day), and the covariance of [theta0; terms] (3 (1 + m)).
+  std::vector<Eigen::Vector3d> theta_terms_rad;
+  std::optional<Eigen::MatrixXd> theta_model_covariance_rad2;
   double focal_m = 0.0;                            // model or estimated
   std::optional<double> sd_focal_m;
   // The principal point and distortion the solver used: estimated (ceres, adjust) with

@@ -24,6 +24,12 @@ ProblemSpec CalibrationSpec(const CalibrationData& data, const CeresCalibrationO
   for (size_t c = 0; c < options.held_clock.size() && c < spec.cameras.size(); ++c)
     if (options.held_clock[c]) spec.cameras[c].clock_sigma_s.reset();
   if (options.correlate_star_tracker) CorrelateStarTrackerErrors(set, data.exposures, &spec);
+  if (!options.theta_model.IsConstant()) {
+    spec.theta_terms = options.theta_model.TermNames();
+    for (size_t i = 0; i < spec.images.size(); ++i)
+      spec.images[i].theta_basis =
+          options.theta_model.Basis(data.phases[i].days, data.phases[i].u_rad);
+  }
   for (size_t k = 0; k < set.points.size(); ++k)
     spec.points.push_back(
         MarkerEntry(set, static_cast<int>(k), data.points_m[k], options.estimate_points));

@@ -24,6 +24,8 @@ CameraCalibration CameraRecordOf(const ImageSet& set, const EstimationProblem& p
   CameraCalibration cal;
   cal.camera = c;
   cal.theta_rad = p.Theta(c);
+  for (size_t j = 0; j < p.spec().theta_terms.size(); ++j)
+    cal.theta_terms_rad.push_back(p.ThetaTerm(c, static_cast<int>(j)));
   cal.held = held;
   cal.focal_m = camera.focal_m * (1.0 + p.Focal(c));
   cal.interior = InteriorFromBlock(camera, p.Interior(c));
@@ -36,7 +38,8 @@ CameraCalibration CameraRecordOf(const ImageSet& set, const EstimationProblem& p
   const size_t clock = cal.clock_estimated ? next++ : 0;
   *slot = next;
   if (covariance == nullptr) return cal;
-  cal.covariance_rad2 = Eigen::Matrix3d(covariance->blocks[theta]);
+  cal.covariance_rad2 = Eigen::Matrix3d(covariance->blocks[theta].topLeftCorner<3, 3>());
+  if (!cal.theta_terms_rad.empty()) cal.theta_model_covariance_rad2 = covariance->blocks[theta];
   if (spec.focal_sigma_rel)
     cal.sd_focal_m = camera.focal_m * std::sqrt(covariance->blocks[focal](0, 0));
   if (spec.EstimatesInterior())

@@ -31,9 +31,25 @@ bool CeresCalibrationOptions::IsValid(std::string* why) const {
   return true;
 }
 
+bool ThetaModelApplies(const CalibrationData& data, const ThetaModel& model,
+                       std::string* error) {
+  if (!model.NeedsOrbitPhase()) return true;
+  for (size_t i = 0; i < data.phases.size(); ++i)
+    if (!data.phases[i].has_u) {
+      *error = "image '" + data.set->images[i].id +
+               "': --theta_model=" + ThetaModelName(model) +
+               " needs its argument of latitude: a velocity (ephemeris.csv) or another "
+               "exposure within " + std::to_string(static_cast<int>(kPhaseNeighbourS)) +
+               " s of it, found neither";
+      return false;
+    }
+  return true;
+}
+
 bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& options,
                 CalibrationResult* result, std::string* error) {
   if (!options.IsValid(error)) return false;
+  if (!ThetaModelApplies(data, options.theta_model, error)) return false;
   const auto start = std::chrono::steady_clock::now();
   const ImageSet& set = *data.set;
   *result = CalibrationResult{};

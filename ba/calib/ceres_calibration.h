@@ -14,6 +14,7 @@
 #include "ba/calib/sightings.h"
 #include "ba/estimation/problem_spec.h"
 #include "ba/estimation/solve.h"
+#include "ba/model/theta_model.h"
 
 namespace boresight {
 
@@ -51,9 +52,18 @@ struct CeresCalibrationOptions {
   // the rejection loop.
   std::vector<bool> excluded_sightings;
   bool trace = false;  // theta after every Levenberg-Marquardt iteration
+  // How theta changes over the set's exposures (FLIGHT-DATA.md --theta_model): every
+  // camera estimates theta0 and the model's terms; constant is the set as before.
+  ThetaModel theta_model;
 
   bool IsValid(std::string* why) const;
 };
+
+// Whether `model` can be estimated from `data`: its orbital terms need every image's
+// argument of latitude (ba/model/orbit_phase.h). False with *error naming the first
+// image without one.
+bool ThetaModelApplies(const CalibrationData& data, const ThetaModel& model,
+                       std::string* error);
 
 bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& options,
                 CalibrationResult* result, std::string* error);

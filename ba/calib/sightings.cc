@@ -7,6 +7,7 @@ namespace boresight {
 bool BuildCalibrationData(const ImageSet& set, CalibrationData* data, std::string* error) {
   data->set = &set;
   if (!ComputeExposures(set, &data->exposures, error)) return false;
+  if (!ComputeOrbitPhases(set, data->exposures, &data->phases, error)) return false;
   data->points_m.assign(set.points.size(), Eigen::Vector3d::Zero());
   for (size_t i = 0; i < set.points.size(); ++i)
     if (set.points[i].has_position) data->points_m[i] = set.points[i].EcefM();

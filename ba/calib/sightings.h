@@ -11,6 +11,7 @@
 
 #include "ba/model/exposure.h"
 #include "ba/model/image_set.h"
+#include "ba/model/orbit_phase.h"
 
 namespace boresight {
 
@@ -31,6 +32,7 @@ struct Sighting {
 struct CalibrationData {
   const ImageSet* set = nullptr;
   std::vector<Exposure> exposures;      // per image
+  std::vector<OrbitPhase> phases;       // per image: days since t0, argument of latitude
   std::vector<Sighting> sightings;      // control observations, in file order
   std::vector<Eigen::Vector3d> points_m;  // per point: catalogue ECEF (zero for objects)
   // Per camera: indices into sightings, and the images that observe a marker.

@@ -16,6 +16,7 @@
 #include "residuals/height_residual.h"
 #include "residuals/joint_attitude_prior_residual.h"
 #include "residuals/prior_residuals.h"
+#include "residuals/theta_model_residual.h"
 
 namespace boresight {
 namespace {
@@ -32,14 +33,39 @@ ceres::LossFunction* MakeLoss(const ProblemSpec& spec, double sigma_px) {
 
 void Set3(double* b, const Eigen::Vector3d& v) { b[0] = v.x(), b[1] = v.y(), b[2] = v.z(); }
 
-std::vector<int> HeldIndices(const Eigen::Vector3i& held) {
+// The held components of every 3-vector of a theta block `width` wide.
+std::vector<int> HeldIndices(const Eigen::Vector3i& held, int width) {
   std::vector<int> constant;
-  for (int i = 0; i < 3; ++i)
-    if (held[i]) constant.push_back(i);
+  for (int j = 0; j < width; j += 3)
+    for (int i = 0; i < 3; ++i)
+      if (held[i]) constant.push_back(j + i);
   return constant;
 }
 
+// theta0 + sum_j basis_j term_j.
+Eigen::Vector3d ModelTheta(const Eigen::Vector3d& theta0,
+                           const std::vector<Eigen::Vector3d>& terms,
+                           const std::vector<double>& basis) {
+  Eigen::Vector3d theta = theta0;
+  for (size_t j = 0; j < basis.size() && j < terms.size(); ++j) theta += basis[j] * terms[j];
+  return theta;
+}
+
+// A measurement residual as the problem holds it: through the exposure's theta model
+// when the problem has terms, else as it is (the problem as before the terms).
+ceres::CostFunction* WithThetaModel(ceres::CostFunction* cost, const ImageSpec& image) {
+  if (image.theta_basis.empty()) return cost;
+  return new ThetaModelResidual(std::unique_ptr<ceres::CostFunction>(cost), image.theta_basis);
+}
+
 }  // namespace
+
+Eigen::Vector3d EstimationProblem::ThetaAt(int c, int i) const {
+  Eigen::Vector3d theta = Theta(c);
+  const std::vector<double>& basis = spec_.images[i].theta_basis;
+  for (size_t j = 0; j < basis.size(); ++j) theta += basis[j] * ThetaTerm(c, static_cast<int>(j));
+  return theta;
+}
 
 bool EstimationProblem::IsFree(const double* block) const {
   double* b = const_cast<double*>(block);
@@ -74,7 +100,7 @@ bool EstimationProblem::MeasurementResidual(size_t index, ObservationResidual* r
   const MeasurementSpec& m = spec_.measurements[index];
   Eigen::Vector2d pixel;
   if (!ProjectPoint(spec_.cameras[m.camera].pinhole, PoseOf(m),
-                    Theta(m.camera), Focal(m.camera), Interior(m.camera), Attitude(m.image),
+                    ThetaAt(m.camera, m.image), Focal(m.camera), Interior(m.camera), Attitude(m.image),
                     Position(m.image), Point(m.point), &pixel))
     return false;
   r->observation = m.observation;
@@ -88,7 +114,7 @@ bool EstimationProblem::MeasurementResidual(size_t index, ObservationResidual* r
 int EstimationProblem::ReportedParameterBlocks() const {
   int blocks = problem_->NumParameterBlocks();
   for (size_t c = 0; c < nc_; ++c) {
-    double* b = const_cast<double*>(buffer_.data()) + 4 * nc_ + kInteriorSize * c;
+    double* b = const_cast<EstimationProblem*>(this)->interior(static_cast<int>(c));
     if (problem_->HasParameterBlock(b) && problem_->IsParameterBlockConstant(b) &&
         Interior(static_cast<int>(c)).isZero(0.0))
       --blocks;
@@ -112,9 +138,12 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
   const ProblemSpec& s = p.spec_;
   p.nc_ = s.cameras.size();
   p.ni_ = s.images.size();
+  p.nt_ = s.theta_terms.size();
   p.buffer_.assign(p.CameraEnd() + 6 * p.ni_ + 3 * s.points.size(), 0.0);
   for (size_t c = 0; c < p.nc_; ++c) {
     Set3(p.theta(c), s.cameras[c].theta_rad);
+    for (size_t j = 0; j < s.cameras[c].theta_terms_rad.size(); ++j)
+      Set3(p.theta(c) + 3 * (j + 1), s.cameras[c].theta_terms_rad[j]);
     *p.focal(c) = s.cameras[c].focal_rel;
     Eigen::Map<InteriorVector>(p.interior(c)) = s.cameras[c].interior;
     *p.clock(c) = s.cameras[c].clock_s;
@@ -138,7 +167,9 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
     ceres::CostFunction* cost = nullptr;
     if (s.model == MeasurementModel::kCollinearity) {
       Eigen::Vector2d pixel;
-      if (!ProjectPoint(camera.pinhole, p.PoseOf(m), camera.theta_rad, camera.focal_rel,
+      const Eigen::Vector3d theta_start =
+          ModelTheta(camera.theta_rad, camera.theta_terms_rad, image.theta_basis);
+      if (!ProjectPoint(camera.pinhole, p.PoseOf(m), theta_start, camera.focal_rel,
                         camera.interior, image.attitude_rad, image.position_m,
                         s.points[m.point].position_m, &pixel)) {
         *error = "the initial position of point '" + s.points[m.point].name +
@@ -146,21 +177,24 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
         return false;
       }
       if (camera.clock_sigma_s) {
-        cost = new ClockedCollinearityResidual(camera.pinhole, image.pose, m.pixel);
+        cost = WithThetaModel(new ClockedCollinearityResidual(camera.pinhole, image.pose, m.pixel),
+                              image);
         problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
                                  p.focal(m.camera), p.interior(m.camera),
                                  p.attitude(m.image), p.position(m.image), p.point(m.point),
                                  p.clock(m.camera));
       } else {
-        cost = new CollinearityResidual(camera.pinhole, image.pose, m.pixel);
+        cost = WithThetaModel(new CollinearityResidual(camera.pinhole, image.pose, m.pixel),
+                              image);
         problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
                                  p.focal(m.camera), p.interior(m.camera),
                                  p.attitude(m.image), p.position(m.image),
                                  p.point(m.point));
       }
     } else {
-      cost = new DirectionResidual(camera.pinhole, image.pose, m.pixel.col_px,
-                                   m.pixel.row_px, m.direction_sigma_rad);
+      cost = WithThetaModel(new DirectionResidual(camera.pinhole, image.pose, m.pixel.col_px,
+                                                  m.pixel.row_px, m.direction_sigma_rad),
+                            image);
       problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
                                p.focal(m.camera), p.attitude(m.image),
                                p.position(m.image), p.point(m.point));
@@ -175,7 +209,7 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
     if (camera.theta_constant) {
       problem.SetParameterBlockConstant(p.theta(c));
     } else {
-      free += 3 - camera.held.sum();
+      free += (3 - camera.held.sum()) * (1 + static_cast<int>(p.nt_));
       if (camera.theta_prior) {
         problem.AddResidualBlock(new GaussianPriorResidual(camera.theta_prior->mean_rad,
                                                            camera.theta_prior->sqrt_information),
@@ -183,7 +217,9 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
         residuals += 3 - camera.held.sum();
       }
       if (camera.held.sum() > 0)
-        problem.SetManifold(p.theta(c), new ceres::SubsetManifold(3, HeldIndices(camera.held)));
+        problem.SetManifold(p.theta(c),
+                            new ceres::SubsetManifold(p.ThetaWidth(),
+                                                      HeldIndices(camera.held, p.ThetaWidth())));
     }
     if (camera.focal_sigma_rel) {
       problem.AddResidualBlock(new FocalPriorResidual(*camera.focal_sigma_rel), nullptr,

@@ -1,8 +1,9 @@
 // The one builder of a Ceres problem of the measurement model (the only place in ba/
 // where a ceres::Problem is made): from a ProblemSpec, every measurement residual, every
 // prior and every held block. All parameter blocks live in one buffer, in this layout:
-//   theta (3) per camera | df (1) per camera | interior (7) per camera |
-//   dt (1) per camera | delta (3) per image | dR (3) per image | P (3) per point.
+//   theta (3, or 3 (1 + terms) with a theta model) per camera | df (1) per camera |
+//   interior (7) per camera | dt (1) per camera | delta (3) per image | dR (3) per image |
+//   P (3) per point.
 // A camera's dt block enters the problem only when its clock is estimated, so a problem
 // without clocks has the blocks, and the order, it had before they existed.
 // Ceres orders the blocks of an elimination group, and the covariance walks them, by
@@ -37,19 +38,28 @@ class EstimationProblem {
   EstimationProblem(const EstimationProblem&) = delete;  // the problem holds addresses
   EstimationProblem& operator=(const EstimationProblem&) = delete;
 
-  double* theta(int c) { return buffer_.data() + 3 * c; }
-  double* focal(int c) { return buffer_.data() + 3 * nc_ + c; }
-  double* interior(int c) { return buffer_.data() + 4 * nc_ + kInteriorSize * c; }
-  double* clock(int c) { return buffer_.data() + (4 + kInteriorSize) * nc_ + c; }
+  // Camera c's theta block: theta0, then the spec's theta_terms (3 each).
+  double* theta(int c) { return buffer_.data() + ThetaWidth() * c; }
+  double* focal(int c) { return buffer_.data() + ThetaWidth() * nc_ + c; }
+  double* interior(int c) {
+    return buffer_.data() + (ThetaWidth() + 1) * nc_ + kInteriorSize * c;
+  }
+  double* clock(int c) { return buffer_.data() + (ThetaWidth() + 1 + kInteriorSize) * nc_ + c; }
   double* attitude(int i) { return buffer_.data() + CameraEnd() + 3 * i; }
   double* position(int i) { return buffer_.data() + CameraEnd() + 3 * (ni_ + i); }
   double* point(int k) { return buffer_.data() + CameraEnd() + 6 * ni_ + 3 * k; }
-  Eigen::Vector3d Theta(int c) const { return V(3 * c); }
-  double Focal(int c) const { return buffer_[3 * nc_ + c]; }
+  Eigen::Vector3d Theta(int c) const { return V(ThetaWidth() * c); }  // theta0
+  // Term j (0-based, after theta0) of camera c's theta model.
+  Eigen::Vector3d ThetaTerm(int c, int j) const { return V(ThetaWidth() * c + 3 * (j + 1)); }
+  // Camera c's theta at image i's exposure: theta0 + sum_j basis_j term_j.
+  Eigen::Vector3d ThetaAt(int c, int i) const;
+  int ThetaWidth() const { return static_cast<int>(3 * (1 + nt_)); }
+  double Focal(int c) const { return buffer_[ThetaWidth() * nc_ + c]; }
   InteriorVector Interior(int c) const {
-    return Eigen::Map<const InteriorVector>(buffer_.data() + 4 * nc_ + kInteriorSize * c);
+    return Eigen::Map<const InteriorVector>(buffer_.data() + (ThetaWidth() + 1) * nc_ +
+                                            kInteriorSize * c);
   }
-  double Clock(int c) const { return buffer_[(4 + kInteriorSize) * nc_ + c]; }
+  double Clock(int c) const { return buffer_[(ThetaWidth() + 1 + kInteriorSize) * nc_ + c]; }
   Eigen::Vector3d Attitude(int i) const { return V(CameraEnd() + 3 * i); }
   Eigen::Vector3d Position(int i) const { return V(CameraEnd() + 3 * (ni_ + i)); }
   Eigen::Vector3d Point(int k) const { return V(CameraEnd() + 6 * ni_ + 3 * k); }
@@ -83,7 +93,7 @@ class EstimationProblem {
 
  private:
   friend bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error);
-  size_t CameraEnd() const { return (5 + kInteriorSize) * nc_; }  // first delta
+  size_t CameraEnd() const { return (ThetaWidth() + 2 + kInteriorSize) * nc_; }  // first delta
   // The measured pose of image i as measurement m's camera sees it: moved by the
   // camera's dt when its clock is estimated.
   MeasuredPose PoseOf(const MeasurementSpec& m) const;
@@ -92,7 +102,7 @@ class EstimationProblem {
   }
 
   ProblemSpec spec_;
-  size_t nc_ = 0, ni_ = 0;
+  size_t nc_ = 0, ni_ = 0, nt_ = 0;
   std::vector<double> buffer_;
   std::unique_ptr<ceres::Problem> problem_;
   std::vector<bool> camera_used_, image_used_, point_used_;

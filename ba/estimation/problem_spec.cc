@@ -63,6 +63,13 @@ bool ProblemSpec::IsValid(std::string* why) const {
              "collinearity model";
       return false;
     }
+    if (!theta_terms.empty() &&
+        (cam.theta_prior ||
+         (!cam.theta_terms_rad.empty() && cam.theta_terms_rad.size() != theta_terms.size()))) {
+      *why = "camera #" + std::to_string(c) +
+             ": a theta model takes no theta prior and one start per term";
+      return false;
+    }
     if (cam.EstimatesInterior() && model == MeasurementModel::kDirection) {
       *why = "camera #" + std::to_string(c) +
              ": the direction model has no interior orientation to estimate";
@@ -94,6 +101,14 @@ bool ProblemSpec::IsValid(std::string* why) const {
     if ((im.attitude_sigma_rad && !(im.attitude_sigma_rad->minCoeff() > 0.0)) ||
         (im.position_sigma_m && !Positive(*im.position_sigma_m))) {
       *why = "image #" + std::to_string(i) + ": a prior sd must be > 0";
+      return false;
+    }
+    bool finite = true;
+    for (double b : im.theta_basis) finite = finite && std::isfinite(b);
+    if (im.theta_basis.size() != theta_terms.size() || !finite) {
+      *why = "image #" + std::to_string(i) + ": expected a finite theta basis of " +
+             std::to_string(theta_terms.size()) + " values, found " +
+             std::to_string(im.theta_basis.size());
       return false;
     }
   }

@@ -62,6 +62,10 @@ struct CameraSpec {
   // (residuals/clocked_collinearity_residual.h); none: no clock block, the poses as given.
   double clock_s = 0.0;
   std::optional<double> clock_sigma_s;
+  // With ProblemSpec::theta_terms: the starting values of those terms (rad; the rate in
+  // rad per day), one per term, or empty for zeros. theta_rad is then theta0, and held
+  // components and theta_constant apply to every term.
+  std::vector<Eigen::Vector3d> theta_terms_rad;
 };
 
 struct ImageSpec {
@@ -72,6 +76,9 @@ struct ImageSpec {
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();    // starting dR
   std::optional<Eigen::Vector3d> attitude_sigma_rad;  // prior sd per E axis; none: held
   std::optional<double> position_sigma_m;             // prior sd per axis; none: held
+  // The exposure's basis of ProblemSpec::theta_terms (ThetaModel::Basis): its cameras see
+  // theta0 + sum_j theta_basis[j] term_j. Empty when the problem has no terms.
+  std::vector<double> theta_basis;
 };
 
 struct PointSpec {
@@ -118,10 +125,14 @@ struct ProblemSpec {
   std::vector<MeasurementSpec> measurements;
   RobustLoss robust = RobustLoss::kNone;  // on the measurements only, never the priors
   double robust_scale_px = 3.0;           // Huber/Cauchy scale in pixels (> 0)
+  // A boresight that changes over time (ba/model/theta_model.h): the names of the terms
+  // after theta0 that every camera estimates, each a 3-vector (residuals/
+  // theta_model_residual.h). Empty: theta constant, the problem as before the terms.
+  std::vector<std::string> theta_terms;
 
   // False with *why naming the first inconsistent entry (index out of range,
   // a sigma that is not > 0, every angle of a camera held, a clock estimated with the
-// direction model).
+  // direction model, a theta basis of the wrong size, a theta prior with terms).
   bool IsValid(std::string* why) const;
 };
 

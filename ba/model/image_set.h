@@ -125,9 +125,18 @@ struct Truth {
     Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
     Eigen::Quaterniond q_je = Eigen::Quaterniond::Identity();
   };
+  // truth/theta_model.csv (FLIGHT-DATA.md "Written by the simulator"): a simulated
+  // theta model, per camera "theta0" then ThetaModel::TermNames(), arcsec (the rate
+  // arcsec per day); theta0 equals cameras.csv's angles. Empty: theta constant.
+  struct ThetaTermTruth {
+    std::string camera_id;
+    std::string term;
+    Eigen::Vector3d arcsec = Eigen::Vector3d::Zero();
+  };
   std::vector<CameraTruth> cameras;
   std::vector<PointTruth> points;
   std::vector<ImageTruth> images;
+  std::vector<ThetaTermTruth> theta_terms;
 };
 
 struct ImageSet {

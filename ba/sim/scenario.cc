@@ -165,7 +165,32 @@ bool ScenarioOptions::IsValid(std::string* why) const {
   if (!(outlier_fraction >= 0.0 && outlier_fraction <= 0.5))
     return Fail(why, "outlier_fraction", "0 to 0.5", outlier_fraction);
   if (!(outlier_px > 0.0)) return Fail(why, "outlier_px", "> 0", outlier_px);
-  return IsValidTelemetry(why);
+  return IsValidTelemetry(why) && IsValidThetaModel(why);
+}
+
+bool ScenarioOptions::IsValidThetaModel(std::string* why) const {
+  const int terms = theta_model_true.TermCount();
+  if (static_cast<int>(theta_terms_true_rad.size()) != terms)
+    return Fail(why, "theta_terms_true", std::to_string(terms) + " terms of " +
+                ThetaModelName(theta_model_true),
+                static_cast<double>(theta_terms_true_rad.size()));
+  for (const Eigen::Vector3d& t : theta_terms_true_rad)
+    if (!t.allFinite() || !(t.cwiseAbs().maxCoeff() <= 1.0 * kDegToRad))
+      return Fail(why, "theta_terms_true", "each component within 3600 arcsec",
+                  t.cwiseAbs().maxCoeff() * kRadToArcsec);
+  // The streams' attitude is sampled between exposures; a theta that moves would have
+  // to move there too (not modelled): the model is simulated for per-image poses only.
+  if (terms > 0 && telemetry)
+    return Fail(why, "theta_model_true", "constant with --telemetry", terms);
+  if (!theta_epoch_utc.empty()) {
+    UtcTime t;
+    std::string e;
+    if (!ParseIsoUtc(theta_epoch_utc, &t, &e)) {
+      if (why != nullptr) *why = "theta_epoch_utc: " + e;
+      return false;
+    }
+  }
+  return true;
 }
 
 bool ScenarioOptions::IsValidTelemetry(std::string* why) const {

@@ -14,6 +14,7 @@
 #include "ba/geometry/lens_distortion.h"
 #include "ba/geometry/wgs84.h"
 #include "ba/model/image_set.h"
+#include "ba/model/theta_model.h"
 #include "ba/model/units.h"
 
 namespace boresight {
@@ -172,12 +173,22 @@ struct ScenarioOptions {
   double wobble_period_s = 60.0;
   // The manoeuvre's pitch (rad) at `t_s` seconds from the epoch.
   double WobbleRad(double t_s) const;
+  // --- A boresight that changes over time (FLIGHT-DATA.md; images.csv poses only) -----
+  // The true theta of each exposure: the angles above (theta0, at theta_epoch_utc) plus
+  // the model's terms theta_terms_true_rad (ThetaModel::TermNames order; rad, the rate
+  // rad per day) at the exposure's days since theta_epoch_utc and its true argument of
+  // latitude. Constant: one theta for every exposure, the set as before.
+  ThetaModel theta_model_true;
+  std::vector<Eigen::Vector3d> theta_terms_true_rad;
+  std::string theta_epoch_utc;  // ISO 8601 UTC; empty: epoch_utc
 
   // True if the options describe a scenario the simulator can build; otherwise false
   // with *why naming the field, what was expected and what was found.
   bool IsValid(std::string* why) const;
   // The telemetry fields' part of IsValid.
   bool IsValidTelemetry(std::string* why) const;
+  // The theta model's part of IsValid.
+  bool IsValidThetaModel(std::string* why) const;
 
   // Model focal length (m) implied by the resolution.
   double ModelFocalM() const { return pixel_m * altitude_m / ground_resolution_m; }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ba/geometry/argument_of_latitude.h"
 #include "ba/geometry/rotation.h"
 #include "ba/model/camera_model.h"
 #include "ba/sim/pointing.h"
@@ -299,13 +300,53 @@ class Simulation {
     return pitch == 0.0 ? c_jk : Eigen::Matrix3d(c_jk * ExpRotation(pitch * Eigen::Vector3d::UnitY()));
   }
 
-  // True C_JE of that camera (the truth of both modes).
+  // True C_JE of that camera (the truth of both modes), its mount C_EK at the exposure.
+  Eigen::Quaterniond TrueAttitude(const EarthFixedState& state, const Eigen::Vector3d& aim_j,
+                                  double t_s, const Eigen::Matrix3d& c_ek) const {
+    return CanonicalQuaternion(CameraAt(state, aim_j, t_s) * c_ek.transpose());
+  }
   Eigen::Quaterniond TrueAttitude(const EarthFixedState& state, const Eigen::Vector3d& aim_j,
                                   double t_s) const {
-    return CanonicalQuaternion(CameraAt(state, aim_j, t_s) * r_->truth.c_ek.transpose());
+    return TrueAttitude(state, aim_j, t_s, r_->truth.c_ek);
   }
 
-  bool MakeImages(std::string*) {
+  // The true theta of exposure k (ScenarioOptions::theta_model_true) with its days since
+  // the model's epoch and its argument of latitude on the true orbit. A constant model
+  // gives the camera's theta bit for bit.
+  bool ExposureTheta(size_t k, Eigen::Vector3d* theta, double* days, double* u_rad,
+                     std::string* error) const {
+    const SimTruth& t = r_->truth;
+    *theta = t.theta_rad;
+    *days = SecondsBetween(theta_epoch_, epochs_[k]) / kSecondsPerDay;
+    Eigen::Vector3d r_i, v_i;
+    r_->orbit.InertialState(r_->time_offset_s[k], &r_i, &v_i);
+    if (!ArgumentOfLatitude(r_i, v_i, u_rad)) *u_rad = 0.0;  // an equatorial orbit
+    if (o_.theta_model_true.IsConstant()) return true;
+    if (o_.theta_model_true.NeedsOrbitPhase() && !ArgumentOfLatitude(r_i, v_i, u_rad)) {
+      *error = "theta_model_true: the orbit is equatorial, its argument of latitude undefined";
+      return false;
+    }
+    *theta = o_.theta_model_true.Evaluate(t.theta_rad, o_.theta_terms_true_rad, *days, *u_rad);
+    return true;
+  }
+
+  bool MakeImages(std::string* error) {
+    if (o_.theta_epoch_utc.empty()) {
+      theta_epoch_ = epochs_.front();  // the first exposure: the estimator's t0
+      for (const UtcTime& e : epochs_)
+        if (SecondsBetween(theta_epoch_, e) < 0.0) theta_epoch_ = e;
+    } else if (!ParseIsoUtc(o_.theta_epoch_utc, &theta_epoch_, error)) {
+      return false;
+    }
+    if (!o_.theta_model_true.IsConstant()) {
+      const Truth::CameraTruth& ct = truth_.cameras.front();
+      truth_.theta_terms.push_back(
+          {ct.camera_id, "theta0", Eigen::Vector3d(ct.t1_arcsec, ct.t2_arcsec, ct.t3_arcsec)});
+      const std::vector<std::string> names = o_.theta_model_true.TermNames();
+      for (size_t j = 0; j < names.size(); ++j)
+        truth_.theta_terms.push_back(
+            {ct.camera_id, names[j], o_.theta_terms_true_rad[j] * kRadToArcsec});
+    }
     RandomStream rng(seed_, run_, StreamPurpose::kImages, o_.error_pass);
     const Geodetic aim = GeodeticFromEcef(r_->aim_point_j);
     const Eigen::Matrix3d enu = EcefFromEnu(aim.lat_rad, aim.lon_rad);
@@ -325,8 +366,12 @@ class Simulation {
 
       const Eigen::Vector3d aim_j =
           RolledAimPoint(k) + pointing.x() * enu.col(0) + pointing.y() * enu.col(1);
+      Eigen::Vector3d theta;
+      double days, u;
+      if (!ExposureTheta(k, &theta, &days, &u, error)) return false;
+      const Eigen::Matrix3d c_ek = CorrectedCek(theta, out_->cameras[0].CekModel());
       // The truth is what the written quaternion gives back.
-      const Eigen::Quaterniond q_je = TrueAttitude(s, aim_j, r_->time_offset_s[k]);
+      const Eigen::Quaterniond q_je = TrueAttitude(s, aim_j, r_->time_offset_s[k], c_ek);
       const Eigen::Matrix3d c_je = q_je.toRotationMatrix();
       const Eigen::Matrix3d measured_error = ExpRotation(-delta);
       image.camera_id = out_->cameras[0].id;
@@ -335,6 +380,10 @@ class Simulation {
       t.image_position_j.push_back(s.r_j);
       t.image_c_je.push_back(c_je);
       t.image_c_ji.push_back(s.c_ji);
+      t.image_theta_rad.push_back(theta);
+      t.image_c_ek.push_back(c_ek);
+      t.image_days.push_back(days);
+      t.image_u_rad.push_back(u);
       t.star_tracker_error_rad.push_back(delta);
       t.gps_error_m.push_back(gps);
       t.pointing_error_en_m.push_back(pointing);
@@ -496,7 +545,7 @@ class Simulation {
                             : c > 0.0   ? c
                                         : o_.sigma_px_floor;
     for (size_t k = 0; k < out_->images.size(); ++k) {
-      const Eigen::Matrix3d c_jk = t.image_c_je[k] * t.c_ek;
+      const Eigen::Matrix3d c_jk = t.image_c_je[k] * t.image_c_ek[k];
       for (size_t j = 0; j < scene_.size(); ++j) {
         // Four draws per (image, point) pair, used or not.
         const double n1 = rng.Gaussian(), n2 = rng.Gaussian();
@@ -557,6 +606,7 @@ class Simulation {
   std::vector<FilePosition> file_truth_;  // per scene point, as truth/points.csv gives it
   std::vector<EarthFixedState> states_;   // per image, at the true epoch
   std::vector<UtcTime> epochs_;           // per image, the true epoch
+  UtcTime theta_epoch_;                   // t0 of the true theta model
   Truth truth_;
 };
 

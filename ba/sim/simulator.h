@@ -32,6 +32,12 @@ struct SimTruth {
   std::vector<Eigen::Vector3d> image_position_j;        // per image, true O in J, m
   std::vector<Eigen::Matrix3d> image_c_je;              // per image, true C_JE
   std::vector<Eigen::Matrix3d> image_c_ji;              // per image, C_JI(t)
+  // Per image: the true theta and C_EK at the exposure (the camera's own unless a theta
+  // model is simulated), its days since the model's t0 and its argument of latitude.
+  std::vector<Eigen::Vector3d> image_theta_rad;
+  std::vector<Eigen::Matrix3d> image_c_ek;
+  std::vector<double> image_days;
+  std::vector<double> image_u_rad;
   std::vector<Eigen::Vector3d> star_tracker_error_rad;  // delta per image (E axes)
   std::vector<Eigen::Vector3d> gps_error_m;             // measured - true, ITRS
   std::vector<Eigen::Vector2d> pointing_error_en_m;     // aim offset east, north

@@ -1,0 +1,20 @@
+// The report.md section of a time-varying boresight (ba/model/theta_model.h): the
+// ceres solver's terms with their sds (and their errors against truth/theta_model.csv of
+// a simulated set), what the data alone tell of each term, and the nested models'
+// likelihood-ratio test with the model it supports.
+#ifndef BORESIGHT_IO_THETA_MODEL_REPORT_H_
+#define BORESIGHT_IO_THETA_MODEL_REPORT_H_
+
+#include <string>
+
+#include "ba/calib/calibrate.h"
+
+namespace boresight::io {
+
+// Empty for a constant theta (the report as before the model existed).
+std::string ThetaModelReportMarkdown(const CalibrationData& data, const CalibrateOptions& options,
+                                     const CalibrationRun& run);
+
+}  // namespace boresight::io
+
+#endif  // BORESIGHT_IO_THETA_MODEL_REPORT_H_
