@@ -112,6 +112,10 @@ void PrintThetaTerms(const ImageSet& set, const ThetaModel& model, const CameraC
   for (size_t j = 0; j < names.size() && j < cal.theta_terms_rad.size(); ++j) {
     std::cout << "  " << set.cameras[cal.camera].id << " " << names[j] << ":";
     for (int i = 0; i < 3; ++i) {
+      if (cal.held[i]) {
+        std::cout << " t" << i + 1 << " held";
+        continue;
+      }
       char buf[64];
       std::snprintf(buf, sizeof(buf), " t%d %+.4f\"", i + 1, cal.theta_terms_rad[j][i] * kRadToArcsec);
       std::cout << buf;

@@ -201,7 +201,8 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
       }
     if (!ThetaModelApplies(data, model, error)) return false;
     run->theta_observability = AnalyseThetaModelObservability(
-        data, model, run->held, options.observability.max_condition);
+        data, model, run->held, options.observability.max_condition,
+        options.observability.max_sd_rad);
     for (const ThetaModelObservability& o : run->theta_observability)
       if (!o.diagnostic.empty()) refused += (refused.empty() ? "" : "; ") + o.diagnostic;
     if (!refused.empty()) {

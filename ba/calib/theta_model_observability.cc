@@ -23,7 +23,7 @@ const char* kAngleName[3] = {"t1", "t2", "t3"};
 
 std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
     const CalibrationData& data, const ThetaModel& model,
-    const std::vector<Eigen::Vector3i>& held, double max_condition) {
+    const std::vector<Eigen::Vector3i>& held, double max_condition, double max_sd_rad) {
   std::vector<ThetaModelObservability> out;
   std::vector<std::string> names = model.TermNames();
   names.insert(names.begin(), "theta0");
@@ -79,6 +79,16 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
     const double top = lambda[n - 1];
     o.scaled_condition = lambda[0] > 0.0 ? top / lambda[0] : std::numeric_limits<double>::infinity();
     const bool degenerate = !(lambda[0] > top / max_condition) || scale.minCoeff() == 0.0;
+    if (model.drift && o.days_span < kMinDriftDays) {
+      char buf[300];
+      std::snprintf(buf, sizeof(buf),
+                    "camera '%s': --theta_model=%s: term 'rate_per_day' is not determined by "
+                    "the data: the sighting images span %.4f days, under the %.0f day a rate "
+                    "needs to be told from the orbit-periodic terms",
+                    data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(),
+                    o.days_span, kMinDriftDays);
+      o.diagnostic = buf;
+    }
     if (degenerate) {
       int dominant = 0;
       eig.eigenvectors().col(0).cwiseAbs().maxCoeff(&dominant);
@@ -103,6 +113,33 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
                                   eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() *
                                   eig.eigenvectors().transpose() * scale.asDiagonal();
       for (int a = 0; a < n; ++a) o.sd[keep[a]] = std::sqrt(cov(a, a));
+      // The largest effect over the campaign beyond max_sd_rad names the term; theta0
+      // only when no further term is beyond it (theta0's sd grows with a term it cannot
+      // be told from, and the term is the cause).
+      int worst = -1;
+      double worst_effect = max_sd_rad;
+      for (int col = 3; col < width + 3; ++col) {
+        if (col == width && worst >= 0) break;
+        const int k = col % width;
+        const double effect = o.sd[k] * (names[k / 3] == "rate_per_day" ? o.days_span : 1.0);
+        if (effect > worst_effect) {
+          worst = k;
+          worst_effect = effect;
+        }
+      }
+      if (worst >= 0 && o.diagnostic.empty()) {
+        char buf[400];
+        std::snprintf(buf, sizeof(buf),
+                      "camera '%s': --theta_model=%s: term '%s' (%s) is not determined by the "
+                      "data: its effect over the campaign has an sd of %.3g arcsec from the "
+                      "data alone, above --max_sd_arcsec=%.3g (the sighting images span "
+                      "%.4f days and arguments of latitude %.2f to %.2f deg)",
+                      data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(),
+                      names[worst / 3].c_str(), kAngleName[worst % 3],
+                      worst_effect * kRadToArcsec, max_sd_rad * kRadToArcsec, o.days_span,
+                      o.u_min_rad * kRadToDeg, o.u_max_rad * kRadToDeg);
+        o.diagnostic = buf;
+      }
     }
     out.push_back(o);
   }

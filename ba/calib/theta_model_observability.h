@@ -5,7 +5,11 @@
 // undetermined when the data leave a direction of the Jacobi-scaled information empty
 // (all passes at one argument of latitude, one day of data: the term is then a copy of
 // theta0 or of another term); it is named by the largest component of that direction,
-// with the spread of days and of u that shows why.
+// with the spread of days and of u that shows why. A term whose effect over the
+// campaign (its sd; the rate's times the days spanned) exceeds max_sd_rad from the data
+// alone is undetermined too, as an angle is (ObservabilityOptions::max_sd_rad). A rate
+// needs sightings spanning kMinDriftDays: within a day it cannot be told from the
+// orbit-periodic terms (15 orbits a day) or from a pass's own geometry.
 #ifndef BORESIGHT_BA_CALIB_THETA_MODEL_OBSERVABILITY_H_
 #define BORESIGHT_BA_CALIB_THETA_MODEL_OBSERVABILITY_H_
 
@@ -19,6 +23,8 @@
 
 namespace boresight {
 
+constexpr double kMinDriftDays = 1.0;
+
 struct ThetaModelObservability {
   int camera = -1;
   Eigen::MatrixXd information;  // of [theta0; terms] (3 (1 + m)), rad^-2 (rate: per day)
@@ -31,10 +37,10 @@ struct ThetaModelObservability {
 };
 
 // Per camera with sightings (held angles skipped in every term). Requires the model to
-// apply (ThetaModelApplies). max_condition: as ObservabilityOptions::max_condition.
+// apply (ThetaModelApplies). max_condition, max_sd_rad: as ObservabilityOptions'.
 std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
     const CalibrationData& data, const ThetaModel& model,
-    const std::vector<Eigen::Vector3i>& held, double max_condition);
+    const std::vector<Eigen::Vector3i>& held, double max_condition, double max_sd_rad);
 
 }  // namespace boresight
 

@@ -3,4 +3,4 @@ boresight_add_test(NAME test_residuals
           lens_distortion_test.cc direction_test.cc prior_residuals_test.cc height_test.cc
   LIBS residuals ba_geometry Ceres::ceres)
 target_sources(test_residuals PRIVATE gaussian_prior_residual_test.cc clocked_collinearity_test.cc
-               joint_attitude_prior_test.cc)
+               joint_attitude_prior_test.cc theta_model_residual_test.cc)
