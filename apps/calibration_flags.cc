@@ -131,6 +131,12 @@ bool CalibrateOptionsFromFlags(CalibrateOptions* o, std::string* why) {
     return false;
   }
   o->model_alpha = FLAGS_model_alpha;
+  if (!o->ceres.theta_model.IsConstant() &&
+      (o->solvers.size() != 1 || o->solvers[0] != SolverKind::kCeres)) {
+    *why = "--theta_model=" + FLAGS_theta_model + " is estimated by the ceres solver only "
+           "(the reference solvers estimate one constant theta): use --solver=ceres";
+    return false;
+  }
   o->observability.max_condition = FLAGS_max_condition;
   o->observability.max_sd_rad = FLAGS_max_sd_arcsec * kArcsecToRad;
   // Each solver validates its own options; report the first problem as a usage error.

@@ -83,10 +83,10 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
       char buf[300];
       std::snprintf(buf, sizeof(buf),
                     "camera '%s': --theta_model=%s: term 'rate_per_day' is not determined by "
-                    "the data: the sighting images span %.4f days, under the %.0f day a rate "
-                    "needs to be told from the orbit-periodic terms",
+                    "the data: expected sighting images spanning %.0f day or more (within a "
+                    "day a rate cannot be told from the orbit-periodic terms), found %.4f days",
                     data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(),
-                    o.days_span, kMinDriftDays);
+                    kMinDriftDays, o.days_span);
       o.diagnostic = buf;
     }
     if (degenerate) {
@@ -98,11 +98,11 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
       char buf[400];
       std::snprintf(buf, sizeof(buf),
                     "camera '%s': --theta_model=%s: term '%s' (%s) is not determined by the "
-                    "data (scaled information condition %.3g > %.3g): the sighting images "
-                    "span %.4f days and arguments of latitude %.2f to %.2f deg (%d distinct "
-                    "values over 1 deg apart)",
+                    "data: expected a scaled information condition below %.3g, found %.3g "
+                    "(the sighting images span %.4f days and arguments of latitude %.2f to "
+                    "%.2f deg, %d distinct values over 1 deg apart)",
                     data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(),
-                    term.c_str(), kAngleName[col % 3], o.scaled_condition, max_condition,
+                    term.c_str(), kAngleName[col % 3], max_condition, o.scaled_condition,
                     o.days_span, o.u_min_rad * kRadToDeg, o.u_max_rad * kRadToDeg,
                     o.distinct_u);
       o.diagnostic = buf;
@@ -131,12 +131,12 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
         char buf[400];
         std::snprintf(buf, sizeof(buf),
                       "camera '%s': --theta_model=%s: term '%s' (%s) is not determined by the "
-                      "data: its effect over the campaign has an sd of %.3g arcsec from the "
-                      "data alone, above --max_sd_arcsec=%.3g (the sighting images span "
-                      "%.4f days and arguments of latitude %.2f to %.2f deg)",
+                      "data: expected an sd of its effect over the campaign from the data "
+                      "alone of at most --max_sd_arcsec=%.3g, found %.3g arcsec (the sighting "
+                      "images span %.4f days and arguments of latitude %.2f to %.2f deg)",
                       data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(),
                       names[worst / 3].c_str(), kAngleName[worst % 3],
-                      worst_effect * kRadToArcsec, max_sd_rad * kRadToArcsec, o.days_span,
+                      max_sd_rad * kRadToArcsec, worst_effect * kRadToArcsec, o.days_span,
                       o.u_min_rad * kRadToDeg, o.u_max_rad * kRadToDeg);
         o.diagnostic = buf;
       }

@@ -79,9 +79,12 @@ bool CampaignOptions::IsValid(std::string* why) const {
   // few minutes), so the first pass holds the campaign's first exposure, its t0.
   if (!(span_days >= 0.0 && span_days <= 3650.0) ||
       (passes > 1 && span_days / (passes - 1) < 0.01)) {
-    *why = "campaign_days: expected 0.01 day or more between passes and at most 3650 days, "
-           "found " + std::to_string(span_days) + " days for " + std::to_string(passes) +
-           " passes";
+    char buf[200];
+    std::snprintf(buf, sizeof(buf),
+                  "campaign_days: expected 0.01 day or more between passes and at most 3650 "
+                  "days, found %g days for %d passes",
+                  span_days, passes);
+    *why = buf;
     return false;
   }
   return true;
