@@ -11,7 +11,7 @@ target_sources(boresight_io PRIVATE calibration_io.cc calibration_report.cc inte
 target_link_libraries(boresight_io PUBLIC ba_calib ba_stats)
 # Outputs of experiment, merge and plan (tables, CSV, JSON, gnuplot files) from
 # ba_experiment's records, summaries and bounds.
-target_sources(boresight_io PRIVATE experiment_io.cc plan_io.cc ellipse_plot.cc gnuplot_runner.cc
+target_sources(boresight_io PRIVATE experiment_io.cc theta_model_series_io.cc plan_io.cc ellipse_plot.cc gnuplot_runner.cc
   plot_util.cc)
 target_link_libraries(boresight_io PUBLIC ba_experiment)
 target_sources(boresight_io PRIVATE interrupt_cleanup.cc)

@@ -5,5 +5,6 @@
 # consistency checks, and the planner (bounds of a planned campaign, no Monte Carlo).
 # On top of ba/: it needs ba_sim, ba_calib and ba_georef; nothing in ba/ depends on it.
 boresight_add_library(ba_experiment SOURCES series.cc error_source.cc calibration_before.cc
-  experiment_rows.cc cramer_rao.cc cramer_rao_objects.cc cramer_rao_adjustment.cc planner.cc)
+  experiment_rows.cc cramer_rao.cc cramer_rao_objects.cc cramer_rao_adjustment.cc planner.cc
+  theta_model_series.cc)
 target_link_libraries(ba_experiment PUBLIC ba_sim ba_calib ba_georef ba_stats Threads::Threads)

@@ -52,6 +52,7 @@ CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& 
   }
   TrueImageCorrections(at_true_epochs, truth, &t.attitude_rad, &t.position_m);
   t.point_m = truth.point_position_j;
+  t.theta_terms_rad.assign(set.cameras.size(), truth.theta_terms_rad);
   for (const Camera& camera : set.cameras)
     t.interior.push_back(InteriorBlockOf(camera, truth.interior));
   return t;
@@ -66,6 +67,8 @@ ProblemSpec CalibrationSpecAtTruth(const CalibrationData& data,
   ProblemSpec spec = CalibrationSpec(data, options);
   for (size_t c = 0; c < spec.cameras.size(); ++c) {
     spec.cameras[c].theta_rad = truth.theta_rad.at(c);
+    if (!spec.theta_terms.empty() && c < truth.theta_terms_rad.size())
+      spec.cameras[c].theta_terms_rad = truth.theta_terms_rad[c];
     spec.cameras[c].focal_rel = truth.focal_rel.at(c);
     if (c < truth.interior.size()) spec.cameras[c].interior = truth.interior[c];
     if (c < truth.clock_s.size() && spec.cameras[c].clock_sigma_s)
@@ -113,7 +116,15 @@ bool CameraBlockBounds(const CalibrationData& data, const CeresCalibrationOption
   if (!ComputeCovariances(p.problem(), request, CovarianceOptions{}, &result, error))
     return false;
   covariance->clear();
-  for (const Eigen::MatrixXd& b : result.blocks) covariance->push_back(M(b));
+  // A fixed-size M of a theta block takes theta0's corner (a theta model's block is
+  // wider); a dynamic one the whole block.
+  for (const Eigen::MatrixXd& b : result.blocks) {
+    if constexpr (M::RowsAtCompileTime == Eigen::Dynamic)
+      covariance->push_back(b);
+    else
+      covariance->push_back(
+          M(b.topLeftCorner(M::RowsAtCompileTime, M::ColsAtCompileTime)));
+  }
   return true;
 }
 
@@ -122,6 +133,12 @@ bool CameraBlockBounds(const CalibrationData& data, const CeresCalibrationOption
 bool CramerRaoTheta(const CalibrationData& data, const CeresCalibrationOptions& model,
                     const CalibrationTruth& truth, std::vector<Eigen::Matrix3d>* covariance,
                     std::string* error) {
+  return CameraBlockBounds(data, model, truth, &EstimationProblem::theta, covariance, error);
+}
+
+bool CramerRaoThetaModel(const CalibrationData& data, const CeresCalibrationOptions& model,
+                         const CalibrationTruth& truth, std::vector<Eigen::MatrixXd>* covariance,
+                         std::string* error) {
   return CameraBlockBounds(data, model, truth, &EstimationProblem::theta, covariance, error);
 }
 

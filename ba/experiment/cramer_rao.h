@@ -32,6 +32,9 @@ struct CalibrationTruth {
   // cameras whose clock is estimated (0 otherwise); their images' corrections above are
   // then taken from the poses moved by it, as the clocked residual sees them.
   std::vector<double> clock_s;
+  // Per camera, the true terms of a theta model after theta0 (theta_rad is theta0);
+  // empty: theta constant.
+  std::vector<std::vector<Eigen::Vector3d>> theta_terms_rad;
 };
 
 // Per image, the true corrections to the measured pose of `exposures` (delta: C_JE =
@@ -50,6 +53,12 @@ CalibrationTruth TruthOfSimulation(const CalibrationData& data, const SimTruth& 
 ProblemSpec CalibrationSpecAtTruth(const CalibrationData& data,
                                    const CeresCalibrationOptions& model,
                                    const CalibrationTruth& truth);
+
+// Per camera that has control sightings, in camera order: the bound on the covariance
+// of [theta0; terms] of model.theta_model (3 (1 + m) square, rad^2, the rate per day).
+bool CramerRaoThetaModel(const CalibrationData& data, const CeresCalibrationOptions& model,
+                         const CalibrationTruth& truth, std::vector<Eigen::MatrixXd>* covariance,
+                         std::string* error);
 
 // Per camera that has control sightings, in camera order: the bound on the covariance
 // of its interior block (px and unitless; rows and columns of held parameters zero).

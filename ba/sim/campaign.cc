@@ -142,6 +142,7 @@ bool SimulateCampaign(const ScenarioOptions& scenario, const CampaignOptions& ca
       r->truth.focal_m = pass_report.truth.focal_m;
       r->truth.interior = pass_report.truth.interior;
       r->truth.c_ek = pass_report.truth.c_ek;
+      r->truth.theta_terms_rad = pass_report.truth.theta_terms_rad;
       pass_options.sensor_cols = set.cameras[0].cols;
       pass_options.sensor_rows = set.cameras[0].rows;
       const Image* first = &set.images.front();

@@ -338,6 +338,7 @@ class Simulation {
     } else if (!ParseIsoUtc(o_.theta_epoch_utc, &theta_epoch_, error)) {
       return false;
     }
+    r_->truth.theta_terms_rad = o_.theta_terms_true_rad;
     if (!o_.theta_model_true.IsConstant()) {
       const Truth::CameraTruth& ct = truth_.cameras.front();
       truth_.theta_terms.push_back(

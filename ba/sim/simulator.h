@@ -25,6 +25,9 @@ namespace boresight {
 // (positions from the written degrees, rotations from the written quaternions).
 struct SimTruth {
   Eigen::Vector3d theta_rad = Eigen::Vector3d::Zero();  // true boresight angles
+  // A simulated theta model (ScenarioOptions::theta_model_true): theta_rad is theta0 at
+  // the model's t0, these its further terms (rad, the rate rad per day).
+  std::vector<Eigen::Vector3d> theta_terms_rad;
   double focal_m = 0.0;                                 // true focal length
   InteriorOrientation interior;                         // true principal point, lens
   Eigen::Matrix3d c_ek = Eigen::Matrix3d::Identity();   // true C_EK = Exp(-theta) C_EK*
