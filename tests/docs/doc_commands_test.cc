@@ -7,8 +7,9 @@
 // ShortenedForTest):
 // - `make run` runs scripts/run-main.sh on this build (the build is this test's own);
 //   `make test` and `make test-sanitize` are the suite this test belongs to: not run.
-// - `boresight experiment` runs with --runs=2 (the pages' 100- to 1000-run series take
-//   minutes; two runs go through every row and solver and write every file), and
+// - `boresight experiment` and `boresight campaign` run with --runs=2 (the pages' 100-
+//   to 1000-run series take minutes; two runs go through every row and solver and
+//   write every file), and
 //   `boresight plan` with at most --draws=2 (its default 20 draws of each geometry).
 #include "tests/docs/doc_commands.h"
 
@@ -118,7 +119,7 @@ std::string ShortenedForTest(std::string command) {
     else
       command += " --" + flag + "=" + value;
   };
-  if (name == "experiment") set("runs", "2");
+  if (name == "experiment" || name == "campaign") set("runs", "2");
   if (name == "plan") {
     std::smatch m;
     if (!std::regex_search(command, m, std::regex("--draws=([0-9]+)")) ||
