@@ -29,6 +29,7 @@
 #include "io/interior_plot.h"
 #include "io/output_dir.h"
 #include "io/theta_model_io.h"
+#include "io/theta_model_plot.h"
 #include "io/text_file.h"
 
 namespace boresight::app {
@@ -188,7 +189,10 @@ int RunCalibrate() {
   // pinhole cameras has none, and its directory is as it was without them.
   const std::vector<io::InteriorPlots> plots = io::InteriorPlotsOf(data, run);
   io::InteriorPlotOutput plot_files;
+  std::vector<std::string> theta_files, theta_lines;
   if (!dir.Open(FLAGS_out, &error) ||
+      !io::WriteThetaModelPlots(dir.path(), data, options, run, io::GnuplotAvailable(),
+                                &theta_files, &theta_lines, &error) ||
       !io::WriteCalibrationCsv(set, run, dir.path() + "/calibration.csv", &error) ||
       !io::WriteResidualsCsv(set, primary, dir.path() + "/residuals.csv", &error) ||
       !io::WritePointsCsv(set, PointEstimates(data, primary), dir.path() + "/points.csv",
@@ -198,7 +202,7 @@ int RunCalibrate() {
                               &error) ||
       !io::WriteTextFile(dir.path() + "/report.md",
                          io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run,
-                                                       plot_files.report_lines),
+                                                       plot_files.report_lines, theta_lines),
                          &error) ||
       (FLAGS_trace &&
        !io::WriteTextFile(dir.path() + "/trace.csv", TraceCsv(set, run), &error)) ||
@@ -244,6 +248,7 @@ int RunCalibrate() {
     }
   std::cout << "wrote " << FLAGS_out << "/{calibration.csv,residuals.csv,points.csv,report.md"
             << (model.IsConstant() ? "" : ",theta_model.csv,theta_per_image.csv") << "}\n";
+  for (const std::string& f : theta_files) plot_files.files.push_back(f);
   if (!plot_files.files.empty()) {
     std::cout << "wrote " << FLAGS_out << "/{";
     for (size_t k = 0; k < plot_files.files.size(); ++k)

@@ -77,7 +77,8 @@ ResidualStats Stats(const CalibrationResult& r) {
 std::string CalibrationReportMarkdown(
     const std::string& dataset, const CalibrationData& data,
     const CalibrateOptions& options, const CalibrationRun& run,
-    const std::vector<std::string>& interior_plot_lines) {
+    const std::vector<std::string>& interior_plot_lines,
+    const std::vector<std::string>& theta_plot_lines) {
   const ImageSet& set = *data.set;
   std::ostringstream md;
   md << "# Boresight calibration\n\n";
@@ -191,7 +192,7 @@ std::string CalibrationReportMarkdown(
     }
   }
 
-  md << ThetaModelReportMarkdown(data, options, run);
+  md << ThetaModelReportMarkdown(data, options, run, theta_plot_lines);
 
   md << "\n## Residuals (pixels, predicted - measured)\n\n| solver | observations | "
         "rejected | RMS col | RMS row | max |res|/sigma |\n|---|---|---|---|---|---|\n";

@@ -18,7 +18,8 @@ namespace boresight::io {
 std::string CalibrationReportMarkdown(
     const std::string& dataset, const CalibrationData& data,
     const CalibrateOptions& options, const CalibrationRun& run,
-    const std::vector<std::string>& interior_plot_lines = {});
+    const std::vector<std::string>& interior_plot_lines = {},
+    const std::vector<std::string>& theta_plot_lines = {});
 
 }  // namespace boresight::io
 

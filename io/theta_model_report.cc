@@ -17,7 +17,8 @@ std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 }  // namespace
 
 std::string ThetaModelReportMarkdown(const CalibrationData& data, const CalibrateOptions& options,
-                                     const CalibrationRun& run) {
+                                     const CalibrationRun& run,
+                                     const std::vector<std::string>& plot_lines) {
   const ThetaModel& model = options.ceres.theta_model;
   if (model.IsConstant() || run.results.empty()) return "";
   const ImageSet& set = *data.set;
@@ -99,6 +100,10 @@ std::string ThetaModelReportMarkdown(const CalibrationData& data, const Calibrat
        << F("%g", c.alpha) << " (the largest model whose own step has p below it).";
     if (!c.caveat.empty()) md << " " << c.caveat << ".";
     md << "\n";
+  }
+  if (!plot_lines.empty()) {
+    md << "\nPlots (each pass calibrated alone with a constant theta, as points):\n\n";
+    for (const std::string& line : plot_lines) md << line << "\n";
   }
   return md.str();
 }

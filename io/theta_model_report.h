@@ -6,14 +6,17 @@
 #define BORESIGHT_IO_THETA_MODEL_REPORT_H_
 
 #include <string>
+#include <vector>
 
 #include "ba/calib/calibrate.h"
 
 namespace boresight::io {
 
 // Empty for a constant theta (the report as before the model existed).
+// plot_lines: the lines naming the plots (io/theta_model_plot.h), listed at the end.
 std::string ThetaModelReportMarkdown(const CalibrationData& data, const CalibrateOptions& options,
-                                     const CalibrationRun& run);
+                                     const CalibrationRun& run,
+                                     const std::vector<std::string>& plot_lines = {});
 
 }  // namespace boresight::io
 

@@ -6,5 +6,5 @@ boresight_add_library(ba_calib SOURCES sightings.cc direction_equations.cc probl
             interior_selection.cc interior_correlation.cc camera_record.cc
             star_tracker_correlation.cc
             observability.cc clock_observability.cc calibrate.cc
-            theta_model_observability.cc theta_model_choice.cc)
+            theta_model_observability.cc theta_model_choice.cc pass_estimates.cc)
 target_link_libraries(ba_calib PUBLIC ba_estimation ba_model residuals ba_stats Ceres::ceres)

@@ -279,6 +279,10 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
           " (level " + std::to_string(options.model_alpha).substr(0, 6) +
           "): its further terms are not significant; report.md lists each step");
     run->theta_model_choice = choice;
+    run->pass_estimates.resize(n_cameras);
+    for (size_t c = 0; c < n_cameras; ++c)
+      if (!data.sightings_of_camera[c].empty())
+        run->pass_estimates[c] = EstimatePerPass(data, o, static_cast<int>(c));
   }
   return true;
 }

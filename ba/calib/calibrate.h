@@ -14,6 +14,7 @@
 #include "ba/calib/interior_correlation.h"
 #include "ba/calib/observability.h"
 #include "ba/calib/reference_solvers.h"
+#include "ba/calib/pass_estimates.h"
 #include "ba/calib/sightings.h"
 #include "ba/calib/theta_model_choice.h"
 #include "ba/calib/theta_model_observability.h"
@@ -59,6 +60,8 @@ struct CalibrationRun {
   // likelihood-ratio test.
   std::vector<ThetaModelObservability> theta_observability;
   std::optional<ThetaModelChoice> theta_model_choice;
+  // Per camera of the set: its passes, each calibrated alone with a constant theta.
+  std::vector<std::vector<PassEstimate>> pass_estimates;
 };
 
 // False with *error when a marker lies behind the camera (named), when an angle is
