@@ -279,6 +279,11 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
           " (level " + std::to_string(options.model_alpha).substr(0, 6) +
           "): its further terms are not significant; report.md lists each step");
     run->theta_model_choice = choice;
+    // georef reads one theta per camera: it would apply theta0 to every exposure.
+    run->warnings.push_back(
+        "calibration.csv holds theta0, the boresight at the first exposure; georef applies "
+        "it as one constant theta, which the time-varying model says it is not: "
+        "theta_per_image.csv gives theta at each exposure");
     run->pass_estimates.resize(n_cameras);
     for (size_t c = 0; c < n_cameras; ++c)
       if (!data.sightings_of_camera[c].empty())
