@@ -17,6 +17,7 @@
 #include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/flag_ranges.h"
+#include "apps/campaign_flags.h"
 #include "apps/row_flags.h"
 #include "apps/scenario_flags.h"
 #include "ba/experiment/planner.h"
@@ -57,6 +58,14 @@ DEFINE_double(
     plan_height_sigma_m, 1.0,
     "geo-referencing, objects seen in one image: sd of the height prior, m (> 0; "
     "georef's --height_sigma_m)");
+DEFINE_double(target_rate_sd, 0.0,
+              "> 0, --theta_model with a drift: mark the lines whose bound on the rate "
+              "(largest over t1, t2, t3) is below this, arcsec per day");
+DEFINE_double(target_orbital_sd_arcsec, 0.0,
+              "> 0, --theta_model with orbital terms: mark the lines whose bound on every "
+              "orbital term (largest over the terms and angles) is below this, arcsec");
+DECLARE_string(theta_model);  // apps/calibration_flags.cc
+
 DEFINE_double(
     target_sd_m, 0.0,
     "> 0, geo-referencing: mark the lines whose largest object sd (over the objects "
@@ -101,7 +110,8 @@ bool ParsePriors(PlanOptions* options, std::string* why) {
 // on the command line); the flags are restored afterwards. kExitOk, or the exit code
 // after the problem is printed (a bad row flag is bad data, a bad value bad usage).
 int SweepScenario(const RowFlags& row, const std::string& flag, const std::string& value,
-                  const std::string& prefix, ScenarioOptions* scenario) {
+                  const std::string& prefix, ScenarioOptions* scenario,
+                  CampaignOptions* campaign) {
   gflags::FlagSaver saver;
   std::string why;
   if (!SetScenarioFlags(row.scenario, row.where, &why)) {
@@ -119,6 +129,7 @@ int SweepScenario(const RowFlags& row, const std::string& flag, const std::strin
     }
     return UsageError(kName, prefix + why);
   }
+  if (!CampaignFromFlags(campaign, &why)) return UsageError(kName, prefix + why);
   return kExitOk;
 }
 
@@ -160,10 +171,11 @@ int RunPlan() {
     flag = FLAGS_sweep.substr(0, colon);
     gflags::CommandLineFlagInfo info;
     if (!gflags::GetCommandLineFlagInfo(flag.c_str(), &info) ||
-        info.filename.find("apps/scenario_flags.cc") == std::string::npos)
+        (info.filename.find("apps/scenario_flags.cc") == std::string::npos &&
+         info.filename.find("apps/campaign_flags.cc") == std::string::npos))
       return UsageError(kName,
-                        "--sweep: expected a scenario flag (boresight simulate --help), "
-                        "found '" +
+                        "--sweep: expected a scenario or campaign flag (boresight simulate "
+                        "--help), found '" +
                             flag + "'");
     const std::string list = FLAGS_sweep.substr(colon + 1);
     const char sep = list.find(';') != std::string::npos ? ';' : ',';
@@ -225,6 +237,9 @@ int RunPlan() {
     }
   }
 
+  ThetaModel theta_model;
+  if (!ParseThetaModel(FLAGS_theta_model, &theta_model, &why))
+    return UsageError(kName, "--theta_model: " + why);
   PlanTable table;
   std::vector<io::PlanObjectLine> object_lines;
   bool georef = false;
@@ -234,8 +249,29 @@ int RunPlan() {
     const std::string& value = values[v];
     const std::string prefix = flag.empty() ? "" : "--" + flag + "=" + value + ": ";
     ScenarioOptions scenario;
-    if (const int rc = SweepScenario(row, flag, value, prefix, &scenario); rc != kExitOk)
+    CampaignOptions campaign;
+    if (const int rc = SweepScenario(row, flag, value, prefix, &scenario, &campaign);
+        rc != kExitOk)
       return rc;
+    const std::string shown_value =
+        !flag.empty() ? value : FLAGS_row.empty() ? "base" : FLAGS_row;
+    if (!theta_model.IsConstant()) {
+      // A campaign with a time-varying boresight: the bound of each term.
+      if (IsGeorefScenario(scenario))
+        return UsageError(kName, "--theta_model: expected a calibration scenario (markers), "
+                                 "found a geo-referencing one");
+      if (v == 0)
+        table << io::PlanThetaModelHeader(options, theta_model, column, FLAGS_target_rate_sd,
+                                          FLAGS_target_orbital_sd_arcsec);
+      ThetaModelBound bound;
+      if (!BoundThetaModel(scenario, campaign, theta_model, options, &bound, &why)) {
+        std::cerr << "boresight plan: " << prefix << why << "\n";
+        return kExitBadData;
+      }
+      table << io::PlanThetaModelLine(shown_value, bound, FLAGS_target_rate_sd,
+                                      FLAGS_target_orbital_sd_arcsec);
+      continue;
+    }
     const bool objects = IsGeorefScenario(scenario);
     const bool interior = !scenario.sigma_interior.isZero(0.0);
     if (v == 0) {
@@ -334,8 +370,8 @@ const Registrar kRegistrar({
     .usage =
         "boresight plan --flagfile=F [--row=NAME] [--sweep=flag:v1,v2,...] [--draws=20] "
         "[--out=DIR]",
-    .flag_files = {"apps/cmd_plan.cc", "apps/scenario_flags.cc"},
-    .common_flags = {"seed", "out"},
+    .flag_files = {"apps/cmd_plan.cc", "apps/scenario_flags.cc", "apps/campaign_flags.cc"},
+    .common_flags = {"seed", "out", "theta_model"},
     .run = RunPlan,
 });
 

@@ -147,6 +147,8 @@ std::vector<FlagRange> MakeTable() {
       {"wobble_period_s", kNum, 1, 86400},
       {"model_alpha", kNum, 0, 0.5, false, true, std::nullopt, "",
        "a test level; above 0.5 a term is kept more often than not by chance"},
+      {"target_rate_sd", kNum, 0, kInf},
+      {"target_orbital_sd_arcsec", kNum, 0, kInf},
       // A campaign of passes (apps/campaign_flags.cc).
       {"campaign_passes", kInt, 1, 1000, true, true, std::nullopt, "",
        "each pass is a whole simulated set"},

@@ -31,6 +31,16 @@ std::string PlanThetaHeader(const PlanOptions& options, const std::string& colum
 std::string PlanThetaLine(const std::string& value, const ThetaBound& bound,
                           double target_t3_arcsec);
 
+// plan.md of a campaign with a time-varying boresight (--theta_model): per line the
+// bound of each term (theta0 and the orbital terms arcsec, the rate arcsec per day), the
+// largest over the angles not held; targets > 0 add whether the rate's and every
+// orbital term's largest sd is below them.
+std::string PlanThetaModelHeader(const PlanOptions& options, const ThetaModel& model,
+                                 const std::string& column, double target_rate_sd,
+                                 double target_orbital_sd_arcsec);
+std::string PlanThetaModelLine(const std::string& value, const ThetaModelBound& bound,
+                               double target_rate_sd, double target_orbital_sd_arcsec);
+
 // plan.md of a geo-referencing scenario: the title, the model in words
 // (`calibration_label` says where the calibration's bound comes from), the planned row
 // and its scenario flags when there is one (`row` empty: none), and the table's header;

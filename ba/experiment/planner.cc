@@ -100,6 +100,42 @@ bool BoundTheta(const ScenarioOptions& scenario, const PlanOptions& options,
   return true;
 }
 
+bool BoundThetaModel(const ScenarioOptions& scenario, const CampaignOptions& campaign,
+                     const ThetaModel& model, const PlanOptions& options,
+                     ThetaModelBound* bound, std::string* error) {
+  if (!options.IsValid(error)) return false;
+  CeresCalibrationOptions calibration = PlanCalibrationModel(options);
+  calibration.theta_model = model;
+  bound->terms = model.TermNames();
+  bound->terms.insert(bound->terms.begin(), "theta0");
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(3 * bound->terms.size());
+  for (int k = 0; k < options.draws; ++k) {
+    ImageSet set;
+    CampaignReport report;
+    CalibrationData data;
+    std::vector<Eigen::MatrixXd> cov;
+    bool ok = SimulateCampaign(scenario, campaign, options.seed, k, &set, error, &report) &&
+              BuildCalibrationData(set, &data, error) &&
+              ThetaModelApplies(data, model, error);
+    if (ok) {
+      CalibrationTruth truth = TruthOfSimulation(data, report.truth);
+      truth.theta_terms_rad.assign(
+          set.cameras.size(),
+          TermsInModel(scenario.theta_model_true, report.truth.theta_terms_rad, model));
+      ok = CramerRaoThetaModel(data, calibration, truth, &cov, error) && !cov.empty();
+    }
+    if (!ok) {
+      *error = "draw " + std::to_string(k) + ": " + *error;
+      return false;
+    }
+    sum += cov[0].diagonal();
+    bound->images = static_cast<int>(set.images.size());
+    bound->sightings = static_cast<int>(data.sightings.size());
+  }
+  bound->sd = (sum / options.draws).cwiseMax(0.0).cwiseSqrt();
+  return true;
+}
+
 std::vector<CameraCalibrationInput> PlannedCalibrationInputs(
     const ImageSet& set, const Eigen::Vector3d& theta_true_rad,
     const std::vector<CameraBound>& cameras, const PlanOptions& options) {

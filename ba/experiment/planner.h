@@ -23,6 +23,7 @@
 #include "ba/experiment/cramer_rao_objects.h"
 #include "ba/georef/georef.h"
 #include "ba/model/image_set.h"
+#include "ba/sim/campaign.h"
 #include "ba/sim/scenario.h"
 
 namespace boresight {
@@ -88,6 +89,22 @@ struct ThetaBound {
 // is singular (an unobservable layout).
 bool BoundTheta(const ScenarioOptions& scenario, const PlanOptions& options,
                 ThetaBound* bound, std::string* error);
+
+// ---- Campaigns with a time-varying boresight: the bound of each term. ----
+struct ThetaModelBound {
+  std::vector<std::string> terms;  // "theta0", then the model's
+  // Per component of [theta0; terms] (rad, the rate rad per day), sqrt(mean variance);
+  // 0 for a held one.
+  Eigen::VectorXd sd;
+  int images = 0, sightings = 0;  // of the last draw
+};
+// The bound of `model`'s terms on the campaign `campaign` of `scenario` (its true model
+// and terms as simulated; a term the truth lacks is taken as zero, where the bound is
+// evaluated). False with *error ("draw k: ...") when a draw cannot be simulated, the
+// model needs what the set lacks, or the information is singular.
+bool BoundThetaModel(const ScenarioOptions& scenario, const CampaignOptions& campaign,
+                     const ThetaModel& model, const PlanOptions& options,
+                     ThetaModelBound* bound, std::string* error);
 
 // ---- Geo-referencing scenarios: the bound of each object. ----
 

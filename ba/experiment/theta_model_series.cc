@@ -40,19 +40,13 @@ bool OneRun(const ThetaModelSeriesOptions& o, int k, ThetaModelRun* out, std::st
     return false;
   }
   const CameraCalibration& cal = result.cameras.front();
-  // The truth in the estimated model's terms: the simulated terms where the two share a
-  // name, zero where the estimated model has a term the truth lacks.
-  const CalibrationTruth truth = TruthOfSimulation(data, report.truth);
-  const std::vector<std::string> estimated = o.ceres.theta_model.TermNames();
-  const std::vector<std::string> simulated = o.scenario.theta_model_true.TermNames();
-  Eigen::VectorXd true_c = Eigen::VectorXd::Zero(3 * (1 + estimated.size()));
+  // The truth in the estimated model's terms (zero for a term the truth lacks).
+  const std::vector<Eigen::Vector3d> true_terms = TermsInModel(
+      o.scenario.theta_model_true, report.truth.theta_terms_rad, o.ceres.theta_model);
+  Eigen::VectorXd true_c(3 * (1 + true_terms.size()));
   true_c.head<3>() = report.truth.theta_rad;
-  std::vector<Eigen::Vector3d> true_terms(estimated.size(), Eigen::Vector3d::Zero());
-  for (size_t j = 0; j < estimated.size(); ++j)
-    for (size_t s = 0; s < simulated.size(); ++s)
-      if (estimated[j] == simulated[s]) true_terms[j] = report.truth.theta_terms_rad[s];
-  for (size_t j = 0; j < estimated.size(); ++j) true_c.segment<3>(3 * (j + 1)) = true_terms[j];
-  CalibrationTruth at_truth = truth;
+  for (size_t j = 0; j < true_terms.size(); ++j) true_c.segment<3>(3 * (j + 1)) = true_terms[j];
+  CalibrationTruth at_truth = TruthOfSimulation(data, report.truth);
   at_truth.theta_terms_rad.assign(set.cameras.size(), true_terms);
   std::vector<Eigen::MatrixXd> bound;
   if (!CramerRaoThetaModel(data, ceres, at_truth, &bound, error) || bound.empty()) return false;

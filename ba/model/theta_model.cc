@@ -71,6 +71,17 @@ std::string ThetaModelName(const ThetaModel& model) {
   return model.drift ? "drift+" + orbital : orbital;
 }
 
+std::vector<Eigen::Vector3d> TermsInModel(const ThetaModel& from,
+                                          const std::vector<Eigen::Vector3d>& terms,
+                                          const ThetaModel& to) {
+  const std::vector<std::string> a = from.TermNames(), b = to.TermNames();
+  std::vector<Eigen::Vector3d> out(b.size(), Eigen::Vector3d::Zero());
+  for (size_t j = 0; j < b.size(); ++j)
+    for (size_t k = 0; k < a.size() && k < terms.size(); ++k)
+      if (a[k] == b[j]) out[j] = terms[k];
+  return out;
+}
+
 std::vector<ThetaModel> NestedThetaModels(const ThetaModel& model) {
   std::vector<ThetaModel> chain{ThetaModel{}};
   if (model.drift) chain.push_back(ThetaModel{true, 0});

@@ -42,6 +42,13 @@ constexpr int kMaxThetaHarmonics = 4;
 bool ParseThetaModel(const std::string& text, ThetaModel* model, std::string* why);
 std::string ThetaModelName(const ThetaModel& model);  // the text ParseThetaModel reads
 
+// Terms of model `from` (values in its TermNames order) in the order of model `to`:
+// a term both have keeps its value, a term only `to` has is zero (the truth of a term
+// the simulation did not have).
+std::vector<Eigen::Vector3d> TermsInModel(const ThetaModel& from,
+                                          const std::vector<Eigen::Vector3d>& terms,
+                                          const ThetaModel& to);
+
 // The nested models from constant up to `model`, each adding one group of terms:
 // constant, drift (when model has it), then orbital:1..K on top (the model-choice test
 // compares neighbours of this chain).

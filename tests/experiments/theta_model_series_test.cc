@@ -5,6 +5,7 @@
 // a direct computation from the runs; and a truth model smaller than the estimated one
 // (its missing terms' truth is zero).
 #include "ba/experiment/theta_model_series.h"
+#include "ba/experiment/planner.h"
 
 #include <gtest/gtest.h>
 
@@ -98,6 +99,38 @@ TEST(ThetaModelSeriesTest, ATermTheTruthLacksHasZeroTruth) {
   o.ceres.theta_model = ThetaModel{};
   EXPECT_FALSE(RunThetaModelSeries(o, &runs, &error));
   EXPECT_NE(error.find("must not be constant"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace boresight
+
+namespace boresight {
+namespace {
+
+TEST(ThetaModelPlanTest, ThePlanOfOneDrawIsTheSeriesBoundOfThatRunAndFallsWithPasses) {
+  const ThetaModelSeriesOptions o = SmallCampaign();
+  std::vector<ThetaModelRun> runs;
+  std::string error;
+  ThetaModelSeriesOptions one = o;
+  one.runs = 1;
+  ASSERT_TRUE(RunThetaModelSeries(one, &runs, &error)) << error;
+  PlanOptions plan;
+  plan.draws = 1;
+  plan.seed = o.seed;
+  ThetaModelBound bound;
+  ASSERT_TRUE(BoundThetaModel(o.scenario, o.campaign, o.ceres.theta_model, plan, &bound, &error))
+      << error;
+  ASSERT_EQ(bound.sd.size(), 6);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(bound.sd[i], std::sqrt(runs[0].bound(i, i)), 1e-12 * bound.sd[i]) << i;
+  // Twice the passes over the same days: every term's bound smaller.
+  ThetaModelSeriesOptions more = o;
+  more.campaign.passes = 8;
+  ThetaModelBound denser;
+  ASSERT_TRUE(BoundThetaModel(more.scenario, more.campaign, more.ceres.theta_model, plan,
+                              &denser, &error))
+      << error;
+  for (int i = 0; i < 6; ++i) EXPECT_LT(denser.sd[i], bound.sd[i]) << i;
 }
 
 }  // namespace
