@@ -1,8 +1,9 @@
 // `boresight adjust --dataset=DIR --out=DIR`: one bundle adjustment over every image of
 // the set (boresight angles, control and object points, per-image star-tracker and GPS
 // corrections with priors, focal length if asked); check points held out. Writes
-// calibration.csv, points.csv, objects.csv, residuals.csv and report.md (atomic); the
-// report compares the result with calibrate-then-georef on the same set.
+// calibration.csv, points.csv, objects.csv, residuals.csv, report.md, objects.gpkg and
+// rpc/<image_id>_RPC.TXT (at the adjusted poses) (atomic); the report compares the
+// result with calibrate-then-georef on the same set.
 // Exit 0 ok, 1 bad data / failed run, 2 bad usage.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
@@ -15,6 +16,7 @@
 #include "apps/common_flags.h"
 #include "apps/convergence_flags.h"
 #include "apps/finite_results.h"
+#include "apps/geodata_flags.h"
 #include "apps/interior_flags.h"
 #include "apps/robust_flags.h"
 #include "apps/telemetry_flags.h"
@@ -23,6 +25,7 @@
 #include "ba/georef/two_step.h"
 #include "io/adjust_report.h"
 #include "io/calibration_io.h"
+#include "io/geodata_export.h"
 #include "io/georef_io.h"
 #include "io/image_set_io.h"
 #include "io/output_dir.h"
@@ -75,7 +78,8 @@ int RunAdjustCommand() {
   options.estimate_focal = FLAGS_adjust_focal;
   options.solver.max_iterations = FLAGS_adjust_max_iterations;
   std::string error;
-  if (!DemVerticalFlagValid(&error)) return UsageError(kName, error);
+  if (!DemVerticalFlagValid(&error) || !OutputCrsFlagValid(&error))
+    return UsageError(kName, error);
   if (!RobustFromFlags(&options.robust, &options.robust_scale_px, &options.reject_sigma,
                        &error) ||
       !InteriorFromFlags(&options.estimate_interior, &error))
@@ -90,6 +94,9 @@ int RunAdjustCommand() {
     return kExitBadData;
   }
   if (terrain_input.kind != TerrainInput::Kind::kNone) options.height.terrain = &terrain;
+  std::string output_crs;
+  if (!OutputCrsOf(set, FLAGS_dataset, &output_crs, &error))
+    return UsageError(kName, error);
   AdjustResult result;
   if (!RunAdjustment(set, options, &result, &error)) {
     std::cerr << "boresight adjust: " << error << "\n";
@@ -118,11 +125,26 @@ int RunAdjustCommand() {
   for (const CameraCalibration& c : result.calibration.cameras)
     run.held.push_back(c.held);
   io::OutputDir dir;
-  const std::string report =
-      io::AdjustReportMarkdown(FLAGS_dataset, set, options, result,
-                               two_step ? &*two_step : nullptr);
+  std::string report = io::AdjustReportMarkdown(FLAGS_dataset, set, options, result,
+                                                two_step ? &*two_step : nullptr);
+  // The outputs for the next tools at the adjusted calibration and poses.
+  GeorefContext adjusted;
+  adjusted.set = &set;
+  adjusted.exposures = result.exposures;
+  adjusted.calibration = CalibrationInputs(set, result.calibration);
+  io::RpcExport rpc;
+  std::vector<std::string> geodata_warnings;
   if (!dir.Open(FLAGS_out, &error) ||
-      !io::WriteCalibrationCsv(set, run, dir.path() + "/calibration.csv", &error) ||
+      !io::WriteRpcDirectory(adjusted, &result.points, FLAGS_rpc_height_margin_m,
+                             "adjusted", dir.path(), &rpc, &error) ||
+      !io::WriteGeodata(adjusted, result.points, options.height.terrain, output_crs,
+                        dir.path(), &geodata_warnings, &error)) {
+    std::cerr << "boresight adjust: " << error << "\n";
+    return kExitBadData;
+  }
+  report += io::GeodataReportSection(set, result.points, output_crs, geodata_warnings) +
+            io::RpcReportSection(set, rpc);
+  if (!io::WriteCalibrationCsv(set, run, dir.path() + "/calibration.csv", &error) ||
       !io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),
                           dir.path() + "/points.csv", &error) ||
       !io::WriteObjectsCsv(set, result.points, HeightSourceName(options.height.kind),
@@ -154,10 +176,15 @@ int RunAdjustCommand() {
   // rejected observations, points without covariance) is said on stderr too.
   for (const std::string& w : result.warnings)
     std::cerr << "boresight adjust: warning: " << w << "\n";
+  for (const std::string& w : geodata_warnings)
+    std::cerr << "boresight adjust: warning: " << w << "\n";
+  for (const std::string& w : rpc.warnings)
+    std::cerr << "boresight adjust: warning: " << w << "\n";
   // Timings go to stdout, not into the output files, which stay byte-identical.
   std::cout << io::AdjustTimingLine(result) << "\n";
   std::cout << "wrote " << FLAGS_out
-            << "/{calibration.csv,points.csv,objects.csv,residuals.csv,report.md}\n";
+            << "/{calibration.csv,points.csv,objects.csv,residuals.csv,report.md,"
+               "objects.gpkg,rpc/}\n";
   return kExitOk;
 }
 
@@ -167,10 +194,12 @@ const Registrar kRegistrar({
     .usage =
         "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
         "terrain:FILE|dem:FILE] [--noadjust_focal] [--robust=none|huber|cauchy] "
-        "[--robust_scale_px=PX] [--reject_sigma=K]",
+        "[--robust_scale_px=PX] [--reject_sigma=K] [--output_crs=wgs84|dataset] "
+        "[--rpc_height_margin_m=M]",
     .flag_files = {"apps/cmd_adjust.cc", "apps/telemetry_flags.cc",
                    "apps/robust_flags.cc", "apps/interior_flags.cc",
-                   "apps/convergence_flags.cc", "apps/terrain_flags.cc"},
+                   "apps/convergence_flags.cc", "apps/terrain_flags.cc",
+                   "apps/geodata_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunAdjustCommand,
 });

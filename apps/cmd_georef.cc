@@ -1,7 +1,8 @@
 // `boresight georef --dataset=DIR --calibration=FILE --out=DIR`: locates the set's object
 // (and check) points with the boresight calibration of calibrate's calibration.csv, from
 // two or more images (lines of sight) or one image and a height source, and writes
-// points.csv, objects.csv, residuals.csv and report.md into --out (atomic).
+// points.csv, objects.csv, residuals.csv, report.md and the outputs for the next tools
+// (objects.gpkg, rpc/<image_id>_RPC.TXT) into --out (atomic).
 // Exit 0 ok, 1 bad data / failed run, 2 bad usage.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
@@ -13,10 +14,12 @@
 #include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/finite_results.h"
+#include "apps/geodata_flags.h"
 #include "apps/telemetry_flags.h"
 #include "apps/terrain_flags.h"
 #include "ba/georef/georef.h"
 #include "io/calibration_io.h"
+#include "io/geodata_export.h"
 #include "io/georef_io.h"
 #include "io/georef_report.h"
 #include "io/image_set_io.h"
@@ -138,7 +141,8 @@ int RunGeorefCommand() {
   GeorefOptions options;
   TerrainInput terrain_input;
   std::string why;
-  if (!OptionsFromFlags(&options, &terrain_input, &why)) return UsageError(kName, why);
+  if (!OptionsFromFlags(&options, &terrain_input, &why) || !OutputCrsFlagValid(&why))
+    return UsageError(kName, why);
 
   ImageSet set;
   std::string error;
@@ -157,12 +161,11 @@ int RunGeorefCommand() {
     return kExitBadData;
   }
   if (terrain_input.kind != TerrainInput::Kind::kNone) options.height.terrain = &terrain;
+  std::string output_crs;
+  if (!OutputCrsOf(set, FLAGS_dataset, &output_crs, &why)) return UsageError(kName, why);
   // The calibrated clock offset replaces camera.csv's: the exposures are interpolated at
   // the epochs the calibration found.
-  for (const io::CameraCalibrationRecord& r : records) {
-    const int c = set.CameraIndex(r.camera_id);
-    if (c >= 0 && r.time_offset_s) set.cameras[c].time_offset_s = *r.time_offset_s;
-  }
+  io::ApplyCalibratedClockOffsets(records, &set);
   if (!MakeGeorefContext(set, calibration, &context, &error)) {
     std::cerr << FLAGS_dataset << "/" << error << "\n";
     return kExitBadData;
@@ -203,10 +206,21 @@ int RunGeorefCommand() {
   residuals.residuals = result.residuals;
   io::OutputDir dir;
   const std::string source = HeightSourceName(options.height.kind);
-  const std::string report =
+  std::string report =
       io::GeorefReportMarkdown(FLAGS_dataset, FLAGS_calibration, set, options, result);
+  io::RpcExport rpc;
+  std::vector<std::string> geodata_warnings;
   if (!dir.Open(FLAGS_out, &error) ||
-      !io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),
+      !io::WriteRpcDirectory(context, &result.points, FLAGS_rpc_height_margin_m,
+                             "measured", dir.path(), &rpc, &error) ||
+      !io::WriteGeodata(context, result.points, options.height.terrain, output_crs,
+                        dir.path(), &geodata_warnings, &error)) {
+    std::cerr << "boresight georef: " << error << "\n";
+    return kExitBadData;
+  }
+  report += io::GeodataReportSection(set, result.points, output_crs, geodata_warnings) +
+            io::RpcReportSection(set, rpc);
+  if (!io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),
                           dir.path() + "/points.csv", &error) ||
       !io::WriteObjectsCsv(set, result.points, source, dir.path() + "/objects.csv",
                            &error) ||
@@ -220,8 +234,12 @@ int RunGeorefCommand() {
             << " object/check point(s); theta covariance "
             << (result.theta_propagated ? "propagated" : "not propagated") << "\n";
   if (result.checks.n > 0) std::cout << io::CheckPointLine(result.checks) << "\n";
+  for (const std::string& w : geodata_warnings)
+    std::cerr << "boresight georef: warning: " << w << "\n";
+  for (const std::string& w : rpc.warnings)
+    std::cerr << "boresight georef: warning: " << w << "\n";
   std::cout << "wrote " << FLAGS_out
-            << "/{points.csv,objects.csv,residuals.csv,report.md}\n";
+            << "/{points.csv,objects.csv,residuals.csv,report.md,objects.gpkg,rpc/}\n";
   return kExitOk;
 }
 
@@ -231,9 +249,10 @@ const Registrar kRegistrar({
                "and a height)",
     .usage = "boresight georef --dataset=DIR --calibration=FILE --out=DIR "
              "[--method=auto|multi|single] "
-             "[--height_source=ellipsoid|points|terrain:FILE|dem:FILE]",
+             "[--height_source=ellipsoid|points|terrain:FILE|dem:FILE] "
+             "[--output_crs=wgs84|dataset] [--rpc_height_margin_m=M]",
     .flag_files = {"apps/cmd_georef.cc", "apps/telemetry_flags.cc",
-                   "apps/terrain_flags.cc"},
+                   "apps/terrain_flags.cc", "apps/geodata_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunGeorefCommand,
 });

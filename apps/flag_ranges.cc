@@ -64,6 +64,8 @@ std::vector<FlagRange> MakeTable() {
        "a sigma, m: from the readers' floor to 10 km"},
       {"adjust_max_iterations", kInt, 1, 1e5, true, true, std::nullopt, "",
        kIterationsWhy},
+      {"rpc_height_margin_m", kNum, 1, 1e4, true, true, std::nullopt, "",
+       "m: the fit needs a height extent; 10 km beyond the points is beyond any terrain"},
       // experiment and plan.
       {"runs", kInt, 1, 1e5, true, true, std::nullopt, "",
        "every run's record is kept in memory for the summaries"},

@@ -21,6 +21,8 @@ target_sources(boresight_io PRIVATE georef_io.cc terrain_io.cc georef_report.cc 
 # crs.txt through PROJ (converted to WGS 84 on read, outputs back) and DEM rasters
 # through GDAL, both into the in-memory types of ba/ (which never sees either library).
 target_sources(boresight_io PRIVATE crs_transform.cc crs_io.cc crs_summary.cc dem_io.cc)
+# The outputs for the next tools: RPC00B sidecars (rpc/) and objects.gpkg through OGR.
+target_sources(boresight_io PRIVATE rpc_io.cc objects_gpkg.cc geodata_export.cc)
 target_link_libraries(boresight_io PRIVATE PROJ::proj GDAL::GDAL)
 target_link_libraries(boresight_io PUBLIC ba_georef)
 target_sources(boresight_io PRIVATE point_fields.cc)

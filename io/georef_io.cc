@@ -286,6 +286,14 @@ std::vector<PointEstimate> PointEstimatesOf(const ImageSet& set,
   return out;
 }
 
+void ApplyCalibratedClockOffsets(const std::vector<CameraCalibrationRecord>& records,
+                                 ImageSet* set) {
+  for (const CameraCalibrationRecord& r : records) {
+    const int c = set->CameraIndex(r.camera_id);
+    if (c >= 0 && r.time_offset_s) set->cameras[c].time_offset_s = *r.time_offset_s;
+  }
+}
+
 std::string CheckPointLine(const CheckPointStats& checks) {
   char buf[160];
   std::snprintf(buf, sizeof(buf),

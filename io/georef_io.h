@@ -29,6 +29,11 @@ bool CalibrationInputsFromRecords(const ImageSet& set,
                                   std::vector<CameraCalibrationInput>* inputs,
                                   std::vector<std::string>* warnings, std::string* error);
 
+// The calibrated clock offsets of `records` into the set's cameras (by id): the
+// exposures are then interpolated at the epochs the calibration found.
+void ApplyCalibratedClockOffsets(const std::vector<CameraCalibrationRecord>& records,
+                                 ImageSet* set);
+
 // objects.csv columns: point_id, role, method, solver, located, n_images,
 // n_observations, x_m, y_m, z_m, lat_deg, lon_deg, h_m, cov_xx_m2, cov_xy_m2, cov_xz_m2,
 // cov_yy_m2, cov_yz_m2, cov_zz_m2, sd_e_m, sd_n_m, sd_u_m, ce90_m, le90_m,

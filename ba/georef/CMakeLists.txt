@@ -3,6 +3,6 @@
 # per-point geo-referencing and the joint adjustment of everything (specs on the
 # estimation core), and the calibrate-then-georef comparison of the adjust report.
 boresight_add_library(ba_georef SOURCES line_of_sight.cc terrain.cc locate.cc georef.cc
-            adjust_spec.cc adjust.cc two_step.cc)
+            adjust_spec.cc adjust.cc two_step.cc rpc_fit.cc image_rpc.cc ground_shapes.cc)
 target_link_libraries(ba_georef PUBLIC ba_estimation ba_model ba_calib ba_stats residuals
                       Ceres::ceres)

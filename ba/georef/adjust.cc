@@ -11,6 +11,7 @@
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/fit_statistics.h"
 #include "ba/estimation/outlier_rejection.h"
+#include "ba/geometry/rotation.h"
 
 namespace boresight {
 
@@ -193,6 +194,15 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
   const bool have_cov = AdjustCovariances(set, &p, result, &covariance, &point_slot);
   RecordCameras(set, options, p, have_cov ? &covariance : nullptr, &result->calibration);
   result->calibration.residuals = p.PixelResiduals();
+  // The adjusted poses (C_JE = C_JE* Exp(delta), O = R* + dR), for the RPC export.
+  result->exposures = exposures;
+  for (size_t i = 0; i < p.spec().images.size(); ++i) {
+    const int source = p.spec().images[i].source;
+    if (source < 0 || !p.image_used(static_cast<int>(i))) continue;
+    result->exposures[source].c_je =
+        result->exposures[source].c_je * ExpRotation(p.Attitude(static_cast<int>(i)));
+    result->exposures[source].position_m += p.Position(static_cast<int>(i));
+  }
   if (rejection.rejected > 0) {
     char buf[160];
     std::snprintf(buf, sizeof(buf),

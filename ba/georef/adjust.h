@@ -33,6 +33,9 @@ struct AdjustResult {
   CalibrationResult calibration;
   std::vector<LocatedPoint> points;  // every point of the set, in set order
   CheckPointStats checks;
+  // Per image the measured pose with its adjusted star-tracker and GPS corrections
+  // (an image the adjustment did not use keeps the measured one); epochs unchanged.
+  std::vector<Exposure> exposures;
   std::string linear_solver;    // "DENSE_SCHUR" or "SPARSE_SCHUR"
   std::string schur_structure;  // Ceres' eliminator, e.g. "2,3,3" or "d,d,d" (generic)
   int reduced_columns = 0;      // tangent size of the reduced camera system

@@ -144,28 +144,29 @@ bool SurfacePoint(const ImageSet& set, const HeightSource& hs, int k,
     *height_m = point.h_m;
     if (point.sigma_u_m) *sigma_m = *point.sigma_u_m;
   }
-  if (!IntersectSurface(line, *height_m, surface_m, error)) {
-    *error = "point '" + point.id + "': " + *error;
-    return false;
+  if (hs.kind != HeightSourceKind::kTerrain) {
+    if (IntersectSurface(line, *height_m, surface_m, error)) return true;
+  } else if (IntersectTerrain(line, *hs.terrain, surface_m, height_m, error)) {
+    return true;
   }
-  if (hs.kind != HeightSourceKind::kTerrain) return true;
+  *error = "point '" + point.id + "': " + *error;
+  return false;
+}
+
+bool IntersectTerrain(const LineOfSight& line, const TerrainGrid& terrain,
+                      Eigen::Vector3d* surface_m, double* height_m, std::string* error) {
+  *height_m = 0.0;
+  if (!IntersectSurface(line, *height_m, surface_m, error)) return false;
   for (int i = 0; i < 30; ++i) {
     const Geodetic g = GeodeticFromEcef(*surface_m);
     double h = 0.0;
-    if (!hs.terrain->HeightAt(g.lat_rad, g.lon_rad, &h, error)) {
-      *error = "point '" + point.id + "': " + *error;
-      return false;
-    }
+    if (!terrain.HeightAt(g.lat_rad, g.lon_rad, &h, error)) return false;
     const double change = std::fabs(h - *height_m);
     *height_m = h;
-    if (!IntersectSurface(line, h, surface_m, error)) {
-      *error = "point '" + point.id + "': " + *error;
-      return false;
-    }
+    if (!IntersectSurface(line, h, surface_m, error)) return false;
     if (change < 1e-4) return true;
   }
-  *error =
-      "point '" + point.id + "': the terrain intersection did not settle in 30 steps";
+  *error = "the terrain intersection did not settle in 30 steps";
   return false;
 }
 

@@ -125,6 +125,12 @@ bool SurfacePoint(const ImageSet& set, const HeightSource& source, int point,
                   const LineOfSight& line, Eigen::Vector3d* surface_m, double* height_m,
                   double* sigma_m, std::string* error);
 
+// The terrain part of SurfacePoint for any line: the ellipsoid intersection, then the
+// terrain's height there, until the height changes by less than 0.1 mm (30 steps at
+// most). False with *error (off the grid, a no-data post, no settling), unprefixed.
+bool IntersectTerrain(const LineOfSight& line, const TerrainGrid& terrain,
+                      Eigen::Vector3d* surface_m, double* height_m, std::string* error);
+
 // Fills geodetic, accuracy and (for check points) the error of a located point.
 void FinishLocatedPoint(const ImageSet& set, LocatedPoint* p);
 

@@ -12,22 +12,47 @@
 
 namespace boresight {
 
+bool MakePixelLineOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
+                          const std::vector<CameraCalibrationInput>& calibration,
+                          int image, double col_px, double row_px, LineOfSight* line,
+                          std::string* error) {
+  const Image& im = set.images[image];
+  const CameraCalibrationInput& cal = calibration[im.camera];
+  const Camera& camera = set.cameras[im.camera];
+  const Eigen::Matrix3d c_ek = CorrectedCek(cal.theta_rad, camera.CekModel());
+  Eigen::Vector3d d_k;
+  if (!RayInCamera(cal.interior ? WithInterior(camera, *cal.interior) : camera,
+                   cal.focal_m, col_px, row_px, &d_k, error)) {
+    *error = "image '" + im.id + "': " + *error;
+    return false;
+  }
+  line->origin_m = exposures[image].position_m;
+  line->direction = (exposures[image].c_je * (c_ek * d_k)).normalized();
+  line->observation = -1;
+  return true;
+}
+
+bool PixelOfPoint(const ImageSet& set, const std::vector<Exposure>& exposures,
+                  const std::vector<CameraCalibrationInput>& calibration, int image,
+                  const Eigen::Vector3d& point_m, Eigen::Vector2d* pixel) {
+  const Image& im = set.images[image];
+  const CameraCalibrationInput& cal = calibration[im.camera];
+  const Camera& camera = set.cameras[im.camera];
+  const Eigen::Matrix3d c_ek = CorrectedCek(cal.theta_rad, camera.CekModel());
+  const Eigen::Vector3d d_k =
+      c_ek.transpose() *
+      (exposures[image].c_je.transpose() * (point_m - exposures[image].position_m));
+  return ProjectToPixel(cal.interior ? WithInterior(camera, *cal.interior) : camera,
+                        cal.focal_m, d_k, pixel);
+}
+
 bool MakeLineOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
                      const std::vector<CameraCalibrationInput>& calibration,
                      int observation, LineOfSight* line, std::string* error) {
   const Observation& o = set.observations[observation];
-  const Image& image = set.images[o.image];
-  const CameraCalibrationInput& cal = calibration[image.camera];
-  const Camera& camera = set.cameras[image.camera];
-  const Eigen::Matrix3d c_ek = CorrectedCek(cal.theta_rad, camera.CekModel());
-  Eigen::Vector3d d_k;
-  if (!RayInCamera(cal.interior ? WithInterior(camera, *cal.interior) : camera,
-                   cal.focal_m, o.col_px, o.row_px, &d_k, error)) {
-    *error = "image '" + image.id + "': " + *error;
+  if (!MakePixelLineOfSight(set, exposures, calibration, o.image, o.col_px, o.row_px,
+                            line, error))
     return false;
-  }
-  line->origin_m = exposures[o.image].position_m;
-  line->direction = (exposures[o.image].c_je * (c_ek * d_k)).normalized();
   line->observation = observation;
   return true;
 }

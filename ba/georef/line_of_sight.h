@@ -41,6 +41,18 @@ struct LineOfSight {
 bool MakeLineOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
                      const std::vector<CameraCalibrationInput>& calibration,
                      int observation, LineOfSight* line, std::string* error);
+// The line of sight of any pixel (col_px, row_px; integer centres, (0, 0) the top-left
+// pixel) of image `image`, observed or not, by the same model (observation -1): image
+// footprints and the RPC export locate sensor pixels with it.
+bool MakePixelLineOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
+                          const std::vector<CameraCalibrationInput>& calibration,
+                          int image, double col_px, double row_px, LineOfSight* line,
+                          std::string* error);
+// The inverse: the pixel at which image `image` sees the ECEF point point_m (through the
+// calibrated camera). False when the point is behind the camera.
+bool PixelOfPoint(const ImageSet& set, const std::vector<Exposure>& exposures,
+                  const std::vector<CameraCalibrationInput>& calibration, int image,
+                  const Eigen::Vector3d& point_m, Eigen::Vector2d* pixel);
 // The lines of sight of `observations`, in order; false at the first that fails.
 bool MakeLinesOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
                       const std::vector<CameraCalibrationInput>& calibration,

@@ -23,6 +23,9 @@ struct ErrorEllipse {
   double angle_rad = NAN;  // of the major axis, from east towards north, in (-pi/2, pi/2]
 };
 
+// The principal axes of a 2-D covariance (east, north, m^2), n and mean left unset.
+ErrorEllipse EllipseOfCovariance(const Eigen::Matrix2d& covariance_m2);
+
 // From the finite errors of `errors_m` (NaN entries skipped); NaN fields below n = 2.
 ErrorEllipse ErrorEllipseOf(const std::vector<Eigen::Vector2d>& errors_m);
 
