@@ -1,6 +1,8 @@
 // objects.gpkg through GDAL/OGR's C++ API (see objects_gpkg.h). GDAL's own error
 // handler is silenced while writing, so that the one line printed is ours and names
-// the file; all features go in one transaction per layer.
+// the file; all features go in one transaction. The GeoPackage's last_change stamps
+// are the set's last exposure (GDAL's OGR_CURRENT_DATE), not the clock, so that the
+// file is byte-identical run after run like every other output.
 #include "io/objects_gpkg.h"
 
 #include <cpl_error.h>
@@ -14,6 +16,7 @@
 #include <memory>
 #include <mutex>
 
+#include "ba/geometry/utc_time.h"
 #include "ba/georef/ground_shapes.h"
 #include "ba/model/units.h"
 #include "ba/stats/error_ellipse.h"
@@ -36,6 +39,25 @@ class QuietGdal {
   QuietGdal(const QuietGdal&) = delete;
   QuietGdal& operator=(const QuietGdal&) = delete;
 };
+
+// OGR_CURRENT_DATE for this thread while the file is written.
+class FixedCurrentDate {
+ public:
+  explicit FixedCurrentDate(const std::string& iso) {
+    CPLSetThreadLocalConfigOption("OGR_CURRENT_DATE", iso.c_str());
+  }
+  ~FixedCurrentDate() { CPLSetThreadLocalConfigOption("OGR_CURRENT_DATE", nullptr); }
+  FixedCurrentDate(const FixedCurrentDate&) = delete;
+  FixedCurrentDate& operator=(const FixedCurrentDate&) = delete;
+};
+
+std::string LastExposure(const ImageSet& set) {
+  if (set.images.empty()) return "2000-01-01T00:00:00.000Z";
+  const Image* last = &set.images.front();
+  for (const Image& image : set.images)
+    if (image.time.jd1 + image.time.jd2 > last->time.jd1 + last->time.jd2) last = &image;
+  return FormatIsoUtc(last->time, 3);
+}
 
 struct DatasetCloser {
   void operator()(GDALDataset* ds) const { GDALClose(ds); }
@@ -125,6 +147,7 @@ bool WriteObjectsGpkg(const std::string& path, const ImageSet& set,
   static std::once_flag registered;
   std::call_once(registered, [] { GDALAllRegister(); });
   QuietGdal quiet;
+  const FixedCurrentDate date(LastExposure(set));
   const std::string name = CommittedName(path);
   auto fail = [&](const std::string& expected) {
     *error = name + ": expected " + expected;

@@ -1,6 +1,6 @@
-// RPC00B evaluation and its least-squares fit (see rpc_fit.h). The ridge is applied as
-// extra rows of the least-squares system (QR of [A; sqrt(lambda) I]), not through the
-// normal equations, whose condition number would be the square of A's.
+// RPC00B evaluation and its least-squares fit (see rpc_fit.h): QR of the design matrix
+// itself, never the normal equations, whose condition number would be the square of
+// its own (a camera's near-polynomial mapping makes it large).
 #include "ba/georef/rpc_fit.h"
 
 #include <Eigen/Dense>
@@ -9,8 +9,6 @@
 
 namespace boresight {
 namespace {
-
-constexpr double kRidge = 1e-12;
 
 double Evaluate(const RpcCoefficients& c, const RpcCoefficients& t) {
   double sum = 0.0;
@@ -37,22 +35,20 @@ void FitRatio(const std::vector<RpcCoefficients>& terms, const std::vector<doubl
   constexpr int kUnknowns = 39;
   std::vector<double> weight(n, 1.0);
   for (int round = 0; round <= reweightings; ++round) {
-    Eigen::MatrixXd a(n + kUnknowns, kUnknowns);
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(n + kUnknowns);
+    Eigen::MatrixXd a(n, kUnknowns);
+    Eigen::VectorXd b(n);
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < 20; ++j) a(i, j) = weight[i] * terms[i][j];
       for (int j = 1; j < 20; ++j) a(i, 19 + j) = -weight[i] * r[i] * terms[i][j];
       b[i] = weight[i] * r[i];
     }
-    // Unit columns, so that one ridge weight suits every term.
+    // Unit columns, so that the rank threshold treats every term alike.
     Eigen::VectorXd scale(kUnknowns);
     for (int j = 0; j < kUnknowns; ++j) {
-      const double norm = a.col(j).head(n).norm();
+      const double norm = a.col(j).norm();
       scale[j] = norm > 0.0 ? norm : 1.0;
-      a.col(j).head(n) /= scale[j];
+      a.col(j) /= scale[j];
     }
-    a.bottomRows(kUnknowns) =
-        std::sqrt(kRidge) * Eigen::MatrixXd::Identity(kUnknowns, kUnknowns);
     const Eigen::VectorXd z = a.colPivHouseholderQr().solve(b).cwiseQuotient(scale);
     for (int j = 0; j < 20; ++j) (*num)[j] = z[j];
     (*den)[0] = 1.0;

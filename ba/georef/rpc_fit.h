@@ -40,11 +40,13 @@ struct RpcSample {
 // Fits line and sample separately. Offsets and scales normalise the samples' extents
 // to [-1, 1] (line and sample over `rows` x `cols` pixels, edges at -0.5 and n - 0.5).
 // Each ratio N/D (D's constant term 1) is linearised as N - r D' = r and solved by
-// least squares with a small ridge (1e-12 of the mean diagonal of the normal matrix,
-// on columns scaled to unit norm): a mapping close to a polynomial leaves N and D a
-// common factor free, and the ridge takes the smallest coefficients. The equations are
-// then reweighted by 1/D and solved again (`reweightings` times), so that the
-// residual minimised is the pixel error, not D times it. False with *error when there
+// least squares, a rank-revealing QR (column pivoting, on columns scaled to unit norm):
+// a mapping close to a polynomial leaves N and D a near-common factor free, and the
+// combinations the samples do not determine are set to zero rather than to large
+// opposite values (a ridge of 1e-12 instead moved a genuine ratio's coefficients by up
+// to 0.04 in tests/georef/rpc_fit_test.cc).
+// The equations are then reweighted by 1/D and solved again (`reweightings` times), so
+// that the residual minimised is the pixel error, not D times it. False with *error when there
 // are fewer samples than the 39 unknowns or an extent is zero.
 bool FitRpc(const std::vector<RpcSample>& samples, int cols, int rows, RpcModel* model,
             std::string* error, int reweightings = 3);

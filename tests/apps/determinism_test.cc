@@ -57,7 +57,8 @@ TEST(DeterminismTest, AdjustIsByteIdenticalRunAfterRun) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     outputs.push_back(Files(out));
   }
-  ASSERT_EQ(outputs[0].size(), 5u);
+  // calibration, points, objects, residuals, report, objects.gpkg, rpc/ (two images).
+  ASSERT_EQ(outputs[0].size(), 8u);
   for (size_t i = 1; i < outputs.size(); ++i) EXPECT_EQ(outputs[i], outputs[0]) << "run " << i;
   fs::remove_all(dir);
 }
