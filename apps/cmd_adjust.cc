@@ -136,13 +136,13 @@ int RunAdjustCommand() {
   std::vector<std::string> geodata_warnings;
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteRpcDirectory(adjusted, &result.points, FLAGS_rpc_height_margin_m,
-                             "adjusted", dir.path(), &rpc, &error) ||
+                             "adjusted", false, dir.path(), &rpc, &error) ||
       !io::WriteGeodata(adjusted, result.points, options.height.terrain, output_crs,
                         dir.path(), &geodata_warnings, &error)) {
     std::cerr << "boresight adjust: " << error << "\n";
     return kExitBadData;
   }
-  report += io::GeodataReportSection(set, result.points, output_crs, geodata_warnings) +
+  report += io::GeodataReportSection(result.points, output_crs, geodata_warnings) +
             io::RpcReportSection(set, rpc);
   if (!io::WriteCalibrationCsv(set, run, dir.path() + "/calibration.csv", &error) ||
       !io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),

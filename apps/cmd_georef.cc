@@ -27,7 +27,7 @@
 #include "io/text_file.h"
 
 DEFINE_string(calibration, "",
-              "calibration.csv written by `boresight calibrate` (georef: required)");
+              "calibration.csv written by `boresight calibrate` (georef, rpc: required)");
 DEFINE_string(
     method, "auto",
     "auto (lines of sight for points seen in >= 2 images, else the height "
@@ -212,13 +212,13 @@ int RunGeorefCommand() {
   std::vector<std::string> geodata_warnings;
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteRpcDirectory(context, &result.points, FLAGS_rpc_height_margin_m,
-                             "measured", dir.path(), &rpc, &error) ||
+                             "measured", false, dir.path(), &rpc, &error) ||
       !io::WriteGeodata(context, result.points, options.height.terrain, output_crs,
                         dir.path(), &geodata_warnings, &error)) {
     std::cerr << "boresight georef: " << error << "\n";
     return kExitBadData;
   }
-  report += io::GeodataReportSection(set, result.points, output_crs, geodata_warnings) +
+  report += io::GeodataReportSection(result.points, output_crs, geodata_warnings) +
             io::RpcReportSection(set, rpc);
   if (!io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),
                           dir.path() + "/points.csv", &error) ||

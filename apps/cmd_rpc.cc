@@ -59,7 +59,7 @@ int RunRpcCommand() {
   io::RpcExport rpc;
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteRpcDirectory(context, nullptr, FLAGS_rpc_height_margin_m, "measured",
-                             dir.path(), &rpc, &error)) {
+                             true, dir.path(), &rpc, &error)) {
     std::cerr << "boresight rpc: " << error << "\n";
     return kExitBadData;
   }

@@ -14,8 +14,8 @@ namespace boresight::io {
 
 bool WriteRpcDirectory(const GeorefContext& context,
                        const std::vector<LocatedPoint>* located, double margin_m,
-                       const std::string& poses, const std::string& dir, RpcExport* rpc,
-                       std::string* error) {
+                       const std::string& poses, bool strict, const std::string& dir,
+                       RpcExport* rpc, std::string* error) {
   const ImageSet& set = *context.set;
   *rpc = RpcExport{};
   rpc->margin_m = margin_m;
@@ -32,8 +32,15 @@ bool WriteRpcDirectory(const GeorefContext& context,
     double lo = 0.0, hi = 0.0;
     ImageHeightRange(set, image, located, margin_m, &lo, &hi);
     ImageRpc fit;
-    if (!FitImageRpc(context, image, lo, hi, ImageRpcOptions{}, &fit, error))
-      return false;
+    std::string why;
+    if (!FitImageRpc(context, image, lo, hi, ImageRpcOptions{}, &fit, &why)) {
+      if (strict) {
+        *error = why;
+        return false;
+      }
+      rpc->warnings.push_back(why + ": no RPC written");
+      continue;
+    }
     const std::string file = "rpc/" + RpcFileStem(set.images[i].id) + "_RPC.TXT";
     if (!WriteTextFile(dir + "/" + file, RpcText(fit.model), error)) return false;
     if (!(fit.check.max_px <= kRpcWarnPx))
@@ -100,15 +107,14 @@ bool WriteGeodata(const GeorefContext& context, const std::vector<LocatedPoint>&
                           target_crs, error);
 }
 
-std::string GeodataReportSection(const ImageSet& set,
-                                 const std::vector<LocatedPoint>& points,
+std::string GeodataReportSection(const std::vector<LocatedPoint>& points,
                                  const std::string& target_crs,
                                  const std::vector<std::string>& warnings) {
   std::string out = "## objects.gpkg\n\n";
   out +=
       "Layers `objects` (every located point), `error_ellipses_95` (their horizontal "
       "95 % error ellipses), `" +
-      CheckErrorLayerName(CheckErrorScale(set, points)) +
+      CheckErrorLayerName(CheckErrorScale(points)) +
       "` (check points' errors from the catalogue position, magnified by the factor "
       "in the name) and `footprints` (each image's four sensor corners located on the "
       "height source's terrain, or on the ellipsoid); geometry in " +

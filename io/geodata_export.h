@@ -27,11 +27,14 @@ struct RpcExport {
 };
 
 // Fits each image of the context over the height range of its points (located heights
-// from `located` when given) +- margin_m and writes DIR/rpc/<stem>_RPC.TXT.
+// from `located` when given) +- margin_m and writes DIR/rpc/<stem>_RPC.TXT. An image
+// that cannot be fitted (a sensor pixel whose line misses a height's surface: a frame
+// reaching over the horizon) is an error when `strict` (boresight rpc, whose only
+// output it is), else a warning and no file (georef, adjust: their objects stand).
 bool WriteRpcDirectory(const GeorefContext& context,
                        const std::vector<LocatedPoint>* located, double margin_m,
-                       const std::string& poses, const std::string& dir, RpcExport* rpc,
-                       std::string* error);
+                       const std::string& poses, bool strict, const std::string& dir,
+                       RpcExport* rpc, std::string* error);
 
 // report.md's section on them: the model, the pixel convention, a row per image (height
 // range, file, fit and check-grid error max / RMS px) and the warnings.
@@ -46,8 +49,7 @@ bool WriteGeodata(const GeorefContext& context, const std::vector<LocatedPoint>&
                   std::string* error);
 
 // The line for report.md naming objects.gpkg's layers and system.
-std::string GeodataReportSection(const ImageSet& set,
-                                 const std::vector<LocatedPoint>& points,
+std::string GeodataReportSection(const std::vector<LocatedPoint>& points,
                                  const std::string& target_crs,
                                  const std::vector<std::string>& warnings);
 

@@ -120,7 +120,7 @@ bool RingPolygon(const Projector& projector, const std::vector<Geodetic>& vertic
 
 }  // namespace
 
-double CheckErrorScale(const ImageSet& set, const std::vector<LocatedPoint>& points) {
+double CheckErrorScale(const std::vector<LocatedPoint>& points) {
   double longest = 0.0;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   for (const LocatedPoint& p : points) {
@@ -130,7 +130,6 @@ double CheckErrorScale(const ImageSet& set, const std::vector<LocatedPoint>& poi
     if (p.check_error_enu_m)
       longest = std::max(longest, p.check_error_enu_m->head<2>().norm());
   }
-  (void)set;
   if (!(longest > 0.0)) return 1.0;
   const double extent = std::max(1000.0, (hi - lo).norm());
   return std::max(1.0, Nice125Below(0.1 * extent / longest));
@@ -188,7 +187,7 @@ bool WriteObjectsGpkg(const std::string& path, const ImageSet& set,
     if (!AddField(ellipses, f, OFTReal))
       return gdal_failed("field ellipses." + std::string(f));
   // check errors
-  const double scale = CheckErrorScale(set, points);
+  const double scale = CheckErrorScale(points);
   const std::string check_name = CheckErrorLayerName(scale);
   OGRLayer* checks =
       ds->CreateLayer(check_name.c_str(), projector.srs(), wkbLineString, nullptr);

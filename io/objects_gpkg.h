@@ -27,7 +27,7 @@ struct FootprintRecord {
 // horizontal check error at most a tenth of the extent (bounding-box diagonal, 1 km at
 // least) of the located points; 1 when no check point was located or the errors are
 // already that long.
-double CheckErrorScale(const ImageSet& set, const std::vector<LocatedPoint>& points);
+double CheckErrorScale(const std::vector<LocatedPoint>& points);
 // "check_errors_x1000" for 1000 (the magnification as an integer).
 std::string CheckErrorLayerName(double scale);
 

@@ -1,11 +1,11 @@
-// The outputs for the next tools through the real executable, with GDAL's own command-line
-// tools as the independent client (FLIGHT-DATA.md "Outputs for the next tools"):
-// gdaltransform -rpc on `boresight rpc`'s sidecar, next to a blank GeoTIFF of the sensor's
-// size that gdal_create makes here, maps each object's pixel to the point georef's
-// single-image location (closed form on the ellipsoid) gives, and back; ogrinfo reads
-// every layer of objects.gpkg with the feature counts and the reference system the run
-// implies (EPSG:4326, or crs.txt's UTM + EGM96 with --output_crs=dataset, geometry equal
-// to objects.csv's x_crs, y_crs); the check error line is the catalogue-to-estimate
+// The outputs for the next tools through the real executable, with GDAL's own
+// command-line tools as the independent client (FLIGHT-DATA.md "Outputs for the next
+// tools"): gdaltransform -rpc on `boresight rpc`'s sidecar, next to a blank GeoTIFF of
+// the sensor's size that gdal_create makes here, maps each object's pixel to the point
+// georef's single-image location (closed form on the ellipsoid) gives, and back; ogrinfo
+// reads every layer of objects.gpkg with the feature counts and the reference system the
+// run implies (EPSG:4326, or crs.txt's UTM + EGM96 with --output_crs=dataset, geometry
+// equal to objects.csv's x_crs, y_crs); the check error line is the catalogue-to-estimate
 // vector magnified by the factor its layer name states.
 #include <gtest/gtest.h>
 
@@ -72,7 +72,8 @@ std::map<std::string, std::pair<int, std::string>> Layers(const std::string& gpk
   size_t at = info.find("Layer name: ");
   while (at != std::string::npos) {
     const size_t next = info.find("Layer name: ", at + 1);
-    const std::string block = info.substr(at, next == std::string::npos ? next : next - at);
+    const std::string block =
+        info.substr(at, next == std::string::npos ? next : next - at);
     std::smatch n, c;
     EXPECT_TRUE(std::regex_search(block, n, name) && std::regex_search(block, c, count))
         << block;
@@ -117,7 +118,8 @@ TEST_F(GeodataAppTest, GdaltransformOnTheRpcReproducesTheSingleImageLocation) {
     const std::string id = row.at("image_id");
     ASSERT_TRUE(std::filesystem::exists(s + "/geo/rpc/" + id + "_RPC.TXT")) << id;
     RunTool("gdal_create -q -of GTiff -outsize " + camera.at("cols") + " " +
-            camera.at("rows") + " -bands 1 -ot Byte " + s + "/rpc_only/rpc/" + id + ".tif");
+            camera.at("rows") + " -bands 1 -ot Byte " + s + "/rpc_only/rpc/" + id +
+            ".tif");
     images[id] = true;
   }
   std::map<std::string, std::map<std::string, std::string>> first_observation;
@@ -128,26 +130,30 @@ TEST_F(GeodataAppTest, GdaltransformOnTheRpcReproducesTheSingleImageLocation) {
     if (object.at("located") != "1") continue;
     const auto& o = first_observation.at(object.at("point_id"));
     const std::string tif = s + "/rpc_only/rpc/" + o.at("image_id") + ".tif";
-    const double lat = std::stod(object.at("lat_deg")), lon = std::stod(object.at("lon_deg"));
+    const double lat = std::stod(object.at("lat_deg")),
+                 lon = std::stod(object.at("lon_deg"));
     const double h = std::stod(object.at("height_used_m"));
     // GDAL's pixel/line: the tool's col/row + 0.5 (its raster corner convention).
-    const double pixel = std::stod(o.at("col_px")) + 0.5, line = std::stod(o.at("row_px")) + 0.5;
+    const double pixel = std::stod(o.at("col_px")) + 0.5,
+                 line = std::stod(o.at("row_px")) + 0.5;
     // Pixel -> ground at the height georef used, GDAL's iteration run to 1e-9 px (its
     // default stops within 0.1 px): within 1 mm (the fit's error, 1e-8 px here, is
     // ~1e-7 m; what is left is gdaltransform's printed digits).
     char input[128];
     std::snprintf(input, sizeof(input), "%.6f %.6f", pixel, line);
-    const std::vector<double> ground = Numbers(
-        RunTool("echo '" + std::string(input) + "' | gdaltransform -rpc -to RPC_HEIGHT=" +
-                std::to_string(h) + " -to RPC_PIXEL_ERROR_THRESHOLD=1e-9 " + tif));
+    const std::vector<double> ground =
+        Numbers(RunTool("echo '" + std::string(input) +
+                        "' | gdaltransform -rpc -to RPC_HEIGHT=" + std::to_string(h) +
+                        " -to RPC_PIXEL_ERROR_THRESHOLD=1e-9 " + tif));
     ASSERT_EQ(ground.size(), 3u);
-    EXPECT_NEAR((ground[1] - lat) * kDeg * kEarthRadius, 0.0, 1e-3) << object.at("point_id");
+    EXPECT_NEAR((ground[1] - lat) * kDeg * kEarthRadius, 0.0, 1e-3)
+        << object.at("point_id");
     EXPECT_NEAR((ground[0] - lon) * kDeg * kEarthRadius * std::cos(lat * kDeg), 0.0, 1e-3)
         << object.at("point_id");
     // Ground -> pixel is the RPC itself (no iteration): within the 0.01 px bound.
     std::snprintf(input, sizeof(input), "%.12f %.12f %.6f", lon, lat, h);
-    const std::vector<double> px =
-        Numbers(RunTool("echo '" + std::string(input) + "' | gdaltransform -i -rpc " + tif));
+    const std::vector<double> px = Numbers(
+        RunTool("echo '" + std::string(input) + "' | gdaltransform -i -rpc " + tif));
     ASSERT_EQ(px.size(), 3u);
     EXPECT_NEAR(px[0], pixel, 0.01) << object.at("point_id");
     EXPECT_NEAR(px[1], line, 0.01) << object.at("point_id");
@@ -199,18 +205,21 @@ TEST_F(GeodataAppTest, OgrinfoReadsEveryLayerWithItsCountsAndSystem) {
     if (c == ',' || c == ')') c = ' ';
   const std::vector<double> v = Numbers(numbers);
   ASSERT_EQ(v.size(), 4u) << wkt;
-  const double lat0 = std::stod(catalogue.at("lat_deg")), lon0 = std::stod(catalogue.at("lon_deg"));
+  const double lat0 = std::stod(catalogue.at("lat_deg")),
+               lon0 = std::stod(catalogue.at("lon_deg"));
   EXPECT_NEAR(v[0], lon0, 1e-9);
   EXPECT_NEAR(v[1], lat0, 1e-9);
   const double east = (v[2] - v[0]) * kDeg * kEarthRadius * std::cos(lat0 * kDeg);
   const double north = (v[3] - v[1]) * kDeg * kEarthRadius;
   // A sphere's metres per degree against the ellipsoid's: 0.5 % at 50 deg.
   EXPECT_NEAR(east, scale * std::stod(check_row.at("err_e_m")),
-              5e-3 * scale * std::hypot(std::stod(check_row.at("err_e_m")),
-                                        std::stod(check_row.at("err_n_m"))));
+              5e-3 * scale *
+                  std::hypot(std::stod(check_row.at("err_e_m")),
+                             std::stod(check_row.at("err_n_m"))));
   EXPECT_NEAR(north, scale * std::stod(check_row.at("err_n_m")),
-              5e-3 * scale * std::hypot(std::stod(check_row.at("err_e_m")),
-                                        std::stod(check_row.at("err_n_m"))));
+              5e-3 * scale *
+                  std::hypot(std::stod(check_row.at("err_e_m")),
+                             std::stod(check_row.at("err_n_m"))));
 }
 
 TEST_F(GeodataAppTest, OutputCrsDatasetWritesCrsTxtsSystem) {
@@ -227,8 +236,8 @@ TEST_F(GeodataAppTest, OutputCrsDatasetWritesCrsTxtsSystem) {
     EXPECT_NE(layer.second.find("EGM96 height"), std::string::npos) << name;
   }
   // The points' geometry is objects.csv's x_crs, y_crs, h_crs (PROJ both ways).
-  const std::string dump =
-      RunTool("ogrinfo -ro -q " + s + "/geo_utm/objects.gpkg objects | grep -E 'id \\(|POINT'");
+  const std::string dump = RunTool(
+      "ogrinfo -ro -q " + s + "/geo_utm/objects.gpkg objects | grep -E 'id \\(|POINT'");
   std::map<std::string, std::vector<double>> geometry;
   std::istringstream in(dump);
   std::string id;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include "ba/geometry/wgs84.h"
@@ -17,7 +18,9 @@
 #include "ba/georef/line_of_sight.h"
 #include "ba/model/units.h"
 #include "ba/stats/error_ellipse.h"
+#include "io/geodata_export.h"
 #include "io/rpc_io.h"
+#include "tests/apps/app_test_util.h"
 #include "tests/georef/georef_test_util.h"
 
 namespace boresight::testing {
@@ -114,7 +117,7 @@ TEST(RpcFitTest, TermsInRpc00bOrder) {
   // P = 2, L = 3, H = 5: 1 L P H LP LH PH L^2 P^2 H^2 PLH L^3 LP^2 LH^2 L^2P P^3 PH^2
   // L^2H P^2H H^3.
   const RpcCoefficients t = RpcTerms(2.0, 3.0, 5.0);
-  const RpcCoefficients expected = {1,  3,  2,   5,  6,  15, 10, 9,  4,  25,
+  const RpcCoefficients expected = {1,  3,  2,  5,  6,  15, 10, 9,  4,  25,
                                     30, 27, 12, 75, 18, 8,  50, 45, 20, 125};
   for (int i = 0; i < 20; ++i) EXPECT_EQ(t[i], expected[i]) << i;
 }
@@ -143,9 +146,8 @@ TEST(ImageRpcTest, ReproducesTheCameraOffTheFitGrid) {
     for (int k = 0; k < 500; ++k) {
       const double u = col(rng), v = row(rng), h = height(rng);
       LineOfSight line;
-      ASSERT_TRUE(
-          MakePixelLineOfSight(set, context.exposures, context.calibration, image, u, v,
-                               &line, &error))
+      ASSERT_TRUE(MakePixelLineOfSight(set, context.exposures, context.calibration, image,
+                                       u, v, &line, &error))
           << error;
       Eigen::Vector3d p;
       ASSERT_TRUE(IntersectSurface(line, h, &p, &error)) << error;
@@ -163,6 +165,34 @@ TEST(ImageRpcTest, ReproducesTheCameraOffTheFitGrid) {
     // The check grid's figure is a fair estimate of it: same order of magnitude.
     EXPECT_LT(worst, 10.0 * rpc.check.max_px + 1e-9);
   }
+}
+
+// A fifth-order distortion (k2 r^4, 6 % at the frame's corner) is beyond the RPC's
+// cubics: the check grid shows it and the export names the image in a warning.
+TEST(ImageRpcTest, AFitAboveTheBoundIsAWarning) {
+  auto c = SimulateGeoref(NoiseFree(Table3()), 23, 0);
+  GeorefContext& context = c->context;
+  const Camera& camera = c->set.cameras[0];
+  const double corner = FrameCornerRadius(camera, context.calibration[0].focal_m);
+  InteriorOrientation interior = InteriorOf(camera);
+  interior.distortion.k2 = 0.06 / std::pow(corner, 4);
+  context.calibration[0].interior = interior;
+  const std::string dir = MakeTempDir("rpc_warn");
+  io::RpcExport rpc;
+  std::string error;
+  ASSERT_TRUE(
+      io::WriteRpcDirectory(context, nullptr, 500.0, "measured", true, dir, &rpc, &error))
+      << error;
+  ASSERT_EQ(rpc.images.size(), c->set.images.size());
+  EXPECT_GT(rpc.images[0].check.max_px, io::kRpcWarnPx);
+  ASSERT_EQ(rpc.warnings.size(), c->set.images.size());  // one camera: every image
+  EXPECT_NE(rpc.warnings[0].find("image '" + c->set.images[0].id +
+                                 "': its RPC misses the camera by "),
+            std::string::npos)
+      << rpc.warnings[0];
+  EXPECT_NE(rpc.warnings[0].find("above 0.01 px"), std::string::npos) << rpc.warnings[0];
+  EXPECT_NE(io::RpcReportSection(c->set, rpc).find("Warnings:"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ImageRpcTest, HeightRangeOfTheImagesPoints) {
@@ -198,8 +228,8 @@ TEST(GroundShapesTest, EllipseRingOnTheChiSquareContour) {
   ASSERT_EQ(ring.size(), 36u);
   const Eigen::Matrix2d inv = enu.topLeftCorner<2, 2>().inverse();
   for (const Geodetic& v : ring) {
-    const Eigen::Vector3d d = r.transpose() * (EcefFromGeodetic({v.lat_rad, v.lon_rad,
-                                                                 at.h_m}) - p);
+    const Eigen::Vector3d d =
+        r.transpose() * (EcefFromGeodetic({v.lat_rad, v.lon_rad, at.h_m}) - p);
     // On the 95 % contour x^T C^-1 x = chi2_2(0.95) = -2 ln 0.05 (the ENU plane is
     // tangent: the ellipsoid's curvature over 10 m moves a vertex by ~1e-5 m).
     EXPECT_NEAR(d.head<2>().dot(inv * d.head<2>()), -2.0 * std::log(0.05), 1e-5);
