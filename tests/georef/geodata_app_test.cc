@@ -260,7 +260,11 @@ TEST_F(GeodataAppTest, OutputCrsDatasetWritesCrsTxtsSystem) {
   EXPECT_EQ(compared, 17);
 }
 
-TEST_F(GeodataAppTest, AdjustWritesTheLayersAndTheRpcs) {
+// adjust's RPCs are its adjusted cameras: gdaltransform -i takes each object's adjusted
+// position to the pixel the adjustment predicts for it (the measured pixel + its
+// residual in residuals.csv), within 1e-3 px (2e-10 px found); the measured poses'
+// RPC (boresight rpc with adjust's calibration.csv) misses it by 1.07 px on this set.
+TEST_F(GeodataAppTest, AdjustsRpcsAreItsAdjustedCameras) {
   const std::string s = *scratch_;
   const testing::CommandResult r =
       RunBoresight("adjust --dataset=" + kCampaign + " --nocompare --out=" + s + "/adj");
@@ -268,10 +272,41 @@ TEST_F(GeodataAppTest, AdjustWritesTheLayersAndTheRpcs) {
   const auto layers = Layers(s + "/adj/objects.gpkg");
   EXPECT_EQ(layers.size(), 4u);
   EXPECT_EQ(layers.at("footprints").first, 2);
-  for (const char* id : {"I01", "I02"})
-    EXPECT_TRUE(std::filesystem::exists(s + "/adj/rpc/" + std::string(id) + "_RPC.TXT"));
   EXPECT_NE(ReadFile(s + "/adj/report.md").find("adjusted attitude and position"),
             std::string::npos);
+  const auto camera = ReadRows(kCampaign + "/camera.csv").at(0);
+  for (const char* id : {"I01", "I02"}) {
+    ASSERT_TRUE(std::filesystem::exists(s + "/adj/rpc/" + std::string(id) + "_RPC.TXT"));
+    RunTool("gdal_create -q -of GTiff -outsize " + camera.at("cols") + " " +
+            camera.at("rows") + " -bands 1 -ot Byte " + s + "/adj/rpc/" + id + ".tif");
+  }
+  std::map<std::string, std::map<std::string, std::string>> objects;
+  for (const auto& o : ReadRows(s + "/adj/objects.csv")) objects[o.at("point_id")] = o;
+  std::map<std::pair<std::string, std::string>, std::map<std::string, std::string>>
+      measured;
+  for (const auto& o : ReadRows(kCampaign + "/observations.csv"))
+    measured[{o.at("image_id"), o.at("point_id")}] = o;
+  int compared = 0;
+  for (const auto& res : ReadRows(s + "/adj/residuals.csv")) {
+    const auto object = objects.find(res.at("point_id"));
+    if (object == objects.end() || object->second.at("role") != "object") continue;
+    const auto& o = measured.at({res.at("image_id"), res.at("point_id")});
+    char input[128];
+    std::snprintf(input, sizeof(input), "%s %s %s", object->second.at("lon_deg").c_str(),
+                  object->second.at("lat_deg").c_str(), object->second.at("h_m").c_str());
+    const std::vector<double> px =
+        Numbers(RunTool("echo '" + std::string(input) + "' | gdaltransform -i -rpc " + s +
+                        "/adj/rpc/" + res.at("image_id") + ".tif"));
+    ASSERT_EQ(px.size(), 3u);
+    EXPECT_NEAR(px[0] - 0.5, std::stod(o.at("col_px")) + std::stod(res.at("res_col_px")),
+                1e-3)
+        << res.at("image_id") << " " << res.at("point_id");
+    EXPECT_NEAR(px[1] - 0.5, std::stod(o.at("row_px")) + std::stod(res.at("res_row_px")),
+                1e-3)
+        << res.at("image_id") << " " << res.at("point_id");
+    ++compared;
+  }
+  EXPECT_EQ(compared, 32);  // 16 objects in two images
 }
 
 }  // namespace
