@@ -192,6 +192,52 @@ TEST_F(GeodataAppTest, OgrinfoReadsEveryLayerWithItsCountsAndSystem) {
   EXPECT_EQ(layers.at(check_layer).first, 1);
   for (const auto& [name, layer] : layers)
     EXPECT_NE(layer.second.find("ID[\"EPSG\",4326]"), std::string::npos) << name;
+  // The footprints: each image's outer pixel corners on the ellipsoid (georef's height
+  // source here), in the order (0, 0), (cols, 0), (cols, rows), (0, rows) of GDAL's
+  // raster coordinates, where gdaltransform -rpc at height 0 puts them (1 mm).
+  const auto camera = ReadRows(kCampaign + "/camera.csv").at(0);
+  const std::string prints = RunTool("ogrinfo -ro -q " + s +
+                                     "/geo_gpkg/objects.gpkg footprints | grep -E "
+                                     "'image_id|surface|POLYGON'");
+  std::istringstream lines(prints);
+  std::string image;
+  int footprints = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("image_id (String) = ") != std::string::npos) {
+      image = line.substr(line.find("= ") + 2);
+      continue;
+    }
+    if (line.find("surface (String) = ") != std::string::npos) {
+      EXPECT_EQ(line.substr(line.find("= ") + 2), "ellipsoid");
+      continue;
+    }
+    std::string ring = line.substr(line.find("((") + 2);
+    for (char& c : ring)
+      if (c == ',' || c == ')') c = ' ';
+    const std::vector<double> v = Numbers(ring);
+    ASSERT_EQ(v.size(), 10u) << line;  // four corners, closed
+    const std::string tif = s + "/geo_gpkg/rpc/" + image + ".tif";
+    RunTool("gdal_create -q -of GTiff -outsize " + camera.at("cols") + " " +
+            camera.at("rows") + " -bands 1 -ot Byte " + tif);
+    const std::string c = camera.at("cols"), r = camera.at("rows");
+    const std::vector<double> g =
+        Numbers(RunTool("printf '0 0\n" + c + " 0\n" + c + " " + r + "\n0 " + r +
+                        "\n' | gdaltransform -rpc -to RPC_HEIGHT=0 -to "
+                        "RPC_PIXEL_ERROR_THRESHOLD=1e-9 " +
+                        tif));
+    ASSERT_EQ(g.size(), 12u);
+    for (int k = 0; k < 4; ++k) {
+      const double lat = v[2 * k + 1];
+      EXPECT_NEAR((g[3 * k] - v[2 * k]) * kDeg * kEarthRadius * std::cos(lat * kDeg), 0.0,
+                  1e-3)
+          << image << " corner " << k;
+      EXPECT_NEAR((g[3 * k + 1] - lat) * kDeg * kEarthRadius, 0.0, 1e-3)
+          << image << " corner " << k;
+    }
+    ++footprints;
+  }
+  EXPECT_EQ(footprints, 2);
+
   // The line: from the catalogue position (points.csv) to it + scale x the error.
   const double scale = std::stod(check_layer.substr(14));
   std::map<std::string, std::string> catalogue;
