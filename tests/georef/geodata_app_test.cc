@@ -5,8 +5,10 @@
 // georef's single-image location (closed form on the ellipsoid) gives, and back; ogrinfo
 // reads every layer of objects.gpkg with the feature counts and the reference system the
 // run implies (EPSG:4326, or crs.txt's UTM + EGM96 with --output_crs=dataset, geometry
-// equal to objects.csv's x_crs, y_crs); the check error line is the catalogue-to-estimate
-// vector magnified by the factor its layer name states.
+// equal to objects.csv's x_crs, y_crs); the footprints' corners are where gdaltransform
+// puts the sensor's corner pixels; the check error line is the catalogue-to-estimate
+// vector magnified by the factor its layer name states; adjust's RPCs are its adjusted
+// cameras.
 #include <gtest/gtest.h>
 
 #include <cmath>
