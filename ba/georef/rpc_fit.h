@@ -43,11 +43,11 @@ struct RpcSample {
 // least squares, a rank-revealing QR (column pivoting, on columns scaled to unit norm):
 // a mapping close to a polynomial leaves N and D a near-common factor free, and the
 // combinations the samples do not determine are set to zero rather than to large
-// opposite values (a ridge of 1e-12 instead moved a genuine ratio's coefficients by up
-// to 0.04 in tests/georef/rpc_fit_test.cc).
-// The equations are then reweighted by 1/D and solved again (`reweightings` times), so
-// that the residual minimised is the pixel error, not D times it. False with *error when there
-// are fewer samples than the 39 unknowns or an extent is zero.
+// opposite values; a ridge would instead bias a genuine ratio's coefficients, which
+// RpcFitTest.RecoversAnRpcRepresentableMapping recovers to 1e-7. The equations are then
+// reweighted by 1/D and solved again (`reweightings` times), so that the residual
+// minimised is the pixel error, not D times it. False with *error when there are fewer
+// samples than the 39 unknowns or an extent is zero.
 bool FitRpc(const std::vector<RpcSample>& samples, int cols, int rows, RpcModel* model,
             std::string* error, int reweightings = 3);
 
