@@ -27,10 +27,10 @@ bool WriteRpcDirectory(const GeorefContext& context,
         CommittedName(dir + "/rpc") + ": expected a new directory, found " + ec.message();
     return false;
   }
+  const std::vector<Eigen::Vector2d> heights = ImageHeightRanges(set, located, margin_m);
   for (size_t i = 0; i < set.images.size(); ++i) {
     const int image = static_cast<int>(i);
-    double lo = 0.0, hi = 0.0;
-    ImageHeightRange(set, image, located, margin_m, &lo, &hi);
+    const double lo = heights[i][0], hi = heights[i][1];
     ImageRpc fit;
     std::string why;
     if (!FitImageRpc(context, image, lo, hi, ImageRpcOptions{}, &fit, &why)) {

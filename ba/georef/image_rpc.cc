@@ -16,16 +16,16 @@ bool ImageRpcOptions::IsValid(std::string* why) const {
   return true;
 }
 
-void ImageHeightRange(const ImageSet& set, int image,
-                      const std::vector<LocatedPoint>* located, double margin_m,
-                      double* h_min_m, double* h_max_m) {
+std::vector<Eigen::Vector2d> ImageHeightRanges(const ImageSet& set,
+                                               const std::vector<LocatedPoint>* located,
+                                               double margin_m) {
   std::vector<const LocatedPoint*> of_point(set.points.size(), nullptr);
   if (located != nullptr)
     for (const LocatedPoint& p : *located)
       if (p.located && p.point >= 0) of_point[p.point] = &p;
-  double lo = INFINITY, hi = -INFINITY;
+  std::vector<Eigen::Vector2d> range(set.images.size(),
+                                     Eigen::Vector2d(INFINITY, -INFINITY));
   for (const Observation& o : set.observations) {
-    if (o.image != image) continue;
     const Point& point = set.points[o.point];
     double h;
     if (of_point[o.point] != nullptr)
@@ -34,12 +34,13 @@ void ImageHeightRange(const ImageSet& set, int image,
       h = point.h_m;
     else
       continue;
-    lo = std::min(lo, h);
-    hi = std::max(hi, h);
+    range[o.image] = {std::min(range[o.image][0], h), std::max(range[o.image][1], h)};
   }
-  if (!(lo <= hi)) lo = hi = 0.0;
-  *h_min_m = lo - margin_m;
-  *h_max_m = hi + margin_m;
+  for (Eigen::Vector2d& r : range) {
+    if (!(r[0] <= r[1])) r.setZero();
+    r += Eigen::Vector2d(-margin_m, margin_m);
+  }
+  return range;
 }
 
 bool RpcGridSamples(const GeorefContext& context, int image, double h_min_m,

@@ -29,12 +29,12 @@ struct ImageRpc {
   RpcFitError check;  // on the check grid: the figure to report
 };
 
-// The ellipsoidal height range of the points image `image` observes, widened by
-// margin_m on both sides: a point's located height where `located` has it (georef,
-// adjust), else its catalogue h_m; 0 when none of them has a height.
-void ImageHeightRange(const ImageSet& set, int image,
-                      const std::vector<LocatedPoint>* located, double margin_m,
-                      double* h_min_m, double* h_max_m);
+// Per image, the ellipsoidal height range (min, max) of the points it observes, widened
+// by margin_m on both sides: a point's located height where `located` has it (georef,
+// adjust), else its catalogue h_m; 0 for an image none of whose points has a height.
+std::vector<Eigen::Vector2d> ImageHeightRanges(const ImageSet& set,
+                                               const std::vector<LocatedPoint>* located,
+                                               double margin_m);
 
 // The grid samples of image `image` between the two heights: n_cols x n_rows pixels from
 // edge to edge (offset = 0) or the cell centres (offset = 0.5, one fewer per axis), at

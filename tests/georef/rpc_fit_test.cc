@@ -129,8 +129,8 @@ TEST(ImageRpcTest, ReproducesTheCameraOffTheFitGrid) {
   const GeorefContext& context = c->context;
   const ImageSet& set = c->set;
   for (int image = 0; image < static_cast<int>(set.images.size()); ++image) {
-    double lo, hi;
-    ImageHeightRange(set, image, nullptr, 500.0, &lo, &hi);
+    const Eigen::Vector2d range = ImageHeightRanges(set, nullptr, 500.0)[image];
+    const double lo = range[0], hi = range[1];
     ImageRpc rpc;
     std::string error;
     ASSERT_TRUE(FitImageRpc(context, image, lo, hi, ImageRpcOptions{}, &rpc, &error))
@@ -205,17 +205,18 @@ TEST(ImageRpcTest, HeightRangeOfTheImagesPoints) {
       hi_expected = std::max(hi_expected, set.points[o.point].h_m);
     }
   ASSERT_TRUE(std::isfinite(lo_expected));
-  double lo, hi;
-  ImageHeightRange(set, 0, nullptr, 250.0, &lo, &hi);
-  EXPECT_DOUBLE_EQ(lo, lo_expected - 250.0);
-  EXPECT_DOUBLE_EQ(hi, hi_expected + 250.0);
-  // A located height replaces the catalogue's.
+  const Eigen::Vector2d range = ImageHeightRanges(set, nullptr, 250.0)[0];
+  EXPECT_DOUBLE_EQ(range[0], lo_expected - 250.0);
+  EXPECT_DOUBLE_EQ(range[1], hi_expected + 250.0);
+  // A located height replaces the catalogue's (an image-0 point raised by 1 km).
+  int seen = -1;
+  for (const Observation& o : set.observations)
+    if (o.image == 0 && seen < 0) seen = o.point;
   std::vector<LocatedPoint> located(1);
-  located[0].point = set.observations[0].point;
+  located[0].point = seen;
   located[0].located = true;
   located[0].geodetic.h_m = hi_expected + 1000.0;
-  ImageHeightRange(set, set.observations[0].image, &located, 250.0, &lo, &hi);
-  EXPECT_DOUBLE_EQ(hi, hi_expected + 1250.0);
+  EXPECT_DOUBLE_EQ(ImageHeightRanges(set, &located, 250.0)[0][1], hi_expected + 1250.0);
 }
 
 TEST(GroundShapesTest, EllipseRingOnTheChiSquareContour) {
