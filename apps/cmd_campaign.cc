@@ -8,7 +8,6 @@
 #include <gflags/gflags.h>
 
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <thread>
 
@@ -33,19 +32,6 @@ namespace boresight::app {
 namespace {
 
 constexpr char kName[] = "campaign";
-
-std::string CommandLine() {
-  std::ostringstream s;
-  s << "boresight campaign";
-  for (const char* flag : {"flagfile", "theta_model", "theta_model_true", "campaign_passes",
-                           "campaign_days", "campaign_sites", "runs", "seed"}) {
-    std::string value;
-    if (gflags::GetCommandLineOption(flag, &value) && !value.empty())
-      s << " --" << flag << "=" << value;
-  }
-  if (FLAGS_model_choice) s << " --model_choice";
-  return s.str();
-}
 
 int RunCampaign() {
   if (FLAGS_out.empty()) return UsageError(kName, "--out=DIR is required");
@@ -77,7 +63,7 @@ int RunCampaign() {
     return kExitBadData;
   }
   const ThetaModelSeriesSummary s = SummariseThetaModelSeries(o, runs);
-  const std::string table = io::ThetaModelSeriesTable(o, s, CommandLine());
+  const std::string table = io::ThetaModelSeriesTable(o, s);
   io::OutputDir dir;
   std::string error;
   if (!dir.Open(FLAGS_out, &error) ||

@@ -18,14 +18,14 @@ std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 }  // namespace
 
 std::string ThetaModelSeriesTable(const ThetaModelSeriesOptions& o,
-                                  const ThetaModelSeriesSummary& s, const std::string& command) {
+                                  const ThetaModelSeriesSummary& s) {
   std::ostringstream md;
   md << "# Campaign series: --theta_model=" << ThetaModelName(o.ceres.theta_model) << "\n\n";
-  md << "`" << command << "`\n\n";
   md << s.runs << " runs (seed " << o.seed << ", run k on streams (seed, k)) of a campaign of "
      << o.campaign.passes << " passes over " << F("%g", o.campaign.span_days) << " days at "
      << (o.campaign.sites.empty() ? 1 : o.campaign.sites.size())
-     << " site(s); truth --theta_model_true=" << ThetaModelName(o.scenario.theta_model_true)
+     << " site(s), " << o.scenario.pitches_rad.size() << " images a pass; truth "
+     << "--theta_model_true=" << ThetaModelName(o.scenario.theta_model_true)
      << ". Each run: simulate, calibrate with Ceres (the terms and every nuisance with its "
         "prior), and the Cramer-Rao bound of [theta0; terms] at the run's truth from the "
         "same specification. Arcsec; the rate in arcsec per day.\n\n";

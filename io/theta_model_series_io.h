@@ -13,10 +13,8 @@
 
 namespace boresight::io {
 
-// `command`: the command line that made the series (written at the top).
 std::string ThetaModelSeriesTable(const ThetaModelSeriesOptions& options,
-                                  const ThetaModelSeriesSummary& summary,
-                                  const std::string& command);
+                                  const ThetaModelSeriesSummary& summary);
 
 bool WriteThetaModelRunsCsv(const ThetaModelSeriesSummary& summary,
                             const std::vector<ThetaModelRun>& runs, const std::string& path,
