@@ -22,6 +22,7 @@
 #include "ba/georef/adjust.h"
 #include "ba/georef/two_step.h"
 #include "io/adjust_report.h"
+#include "io/fit_warnings.h"
 #include "io/calibration_io.h"
 #include "io/georef_io.h"
 #include "io/image_set_io.h"
@@ -152,8 +153,8 @@ int RunAdjustCommand() {
   if (result.checks.n > 0) std::cout << io::CheckPointLine(result.checks) << "\n";
   // What makes the numbers untrustworthy (no convergence, a rejected chi-square test,
   // rejected observations, points without covariance) is said on stderr too.
-  for (const std::string& w : result.warnings)
-    std::cerr << "boresight adjust: warning: " << w << "\n";
+  for (const std::string& w : io::AdjustWarnings(result))
+    std::cerr << io::StderrWarningLine("adjust", w) << "\n";
   // Timings go to stdout, not into the output files, which stay byte-identical.
   std::cout << io::AdjustTimingLine(result) << "\n";
   std::cout << "wrote " << FLAGS_out

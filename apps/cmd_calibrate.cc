@@ -22,6 +22,7 @@
 #include "io/calibration_io.h"
 #include "io/calibration_report.h"
 #include "io/csv_writer.h"
+#include "io/fit_warnings.h"
 #include "io/gnuplot_runner.h"
 #include "io/image_set_io.h"
 #include "io/interior_plot.h"
@@ -147,11 +148,9 @@ int RunCalibrate() {
       return kExitBadData;
     }
   // Every finding also on stderr: a user who does not open report.md must see it.
-  for (const std::string& w : run.warnings)
-    std::cerr << "boresight calibrate: warning: " << w << "\n";
-  for (const CalibrationResult& r : run.results)
-    for (const std::string& w : r.warnings)
-      std::cerr << "boresight calibrate: warning: " << r.solver << ": " << w << "\n";
+  // The fit failures first, as WARNING lines with what to try (io/fit_warnings.h).
+  for (const std::string& w : io::CalibrationWarnings(run))
+    std::cerr << io::StderrWarningLine("calibrate", w) << "\n";
   const CalibrationResult& primary = run.results.front();
   io::OutputDir dir;
   // The plots before report.md, which says whether their PNGs were drawn; a set of

@@ -17,6 +17,7 @@
 #include "apps/terrain_flags.h"
 #include "ba/georef/georef.h"
 #include "io/calibration_io.h"
+#include "io/fit_warnings.h"
 #include "io/georef_io.h"
 #include "io/georef_report.h"
 #include "io/image_set_io.h"
@@ -198,6 +199,9 @@ int RunGeorefCommand() {
   LOG(INFO) << "located " << located << " of " << result.points.size() << " point(s)";
   if (!result.warnings.empty())
     LOG(WARNING) << result.warnings.size() << " warning(s), see report.md";
+  // Fit failures are said one by one, with what to try (io/fit_warnings.h).
+  for (const std::string& w : io::FitFailuresFirst(result.warnings))
+    if (io::IsFitFailure(w)) std::cerr << io::StderrWarningLine("georef", w) << "\n";
 
   CalibrationResult residuals;
   residuals.residuals = result.residuals;

@@ -1,9 +1,13 @@
 // `boresight validate --dataset=DIR`: reads an image set strictly (DATASET.md) and
 // prints what it holds (with telemetry streams: their sampling and coverage of the
 // exposures). Bad data: the reader's one-line "path:line: expected ..., found ..." on
-// stderr and exit 1; a good set: a readable summary on stdout, exit 0.
+// stderr and exit 1; a good set: a readable summary on stdout, exit 0. --diagnose adds
+// which reading of the quaternions and time tags fits the control points, and whether
+// a quick calibration's sigma0 points at sigmas given in the wrong unit.
 #include <gflags/gflags.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -11,12 +15,19 @@
 #include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/telemetry_flags.h"
+#include "ba/calib/calibrate.h"
+#include "ba/model/convention_diagnosis.h"
 #include "ba/model/image_set.h"
 #include "ba/model/summary.h"
 #include "ba/model/units.h"
 #include "io/crs_summary.h"
 #include "io/image_set_io.h"
 #include "io/telemetry_summary.h"
+
+DEFINE_bool(diagnose, false,
+            "also try the usual misreadings of the attitude quaternions (scalar last, "
+            "inverse, JPL) and time tags (GPS time, TAI) against the control points, "
+            "and a quick Ceres calibration's sigma0 against sigmas in the wrong unit");
 
 namespace boresight::app {
 namespace {
@@ -133,6 +144,122 @@ void Print(const std::string& dataset, const ImageSet& set, const ImageSetSummar
   if (set.telemetry.has_value()) PrintTelemetry(io::SummarizeTelemetry(set), out);
 }
 
+// Unit mistakes a sigma0 far from 1 would point at: the factor between the unit meant
+// and the unit given (sigma0 = stated sigmas' error factor: too small -> sigma0 > 1).
+struct UnitFactor {
+  double factor;
+  const char* what;
+};
+constexpr UnitFactor kUnitFactors[] = {
+    {206264.806, "arcsec (or px) given in radians"},
+    {3600.0, "arcsec given in degrees"},
+    {57.2957795, "degrees given in radians"},
+    {60.0, "arcsec given in arcmin, or arcmin in degrees"},
+};
+
+void PrintSigmaCheck(const ImageSet& set, std::ostream& out) {
+  out << "  sigmas: ";
+  CalibrationData data;
+  std::string error;
+  CalibrateOptions options;
+  options.hold_unobservable = true;  // a diagnosis, not a result: hold what it must
+  CalibrationRun run;
+  if (!BuildCalibrationData(set, &data, &error) ||
+      !RunCalibration(data, options, &run, &error)) {
+    out << "no quick calibration (" << error << ")\n";
+    return;
+  }
+  const CalibrationResult& r = run.results.front();
+  if (!r.sigma0) {
+    out << "no redundancy (" << r.degrees_of_freedom
+        << " degrees of freedom): sigma0 cannot be estimated\n";
+    return;
+  }
+  const double s0 = *r.sigma0;
+  out << "a quick Ceres calibration with that reading gives sigma0 = " << Number(s0)
+      << " with " << r.degrees_of_freedom << " degrees of freedom (chi-square p = "
+      << Number(r.chi2_p_value.value_or(0.0)) << ")";
+  // Within a factor of 2 of a unit factor, and not explained by chance (p < 0.01).
+  const UnitFactor* match = nullptr;
+  bool too_small = s0 > 1.0;
+  for (const UnitFactor& u : kUnitFactors) {
+    const double ratio = too_small ? s0 / u.factor : (1.0 / s0) / u.factor;
+    if (ratio > 0.5 && ratio < 2.0) {
+      match = &u;
+      break;
+    }
+  }
+  if (r.chi2_p_value.value_or(1.0) >= 0.01) {
+    out << ": consistent with the stated sigmas\n";
+  } else if (match != nullptr) {
+    out << ": the stated sigmas look " << Number(too_small ? s0 : 1.0 / s0) << " times too "
+        << (too_small ? "small" : "large") << ", near the factor " << Number(match->factor)
+        << " of " << match->what << "\n";
+  } else {
+    out << ": the stated sigmas do not describe the data ("
+        << (too_small ? "too small, or gross errors: try calibrate --robust=cauchy"
+                      : "too large")
+        << ")\n";
+  }
+}
+
+void PrintDiagnosis(const ImageSet& set, std::ostream& out) {
+  const ConventionDiagnosis d = DiagnoseConventions(set);
+  out << "diagnosis: control markers projected with theta = 0 under each reading of the "
+         "attitude quaternions"
+      << (d.time_enters ? " and time tags" : " (time tags do not enter: C_JE poses)")
+      << " (RMS and median |predicted - measured|, px)\n";
+  for (size_t i = 0; i < d.hypotheses.size(); ++i) {
+    const ConventionHypothesis& h = d.hypotheses[i];
+    out << (static_cast<int>(i) == d.best ? "  * " : "    ") << h.name << ": ";
+    if (!h.error.empty()) {
+      out << "not formed (" << h.error << ")\n";
+      continue;
+    }
+    if (h.n_projected > 0)
+      out << "RMS " << Fixed(h.rms_px, 1) << " px, median " << Fixed(h.median_px, 1)
+          << " px";
+    else
+      out << "no marker in front of the camera";
+    if (h.n_not_projected > 0) out << ", " << h.n_not_projected << " behind the camera";
+    out << "\n";
+  }
+  const ConventionHypothesis& best = d.hypotheses[d.best];
+  // The runner-up gives the margin: a reading is only named when it clearly wins.
+  int second = -1;
+  for (size_t i = 0; i < d.hypotheses.size(); ++i) {
+    const ConventionHypothesis& h = d.hypotheses[i];
+    if (static_cast<int>(i) == d.best || !h.error.empty() || h.n_projected == 0) continue;
+    if (second < 0 || h.n_not_projected < d.hypotheses[second].n_not_projected ||
+        (h.n_not_projected == d.hypotheses[second].n_not_projected &&
+         h.rms_px < d.hypotheses[second].rms_px))
+      second = static_cast<int>(i);
+  }
+  out << "  best fit: " << best.name;
+  if (second >= 0 && best.n_projected > 0)
+    out << " (RMS " << Fixed(best.rms_px, 1) << " px; next "
+        << d.hypotheses[second].name << ", RMS " << Fixed(d.hypotheses[second].rms_px, 1)
+        << " px)";
+  out << "\n";
+  out << "  quaternions: "
+      << (best.quaternion == QuaternionReading::kAsWritten
+              ? std::string("read as written (DATASET.md)")
+              : "not as written: rewrite them as scalar first, Hamilton, C_IE or C_JE "
+                "(docs/flight-data.md)")
+      << "\n  time tags: ";
+  if (!d.time_told_apart)
+    out << "not told apart: shifting every tag turns the Earth under the attitude (4.5 "
+           "arcmin for 18 s), as a boresight error of that size does; the scales' RMS "
+           "differ by less than a factor "
+        << Number(kTimeMargin) << ": ask the source which scale its tags are in\n";
+  else if (best.time == TimeScaleReading::kUtc)
+    out << "UTC as written\n";
+  else
+    out << "not UTC: convert them to UTC (docs/flight-data.md)\n";
+  if (best.error.empty() && best.n_projected > 0)
+    PrintSigmaCheck(ReadAs(set, best.quaternion, best.time), out);
+}
+
 int RunValidate() {
   if (FLAGS_dataset.empty()) return UsageError("validate", "missing --dataset=DIR");
   ImageSet set;
@@ -144,7 +271,8 @@ int RunValidate() {
   const ImageSetSummary summary = Summarize(set);
   // A stream set whose exposures cannot be interpolated (outside a stream, in a gap)
   // cannot be solved: that is a refusal, not a line of the summary.
-  if (set.telemetry && !summary.off_nadir_error.empty()) {
+  // With --diagnose it is what the diagnosis is for (a stream on another time scale).
+  if (set.telemetry && !summary.off_nadir_error.empty() && !FLAGS_diagnose) {
     std::cerr << FLAGS_dataset << "/" << summary.off_nadir_error << "\n";
     return kExitBadData;
   }
@@ -153,15 +281,28 @@ int RunValidate() {
     std::cerr << FLAGS_dataset << "/crs.txt: " << error << "\n";
     return kExitBadData;
   }
+  // Refused before anything is printed: stdout is the whole summary or nothing.
+  if (FLAGS_diagnose &&
+      std::none_of(set.observations.begin(), set.observations.end(),
+                   [&](const Observation& o) {
+                     const int k = o.point >= 0 ? o.point : set.PointIndex(o.point_id);
+                     return k >= 0 && set.points[k].role == PointRole::kControl;
+                   })) {
+    std::cerr << FLAGS_dataset
+              << "/observations.csv: expected observations of control points for "
+                 "--diagnose, found none\n";
+    return kExitBadData;
+  }
   Print(FLAGS_dataset, set, summary, std::cout);
   std::cout << crs_text;
+  if (FLAGS_diagnose) PrintDiagnosis(set, std::cout);
   return kExitOk;
 }
 
 const Registrar kRegistrar({
     .name = "validate",
     .summary = "check an image set strictly and print a summary of it",
-    .usage = "boresight validate --dataset=DIR",
+    .usage = "boresight validate --dataset=DIR [--diagnose]",
     .flag_files = {"apps/cmd_validate.cc", "apps/telemetry_flags.cc"},
     .common_flags = {"dataset"},
     .run = RunValidate,

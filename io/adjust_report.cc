@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "io/fit_warnings.h"
 #include "io/georef_report.h"
 #include "io/interior_report.h"
 #include "io/number_format.h"
@@ -121,12 +122,28 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
     md << "\nThe two-step object sds treat the per-image corrections of each point "
           "independently; the joint sds account for the corrections shared by all "
           "points.\n";
-    md << TruthSection(set, two_step->georef.points);
+    // The same section for the two-step result, its title saying so (the joint one is
+    // above, under Points).
+    std::string two_truth = TruthSection(set, two_step->georef.points);
+    const std::string title = "## Against the simulator's truth";
+    if (const size_t at = two_truth.find(title); at != std::string::npos)
+      two_truth.insert(at + title.size(), ", two-step result");
+    md << two_truth;
   }
   md << "\n## Warnings\n\n";
-  if (r.warnings.empty()) md << "None.\n";
-  for (const std::string& w : r.warnings) md << "- " << w << "\n";
+  const std::vector<std::string> warnings = AdjustWarnings(r);
+  if (warnings.empty()) md << "None.\n";
+  for (const std::string& w : warnings) md << "- " << w << "\n";
   return md.str();
+}
+
+std::vector<std::string> AdjustWarnings(const AdjustResult& result) {
+  std::vector<std::string> warnings = result.warnings;
+  const CalibrationResult& cal = result.calibration;
+  const std::string s0 =
+      Sigma0Warning(cal.sigma0, cal.degrees_of_freedom, cal.chi2_p_value);
+  if (!s0.empty()) warnings.push_back(s0);
+  return FitFailuresFirst(warnings);
 }
 
 std::string AdjustTimingLine(const AdjustResult& r) {

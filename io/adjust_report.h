@@ -6,6 +6,7 @@
 #define BORESIGHT_IO_ADJUST_REPORT_H_
 
 #include <string>
+#include <vector>
 
 #include "ba/georef/adjust.h"
 #include "ba/georef/two_step.h"
@@ -20,6 +21,10 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
 // One line of where the time went (solve, per iteration, linear solver, Jacobians,
 // covariance), for stdout: timings differ run to run, so they stay out of report.md.
 std::string AdjustTimingLine(const AdjustResult& result);
+
+// The adjustment's warnings as adjust says them on stderr and report.md lists them: the
+// fit failures first (io/fit_warnings.h), with a sigma0 far from 1 added, then the rest.
+std::vector<std::string> AdjustWarnings(const AdjustResult& result);
 
 }  // namespace boresight::io
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "io/fit_warnings.h"
 #include "io/interior_report.h"
 #include "io/number_format.h"
 
@@ -220,16 +221,23 @@ std::string CalibrationReportMarkdown(
     }
   }
 
-  std::vector<std::string> warnings = run.warnings;
-  for (const CalibrationResult& r : run.results) {
-    for (const std::string& w : r.warnings) warnings.push_back(r.solver + ": " + w);
-    if (!r.converged) warnings.push_back(r.solver + ": did not converge (" + r.termination + ")");
-  }
+  std::vector<std::string> warnings = CalibrationWarnings(run);
   if (set.eop.empty()) warnings.push_back("no eop.csv: UT1-UTC and polar motion taken as zero");
   md << "\n## Warnings\n\n";
   if (warnings.empty()) md << "None.\n";
   for (const std::string& w : warnings) md << "- " << w << "\n";
   return md.str();
+}
+
+std::vector<std::string> CalibrationWarnings(const CalibrationRun& run) {
+  std::vector<std::string> warnings = run.warnings;
+  for (const CalibrationResult& r : run.results) {
+    for (const std::string& w : r.warnings) warnings.push_back(r.solver + ": " + w);
+    if (!r.converged) warnings.push_back(r.solver + ": did not converge (" + r.termination + ")");
+    const std::string s0 = Sigma0Warning(r.sigma0, r.degrees_of_freedom, r.chi2_p_value);
+    if (!s0.empty()) warnings.push_back(r.solver + ": " + s0);
+  }
+  return FitFailuresFirst(warnings);
 }
 
 }  // namespace boresight::io

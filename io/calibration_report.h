@@ -20,6 +20,12 @@ std::string CalibrationReportMarkdown(
     const CalibrateOptions& options, const CalibrationRun& run,
     const std::vector<std::string>& interior_plot_lines = {});
 
+// The run's warnings as calibrate says them on stderr and report.md lists them: the fit
+// failures first (io/fit_warnings.h: not converged, chi-square, a sigma0 far from 1,
+// rejected observations; each solver's behind its name), then the run's findings and the
+// solvers' other warnings.
+std::vector<std::string> CalibrationWarnings(const CalibrationRun& run);
+
 }  // namespace boresight::io
 
 #endif  // BORESIGHT_IO_CALIBRATION_REPORT_H_

@@ -38,13 +38,6 @@ std::string DateOfMjd(double mjd) {
   return buf;
 }
 
-// The physical range of the parameters (issue 12): |UT1 - UTC| < 0.9 s by the definition
-// of UTC, and the pole has never been observed 1 arcsec from its reference. A value
-// beyond is a unit mistake (ms for s, mas for arcsec) that would move every line of
-// sight, not data.
-constexpr double kMaxUt1UtcS = 0.9;
-constexpr double kMaxPolarMotionArcsec = 1.0;
-
 bool InRange(const CsvRow& row, const std::string& column, double value, double limit,
              const std::string& why, std::string* error) {
   if (std::abs(value) < limit) return true;
@@ -97,20 +90,31 @@ bool ReadEopCsv(const std::string& path, EopTable* table, std::string* error) {
   return true;
 }
 
-bool WriteEopCsv(const EopTable& table, const std::string& path, std::string* error) {
-  CsvWriter out(path, {"date", "ut1_utc_s", "xp_arcsec", "yp_arcsec"});
-  for (const EopRow& r : table.rows()) {
+bool EopCsvText(const EopTable& table, const std::vector<EopExtraColumn>& extra,
+                const std::string& file_label, std::string* text, std::string* error) {
+  std::vector<std::string> columns = {"date", "ut1_utc_s", "xp_arcsec", "yp_arcsec"};
+  for (const EopExtraColumn& c : extra) columns.push_back(c.first);
+  CsvWriter out(file_label, columns);
+  for (size_t i = 0; i < table.rows().size(); ++i) {
+    const EopRow& r = table.rows()[i];
     out.Text(r.date.empty() ? DateOfMjd(r.mjd) : r.date);
     out.Number(r.ut1_utc_s);
     out.Number(r.xp_arcsec);
     out.Number(r.yp_arcsec);
+    for (const EopExtraColumn& c : extra) out.Text(c.second.at(i));
     out.EndRow();
   }
   if (!out.ok()) {
     *error = out.error();
     return false;
   }
-  return WriteTextFile(path, out.content(), error);
+  *text = out.content();
+  return true;
+}
+
+bool WriteEopCsv(const EopTable& table, const std::string& path, std::string* error) {
+  std::string text;
+  return EopCsvText(table, {}, path, &text, error) && WriteTextFile(path, text, error);
 }
 
 }  // namespace boresight::io

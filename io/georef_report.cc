@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "ba/geometry/wgs84.h"
+#include "io/fit_warnings.h"
 #include "io/number_format.h"
 
 namespace boresight::io {
@@ -147,7 +148,7 @@ std::string GeorefReportMarkdown(const std::string& dataset,
      << TruthSection(set, result.points);
   md << "\n## Warnings\n\n";
   if (result.warnings.empty()) md << "None.\n";
-  for (const std::string& w : result.warnings) md << "- " << w << "\n";
+  for (const std::string& w : FitFailuresFirst(result.warnings)) md << "- " << w << "\n";
   return md.str();
 }
 

@@ -36,6 +36,14 @@ bool EopTable::At(const UtcTime& time, EarthOrientation* eop, std::string* error
   const double span = b.mjd - a.mjd;
   const double f = span > 0.0 ? (mjd - a.mjd) / span : 0.0;
   eop->ut1_utc_s = a.ut1_utc_s + f * (b.ut1_utc_s - a.ut1_utc_s);
+  // Across a leap second UT1-UTC steps by 1 s while UT1 itself runs on: interpolate the
+  // continuous UT1-TAI there, or the whole day before the step would be up to 0.5 s
+  // (7") off. Only such intervals take this path, so other tables' values are unchanged.
+  const double dat_a = TaiMinusUtcS(a.mjd), dat_b = TaiMinusUtcS(b.mjd);
+  if (dat_a != dat_b) {
+    const double ut1_tai_a = a.ut1_utc_s - dat_a, ut1_tai_b = b.ut1_utc_s - dat_b;
+    eop->ut1_utc_s = ut1_tai_a + f * (ut1_tai_b - ut1_tai_a) + TaiMinusUtcS(mjd);
+  }
   eop->xp_rad = (a.xp_arcsec + f * (b.xp_arcsec - a.xp_arcsec)) * kArcsecToRad;
   eop->yp_rad = (a.yp_arcsec + f * (b.yp_arcsec - a.yp_arcsec)) * kArcsecToRad;
   return true;

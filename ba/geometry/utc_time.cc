@@ -115,4 +115,12 @@ double ModifiedJulianDate(const UtcTime& time) {
   return (time.jd1 - ERFA_DJM0) + time.jd2;
 }
 
+double TaiMinusUtcS(double mjd) {
+  int year, month, day;
+  double fraction, dat = 0.0;
+  eraJd2cal(2400000.5, mjd, &year, &month, &day, &fraction);
+  eraDat(year, month, day, fraction, &dat);
+  return dat;
+}
+
 }  // namespace boresight

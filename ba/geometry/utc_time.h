@@ -34,6 +34,10 @@ void UtcToUt1(const UtcTime& utc, double ut1_utc_s, double* ut11, double* ut12);
 // Modified Julian Date (UTC) of the instant, for table look-ups (days).
 double ModifiedJulianDate(const UtcTime& time);
 
+// TAI - UTC (s) at the UTC Modified Julian Date `mjd`, from ERFA's leap-second table
+// (eraDat): 37 s since 2017-01-01. GPS time runs 19 s behind TAI.
+double TaiMinusUtcS(double mjd);
+
 }  // namespace boresight
 
 #endif  // BORESIGHT_BA_GEOMETRY_UTC_TIME_H_

@@ -1,4 +1,4 @@
 # ba_model: the in-memory image set, the camera model, the measured exposure geometry.
 boresight_add_library(ba_model SOURCES image_set.cc camera_model.cc exposure.cc
-                      telemetry_exposure.cc summary.cc)
+                      telemetry_exposure.cc summary.cc convention_diagnosis.cc)
 target_link_libraries(ba_model PUBLIC ba_geometry Eigen3::Eigen PRIVATE ba_telemetry)

@@ -3,6 +3,7 @@
 // interpolation; UT1-UTC enters as a rotation about the pole.
 #include "ba/geometry/earth_orientation.h"
 
+#include <erfa.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -145,6 +146,48 @@ TEST(EarthOrientationTest, TableInterpolatesLinearlyAndRefusesToExtrapolate) {
   EXPECT_NE(error.find("2026-06-22"), std::string::npos) << error;
   EXPECT_TRUE(EopTable().At(Time("2026-06-23T00:00:01Z"), &eop, &error));
   EXPECT_EQ(eop.ut1_utc_s, 0.0);
+}
+
+// finals2000A's rows of 2016-12-31 and 2017-01-01 (tests/data/iers/): UT1-UTC steps
+// from -0.4077601 s to +0.5912821 s at the leap second (TAI-UTC 36 s -> 37 s). At noon
+// of the 31st, UT1-UTC is (about) the mean of UT1-TAI (-36.4077601 and -36.4087179 s)
+// plus the 36 s of that day: -0.408239 s, where interpolating UT1-UTC itself would give
+// +0.0918.
+TEST(EarthOrientationTest, TableInterpolatesUt1MinusTaiAcrossALeapSecond) {
+  const EopTable table({{57753.0, "2016-12-31", -0.4077601, 0.081400, 0.263094},
+                        {57754.0, "2017-01-01", 0.5912821, 0.080504, 0.263145},
+                        {57755.0, "2017-01-02", 0.5901752, 0.080285, 0.263605}});
+  EarthOrientation eop;
+  std::string error;
+  ASSERT_TRUE(table.At(Time("2016-12-31T12:00:00Z"), &eop, &error)) << error;
+  // That day has 86401 s (ERFA's quasi-JD), so its noon is 43200/86401 of it.
+  const double f = 43200.0 / 86401.0;
+  EXPECT_NEAR(eop.ut1_utc_s, -36.4077601 + f * (-36.4087179 + 36.4077601) + 36, 1e-12);
+  EXPECT_NEAR(eop.ut1_utc_s, -0.408239, 1e-8);
+  EXPECT_NEAR(eop.xp_rad, (0.081400 + f * (0.080504 - 0.081400)) * M_PI / 648000.0, 1e-16);
+  // Just before the step UT1-UTC approaches 0.5912821 - 1 s; at midnight it is the row.
+  ASSERT_TRUE(table.At(Time("2016-12-31T23:59:59Z"), &eop, &error)) << error;
+  EXPECT_NEAR(eop.ut1_utc_s, 0.5912821 - 1.0, 1e-5);
+  ASSERT_TRUE(table.At(Time("2017-01-01T00:00:00Z"), &eop, &error)) << error;
+  EXPECT_NEAR(eop.ut1_utc_s, 0.5912821, 1e-12);
+  // An interval without a leap second interpolates UT1-UTC itself, as before.
+  ASSERT_TRUE(table.At(Time("2017-01-01T06:00:00Z"), &eop, &error)) << error;
+  EXPECT_NEAR(eop.ut1_utc_s, 0.5912821 + 0.25 * (0.5901752 - 0.5912821), 1e-12);
+}
+
+// docs/flight-data.md: TEME (the frame of SGP4) is a true-of-date frame; read as GCRS it
+// would be off by the precession and nutation since J2000, the angle of ERFA's
+// IAU 2006/2000A bias-precession-nutation matrix: 0.3 to 0.4 deg on 2026-06-21.
+TEST(EarthOrientationTest, TrueOfDateIsAThirdOfADegreeFromGcrsIn2026) {
+  double tt1, tt2, rnpb[3][3];
+  UtcToTt(Time("2026-06-21T10:00:00Z"), &tt1, &tt2);
+  eraPnm06a(tt1, tt2, rnpb);
+  Eigen::Matrix3d m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = rnpb[i][j];
+  const double angle_deg = Eigen::AngleAxisd(m).angle() * 180.0 / M_PI;
+  EXPECT_GT(angle_deg, 0.3);
+  EXPECT_LT(angle_deg, 0.4);
 }
 
 }  // namespace

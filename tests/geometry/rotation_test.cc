@@ -144,5 +144,21 @@ TEST(RotationTest, CorrectedCekIsFirstOrderPaperFormula) {
   EXPECT_NEAR(RotationDistance(exact, model), theta.norm(), 1e-15);
 }
 
+// docs/flight-data.md: Shuster's (JPL) attitude matrix of q = (q1, q2, q3, q4), q4 the
+// scalar, A = (q4^2 - |q|^2) I + 2 q q^T - 2 q4 [q x], is the transpose of the Hamilton
+// matrix (Eigen) of the same four numbers: a JPL "inertial to body" quaternion is
+// Hamilton's "body to inertial" one, written scalar last.
+TEST(RotationTest, JplAttitudeMatrixIsTheTransposeOfHamiltons) {
+  const Eigen::Vector4d q = Eigen::Vector4d(0.3, -0.5, 0.1, 0.8).normalized();
+  const Eigen::Vector3d v = q.head<3>();
+  const double q4 = q[3];
+  const Eigen::Matrix3d jpl = (q4 * q4 - v.squaredNorm()) * Eigen::Matrix3d::Identity() +
+                              2.0 * v * v.transpose() - 2.0 * q4 * Phi(v);
+  const Eigen::Matrix3d hamilton =
+      Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
+  EXPECT_NEAR((jpl - hamilton.transpose()).norm(), 0.0, 1e-15);
+  EXPECT_GT((jpl - hamilton).norm(), 0.1);  // not symmetric: the direction matters
+}
+
 }  // namespace
 }  // namespace boresight

@@ -26,6 +26,15 @@ TEST(UtcTimeTest, CountsTheLeapSecondAtTheEndOf2016) {
   EXPECT_EQ(FormatIsoUtc(AddSeconds(before, 1.0), 0), "2016-12-31T23:59:60Z");
 }
 
+// docs/flight-data.md: TAI - UTC = 36 s in 2016 and 37 s since 2017-01-01 (IERS
+// Bulletin C 52, the last leap second so far); GPS - UTC is 19 s less.
+TEST(UtcTimeTest, TaiMinusUtcIsErfasLeapSecondTable) {
+  EXPECT_EQ(TaiMinusUtcS(57753.5), 36.0);  // 2016-12-31T12:00
+  EXPECT_EQ(TaiMinusUtcS(57754.0), 37.0);  // 2017-01-01T00:00
+  EXPECT_EQ(TaiMinusUtcS(61212.0), 37.0);  // 2026-06-21, the examples' epoch
+  EXPECT_EQ(TaiMinusUtcS(61212.0) - 19.0, 18.0);
+}
+
 TEST(UtcTimeTest, RejectsMalformedTimes) {
   UtcTime t;
   std::string error;

@@ -1,0 +1,40 @@
+// The IERS Rapid Service's finals2000A file (finals2000A.all, .data, .daily) as eop.csv
+// rows. Fixed width, columns 1-based as readme.finals2000A gives them: YYMMDD in 1-6, the
+// MJD (0h UTC) in 8-15, Bulletin A polar motion x in 19-27 and y in 38-46 (arcsec) with
+// their flag in 17, UT1-UTC in 59-68 (s) with its flag in 58; a flag is I (IERS combined
+// value) or P (prediction). Later columns (errors, LOD, dX/dY, Bulletin B) are not read.
+#ifndef BORESIGHT_IO_IERS_EOP_IO_H_
+#define BORESIGHT_IO_IERS_EOP_IO_H_
+
+#include <string>
+#include <vector>
+
+#include "ba/geometry/earth_orientation.h"
+
+namespace boresight::io {
+
+// One day of finals2000A: the eop.csv row and where its values come from.
+struct IersEopDay {
+  EopRow eop;                   // date written from the MJD (YYYY-MM-DD)
+  char polar_motion_flag = 0;   // 'I' or 'P' (column 17)
+  char ut1_utc_flag = 0;        // 'I' or 'P' (column 58)
+  int line = 0;                 // physical line of the file
+};
+
+struct IersEopSeries {
+  std::vector<IersEopDay> days;  // MJDs strictly increasing
+  // Lines after the last day with values that carry a date and nothing else: the end of
+  // finals2000A.all past its predictions. Skipped (a blank line between days is an error).
+  int trailing_days_without_values = 0;
+};
+
+// Reads the finals2000A file `path`. Errors are "path:line: columns a-b (what):
+// expected ..., found ..." for a short line, a field that is not a number, a flag other
+// than I or P, a date that is not the MJD's, an MJD that is not a whole day or not after
+// the line before, or a value beyond eop.csv's physical range (io/eop_io.h).
+bool ReadIersFinals2000A(const std::string& path, IersEopSeries* series,
+                         std::string* error);
+
+}  // namespace boresight::io
+
+#endif  // BORESIGHT_IO_IERS_EOP_IO_H_
