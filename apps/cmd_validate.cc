@@ -243,7 +243,7 @@ void PrintDiagnosis(const ImageSet& set, std::ostream& out) {
   out << "\n";
   out << "  quaternions: "
       << (best.quaternion == QuaternionReading::kAsWritten
-              ? std::string("read as written (DATASET.md)")
+              ? std::string("read as written (docs/format.md)")
               : "not as written: rewrite them as scalar first, Hamilton, C_IE or C_JE "
                 "(docs/flight-data.md)")
       << "\n  time tags: ";

@@ -29,7 +29,7 @@ enum class QuaternionReading {
 // Shifting every tag together only turns the Earth under an inertial attitude (18 s is
 // 4.5 arcmin), which a boresight error of that size mimics: see time_told_apart.
 enum class TimeScaleReading {
-  kUtc,  // as DATASET.md says
+  kUtc,  // as docs/format.md says
   kGps,  // every tag GPS time: UTC + (TAI - UTC) - 19 s, 18 s ahead since 2017
   kTai,  // every tag TAI: UTC + 37 s since 2017
   // Telemetry sets: one side's tags GPS time, the other's UTC (an 18 s offset between

@@ -130,7 +130,7 @@ class DiagnoseAppTest : public ::testing::Test {
 
 TEST_F(DiagnoseAppTest, TheBundledSetReadsAsWritten) {
   EXPECT_EQ(Diagnose(set_), "as written (w, x, y, z), times UTC");
-  EXPECT_TRUE(Says("  quaternions: read as written (DATASET.md)\n")) << out_;
+  EXPECT_TRUE(Says("  quaternions: read as written (docs/format.md)\n")) << out_;
   EXPECT_TRUE(Says("consistent with the stated sigmas")) << out_;
 }
 

@@ -211,7 +211,7 @@ TEST(AdjustRobustTest, TheCommandMarksAndCountsTheOutliers) {
       << WarningsSection(report);
   EXPECT_EQ(robust.err.find("fails the chi-square test"), std::string::npos)
       << robust.err;
-  EXPECT_NE(robust.err.find("boresight adjust: warning: rejected 5 of 108"),
+  EXPECT_NE(robust.err.find("boresight adjust: WARNING: rejected 5 of 108"),
             std::string::npos)
       << robust.err;
 
@@ -219,7 +219,7 @@ TEST(AdjustRobustTest, TheCommandMarksAndCountsTheOutliers) {
                                            "/set --out=" + dir + "/plain --nocompare");
   EXPECT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_NE(
-      plain.err.find("boresight adjust: warning: the fit fails the chi-square test"),
+      plain.err.find("boresight adjust: WARNING: the fit fails the chi-square test"),
       std::string::npos)
       << plain.err;
   const std::string plain_report = ReadFile(dir + "/plain/report.md");
