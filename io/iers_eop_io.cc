@@ -35,6 +35,16 @@ constexpr Field kUt1Flag{58, 58, "UT1-UTC flag"};
 constexpr Field kUt1Utc{59, 68, "Bulletin A UT1-UTC, s"};
 constexpr int kMinLength = kUt1Utc.last;
 
+// EOP 14 C04, FORMAT(3(I4),I7,2(F11.6),2(F12.7),...): the date, the MJD (0h UTC), x and
+// y (arcsec), UT1-UTC (s); LOD, dX, dY and the errors after them are not read.
+constexpr Field kC04Year{1, 4, "year"};
+constexpr Field kC04Month{5, 8, "month"};
+constexpr Field kC04Day{9, 12, "day"};
+constexpr Field kC04Mjd{13, 19, "MJD"};
+constexpr Field kC04Xp{20, 30, "x pole, arcsec"};
+constexpr Field kC04Yp{31, 41, "y pole, arcsec"};
+constexpr Field kC04Ut1Utc{42, 53, "UT1-UTC, s"};
+
 class LineReader {
  public:
   LineReader(const std::string& path, int line, std::string_view text)
@@ -123,6 +133,15 @@ bool InRange(const LineReader& in, const Field& f, double value, double limit,
   return false;
 }
 
+bool InRanges(const LineReader& in, const Field& xp, const Field& yp, const Field& ut1,
+              const EopRow& row, std::string* error) {
+  const std::string pole_why = "arcsec (observed polar motion stays within 0.6 arcsec)";
+  return InRange(in, xp, row.xp_arcsec, kMaxPolarMotionArcsec, pole_why, error) &&
+         InRange(in, yp, row.yp_arcsec, kMaxPolarMotionArcsec, pole_why, error) &&
+         InRange(in, ut1, row.ut1_utc_s, kMaxUt1UtcS, "s (leap seconds keep it so)",
+                 error);
+}
+
 // Columns 1-15: the date and its MJD, which must agree.
 bool ReadDate(const LineReader& in, EopRow* row, std::string* error) {
   if (static_cast<int>(in.size()) < kMjd.last) {
@@ -176,74 +195,157 @@ bool ReadValues(const LineReader& in, IersEopDay* day, std::string* error) {
       !in.Flag(kUt1Flag, &day->ut1_utc_flag, error) ||
       !in.Number(kUt1Utc, &day->eop.ut1_utc_s, error))
     return false;
-  const std::string pole_why = "arcsec (observed polar motion stays within 0.6 arcsec)";
-  return InRange(in, kXp, day->eop.xp_arcsec, kMaxPolarMotionArcsec, pole_why, error) &&
-         InRange(in, kYp, day->eop.yp_arcsec, kMaxPolarMotionArcsec, pole_why, error) &&
-         InRange(in, kUt1Utc, day->eop.ut1_utc_s, kMaxUt1UtcS,
-                 "s (leap seconds keep it so)", error);
+  return InRanges(in, kXp, kYp, kUt1Utc, day->eop, error);
+}
+
+// Columns 1-53 of a C04 line: the date, its MJD and the values.
+bool ReadC04Day(const LineReader& in, IersEopDay* day, std::string* error) {
+  if (static_cast<int>(in.size()) < kC04Ut1Utc.last) {
+    *error = in.LineError("an EOP C04 line of at least " +
+                              std::to_string(kC04Ut1Utc.last) +
+                              " characters (UT1-UTC in columns 42-53)",
+                          std::to_string(in.size()) + " characters");
+    return false;
+  }
+  int year = 0, month = 0, dd = 0, mjd = 0;
+  if (!in.Integer(kC04Year, &year, error) || !in.Integer(kC04Month, &month, error) ||
+      !in.Integer(kC04Day, &dd, error) || !in.Integer(kC04Mjd, &mjd, error))
+    return false;
+  double djm0 = 0.0, djm = 0.0;
+  if (eraCal2jd(year, month, dd, &djm0, &djm) != 0 || djm != mjd) {
+    *error = in.LineError("columns 1-12 to be the date of MJD " + std::to_string(mjd),
+                          Quote(in.Raw({1, 12, ""})));
+    return false;
+  }
+  char iso[16];
+  std::snprintf(iso, sizeof(iso), "%04d-%02d-%02d", year, month, dd);
+  day->eop.mjd = mjd;
+  day->eop.date = iso;
+  if (!in.Number(kC04Xp, &day->eop.xp_arcsec, error) ||
+      !in.Number(kC04Yp, &day->eop.yp_arcsec, error) ||
+      !in.Number(kC04Ut1Utc, &day->eop.ut1_utc_s, error))
+    return false;
+  return InRanges(in, kC04Xp, kC04Yp, kC04Ut1Utc, day->eop, error);
+}
+
+// The whole file `path` into *content; `what` names the format in the error.
+bool ReadWhole(const std::string& path, const std::string& what, std::string* content,
+               std::string* error) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    *error = path + ": expected a readable " + what + " file, found nothing";
+    return false;
+  }
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  *content = buffer.str();
+  if (file.bad()) {
+    *error = path + ": expected a readable " + what + " file, found a read error";
+    return false;
+  }
+  return true;
+}
+
+// Calls `line(number, text)` for each line of `content` that is not blank (CR of CRLF
+// dropped); stops at the first false.
+template <typename F>
+bool ForEachLine(const std::string& content, F line) {
+  int number = 0;
+  for (size_t begin = 0; begin < content.size();) {
+    size_t end = content.find('\n', begin);
+    if (end == std::string::npos) end = content.size();
+    std::string_view text(content.data() + begin, end - begin);
+    begin = end + 1;
+    ++number;
+    if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+    if (text.find_first_not_of(' ') == std::string_view::npos) continue;
+    if (!line(number, text)) return false;
+  }
+  return true;
+}
+
+// Days must follow each other: one line per day, in order.
+bool CheckAfter(const LineReader& in, const Field& mjd_field, const IersEopDay* previous,
+                const IersEopDay& day, std::string* error) {
+  if (previous == nullptr || day.eop.mjd > previous->eop.mjd) return true;
+  *error = in.Error(mjd_field,
+                    "an MJD after " + Whole(previous->eop.mjd) + " (line " +
+                        std::to_string(previous->line) + "; one line per day, in order)",
+                    Whole(day.eop.mjd));
+  return false;
 }
 
 }  // namespace
 
 bool ReadIersFinals2000A(const std::string& path, IersEopSeries* series,
                          std::string* error) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    *error = path + ": expected a readable finals2000A file, found nothing";
-    return false;
-  }
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  const std::string content = buffer.str();
-  if (file.bad()) {
-    *error = path + ": expected a readable finals2000A file, found a read error";
-    return false;
-  }
+  std::string content;
+  if (!ReadWhole(path, "finals2000A", &content, error)) return false;
   IersEopSeries out;
+  IersEopDay last;  // the last dated line, with values or not
   int first_blank_line = 0;
-  int line_number = 0;
-  double last_mjd = 0.0;
-  int last_line = 0;
-  for (size_t begin = 0; begin < content.size();) {
-    size_t end = content.find('\n', begin);
-    if (end == std::string::npos) end = content.size();
-    std::string_view text(content.data() + begin, end - begin);
-    begin = end + 1;
-    ++line_number;
-    if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
-    if (text.find_first_not_of(' ') == std::string_view::npos) continue;
-    const LineReader in(path, line_number, text);
+  const bool ok = ForEachLine(content, [&](int number, std::string_view text) {
+    const LineReader in(path, number, text);
     IersEopDay day;
-    day.line = line_number;
-    if (!ReadDate(in, &day.eop, error)) return false;
-    if (last_line != 0 && !(day.eop.mjd > last_mjd)) {
-      *error = in.Error(kMjd,
-                        "an MJD after " + Whole(last_mjd) + " (line " +
-                            std::to_string(last_line) + "; one line per day, in order)",
-                        Whole(day.eop.mjd));
+    day.line = number;
+    if (!ReadDate(in, &day.eop, error) ||
+        !CheckAfter(in, kMjd, last.line ? &last : nullptr, day, error))
       return false;
-    }
-    last_mjd = day.eop.mjd;
-    last_line = line_number;
+    last = day;
     if (in.HasNoValues()) {
-      if (first_blank_line == 0) first_blank_line = line_number;
+      if (first_blank_line == 0) first_blank_line = number;
       ++out.trailing_days_without_values;
-      continue;
+      return true;
     }
     if (first_blank_line != 0) {
       *error = path + ":" + std::to_string(first_blank_line) +
                ": expected polar motion and UT1-UTC (columns 17-68), found blanks "
                "before line " +
-               std::to_string(line_number) +
+               std::to_string(number) +
                " with values (only the days after the predictions may have none)";
       return false;
     }
     if (!ReadValues(in, &day, error)) return false;
     out.days.push_back(day);
-  }
+    return true;
+  });
+  if (!ok) return false;
   if (out.days.empty()) {
     *error = path + ": expected finals2000A lines with polar motion and UT1-UTC, found " +
-             (line_number == 0 ? std::string("an empty file") : "none");
+             (content.empty() ? std::string("an empty file") : "none");
+    return false;
+  }
+  *series = std::move(out);
+  return true;
+}
+
+bool ReadIersC04(const std::string& path, IersEopSeries* series, std::string* error) {
+  std::string content;
+  if (!ReadWhole(path, "EOP C04", &content, error)) return false;
+  IersEopSeries out;
+  const bool ok = ForEachLine(content, [&](int number, std::string_view text) {
+    const LineReader in(path, number, text);
+    // The header is every line before the first that starts with a year.
+    const std::string_view year = in.Raw(kC04Year);
+    const bool dated = year.size() == 4 && year.find_first_not_of("0123456789") ==
+                                               std::string_view::npos;
+    if (out.days.empty() && !dated) {
+      ++out.header_lines;
+      return true;
+    }
+    IersEopDay day;
+    day.line = number;
+    if (!ReadC04Day(in, &day, error) ||
+        !CheckAfter(in, kC04Mjd, out.days.empty() ? nullptr : &out.days.back(), day,
+                    error))
+      return false;
+    out.days.push_back(day);
+    return true;
+  });
+  if (!ok) return false;
+  if (out.days.empty()) {
+    *error = path + ": expected EOP C04 lines (YYYY MM DD MJD x y UT1-UTC ...), found " +
+             (content.empty() ? std::string("an empty file") : "none");
     return false;
   }
   *series = std::move(out);

@@ -1,8 +1,10 @@
-// The IERS Rapid Service's finals2000A file (finals2000A.all, .data, .daily) as eop.csv
-// rows. Fixed width, columns 1-based as readme.finals2000A gives them: YYMMDD in 1-6, the
+// The IERS Rapid Service's finals2000A file (finals2000A.all, .data, .daily), and the
+// IERS EOP 14 C04 series, as eop.csv rows. finals2000A: Fixed width, columns 1-based as readme.finals2000A gives them: YYMMDD in 1-6, the
 // MJD (0h UTC) in 8-15, Bulletin A polar motion x in 19-27 and y in 38-46 (arcsec) with
 // their flag in 17, UT1-UTC in 59-68 (s) with its flag in 58; a flag is I (IERS combined
 // value) or P (prediction). Later columns (errors, LOD, dX/dY, Bulletin B) are not read.
+// C04 (final values, no flags): FORMAT(3(I4),I7,2(F11.6),2(F12.7),...), the date in
+// 1-12, the MJD in 13-19, x and y in 20-30 and 31-41 (arcsec), UT1-UTC in 42-53 (s).
 #ifndef BORESIGHT_IO_IERS_EOP_IO_H_
 #define BORESIGHT_IO_IERS_EOP_IO_H_
 
@@ -16,8 +18,8 @@ namespace boresight::io {
 // One day of finals2000A: the eop.csv row and where its values come from.
 struct IersEopDay {
   EopRow eop;                   // date written from the MJD (YYYY-MM-DD)
-  char polar_motion_flag = 0;   // 'I' or 'P' (column 17)
-  char ut1_utc_flag = 0;        // 'I' or 'P' (column 58)
+  char polar_motion_flag = 0;   // 'I' or 'P' (column 17); 0 for C04
+  char ut1_utc_flag = 0;        // 'I' or 'P' (column 58); 0 for C04
   int line = 0;                 // physical line of the file
 };
 
@@ -26,6 +28,7 @@ struct IersEopSeries {
   // Lines after the last day with values that carry a date and nothing else: the end of
   // finals2000A.all past its predictions. Skipped (a blank line between days is an error).
   int trailing_days_without_values = 0;
+  int header_lines = 0;  // C04: the text lines before the first dated one (skipped)
 };
 
 // Reads the finals2000A file `path`. Errors are "path:line: columns a-b (what):
@@ -34,6 +37,11 @@ struct IersEopSeries {
 // the line before, or a value beyond eop.csv's physical range (io/eop_io.h).
 bool ReadIersFinals2000A(const std::string& path, IersEopSeries* series,
                          std::string* error);
+
+// Reads the EOP 14 C04 file `path`: its header (every line before the first that starts
+// with a four-digit year) is skipped, then every non-blank line must be a day. Errors
+// as ReadIersFinals2000A's.
+bool ReadIersC04(const std::string& path, IersEopSeries* series, std::string* error);
 
 }  // namespace boresight::io
 

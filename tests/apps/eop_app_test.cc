@@ -29,7 +29,7 @@ TEST(EopAppTest, ConvertsFinals2000AToAnEopCsvTheReaderTakes) {
                        "  polar motion: IERS values to 2020-12-03, predictions from "
                        "2020-12-04\n"
                        "  UT1-UTC: IERS values to 2020-12-03, predictions from 2020-12-04\n"
-                       "  1 days after the last values have none (past the predictions): "
+                       "  1 day(s) after the last values have none (past the predictions): "
                        "not written\n");
   EXPECT_EQ(ReadFile(out),
             "date,ut1_utc_s,xp_arcsec,yp_arcsec,extra_polar_motion_flag,"
@@ -47,6 +47,30 @@ TEST(EopAppTest, ConvertsFinals2000AToAnEopCsvTheReaderTakes) {
                                            "/finals2000A_leap_2017.txt --out=" + out);
   EXPECT_EQ(again.exit_code, 2) << again.err;
   EXPECT_EQ(ReadFile(out).size(), 166u);
+  fs::remove_all(dir);
+}
+
+TEST(EopAppTest, ConvertsEopC04WithoutFlags) {
+  const std::string dir = MakeTempDir("eop_c04");
+  ASSERT_FALSE(dir.empty());
+  const std::string out = dir + "/eop.csv";
+  const CommandResult r = RunBoresight("eop --iers_format=c04 --from_iers=" + kIers +
+                                       "/eopc04_14_leap_2017.txt --out=" + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, out + ": 4 days, 2017-01-01 to 2017-01-04, from " + kIers +
+                       "/eopc04_14_leap_2017.txt (EOP 14 C04, final values; 1 header "
+                       "line(s) skipped)\n");
+  EopTable table;
+  std::string error;
+  ASSERT_TRUE(io::ReadEopCsv(out, &table, &error)) << error;
+  ASSERT_EQ(table.rows().size(), 4u);
+  // "2017   1   1  57754   0.080406   0.263110   0.5912977 ..."
+  EXPECT_EQ(table.rows()[0].mjd, 57754.0);
+  EXPECT_EQ(table.rows()[0].xp_arcsec, 0.080406);
+  EXPECT_EQ(table.rows()[0].yp_arcsec, 0.263110);
+  EXPECT_EQ(table.rows()[0].ut1_utc_s, 0.5912977);
+  EXPECT_EQ(ReadFile(out).substr(0, ReadFile(out).find('\n')),
+            "date,ut1_utc_s,xp_arcsec,yp_arcsec");
   fs::remove_all(dir);
 }
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ using testing::WriteWholeFile;
 
 const std::string kLeap = DataDir() + "/iers/finals2000A_leap_2017.txt";
 const std::string kPrediction = DataDir() + "/iers/finals2000A_prediction.txt";
+const std::string kC04 = DataDir() + "/iers/eopc04_14_leap_2017.txt";
 
 TEST(IersEopTest, ReadsTheBulletinAColumnsOfRealRows) {
   IersEopSeries series;
@@ -144,6 +146,75 @@ TEST(IersEopTest, RefusesMalformedLinesByLineAndColumns) {
             "none");
   EXPECT_EQ(ErrorOf("16123"), "finals.txt:1: expected a finals2000A line of at least 15 "
                               "characters (YYMMDD MJD), found 5 characters");
+}
+
+TEST(IersEopTest, ReadsEopC04AfterItsHeader) {
+  IersEopSeries series;
+  std::string error;
+  ASSERT_TRUE(ReadIersC04(kC04, &series, &error)) << error;
+  EXPECT_EQ(series.header_lines, 1);
+  ASSERT_EQ(series.days.size(), 4u);
+  // "2017   1   4  57757   0.080085   0.264248   0.5875560 ..." on line 5.
+  const IersEopDay& d = series.days[3];
+  EXPECT_EQ(d.eop.date, "2017-01-04");
+  EXPECT_EQ(d.eop.mjd, 57757.0);
+  EXPECT_EQ(d.eop.xp_arcsec, 0.080085);
+  EXPECT_EQ(d.eop.yp_arcsec, 0.264248);
+  EXPECT_EQ(d.eop.ut1_utc_s, 0.5875560);
+  EXPECT_EQ(d.line, 5);
+  EXPECT_EQ(d.polar_motion_flag, 0);
+}
+
+// docs/flight-data.md: Bulletin A and C04 on 2017-01-01 differ by 0.098 and 0.035 mas
+// of pole and 15.6 us of UT1-UTC (0.23 mas of Earth rotation at 15.04 arcsec per s).
+TEST(IersEopTest, FinalsAndC04AgreeOnTheFirstDayOf2017) {
+  IersEopSeries a, c;
+  std::string error;
+  ASSERT_TRUE(ReadIersFinals2000A(kLeap, &a, &error)) << error;
+  ASSERT_TRUE(ReadIersC04(kC04, &c, &error)) << error;
+  const EopRow& fa = a.days[3].eop;
+  const EopRow& fc = c.days[0].eop;
+  ASSERT_EQ(fa.date, "2017-01-01");
+  ASSERT_EQ(fc.date, "2017-01-01");
+  EXPECT_NEAR(std::abs(fa.xp_arcsec - fc.xp_arcsec), 0.098e-3, 1e-9);
+  EXPECT_NEAR(std::abs(fa.yp_arcsec - fc.yp_arcsec), 0.035e-3, 1e-9);
+  EXPECT_NEAR(std::abs(fa.ut1_utc_s - fc.ut1_utc_s), 15.6e-6, 1e-12);
+  EXPECT_LT(std::abs(fa.ut1_utc_s - fc.ut1_utc_s) * 15.041 * 1e3, 0.25);  // mas
+}
+
+std::string C04ErrorOf(const std::string& content) {
+  ScratchDir scratch("c04_bad");
+  const std::string path = scratch.path() + "/c04.txt";
+  WriteWholeFile(path, content);
+  IersEopSeries series;
+  std::string error;
+  EXPECT_FALSE(ReadIersC04(path, &series, &error));
+  const size_t at = error.find("c04.txt");
+  return at == std::string::npos ? error : error.substr(at);
+}
+
+TEST(IersEopTest, RefusesMalformedC04Lines) {
+  const std::string good = ReadWholeFile(kC04);
+  const size_t l2 = good.find('\n') + 1, l3 = good.find('\n', l2) + 1;
+  const std::string day1 = good.substr(l2, l3 - l2);
+  const std::string day2 = good.substr(l3, good.find('\n', l3) + 1 - l3);
+  EXPECT_EQ(C04ErrorOf(day1 + day2.substr(0, 45) + "\n"),
+            "c04.txt:2: expected an EOP C04 line of at least 53 characters (UT1-UTC in "
+            "columns 42-53), found 45 characters");
+  EXPECT_EQ(C04ErrorOf(Over(day1, 18, "5")),
+            "c04.txt:1: expected columns 1-12 to be the date of MJD 57755, found '2017   "
+            "1   1'");
+  EXPECT_EQ(C04ErrorOf(day2 + day1),
+            "c04.txt:2: columns 13-19 (MJD): expected an MJD after 57755 (line 1; one "
+            "line per day, in order), found 57754");
+  EXPECT_EQ(C04ErrorOf(day1 + "a footer line\n"),
+            "c04.txt:2: expected an EOP C04 line of at least 53 characters (UT1-UTC in "
+            "columns 42-53), found 13 characters");
+  EXPECT_EQ(C04ErrorOf(Over(day1, 26, "x")),
+            "c04.txt:1: columns 20-30 (x pole, arcsec): expected a number, found '   "
+            "0.08x406'");
+  EXPECT_EQ(C04ErrorOf("header only\n"),
+            "c04.txt: expected EOP C04 lines (YYYY MM DD MJD x y UT1-UTC ...), found none");
 }
 
 }  // namespace
