@@ -1,5 +1,5 @@
-// `boresight eop`: eop.csv (docs/format.md: date, ut1_utc_s, xp_arcsec, yp_arcsec) from the
-// IERS Rapid Service's finals2000A file, its Bulletin A values day by day, with each
+// `boresight eop`: eop.csv (docs/format.md: date, ut1_utc_s, xp_arcsec, yp_arcsec) from
+// the IERS Rapid Service's finals2000A file, its Bulletin A values day by day, with each
 // day's I/P flags kept in extra_ columns (the reader ignores them) so that a set can be
 // seen to rest on predictions; or from the EOP 14 C04 series (final values, no flags).
 // The one output file appears whole or not at all.

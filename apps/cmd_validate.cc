@@ -177,8 +177,9 @@ void PrintSigmaCheck(const ImageSet& set, std::ostream& out) {
   }
   const double s0 = *r.sigma0;
   out << "a quick Ceres calibration with that reading gives sigma0 = " << Number(s0)
-      << " with " << r.degrees_of_freedom << " degrees of freedom (chi-square p = "
-      << Number(r.chi2_p_value.value_or(0.0)) << ")";
+      << " with " << r.degrees_of_freedom
+      << " degrees of freedom (chi-square p = " << Number(r.chi2_p_value.value_or(0.0))
+      << ")";
   // Within a factor of 2 of a unit factor, and not explained by chance (p < 0.01).
   const UnitFactor* match = nullptr;
   bool too_small = s0 > 1.0;
@@ -192,9 +193,9 @@ void PrintSigmaCheck(const ImageSet& set, std::ostream& out) {
   if (r.chi2_p_value.value_or(1.0) >= 0.01) {
     out << ": consistent with the stated sigmas\n";
   } else if (match != nullptr) {
-    out << ": the stated sigmas look " << Number(too_small ? s0 : 1.0 / s0) << " times too "
-        << (too_small ? "small" : "large") << ", near the factor " << Number(match->factor)
-        << " of " << match->what << "\n";
+    out << ": the stated sigmas look " << Number(too_small ? s0 : 1.0 / s0)
+        << " times too " << (too_small ? "small" : "large") << ", near the factor "
+        << Number(match->factor) << " of " << match->what << "\n";
   } else {
     out << ": the stated sigmas do not describe the data ("
         << (too_small ? "too small, or gross errors: try calibrate --robust=cauchy"
@@ -237,9 +238,8 @@ void PrintDiagnosis(const ImageSet& set, std::ostream& out) {
   }
   out << "  best fit: " << best.name;
   if (second >= 0 && best.n_projected > 0)
-    out << " (RMS " << Fixed(best.rms_px, 1) << " px; next "
-        << d.hypotheses[second].name << ", RMS " << Fixed(d.hypotheses[second].rms_px, 1)
-        << " px)";
+    out << " (RMS " << Fixed(best.rms_px, 1) << " px; next " << d.hypotheses[second].name
+        << ", RMS " << Fixed(d.hypotheses[second].rms_px, 1) << " px)";
   out << "\n";
   out << "  quaternions: "
       << (best.quaternion == QuaternionReading::kAsWritten

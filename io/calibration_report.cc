@@ -233,7 +233,8 @@ std::vector<std::string> CalibrationWarnings(const CalibrationRun& run) {
   std::vector<std::string> warnings = run.warnings;
   for (const CalibrationResult& r : run.results) {
     for (const std::string& w : r.warnings) warnings.push_back(r.solver + ": " + w);
-    if (!r.converged) warnings.push_back(r.solver + ": did not converge (" + r.termination + ")");
+    if (!r.converged)
+      warnings.push_back(r.solver + ": did not converge (" + r.termination + ")");
     const std::string s0 = Sigma0Warning(r.sigma0, r.degrees_of_freedom, r.chi2_p_value);
     if (!s0.empty()) warnings.push_back(r.solver + ": " + s0);
   }

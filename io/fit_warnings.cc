@@ -66,8 +66,8 @@ std::vector<std::string> FitFailuresFirst(const std::vector<std::string>& warnin
 }
 
 std::string StderrWarningLine(const std::string& command, const std::string& warning) {
-  return "boresight " + command + (IsFitFailure(warning) ? ": WARNING: " : ": warning: ") +
-         warning;
+  return "boresight " + command +
+         (IsFitFailure(warning) ? ": WARNING: " : ": warning: ") + warning;
 }
 
 }  // namespace boresight::io

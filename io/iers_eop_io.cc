@@ -63,10 +63,9 @@ class LineReader {
 
   std::string Error(const Field& f, const std::string& expected,
                     const std::string& found) const {
-    std::string where = f.first == f.last
-                            ? "column " + std::to_string(f.first)
-                            : "columns " + std::to_string(f.first) + "-" +
-                                  std::to_string(f.last);
+    std::string where = f.first == f.last ? "column " + std::to_string(f.first)
+                                          : "columns " + std::to_string(f.first) + "-" +
+                                                std::to_string(f.last);
     return path_ + ":" + std::to_string(line_) + ": " + where + " (" + f.what +
            "): expected " + expected + ", found " + found;
   }
@@ -105,8 +104,8 @@ class LineReader {
       *flag = s[0];
       return true;
     }
-    *error = Error(f, "I (IERS value) or P (prediction)",
-                   s == " " ? "a blank" : Quote(s));
+    *error =
+        Error(f, "I (IERS value) or P (prediction)", s == " " ? "a blank" : Quote(s));
     return false;
   }
 
@@ -145,8 +144,8 @@ bool InRanges(const LineReader& in, const Field& xp, const Field& yp, const Fiel
 // Columns 1-15: the date and its MJD, which must agree.
 bool ReadDate(const LineReader& in, EopRow* row, std::string* error) {
   if (static_cast<int>(in.size()) < kMjd.last) {
-    *error = in.LineError("a finals2000A line of at least " +
-                              std::to_string(kMjd.last) + " characters (YYMMDD MJD)",
+    *error = in.LineError("a finals2000A line of at least " + std::to_string(kMjd.last) +
+                              " characters (YYMMDD MJD)",
                           std::to_string(in.size()) + " characters");
     return false;
   }
@@ -183,8 +182,7 @@ bool ReadDate(const LineReader& in, EopRow* row, std::string* error) {
 // Columns 17-68: the flags and Bulletin A values.
 bool ReadValues(const LineReader& in, IersEopDay* day, std::string* error) {
   if (static_cast<int>(in.size()) < kMinLength) {
-    *error = in.LineError("a finals2000A line of at least " +
-                              std::to_string(kMinLength) +
+    *error = in.LineError("a finals2000A line of at least " + std::to_string(kMinLength) +
                               " characters (UT1-UTC in columns 59-68)",
                           std::to_string(in.size()) + " characters");
     return false;
@@ -201,10 +199,10 @@ bool ReadValues(const LineReader& in, IersEopDay* day, std::string* error) {
 // Columns 1-53 of a C04 line: the date, its MJD and the values.
 bool ReadC04Day(const LineReader& in, IersEopDay* day, std::string* error) {
   if (static_cast<int>(in.size()) < kC04Ut1Utc.last) {
-    *error = in.LineError("an EOP C04 line of at least " +
-                              std::to_string(kC04Ut1Utc.last) +
-                              " characters (UT1-UTC in columns 42-53)",
-                          std::to_string(in.size()) + " characters");
+    *error =
+        in.LineError("an EOP C04 line of at least " + std::to_string(kC04Ut1Utc.last) +
+                         " characters (UT1-UTC in columns 42-53)",
+                     std::to_string(in.size()) + " characters");
     return false;
   }
   int year = 0, month = 0, dd = 0, mjd = 0;
@@ -327,8 +325,8 @@ bool ReadIersC04(const std::string& path, IersEopSeries* series, std::string* er
     const LineReader in(path, number, text);
     // The header is every line before the first that starts with a year.
     const std::string_view year = in.Raw(kC04Year);
-    const bool dated = year.size() == 4 && year.find_first_not_of("0123456789") ==
-                                               std::string_view::npos;
+    const bool dated = year.size() == 4 &&
+                       year.find_first_not_of("0123456789") == std::string_view::npos;
     if (out.days.empty() && !dated) {
       ++out.header_lines;
       return true;

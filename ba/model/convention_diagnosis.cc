@@ -17,10 +17,14 @@ Eigen::Quaterniond Reread(const Eigen::Quaterniond& q, QuaternionReading reading
   // q holds the columns as read: q.w() = column qw_*, q.x() = column qx_*, ...
   const Eigen::Quaterniond scalar_last(q.z(), q.w(), q.x(), q.y());
   switch (reading) {
-    case QuaternionReading::kAsWritten: return q;
-    case QuaternionReading::kScalarLast: return scalar_last;
-    case QuaternionReading::kInverse: return q.conjugate();
-    case QuaternionReading::kScalarLastInverse: return scalar_last.conjugate();
+    case QuaternionReading::kAsWritten:
+      return q;
+    case QuaternionReading::kScalarLast:
+      return scalar_last;
+    case QuaternionReading::kInverse:
+      return q.conjugate();
+    case QuaternionReading::kScalarLastInverse:
+      return scalar_last.conjugate();
   }
   return q;
 }
@@ -45,18 +49,27 @@ bool ShiftsStreams(TimeScaleReading t) {
 std::string Name(QuaternionReading q, TimeScaleReading t, bool time_enters) {
   std::string name;
   switch (q) {
-    case QuaternionReading::kAsWritten: name = "as written (w, x, y, z)"; break;
-    case QuaternionReading::kScalarLast: name = "scalar last (x, y, z, w)"; break;
-    case QuaternionReading::kInverse: name = "inverse (w, x, y, z of the conjugate)"; break;
+    case QuaternionReading::kAsWritten:
+      name = "as written (w, x, y, z)";
+      break;
+    case QuaternionReading::kScalarLast:
+      name = "scalar last (x, y, z, w)";
+      break;
+    case QuaternionReading::kInverse:
+      name = "inverse (w, x, y, z of the conjugate)";
+      break;
     case QuaternionReading::kScalarLastInverse:
       name = "scalar last and inverse (x, y, z, w of the conjugate)";
       break;
   }
   if (!time_enters) return name;
   switch (t) {
-    case TimeScaleReading::kUtc: return name + ", times UTC";
-    case TimeScaleReading::kGps: return name + ", times GPS (UTC + TAI-UTC - 19 s)";
-    case TimeScaleReading::kTai: return name + ", times TAI (UTC + TAI-UTC)";
+    case TimeScaleReading::kUtc:
+      return name + ", times UTC";
+    case TimeScaleReading::kGps:
+      return name + ", times GPS (UTC + TAI-UTC - 19 s)";
+    case TimeScaleReading::kTai:
+      return name + ", times TAI (UTC + TAI-UTC)";
     case TimeScaleReading::kStreamsGps:
       return name + ", attitude.csv and ephemeris.csv in GPS time, images.csv in UTC";
     case TimeScaleReading::kImagesGps:
@@ -103,13 +116,15 @@ void Score(const ImageSet& set, ConventionHypothesis* h) {
 bool Better(const ConventionHypothesis& a, const ConventionHypothesis& b) {
   if (a.error.empty() != b.error.empty()) return a.error.empty();
   if (a.n_projected == 0 || b.n_projected == 0) return a.n_projected > b.n_projected;
-  if (a.n_not_projected != b.n_not_projected) return a.n_not_projected < b.n_not_projected;
+  if (a.n_not_projected != b.n_not_projected)
+    return a.n_not_projected < b.n_not_projected;
   return a.rms_px < b.rms_px;
 }
 
 }  // namespace
 
-ImageSet ReadAs(const ImageSet& set, QuaternionReading quaternion, TimeScaleReading time) {
+ImageSet ReadAs(const ImageSet& set, QuaternionReading quaternion,
+                TimeScaleReading time) {
   ImageSet out = set;
   const bool gps = time != TimeScaleReading::kTai;
   for (Image& image : out.images) {
@@ -135,9 +150,11 @@ ConventionDiagnosis DiagnoseConventions(const ImageSet& set) {
                     return im.attitude_frame == AttitudeFrame::kInertial;
                   });
   std::vector<TimeScaleReading> times = {TimeScaleReading::kUtc};
-  if (d.time_enters) times.insert(times.end(), {TimeScaleReading::kGps, TimeScaleReading::kTai});
+  if (d.time_enters)
+    times.insert(times.end(), {TimeScaleReading::kGps, TimeScaleReading::kTai});
   if (set.telemetry)
-    times.insert(times.end(), {TimeScaleReading::kStreamsGps, TimeScaleReading::kImagesGps});
+    times.insert(times.end(),
+                 {TimeScaleReading::kStreamsGps, TimeScaleReading::kImagesGps});
   for (QuaternionReading q :
        {QuaternionReading::kAsWritten, QuaternionReading::kScalarLast,
         QuaternionReading::kInverse, QuaternionReading::kScalarLastInverse})

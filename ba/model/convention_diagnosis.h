@@ -46,9 +46,9 @@ struct ConventionHypothesis {
   // Control observations projected in front of the camera, and behind it (or failed).
   int n_projected = 0;
   int n_not_projected = 0;
-  double rms_px = 0.0;      // RMS over projected observations of |predicted - measured|
-  double median_px = 0.0;   // median of the same
-  std::string error;        // the exposures could not be formed (outside eop.csv ...)
+  double rms_px = 0.0;     // RMS over projected observations of |predicted - measured|
+  double median_px = 0.0;  // median of the same
+  std::string error;       // the exposures could not be formed (outside eop.csv ...)
 };
 
 struct ConventionDiagnosis {

@@ -63,7 +63,9 @@ void CorruptQuaternions(const std::string& path, Corruption c) {
     const int w = Column(h, "qw_ie"), x = Column(h, "qx_ie"), y = Column(h, "qy_ie"),
               z = Column(h, "qz_ie");
     std::vector<std::string> q = {(*row)[w], (*row)[x], (*row)[y], (*row)[z]};
-    auto negate = [](const std::string& s) { return s[0] == '-' ? s.substr(1) : "-" + s; };
+    auto negate = [](const std::string& s) {
+      return s[0] == '-' ? s.substr(1) : "-" + s;
+    };
     if (c != Corruption::kScalarLast)  // the inverse: the vector part negated
       for (int i = 1; i < 4; ++i) q[i] = negate(q[i]);
     if (c != Corruption::kInverse) q = {q[1], q[2], q[3], q[0]};  // x, y, z, w
@@ -86,11 +88,12 @@ void ToGpsTime(const std::string& path) {
 }
 
 void DivideSigmas(const std::string& path, double factor) {
-  EditCsv(path, [factor](const std::vector<std::string>& h, std::vector<std::string>* row) {
-    for (size_t i = 0; i < h.size(); ++i)
-      if (h[i].rfind("sigma_", 0) == 0 && !(*row)[i].empty())
-        (*row)[i] = io::FormatNumber(std::stod((*row)[i]) / factor);
-  });
+  EditCsv(path,
+          [factor](const std::vector<std::string>& h, std::vector<std::string>* row) {
+            for (size_t i = 0; i < h.size(); ++i)
+              if (h[i].rfind("sigma_", 0) == 0 && !(*row)[i].empty())
+                (*row)[i] = io::FormatNumber(std::stod((*row)[i]) / factor);
+          });
 }
 
 class DiagnoseAppTest : public ::testing::Test {
@@ -114,7 +117,9 @@ class DiagnoseAppTest : public ::testing::Test {
     ADD_FAILURE() << "no best line in\n" << r.out << r.err;
     return "";
   }
-  bool Says(const std::string& text) const { return out_.find(text) != std::string::npos; }
+  bool Says(const std::string& text) const {
+    return out_.find(text) != std::string::npos;
+  }
   // "RMS r px, median m px" of the reading `name` in the last output.
   std::string Figure(const std::string& name) const {
     std::istringstream in(out_);
@@ -140,7 +145,8 @@ TEST_F(DiagnoseAppTest, NamesTheQuaternionConventionOfACorruptedSet) {
   const std::vector<std::pair<Corruption, std::string>> cases = {
       {Corruption::kScalarLast, "scalar last (x, y, z, w), times UTC"},
       {Corruption::kInverse, "inverse (w, x, y, z of the conjugate), times UTC"},
-      {Corruption::kScalarLastInverse, "scalar last and inverse (x, y, z, w of the conjugate), times UTC"}};
+      {Corruption::kScalarLastInverse,
+       "scalar last and inverse (x, y, z, w of the conjugate), times UTC"}};
   for (const auto& [corruption, reading] : cases) {
     std::ofstream(images, std::ios::trunc) << original;
     CorruptQuaternions(images, corruption);
@@ -172,8 +178,9 @@ TEST_F(DiagnoseAppTest, NamesTelemetryStreamsInGpsTime) {
   ASSERT_EQ(sim.exit_code, 0) << sim.err << sim.out;
   ToGpsTime(tel + "/attitude.csv");
   ToGpsTime(tel + "/ephemeris.csv");
-  EXPECT_EQ(Diagnose(tel), "as written (w, x, y, z), attitude.csv and "
-                           "ephemeris.csv in GPS time, images.csv in UTC");
+  EXPECT_EQ(Diagnose(tel),
+            "as written (w, x, y, z), attitude.csv and "
+            "ephemeris.csv in GPS time, images.csv in UTC");
   EXPECT_TRUE(Says("  time tags: not UTC")) << out_;
 }
 

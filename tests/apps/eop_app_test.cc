@@ -24,13 +24,14 @@ TEST(EopAppTest, ConvertsFinals2000AToAnEopCsvTheReaderTakes) {
                                        "/finals2000A_prediction.txt --out=" + out);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
-  EXPECT_EQ(r.out, out + ": 2 days, 2020-12-03 to 2020-12-04, from " + kIers +
-                       "/finals2000A_prediction.txt (finals2000A, Bulletin A)\n"
-                       "  polar motion: IERS values to 2020-12-03, predictions from "
-                       "2020-12-04\n"
-                       "  UT1-UTC: IERS values to 2020-12-03, predictions from 2020-12-04\n"
-                       "  1 day(s) after the last values have none (past the predictions): "
-                       "not written\n");
+  EXPECT_EQ(r.out,
+            out + ": 2 days, 2020-12-03 to 2020-12-04, from " + kIers +
+                "/finals2000A_prediction.txt (finals2000A, Bulletin A)\n"
+                "  polar motion: IERS values to 2020-12-03, predictions from "
+                "2020-12-04\n"
+                "  UT1-UTC: IERS values to 2020-12-03, predictions from 2020-12-04\n"
+                "  1 day(s) after the last values have none (past the predictions): "
+                "not written\n");
   EXPECT_EQ(ReadFile(out),
             "date,ut1_utc_s,xp_arcsec,yp_arcsec,extra_polar_motion_flag,"
             "extra_ut1_utc_flag\n"

@@ -17,7 +17,8 @@ namespace boresight::testing {
 namespace {
 
 namespace fs = std::filesystem;
-const std::string kCampaign = std::string(BORESIGHT_SOURCE_DIR) + "/data/examples/campaign";
+const std::string kCampaign =
+    std::string(BORESIGHT_SOURCE_DIR) + "/data/examples/campaign";
 
 // Every sigma_* field of the CSV file divided by `factor`.
 void DivideSigmas(const std::string& path, double factor) {
@@ -55,11 +56,12 @@ TEST(FitWarningsAppTest, ARejectedChiSquareIsTheFirstWarningEverywhere) {
       RunBoresight("calibrate --dataset=" + dir + "/set --out=" + dir + "/cal");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // sigma0 of the unscaled set is 1.29 (validate --diagnose): 3600 times that here.
-  EXPECT_EQ(FirstLine(r.err).rfind("boresight calibrate: WARNING: ceres: the fit fails the "
-                                   "chi-square test: sigma0 = 4628 with 5 degrees of "
-                                   "freedom",
-                                   0),
-            0u)
+  EXPECT_EQ(
+      FirstLine(r.err).rfind("boresight calibrate: WARNING: ceres: the fit fails the "
+                             "chi-square test: sigma0 = 4628 with 5 degrees of "
+                             "freedom",
+                             0),
+      0u)
       << r.err;
   EXPECT_NE(FirstLine(r.err).find("; check the stated sigmas and their units"),
             std::string::npos);
@@ -72,8 +74,8 @@ TEST(FitWarningsAppTest, ARejectedChiSquareIsTheFirstWarningEverywhere) {
 TEST(FitWarningsAppTest, AdjustLabelsTheTwoStepTruthSection) {
   const std::string dir = MakeTempDir("twostep");
   ASSERT_FALSE(dir.empty());
-  const CommandResult r = RunBoresight("adjust --dataset=" + kCampaign + " --out=" + dir +
-                                       "/adj");
+  const CommandResult r =
+      RunBoresight("adjust --dataset=" + kCampaign + " --out=" + dir + "/adj");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string report = ReadFile(dir + "/adj/report.md");
   const size_t joint = report.find("\n## Against the simulator's truth (truth/");

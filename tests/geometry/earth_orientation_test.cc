@@ -164,7 +164,8 @@ TEST(EarthOrientationTest, TableInterpolatesUt1MinusTaiAcrossALeapSecond) {
   const double f = 43200.0 / 86401.0;
   EXPECT_NEAR(eop.ut1_utc_s, -36.4077601 + f * (-36.4087179 + 36.4077601) + 36, 1e-12);
   EXPECT_NEAR(eop.ut1_utc_s, -0.408239, 1e-8);
-  EXPECT_NEAR(eop.xp_rad, (0.081400 + f * (0.080504 - 0.081400)) * M_PI / 648000.0, 1e-16);
+  EXPECT_NEAR(eop.xp_rad, (0.081400 + f * (0.080504 - 0.081400)) * M_PI / 648000.0,
+              1e-16);
   // Just before the step UT1-UTC approaches 0.5912821 - 1 s; at midnight it is the row.
   ASSERT_TRUE(table.At(Time("2016-12-31T23:59:59Z"), &eop, &error)) << error;
   EXPECT_NEAR(eop.ut1_utc_s, 0.5912821 - 1.0, 1e-5);

@@ -21,8 +21,7 @@ TEST(FitWarningsTest, FailuresComeFirstWithAdviceOnceAndTheRestInOrder) {
   const std::string verdict = ChiSquareVerdict(fit);
   ASSERT_FALSE(verdict.empty());
   const std::vector<std::string> warnings = {
-      "2 image(s) without marker observations (I3, I4)",
-      "ceres: " + verdict,
+      "2 image(s) without marker observations (I3, I4)", "ceres: " + verdict,
       "no eop.csv: UT1-UTC and polar motion taken as zero",
       "rejected 3 of 40 observations with |residual| / sigma_px > 5 (2 solves); "
       "residuals.csv marks them outlier = 1",
@@ -37,8 +36,8 @@ TEST(FitWarningsTest, FailuresComeFirstWithAdviceOnceAndTheRestInOrder) {
   EXPECT_EQ(ordered[3], warnings[0]);
   EXPECT_EQ(ordered[4], warnings[2]);
   EXPECT_EQ(FitFailuresFirst(ordered), ordered);  // advice is added once
-  EXPECT_EQ(StderrWarningLine("calibrate", ordered[0]), "boresight calibrate: WARNING: " +
-                                                            ordered[0]);
+  EXPECT_EQ(StderrWarningLine("calibrate", ordered[0]),
+            "boresight calibrate: WARNING: " + ordered[0]);
   EXPECT_EQ(StderrWarningLine("calibrate", warnings[0]),
             "boresight calibrate: warning: " + warnings[0]);
 }
@@ -51,9 +50,9 @@ TEST(FitWarningsTest, Sigma0FarFromOneIsSaidOnlyWhenTheTestIsSilent) {
             "check them (boresight validate --diagnose)");
   EXPECT_TRUE(IsFitFailure(Sigma0Warning(2.5, 3, 0.03)));
   EXPECT_NE(Sigma0Warning(0.4, 3, 0.2), "");
-  EXPECT_EQ(Sigma0Warning(2.0, 3, 0.2), "");     // at the threshold: within
+  EXPECT_EQ(Sigma0Warning(2.0, 3, 0.2), "");  // at the threshold: within
   EXPECT_EQ(Sigma0Warning(0.5, 3, 0.2), "");
-  EXPECT_EQ(Sigma0Warning(2.5, 30, 1e-9), "");   // rejected: ChiSquareVerdict says it
+  EXPECT_EQ(Sigma0Warning(2.5, 30, 1e-9), "");  // rejected: ChiSquareVerdict says it
   EXPECT_EQ(Sigma0Warning(std::nullopt, 0, std::nullopt), "");
 }
 

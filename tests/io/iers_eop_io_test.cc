@@ -57,8 +57,8 @@ TEST(IersEopTest, EopCsvOfTheRowsReadsBackExactly) {
     flags.push_back(std::string(1, d.ut1_utc_flag));
   }
   std::string text;
-  ASSERT_TRUE(EopCsvText(EopTable(rows), {{"extra_ut1_utc_flag", flags}}, "eop.csv", &text,
-                         &error))
+  ASSERT_TRUE(EopCsvText(EopTable(rows), {{"extra_ut1_utc_flag", flags}}, "eop.csv",
+                         &text, &error))
       << error;
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "date,ut1_utc_s,xp_arcsec,yp_arcsec,extra_ut1_utc_flag");
@@ -112,11 +112,12 @@ std::string Over(const std::string& line, size_t at, const std::string& text) {
 TEST(IersEopTest, RefusesMalformedLinesByLineAndColumns) {
   const std::string good = ReadWholeFile(kLeap);
   const std::string line1 = good.substr(0, good.find('\n') + 1);
-  const std::string line2 = good.substr(line1.size(), good.find('\n', line1.size()) + 1 -
-                                                          line1.size());
-  EXPECT_EQ(ErrorOf(line1 + line2.substr(0, 60) + "\n"),
-            "finals.txt:2: expected a finals2000A line of at least 68 characters (UT1-UTC "
-            "in columns 59-68), found 60 characters");
+  const std::string line2 =
+      good.substr(line1.size(), good.find('\n', line1.size()) + 1 - line1.size());
+  EXPECT_EQ(
+      ErrorOf(line1 + line2.substr(0, 60) + "\n"),
+      "finals.txt:2: expected a finals2000A line of at least 68 characters (UT1-UTC "
+      "in columns 59-68), found 60 characters");
   std::string bad = Over(line2, 21, "x");  // "0.082883" -> "0.x82883"
   EXPECT_EQ(ErrorOf(line1 + bad),
             "finals.txt:2: columns 19-27 (Bulletin A PM-x, arcsec): expected a number, "
@@ -125,27 +126,32 @@ TEST(IersEopTest, RefusesMalformedLinesByLineAndColumns) {
             "finals.txt:2: columns 8-15 (MJD): expected an MJD after 57752 (line 1; one "
             "line per day, in order), found 57751");
   bad = Over(line2, 16, "F");
-  EXPECT_EQ(ErrorOf(bad), "finals.txt:1: column 17 (polar-motion flag): expected I (IERS "
-                          "value) or P (prediction), found 'F'");
+  EXPECT_EQ(ErrorOf(bad),
+            "finals.txt:1: column 17 (polar-motion flag): expected I (IERS "
+            "value) or P (prediction), found 'F'");
   bad = Over(line2, 4, "31");  // 161231 on the line of MJD 57752
-  EXPECT_EQ(ErrorOf(bad), "finals.txt:1: expected columns 1-6 to be the date of MJD 57752 "
-                          "(161230), found '161231'");
+  EXPECT_EQ(ErrorOf(bad),
+            "finals.txt:1: expected columns 1-6 to be the date of MJD 57752 "
+            "(161230), found '161231'");
   bad = Over(line2, 13, "50");
   EXPECT_EQ(ErrorOf(bad),
             "finals.txt:1: columns 8-15 (MJD): expected a whole day (values at 0h UTC), "
             "found 57752.5");
   bad = Over(line2, 58, "-406.91800");  // UT1-UTC in ms
-  EXPECT_EQ(ErrorOf(bad), "finals.txt:1: columns 59-68 (Bulletin A UT1-UTC, s): expected a "
-                          "value within +-0.9 s (leap seconds keep it so), found -406.918");
-  EXPECT_EQ(ErrorOf("161229 57751.00\n" + line2),
-            "finals.txt:1: expected polar motion and UT1-UTC (columns 17-68), found blanks "
-            "before line 2 with values (only the days after the predictions may have "
-            "none)");
+  EXPECT_EQ(ErrorOf(bad),
+            "finals.txt:1: columns 59-68 (Bulletin A UT1-UTC, s): expected a "
+            "value within +-0.9 s (leap seconds keep it so), found -406.918");
+  EXPECT_EQ(
+      ErrorOf("161229 57751.00\n" + line2),
+      "finals.txt:1: expected polar motion and UT1-UTC (columns 17-68), found blanks "
+      "before line 2 with values (only the days after the predictions may have "
+      "none)");
   EXPECT_EQ(ErrorOf("\n\n"),
             "finals.txt: expected finals2000A lines with polar motion and UT1-UTC, found "
             "none");
-  EXPECT_EQ(ErrorOf("16123"), "finals.txt:1: expected a finals2000A line of at least 15 "
-                              "characters (YYMMDD MJD), found 5 characters");
+  EXPECT_EQ(ErrorOf("16123"),
+            "finals.txt:1: expected a finals2000A line of at least 15 "
+            "characters (YYMMDD MJD), found 5 characters");
 }
 
 TEST(IersEopTest, ReadsEopC04AfterItsHeader) {
@@ -213,8 +219,9 @@ TEST(IersEopTest, RefusesMalformedC04Lines) {
   EXPECT_EQ(C04ErrorOf(Over(day1, 26, "x")),
             "c04.txt:1: columns 20-30 (x pole, arcsec): expected a number, found '   "
             "0.08x406'");
-  EXPECT_EQ(C04ErrorOf("header only\n"),
-            "c04.txt: expected EOP C04 lines (YYYY MM DD MJD x y UT1-UTC ...), found none");
+  EXPECT_EQ(
+      C04ErrorOf("header only\n"),
+      "c04.txt: expected EOP C04 lines (YYYY MM DD MJD x y UT1-UTC ...), found none");
 }
 
 }  // namespace
