@@ -5,6 +5,7 @@
 // Each time --diagnose must name the reading that undoes the corruption as its best.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -135,6 +136,14 @@ class DiagnoseAppTest : public ::testing::Test {
 
 TEST_F(DiagnoseAppTest, TheBundledSetReadsAsWritten) {
   EXPECT_EQ(Diagnose(set_), "as written (w, x, y, z), times UTC");
+  // At theta = 0 the markers miss by the true boresight's cross-axis part (truth/:
+  // t1 = -119.450", t2 = -300.451"): 323.3" at focal 1.5633 m and 7 um pixels is 350 px.
+  // 2 %: the star-tracker, GPS and catalogue errors of the set and t3's roll of the
+  // off-centre markers (465 px out, 106": 0.24 px) move it a little.
+  const double expected_px = std::hypot(119.44997282353462, 300.45080760166195) /
+                             206264.806 * 1.563333333 / 7e-6;
+  const std::string figure = Figure("as written (w, x, y, z), times UTC");
+  EXPECT_NEAR(std::stod(figure.substr(4)), expected_px, 0.02 * expected_px) << figure;
   EXPECT_TRUE(Says("  quaternions: read as written (docs/format.md)\n")) << out_;
   EXPECT_TRUE(Says("consistent with the stated sigmas")) << out_;
 }
