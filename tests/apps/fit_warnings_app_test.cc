@@ -1,7 +1,7 @@
-// Fit failures said out loud through the real executable: the bundled campaign set with
-// every sigma divided by 3600 fails calibrate's chi-square test; the failure is the first
-// line on stderr (WARNING, with what to try) and the first under report.md's Warnings.
-// adjust's second truth section says it is the two-step result's.
+// Fit failures said out loud through the real executable: the campaign set with every
+// sigma divided by 3600 fails calibrate's chi-square test, one iteration does not
+// converge; each is the first stderr line (WARNING, what to try) and the first under
+// report.md's Warnings. adjust's second truth section says it is the two-step result's.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -65,6 +65,26 @@ TEST(FitWarningsAppTest, ARejectedChiSquareIsTheFirstWarningEverywhere) {
       << r.err;
   EXPECT_NE(FirstLine(r.err).find("; check the stated sigmas and their units"),
             std::string::npos);
+  const std::string report = ReadFile(dir + "/cal/report.md");
+  const std::string warnings = report.substr(report.find("## Warnings\n\n") + 13);
+  EXPECT_EQ(FirstLine(warnings), "- " + FirstLine(r.err).substr(30)) << warnings;
+  fs::remove_all(dir);
+}
+
+// One iteration cannot converge; --allow_unconverged writes the result, said first.
+TEST(FitWarningsAppTest, AnUnconvergedSolveKeptIsTheFirstWarning) {
+  const std::string dir = MakeTempDir("unconverged");
+  ASSERT_FALSE(dir.empty());
+  const CommandResult r = RunBoresight("calibrate --dataset=" + kCampaign +
+                                       " --max_iterations=1 --allow_unconverged --out=" +
+                                       dir + "/cal");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(FirstLine(r.err).rfind("boresight calibrate: WARNING: ceres: did not converge "
+                                   "(NO_CONVERGENCE",
+                                   0),
+            0u)
+      << r.err;
+  EXPECT_NE(FirstLine(r.err).find("; try a larger --max_iterations"), std::string::npos);
   const std::string report = ReadFile(dir + "/cal/report.md");
   const std::string warnings = report.substr(report.find("## Warnings\n\n") + 13);
   EXPECT_EQ(FirstLine(warnings), "- " + FirstLine(r.err).substr(30)) << warnings;
