@@ -75,14 +75,15 @@ TEST(FitWarningsAppTest, ARejectedChiSquareIsTheFirstWarningEverywhere) {
 TEST(FitWarningsAppTest, AnUnconvergedSolveKeptIsTheFirstWarning) {
   const std::string dir = MakeTempDir("unconverged");
   ASSERT_FALSE(dir.empty());
-  const CommandResult r = RunBoresight("calibrate --dataset=" + kCampaign +
-                                       " --max_iterations=1 --allow_unconverged --out=" +
-                                       dir + "/cal");
+  const CommandResult r =
+      RunBoresight("calibrate --dataset=" + kCampaign +
+                   " --max_iterations=1 --allow_unconverged --out=" + dir + "/cal");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(FirstLine(r.err).rfind("boresight calibrate: WARNING: ceres: did not converge "
-                                   "(NO_CONVERGENCE",
-                                   0),
-            0u)
+  EXPECT_EQ(
+      FirstLine(r.err).rfind("boresight calibrate: WARNING: ceres: did not converge "
+                             "(NO_CONVERGENCE",
+                             0),
+      0u)
       << r.err;
   EXPECT_NE(FirstLine(r.err).find("; try a larger --max_iterations"), std::string::npos);
   const std::string report = ReadFile(dir + "/cal/report.md");
