@@ -7,7 +7,6 @@
 #include <gflags/gflags.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -182,7 +181,7 @@ void PrintSigmaCheck(const ImageSet& set, std::ostream& out) {
       << ")";
   // Within a factor of 2 of a unit factor, and not explained by chance (p < 0.01).
   const UnitFactor* match = nullptr;
-  bool too_small = s0 > 1.0;
+  const bool too_small = s0 > 1.0;
   for (const UnitFactor& u : kUnitFactors) {
     const double ratio = too_small ? s0 / u.factor : (1.0 / s0) / u.factor;
     if (ratio > 0.5 && ratio < 2.0) {
@@ -226,7 +225,7 @@ void PrintDiagnosis(const ImageSet& set, std::ostream& out) {
     out << "\n";
   }
   const ConventionHypothesis& best = d.hypotheses[d.best];
-  // The runner-up gives the margin: a reading is only named when it clearly wins.
+  // The runner-up, printed beside the best as its margin.
   int second = -1;
   for (size_t i = 0; i < d.hypotheses.size(); ++i) {
     const ConventionHypothesis& h = d.hypotheses[i];
