@@ -88,6 +88,22 @@ bool WriteOutliers(const ImageSet& set, const SimTruth& truth, const std::string
   return io::WriteTextFile(dir + "/truth/outliers.csv", text, error);
 }
 
+// The set and truth/outliers.csv into --out, whole or not at all; the skipped
+// observations said first.
+int WriteSet(const ImageSet& set, const SimTruth& truth, int off_sensor, int behind) {
+  if (off_sensor + behind > 0)
+    LOG(WARNING) << "skipped " << off_sensor << " observations off the sensor and " << behind
+                 << " behind the camera";
+  io::OutputDir dir;
+  std::string error;
+  if (!dir.Open(FLAGS_out, &error) || !io::WriteImageSet(set, dir.path(), &error) ||
+      !WriteOutliers(set, truth, dir.path(), &error) || !dir.Commit(&error)) {
+    std::cerr << "boresight simulate: " << error << "\n";
+    return kExitBadData;
+  }
+  return kExitOk;
+}
+
 void PrintThetaModel(const ImageSet& set) {
   if (!set.truth || set.truth->theta_terms.empty()) return;
   std::cout << "truth theta model (arcsec; rate arcsec/day):\n";
@@ -103,16 +119,9 @@ int RunCampaign(const ScenarioOptions& options, const CampaignOptions& campaign)
   std::string why;
   if (!SimulateCampaign(options, campaign, FLAGS_seed, FLAGS_run, &set, &why, &report))
     return UsageError(kName, why);
-  if (report.n_off_sensor + report.n_behind > 0)
-    LOG(WARNING) << "skipped " << report.n_off_sensor << " observations off the sensor and "
-                 << report.n_behind << " behind the camera";
-  io::OutputDir dir;
-  std::string error;
-  if (!dir.Open(FLAGS_out, &error) || !io::WriteImageSet(set, dir.path(), &error) ||
-      !WriteOutliers(set, report.truth, dir.path(), &error) || !dir.Commit(&error)) {
-    std::cerr << "boresight simulate: " << error << "\n";
-    return kExitBadData;
-  }
+  if (const int rc = WriteSet(set, report.truth, report.n_off_sensor, report.n_behind);
+      rc != kExitOk)
+    return rc;
   std::cout << "simulated " << FLAGS_out << " (seed " << FLAGS_seed << ", run " << FLAGS_run
             << "): a campaign of " << campaign.passes << " passes over "
             << Num(campaign.span_days) << " days, "
@@ -151,18 +160,10 @@ int RunSimulate() {
   SimulationReport report;
   if (!Simulate(options, FLAGS_seed, FLAGS_run, &set, &why, &report))
     return UsageError(kName, why);
-  if (report.n_off_sensor + report.n_behind > 0)
-    LOG(WARNING) << "skipped " << report.n_off_sensor
-                 << " observations off the sensor and " << report.n_behind
-                 << " behind the camera";
   if (report.n_outliers > 0) LOG(INFO) << report.n_outliers << " gross outliers added";
-  io::OutputDir dir;
-  std::string error;
-  if (!dir.Open(FLAGS_out, &error) || !io::WriteImageSet(set, dir.path(), &error) ||
-      !WriteOutliers(set, report.truth, dir.path(), &error) || !dir.Commit(&error)) {
-    std::cerr << "boresight simulate: " << error << "\n";
-    return kExitBadData;
-  }
+  if (const int rc = WriteSet(set, report.truth, report.n_off_sensor, report.n_behind);
+      rc != kExitOk)
+    return rc;
   PrintSummary(options, set, report, FLAGS_out);
   PrintThetaModel(set);
   return kExitOk;

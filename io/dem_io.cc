@@ -17,6 +17,7 @@
 
 #include "ba/model/units.h"
 #include "io/crs_transform.h"
+#include "io/gdal_quiet.h"
 
 namespace boresight::io {
 namespace {
@@ -29,17 +30,6 @@ struct DatasetCloser {
 };
 using Dataset = std::unique_ptr<void, DatasetCloser>;
 
-// Silences GDAL's stderr messages for its lifetime.
-class QuietGdal {
- public:
-  QuietGdal() {
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    CPLErrorReset();
-  }
-  ~QuietGdal() { CPLPopErrorHandler(); }
-  QuietGdal(const QuietGdal&) = delete;
-  QuietGdal& operator=(const QuietGdal&) = delete;
-};
 
 // The raster's reference system as WKT2 (keeps a vertical part WKT1 may lose).
 std::string WktOf(OGRSpatialReferenceH srs) {

@@ -20,6 +20,7 @@
 #include "ba/georef/ground_shapes.h"
 #include "ba/model/units.h"
 #include "ba/stats/error_ellipse.h"
+#include "io/gdal_quiet.h"
 #include "io/number_format.h"
 #include "io/output_dir.h"
 #include "io/plot_util.h"
@@ -28,17 +29,6 @@ namespace boresight::io {
 namespace {
 
 constexpr int kEllipseVertices = 72;
-
-class QuietGdal {
- public:
-  QuietGdal() {
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    CPLErrorReset();
-  }
-  ~QuietGdal() { CPLPopErrorHandler(); }
-  QuietGdal(const QuietGdal&) = delete;
-  QuietGdal& operator=(const QuietGdal&) = delete;
-};
 
 // OGR_CURRENT_DATE for this thread while the file is written.
 class FixedCurrentDate {
