@@ -61,10 +61,9 @@ ceres::CostFunction* WithThetaModel(ceres::CostFunction* cost, const ImageSpec& 
 }  // namespace
 
 Eigen::Vector3d EstimationProblem::ThetaAt(int c, int i) const {
-  Eigen::Vector3d theta = Theta(c);
-  const std::vector<double>& basis = spec_.images[i].theta_basis;
-  for (size_t j = 0; j < basis.size(); ++j) theta += basis[j] * ThetaTerm(c, static_cast<int>(j));
-  return theta;
+  std::vector<Eigen::Vector3d> terms;
+  for (size_t j = 0; j < nt_; ++j) terms.push_back(ThetaTerm(c, static_cast<int>(j)));
+  return ModelTheta(Theta(c), terms, spec_.images[i].theta_basis);
 }
 
 bool EstimationProblem::IsFree(const double* block) const {
