@@ -43,10 +43,11 @@ DEFINE_double(max_condition, 1e10,
 DEFINE_double(max_sd_arcsec, 600.0,
               "observability: an angle whose sd from the data alone exceeds this (arcsec) "
               "is unobservable");
-DEFINE_string(theta_model, "constant",
-              "ceres: how theta changes over the set's exposures: constant, drift (a rate "
-              "per day), orbital:K (K harmonics of the argument of latitude, 1 to 4) or "
-              "drift+orbital:K; writes theta_model.csv and theta_per_image.csv");
+DEFINE_string(
+    theta_model, "constant",
+    "ceres: how theta changes over the set's exposures: constant, drift (a rate "
+    "per day), orbital:K (K harmonics of the argument of latitude, 1 to 4) or "
+    "drift+orbital:K; writes theta_model.csv and theta_per_image.csv");
 DEFINE_double(model_alpha, 0.01,
               "--theta_model: level of the likelihood-ratio test between the nested "
               "models (0 to 0.5)");
@@ -133,7 +134,8 @@ bool CalibrateOptionsFromFlags(CalibrateOptions* o, std::string* why) {
   o->model_alpha = FLAGS_model_alpha;
   if (!o->ceres.theta_model.IsConstant() &&
       (o->solvers.size() != 1 || o->solvers[0] != SolverKind::kCeres)) {
-    *why = "--theta_model=" + FLAGS_theta_model + " is estimated by the ceres solver only "
+    *why = "--theta_model=" + FLAGS_theta_model +
+           " is estimated by the ceres solver only "
            "(the reference solvers estimate one constant theta): use --solver=ceres";
     return false;
   }

@@ -48,8 +48,10 @@ bool CampaignFromFlags(CampaignOptions* c, std::string* why) {
       if (comma == std::string::npos || !ParseNumber(site.substr(0, comma), &lat) ||
           !ParseNumber(site.substr(comma + 1), &lon) || !(lat >= -89.0 && lat <= 89.0) ||
           !(lon >= -180.0 && lon <= 360.0)) {
-        *why = "--campaign_sites: expected 'lat,lon' in deg (lat within 89, lon -180 to "
-               "360), found '" + site + "'";
+        *why =
+            "--campaign_sites: expected 'lat,lon' in deg (lat within 89, lon -180 to "
+            "360), found '" +
+            site + "'";
         return false;
       }
       c->sites.push_back(Geodetic{lat * kDegToRad, lon * kDegToRad, 0.0});

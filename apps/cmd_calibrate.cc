@@ -17,9 +17,9 @@
 #include "apps/calibration_flags.h"
 #include "apps/command.h"
 #include "apps/common_flags.h"
-#include "apps/telemetry_flags.h"
 #include "apps/convergence_flags.h"
 #include "apps/finite_results.h"
+#include "apps/telemetry_flags.h"
 #include "ba/calib/calibrate.h"
 #include "io/calibration_io.h"
 #include "io/calibration_report.h"
@@ -29,9 +29,9 @@
 #include "io/image_set_io.h"
 #include "io/interior_plot.h"
 #include "io/output_dir.h"
+#include "io/text_file.h"
 #include "io/theta_model_io.h"
 #include "io/theta_model_plot.h"
-#include "io/text_file.h"
 
 namespace boresight::app {
 namespace {
@@ -109,7 +109,8 @@ std::string TraceTooLong(const CalibrateOptions& o, const ImageSet& set) {
 
 // A time-varying theta: the headline's angles are theta0 (at the first exposure); the
 // further terms follow, one line each.
-void PrintThetaTerms(const ImageSet& set, const ThetaModel& model, const CameraCalibration& cal) {
+void PrintThetaTerms(const ImageSet& set, const ThetaModel& model,
+                     const CameraCalibration& cal) {
   const std::vector<std::string> names = model.TermNames();
   for (size_t j = 0; j < names.size() && j < cal.theta_terms_rad.size(); ++j) {
     std::cout << "  " << set.cameras[cal.camera].id << " " << names[j] << ":";
@@ -119,7 +120,8 @@ void PrintThetaTerms(const ImageSet& set, const ThetaModel& model, const CameraC
         continue;
       }
       char buf[64];
-      std::snprintf(buf, sizeof(buf), " t%d %+.4f\"", i + 1, cal.theta_terms_rad[j][i] * kRadToArcsec);
+      std::snprintf(buf, sizeof(buf), " t%d %+.4f\"", i + 1,
+                    cal.theta_terms_rad[j][i] * kRadToArcsec);
       std::cout << buf;
       if (cal.theta_model_covariance_rad2) {
         const int k = static_cast<int>(3 * (j + 1)) + i;
@@ -199,10 +201,11 @@ int RunCalibrate() {
       !io::WriteInteriorPlots(dir.path(), plots, static_cast<int>(set.cameras.size()),
                               !plots.empty() && io::GnuplotAvailable(), &plot_files,
                               &error) ||
-      !io::WriteTextFile(dir.path() + "/report.md",
-                         io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run,
-                                                       plot_files.report_lines, theta_lines),
-                         &error) ||
+      !io::WriteTextFile(
+          dir.path() + "/report.md",
+          io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run,
+                                        plot_files.report_lines, theta_lines),
+          &error) ||
       (FLAGS_trace &&
        !io::WriteTextFile(dir.path() + "/trace.csv", TraceCsv(set, run), &error)) ||
       (!model.IsConstant() &&
@@ -245,8 +248,10 @@ int RunCalibrate() {
       std::cout << "\n";
       PrintThetaTerms(set, model, cal);
     }
-  std::cout << "wrote " << FLAGS_out << "/{calibration.csv,residuals.csv,points.csv,report.md"
-            << (model.IsConstant() ? "" : ",theta_model.csv,theta_per_image.csv") << "}\n";
+  std::cout << "wrote " << FLAGS_out
+            << "/{calibration.csv,residuals.csv,points.csv,report.md"
+            << (model.IsConstant() ? "" : ",theta_model.csv,theta_per_image.csv")
+            << "}\n";
   for (const std::string& f : theta_files) plot_files.files.push_back(f);
   if (!plot_files.files.empty()) {
     std::cout << "wrote " << FLAGS_out << "/{";

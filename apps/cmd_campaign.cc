@@ -24,9 +24,10 @@
 DECLARE_int32(runs);
 DECLARE_string(theta_model);
 DECLARE_double(model_alpha);
-DEFINE_bool(model_choice, false,
-            "campaign: also make the nested models' likelihood-ratio test in every run and "
-            "count the model it picks");
+DEFINE_bool(
+    model_choice, false,
+    "campaign: also make the nested models' likelihood-ratio test in every run and "
+    "count the model it picks");
 
 namespace boresight::app {
 namespace {
@@ -47,13 +48,15 @@ int RunCampaign() {
   if (!ParseThetaModel(FLAGS_theta_model, &o.ceres.theta_model, &why))
     return UsageError(kName, "--theta_model: " + why);
   if (o.ceres.theta_model.IsConstant())
-    return UsageError(kName, "--theta_model: expected the model to estimate (drift, "
-                             "orbital:K or drift+orbital:K), found constant");
+    return UsageError(kName,
+                      "--theta_model: expected the model to estimate (drift, "
+                      "orbital:K or drift+orbital:K), found constant");
   NuisanceFromFlags(&o.ceres);
   o.runs = FLAGS_runs;
   o.seed = FLAGS_seed;
-  o.threads = FLAGS_threads > 0 ? FLAGS_threads
-                                : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  o.threads = FLAGS_threads > 0
+                  ? FLAGS_threads
+                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   o.model_choice = FLAGS_model_choice;
   o.alpha = FLAGS_model_alpha;
   if (!o.IsValid(&why)) return UsageError(kName, why);
@@ -88,7 +91,8 @@ const Registrar kRegistrar({
                "against their bound, NEES, model choice)",
     .usage = "boresight campaign --flagfile=F --theta_model=M --campaign_passes=N "
              "--campaign_days=D --runs=R --out=DIR",
-    .flag_files = {"apps/cmd_campaign.cc", "apps/scenario_flags.cc", "apps/campaign_flags.cc"},
+    .flag_files = {"apps/cmd_campaign.cc", "apps/scenario_flags.cc",
+                   "apps/campaign_flags.cc"},
     .common_flags = {"out", "seed", "threads", "runs", "theta_model", "model_alpha",
                      "estimate_points", "estimate_attitudes", "estimate_positions",
                      "estimate_focal", "correlate_star_tracker", "max_iterations"},

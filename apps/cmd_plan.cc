@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "apps/campaign_flags.h"
 #include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/flag_ranges.h"
-#include "apps/campaign_flags.h"
 #include "apps/row_flags.h"
 #include "apps/scenario_flags.h"
 #include "ba/experiment/planner.h"
@@ -61,9 +61,10 @@ DEFINE_double(
 DEFINE_double(target_rate_sd, 0.0,
               "> 0, --theta_model with a drift: mark the lines whose bound on the rate "
               "(largest over t1, t2, t3) is below this, arcsec per day");
-DEFINE_double(target_orbital_sd_arcsec, 0.0,
-              "> 0, --theta_model with orbital terms: mark the lines whose bound on every "
-              "orbital term (largest over the terms and angles) is below this, arcsec");
+DEFINE_double(
+    target_orbital_sd_arcsec, 0.0,
+    "> 0, --theta_model with orbital terms: mark the lines whose bound on every "
+    "orbital term (largest over the terms and angles) is below this, arcsec");
 DECLARE_string(theta_model);  // apps/calibration_flags.cc
 
 DEFINE_double(
@@ -173,10 +174,11 @@ int RunPlan() {
     if (!gflags::GetCommandLineFlagInfo(flag.c_str(), &info) ||
         (info.filename.find("apps/scenario_flags.cc") == std::string::npos &&
          info.filename.find("apps/campaign_flags.cc") == std::string::npos))
-      return UsageError(kName,
-                        "--sweep: expected a scenario or campaign flag (boresight simulate "
-                        "--help), found '" +
-                            flag + "'");
+      return UsageError(
+          kName,
+          "--sweep: expected a scenario or campaign flag (boresight simulate "
+          "--help), found '" +
+              flag + "'");
     const std::string list = FLAGS_sweep.substr(colon + 1);
     const char sep = list.find(';') != std::string::npos ? ';' : ',';
     values.clear();
@@ -253,15 +255,18 @@ int RunPlan() {
     if (const int rc = SweepScenario(row, flag, value, prefix, &scenario, &campaign);
         rc != kExitOk)
       return rc;
-    const std::string shown_value =
-        !flag.empty() ? value : FLAGS_row.empty() ? "base" : FLAGS_row;
+    const std::string shown_value = !flag.empty()       ? value
+                                    : FLAGS_row.empty() ? "base"
+                                                        : FLAGS_row;
     if (!theta_model.IsConstant()) {
       // A campaign with a time-varying boresight: the bound of each term.
       if (IsGeorefScenario(scenario))
-        return UsageError(kName, "--theta_model: expected a calibration scenario (markers), "
-                                 "found a geo-referencing one");
+        return UsageError(kName,
+                          "--theta_model: expected a calibration scenario (markers), "
+                          "found a geo-referencing one");
       if (v == 0)
-        table << io::PlanThetaModelHeader(options, theta_model, column, FLAGS_target_rate_sd,
+        table << io::PlanThetaModelHeader(options, theta_model, column,
+                                          FLAGS_target_rate_sd,
                                           FLAGS_target_orbital_sd_arcsec);
       ThetaModelBound bound;
       if (!BoundThetaModel(scenario, campaign, theta_model, options, &bound, &why)) {
@@ -370,7 +375,8 @@ const Registrar kRegistrar({
     .usage =
         "boresight plan --flagfile=F [--row=NAME] [--sweep=flag:v1,v2,...] [--draws=20] "
         "[--out=DIR]",
-    .flag_files = {"apps/cmd_plan.cc", "apps/scenario_flags.cc", "apps/campaign_flags.cc"},
+    .flag_files = {"apps/cmd_plan.cc", "apps/scenario_flags.cc",
+                   "apps/campaign_flags.cc"},
     .common_flags = {"seed", "out", "theta_model"},
     .run = RunPlan,
 });

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "apps/command.h"
 #include "apps/campaign_flags.h"
+#include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/scenario_flags.h"
 #include "ba/model/units.h"
@@ -92,8 +92,8 @@ bool WriteOutliers(const ImageSet& set, const SimTruth& truth, const std::string
 // observations said first.
 int WriteSet(const ImageSet& set, const SimTruth& truth, int off_sensor, int behind) {
   if (off_sensor + behind > 0)
-    LOG(WARNING) << "skipped " << off_sensor << " observations off the sensor and " << behind
-                 << " behind the camera";
+    LOG(WARNING) << "skipped " << off_sensor << " observations off the sensor and "
+                 << behind << " behind the camera";
   io::OutputDir dir;
   std::string error;
   if (!dir.Open(FLAGS_out, &error) || !io::WriteImageSet(set, dir.path(), &error) ||
@@ -122,8 +122,8 @@ int RunCampaign(const ScenarioOptions& options, const CampaignOptions& campaign)
   if (const int rc = WriteSet(set, report.truth, report.n_off_sensor, report.n_behind);
       rc != kExitOk)
     return rc;
-  std::cout << "simulated " << FLAGS_out << " (seed " << FLAGS_seed << ", run " << FLAGS_run
-            << "): a campaign of " << campaign.passes << " passes over "
+  std::cout << "simulated " << FLAGS_out << " (seed " << FLAGS_seed << ", run "
+            << FLAGS_run << "): a campaign of " << campaign.passes << " passes over "
             << Num(campaign.span_days) << " days, "
             << (campaign.sites.empty() ? 1 : campaign.sites.size()) << " site(s)\n";
   std::cout << "images: " << set.images.size() << ", points: " << set.points.size()
@@ -133,8 +133,8 @@ int RunCampaign(const ScenarioOptions& options, const CampaignOptions& campaign)
     u_min = std::min(u_min, u * kRadToDeg);
     u_max = std::max(u_max, u * kRadToDeg);
   }
-  std::cout << "argument of latitude: " << Num(u_min, "%.2f") << " to " << Num(u_max, "%.2f")
-            << " deg\n";
+  std::cout << "argument of latitude: " << Num(u_min, "%.2f") << " to "
+            << Num(u_max, "%.2f") << " deg\n";
   PrintThetaModel(set);
   return kExitOk;
 }
@@ -174,7 +174,8 @@ const Registrar kRegistrar({
     .summary = "simulate an image set with truth (the paper's scenario, every assumption "
                "a flag)",
     .usage = "boresight simulate --flagfile=F --out=DIR --seed=N [--run=K]",
-    .flag_files = {"apps/cmd_simulate.cc", "apps/scenario_flags.cc", "apps/campaign_flags.cc"},
+    .flag_files = {"apps/cmd_simulate.cc", "apps/scenario_flags.cc",
+                   "apps/campaign_flags.cc"},
     .common_flags = {"out", "seed", "run"},
     .run = RunSimulate,
 });

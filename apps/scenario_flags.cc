@@ -295,17 +295,20 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
     return false;
   }
   std::vector<Eigen::Vector3d> terms;
-  if (!ParseTriples("theta_terms_true_arcsec", FLAGS_theta_terms_true_arcsec, &terms, why))
+  if (!ParseTriples("theta_terms_true_arcsec", FLAGS_theta_terms_true_arcsec, &terms,
+                    why))
     return false;
   if (static_cast<int>(terms.size()) != o->theta_model_true.TermCount()) {
     *why = "--theta_terms_true_arcsec: expected " +
-           std::to_string(o->theta_model_true.TermCount()) + " terms (t1,t2,t3 each) for "
-           "--theta_model_true=" + FLAGS_theta_model_true + ", found " +
-           std::to_string(terms.size());
+           std::to_string(o->theta_model_true.TermCount()) +
+           " terms (t1,t2,t3 each) for "
+           "--theta_model_true=" +
+           FLAGS_theta_model_true + ", found " + std::to_string(terms.size());
     return false;
   }
   o->theta_terms_true_rad.clear();
-  for (const Eigen::Vector3d& t : terms) o->theta_terms_true_rad.push_back(t * kArcsecToRad);
+  for (const Eigen::Vector3d& t : terms)
+    o->theta_terms_true_rad.push_back(t * kArcsecToRad);
   o->focal_error = FLAGS_focal_error;
   o->sigma_focal_rel = FLAGS_sigma_focal_rel;
   if (!ParseList("distortion", FLAGS_distortion, 5, &v, why)) return false;

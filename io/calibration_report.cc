@@ -1,6 +1,5 @@
 // Markdown for people: numbers rounded for reading (the CSV files keep full precision).
 #include "io/calibration_report.h"
-#include "io/theta_model_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +9,7 @@
 #include "io/fit_warnings.h"
 #include "io/interior_report.h"
 #include "io/number_format.h"
+#include "io/theta_model_report.h"
 
 namespace boresight::io {
 namespace {
@@ -75,11 +75,12 @@ ResidualStats Stats(const CalibrationResult& r) {
 
 }  // namespace
 
-std::string CalibrationReportMarkdown(
-    const std::string& dataset, const CalibrationData& data,
-    const CalibrateOptions& options, const CalibrationRun& run,
-    const std::vector<std::string>& interior_plot_lines,
-    const std::vector<std::string>& theta_plot_lines) {
+std::string CalibrationReportMarkdown(const std::string& dataset,
+                                      const CalibrationData& data,
+                                      const CalibrateOptions& options,
+                                      const CalibrationRun& run,
+                                      const std::vector<std::string>& interior_plot_lines,
+                                      const std::vector<std::string>& theta_plot_lines) {
   const ImageSet& set = *data.set;
   std::ostringstream md;
   md << "# Boresight calibration\n\n";

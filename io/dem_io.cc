@@ -30,7 +30,6 @@ struct DatasetCloser {
 };
 using Dataset = std::unique_ptr<void, DatasetCloser>;
 
-
 // The raster's reference system as WKT2 (keeps a vertical part WKT1 may lose).
 std::string WktOf(OGRSpatialReferenceH srs) {
   char* wkt = nullptr;

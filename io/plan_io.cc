@@ -113,10 +113,12 @@ std::string PlanThetaModelHeader(const PlanOptions& options, const ThetaModel& m
   t << "## Cramer-Rao bound of a time-varying boresight, --theta_model="
     << ThetaModelName(model) << " (1 sigma)\n\n"
     << "Model: the calibration's collinearity residuals and priors at the truth with "
-       "theta(t) = theta0 + rate (t - t0) + sum_k [a_k cos(k u) + b_k sin(k u)], nuisance "
+       "theta(t) = theta0 + rate (t - t0) + sum_k [a_k cos(k u) + b_k sin(k u)], "
+       "nuisance "
     << (options.nuisance ? "unknown with its prior" : "known exactly")
     << "; averaged as variances over " << options.draws << " campaigns (seed "
-    << options.seed << "). Each cell: the largest sd over t1, t2, t3 (arcsec; the rate "
+    << options.seed
+    << "). Each cell: the largest sd over t1, t2, t3 (arcsec; the rate "
        "arcsec per day), then t1 / t2 / t3.\n\n";
   std::vector<std::string> terms = model.TermNames();
   terms.insert(terms.begin(), "theta0");
@@ -139,14 +141,16 @@ std::string PlanThetaModelLine(const std::string& value, const ThetaModelBound& 
   double rate = 0.0, orbital = 0.0;
   for (size_t j = 0; j < bound.terms.size(); ++j) {
     const Eigen::Vector3d sd = bound.sd.segment<3>(3 * j) * kRadToArcsec;
-    t << " " << FormatWith("%.4g", sd.maxCoeff()) << " (" << FormatWith("%.3g", sd[0]) << " / "
-      << FormatWith("%.3g", sd[1]) << " / " << FormatWith("%.3g", sd[2]) << ") |";
+    t << " " << FormatWith("%.4g", sd.maxCoeff()) << " (" << FormatWith("%.3g", sd[0])
+      << " / " << FormatWith("%.3g", sd[1]) << " / " << FormatWith("%.3g", sd[2])
+      << ") |";
     if (bound.terms[j] == "rate_per_day") rate = sd.maxCoeff();
     if (bound.terms[j].rfind("cos", 0) == 0 || bound.terms[j].rfind("sin", 0) == 0)
       orbital = std::max(orbital, sd.maxCoeff());
   }
   if (target_rate_sd > 0) t << (rate < target_rate_sd ? " yes |" : " no |");
-  if (target_orbital_sd_arcsec > 0) t << (orbital < target_orbital_sd_arcsec ? " yes |" : " no |");
+  if (target_orbital_sd_arcsec > 0)
+    t << (orbital < target_orbital_sd_arcsec ? " yes |" : " no |");
   t << "\n";
   return t.str();
 }

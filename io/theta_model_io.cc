@@ -37,23 +37,26 @@ Eigen::Vector3d ThetaAtImage(const CalibrationData& data, const ThetaModel& mode
   const Eigen::MatrixXd b = BasisMatrix(basis);
   Eigen::VectorXd c(b.cols());
   c.head<3>() = cal.theta_rad;
-  for (size_t j = 0; j < cal.theta_terms_rad.size(); ++j) c.segment<3>(3 * (j + 1)) = cal.theta_terms_rad[j];
+  for (size_t j = 0; j < cal.theta_terms_rad.size(); ++j)
+    c.segment<3>(3 * (j + 1)) = cal.theta_terms_rad[j];
   if (covariance != nullptr && cal.theta_model_covariance_rad2)
     *covariance = b * *cal.theta_model_covariance_rad2 * b.transpose();
   return b * c;
 }
 
 bool WriteThetaModelCsv(const ImageSet& set, const CalibrationResult& result,
-                        const ThetaModel& model, const std::string& path, std::string* error) {
-  CsvWriter w("theta_model.csv", {"camera_id", "term", "t1_arcsec", "t2_arcsec", "t3_arcsec",
-                                  "sd1_arcsec", "sd2_arcsec", "sd3_arcsec"});
+                        const ThetaModel& model, const std::string& path,
+                        std::string* error) {
+  CsvWriter w("theta_model.csv", {"camera_id", "term", "t1_arcsec", "t2_arcsec",
+                                  "t3_arcsec", "sd1_arcsec", "sd2_arcsec", "sd3_arcsec"});
   std::vector<std::string> names = model.TermNames();
   names.insert(names.begin(), "theta0");
   for (const CameraCalibration& cal : result.cameras) {
     for (size_t j = 0; j < names.size(); ++j) {
       w.Id(set.cameras[cal.camera].id);
       w.Id(names[j]);
-      const Eigen::Vector3d value = j == 0 ? cal.theta_rad : cal.theta_terms_rad.at(j - 1);
+      const Eigen::Vector3d value =
+          j == 0 ? cal.theta_rad : cal.theta_terms_rad.at(j - 1);
       for (int a = 0; a < 3; ++a) w.Number(value[a] * kRadToArcsec);
       for (int a = 0; a < 3; ++a) {
         if (cal.theta_model_covariance_rad2) {
@@ -74,22 +77,28 @@ bool WriteThetaPerImageCsv(const CalibrationData& data, const CalibrationResult&
                            const ThetaModel& model, const std::string& path,
                            std::string* error) {
   const ImageSet& set = *data.set;
-  CsvWriter w("theta_per_image.csv", {"image_id", "u_deg", "t1_arcsec", "t2_arcsec",
-                                      "t3_arcsec", "sd1_arcsec", "sd2_arcsec", "sd3_arcsec"});
+  CsvWriter w("theta_per_image.csv",
+              {"image_id", "u_deg", "t1_arcsec", "t2_arcsec", "t3_arcsec", "sd1_arcsec",
+               "sd2_arcsec", "sd3_arcsec"});
   for (size_t i = 0; i < set.images.size(); ++i) {
     const CameraCalibration* cal = nullptr;
     for (const CameraCalibration& c : result.cameras)
       if (c.camera == set.images[i].camera) cal = &c;
     if (cal == nullptr) continue;
     Eigen::Matrix3d cov;
-    const Eigen::Vector3d theta = ThetaAtImage(data, model, *cal, static_cast<int>(i), &cov);
+    const Eigen::Vector3d theta =
+        ThetaAtImage(data, model, *cal, static_cast<int>(i), &cov);
     w.Id(set.images[i].id);
-    if (data.phases[i].has_u) w.Number(data.phases[i].u_rad * kRadToDeg);
-    else w.Empty();
+    if (data.phases[i].has_u)
+      w.Number(data.phases[i].u_rad * kRadToDeg);
+    else
+      w.Empty();
     for (int a = 0; a < 3; ++a) w.Number(theta[a] * kRadToArcsec);
     for (int a = 0; a < 3; ++a) {
-      if (cal->theta_model_covariance_rad2) w.Number(std::sqrt(std::max(0.0, cov(a, a))) * kRadToArcsec);
-      else w.Empty();
+      if (cal->theta_model_covariance_rad2)
+        w.Number(std::sqrt(std::max(0.0, cov(a, a))) * kRadToArcsec);
+      else
+        w.Empty();
     }
     w.EndRow();
   }

@@ -6,9 +6,8 @@
 #ifndef BORESIGHT_IO_THETA_MODEL_IO_H_
 #define BORESIGHT_IO_THETA_MODEL_IO_H_
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "ba/calib/calibrate.h"
 #include "ba/model/image_set.h"
@@ -22,7 +21,8 @@ Eigen::Vector3d ThetaAtImage(const CalibrationData& data, const ThetaModel& mode
                              Eigen::Matrix3d* covariance);
 
 bool WriteThetaModelCsv(const ImageSet& set, const CalibrationResult& result,
-                        const ThetaModel& model, const std::string& path, std::string* error);
+                        const ThetaModel& model, const std::string& path,
+                        std::string* error);
 
 // Every image of a camera in `result`, in images.csv order; u_deg empty where the image
 // has no argument of latitude (a drift model needs none).

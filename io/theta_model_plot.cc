@@ -30,7 +30,8 @@ int TermIndex(const ThetaModel& model, const std::string& name) {
 Eigen::VectorXd CoefficientsOf(const CameraCalibration& cal) {
   Eigen::VectorXd c(3 * (1 + cal.theta_terms_rad.size()));
   c.head<3>() = cal.theta_rad;
-  for (size_t j = 0; j < cal.theta_terms_rad.size(); ++j) c.segment<3>(3 * (j + 1)) = cal.theta_terms_rad[j];
+  for (size_t j = 0; j < cal.theta_terms_rad.size(); ++j)
+    c.segment<3>(3 * (j + 1)) = cal.theta_terms_rad[j];
   return c;
 }
 
@@ -54,8 +55,8 @@ Eigen::VectorXd HarmonicGradient(const ThetaModel& m, int n, int a, double u) {
 
 // The simulated truth's coefficients in the estimated model's order (zero where the
 // truth has no such term); false without truth/theta_model.csv for the camera.
-bool TrueCoefficients(const ImageSet& set, const ThetaModel& m, const std::string& camera_id,
-                      Eigen::VectorXd* c) {
+bool TrueCoefficients(const ImageSet& set, const ThetaModel& m,
+                      const std::string& camera_id, Eigen::VectorXd* c) {
   if (!set.truth) return false;
   *c = Eigen::VectorXd::Zero(3 * (1 + m.TermCount()));
   bool any = false;
@@ -77,7 +78,9 @@ std::string Span(const CalibrationData& data, double* days) {
 
 }  // namespace
 
-std::string ThetaTimeStem(const std::string& id) { return "theta_time_" + FileNamePart(id); }
+std::string ThetaTimeStem(const std::string& id) {
+  return "theta_time_" + FileNamePart(id);
+}
 std::string ThetaUStem(const std::string& id) { return "theta_u_" + FileNamePart(id); }
 
 std::string ThetaPlotData(const CalibrationData& data, const CalibrateOptions& options,
@@ -86,13 +89,14 @@ std::string ThetaPlotData(const CalibrationData& data, const CalibrateOptions& o
   const ImageSet& set = *data.set;
   const Eigen::VectorXd c = CoefficientsOf(cal);
   const int n = static_cast<int>(c.size());
-  const Eigen::MatrixXd cov = cal.theta_model_covariance_rad2 ? *cal.theta_model_covariance_rad2
-                                                              : Eigen::MatrixXd::Zero(n, n);
+  const Eigen::MatrixXd cov = cal.theta_model_covariance_rad2
+                                  ? *cal.theta_model_covariance_rad2
+                                  : Eigen::MatrixXd::Zero(n, n);
   double span = 0.0;
   Span(data, &span);
   std::ostringstream d;
-  d << "# theta model " << ThetaModelName(m) << " of camera " << set.cameras[cal.camera].id
-    << ", arcsec (days since the first exposure, u deg)\n";
+  d << "# theta model " << ThetaModelName(m) << " of camera "
+    << set.cameras[cal.camera].id << ", arcsec (days since the first exposure, u deg)\n";
   d << "# index 0: days, then per angle the drift part theta0 + rate d and its sd\n";
   for (int s = 0; s < kBandSamples; ++s) {
     const double days = span * s / (kBandSamples - 1);
@@ -108,12 +112,14 @@ std::string ThetaPlotData(const CalibrationData& data, const CalibrateOptions& o
   for (size_t i = 0; i < set.images.size(); ++i) {
     if (set.images[i].camera != cal.camera) continue;
     const OrbitPhase& p = data.phases[i];
-    const Eigen::Vector3d t = m.Evaluate(cal.theta_rad, cal.theta_terms_rad, p.days, p.u_rad);
+    const Eigen::Vector3d t =
+        m.Evaluate(cal.theta_rad, cal.theta_terms_rad, p.days, p.u_rad);
     d << N(p.days) << " " << (p.has_u ? N(p.u_rad * kRadToDeg) : "NaN");
     for (int a = 0; a < 3; ++a) d << " " << N(t[a] * kRadToArcsec);
     d << "\n";
   }
-  d << "\n\n# index 2: each pass alone (constant theta): days u_deg t1 t2 t3 sd1 sd2 sd3, "
+  d << "\n\n# index 2: each pass alone (constant theta): days u_deg t1 t2 t3 sd1 sd2 "
+       "sd3, "
        "then t - the model's drift part at its days (o1 o2 o3)\n";
   bool any = false;
   if (static_cast<size_t>(cal.camera) < run.pass_estimates.size())
@@ -123,9 +129,15 @@ std::string ThetaPlotData(const CalibrationData& data, const CalibrateOptions& o
       d << N(pass.days) << " " << (pass.has_u ? N(pass.u_rad * kRadToDeg) : "NaN");
       for (int a = 0; a < 3; ++a) d << " " << N(pass.theta_rad[a] * kRadToArcsec);
       for (int a = 0; a < 3; ++a)
-        d << " " << (pass.covariance_rad2 ? N(std::sqrt(std::max(0.0, (*pass.covariance_rad2)(a, a))) * kRadToArcsec) : "0");
+        d << " "
+          << (pass.covariance_rad2
+                  ? N(std::sqrt(std::max(0.0, (*pass.covariance_rad2)(a, a))) *
+                      kRadToArcsec)
+                  : "0");
       for (int a = 0; a < 3; ++a)
-        d << " " << N((pass.theta_rad[a] - DriftGradient(m, n, a, pass.days).dot(c)) * kRadToArcsec);
+        d << " "
+          << N((pass.theta_rad[a] - DriftGradient(m, n, a, pass.days).dot(c)) *
+               kRadToArcsec);
       d << "\n";
     }
   if (!any) d << "NaN NaN NaN NaN NaN NaN NaN NaN NaN NaN NaN\n";
@@ -146,14 +158,16 @@ std::string ThetaPlotData(const CalibrationData& data, const CalibrateOptions& o
     for (int s = 0; s < kBandSamples; ++s) {
       const double days = span * s / (kBandSamples - 1);
       d << N(days);
-      for (int a = 0; a < 3; ++a) d << " " << N(DriftGradient(m, n, a, days).dot(truth) * kRadToArcsec);
+      for (int a = 0; a < 3; ++a)
+        d << " " << N(DriftGradient(m, n, a, days).dot(truth) * kRadToArcsec);
       d << "\n";
     }
     d << "\n\n# index 5: the true harmonic part: u_deg t1 t2 t3\n";
     for (int s = 0; s < kHarmonicSamples; ++s) {
       const double u = 2.0 * M_PI * s / (kHarmonicSamples - 1);
       d << N(u * kRadToDeg);
-      for (int a = 0; a < 3; ++a) d << " " << N(HarmonicGradient(m, n, a, u).dot(truth) * kRadToArcsec);
+      for (int a = 0; a < 3; ++a)
+        d << " " << N(HarmonicGradient(m, n, a, u).dot(truth) * kRadToArcsec);
       d << "\n";
     }
   }
@@ -185,13 +199,19 @@ std::string Script(const CalibrationData& data, const CalibrateOptions& options,
                              : ": theta over " + span_text + " days") +
                      " (arcsec, 1-sigma)")
     << "\nset key outside right top vertical\nset grid\nset lmargin 12\nset rmargin 38\n";
-  if (over_u) g << "set xrange [0:360]\nset xtics 45\n";
-  else g << "set xrange [0:" << FormatWith("%.6g", std::max(span, 1e-6) * 1.02) << "]\n";
+  if (over_u)
+    g << "set xrange [0:360]\nset xtics 45\n";
+  else
+    g << "set xrange [0:" << FormatWith("%.6g", std::max(span, 1e-6) * 1.02) << "]\n";
   for (int a = 0; a < 3; ++a) {
     const std::string axis = kAngle[a];
     if (a == 1) g << "unset key  # the top panel's key names every curve\n";
     g << "set ylabel '" << axis << " (arcsec)'\n";
-    g << "set xlabel '" << (a == 2 ? (over_u ? "argument of latitude u (deg)" : "days since the first exposure") : "") << "'\n";
+    g << "set xlabel '"
+      << (a == 2 ? (over_u ? "argument of latitude u (deg)"
+                           : "days since the first exposure")
+                 : "")
+      << "'\n";
     if (cal.held[a]) {
       g << "set label 1 '" << axis << " held at 0' at graph 0.5,0.5 center\n"
         << "plot [0:1] [-1:1] NaN notitle\nunset label 1\n";
@@ -199,28 +219,32 @@ std::string Script(const CalibrationData& data, const CalibrateOptions& options,
     }
     if (!over_u) {
       const int b = 2 + 2 * a, s = 3 + 2 * a, e = 3 + a;
-      g << "plot '" << dat << "' index 0 using 1:($" << b << "-$" << s << "):($" << b << "+$"
-        << s << ") with filledcurves fc rgb '#c8dcf0' title '1-sigma band', \\\n"
+      g << "plot '" << dat << "' index 0 using 1:($" << b << "-$" << s << "):($" << b
+        << "+$" << s << ") with filledcurves fc rgb '#c8dcf0' title '1-sigma band', \\\n"
         << "     '' index 0 using 1:" << b << " with lines lw 2 lc rgb '#1060c0' title "
         << "'theta0 + rate (t - t0)', \\\n"
-        << "     '' index 1 using 1:" << e << " with points pt 7 ps 0.35 lc rgb '#606060' "
+        << "     '' index 1 using 1:" << e
+        << " with points pt 7 ps 0.35 lc rgb '#606060' "
         << "title 'model at each exposure', \\\n"
-        << "     '' index 2 using 1:" << e << ":" << e + 3 << " with yerrorbars pt 7 ps 0.9 "
+        << "     '' index 2 using 1:" << e << ":" << e + 3
+        << " with yerrorbars pt 7 ps 0.9 "
         << "lc rgb '#d02020' title 'each pass alone'";
       if (has_truth)
-        g << ", \\\n     '' index 4 using 1:" << 2 + a << " with lines dt 2 lw 1.5 lc rgb "
+        g << ", \\\n     '' index 4 using 1:" << 2 + a
+          << " with lines dt 2 lw 1.5 lc rgb "
           << "'black' title 'true drift part'";
       g << "\n";
     } else {
       const int h = 2 + 2 * a, s = 3 + 2 * a, o = 9 + a, e = 6 + a;
-      g << "plot '" << dat << "' index 3 using 1:($" << h << "-$" << s << "):($" << h << "+$"
-        << s << ") with filledcurves fc rgb '#c8dcf0' title '1-sigma band', \\\n"
+      g << "plot '" << dat << "' index 3 using 1:($" << h << "-$" << s << "):($" << h
+        << "+$" << s << ") with filledcurves fc rgb '#c8dcf0' title '1-sigma band', \\\n"
         << "     '' index 3 using 1:" << h << " with lines lw 2 lc rgb '#1060c0' title "
         << "'fitted harmonics', \\\n"
         << "     '' index 2 using 2:" << o << ":" << e << " with yerrorbars pt 7 ps 0.9 "
         << "lc rgb '#d02020' title 'each pass less the drift part'";
       if (has_truth)
-        g << ", \\\n     '' index 5 using 1:" << 2 + a << " with lines dt 2 lw 1.5 lc rgb "
+        g << ", \\\n     '' index 5 using 1:" << 2 + a
+          << " with lines dt 2 lw 1.5 lc rgb "
           << "'black' title 'true harmonics'";
       g << "\n";
     }
@@ -252,7 +276,8 @@ bool WriteThetaModelPlots(const std::string& dir, const CalibrationData& data,
     const std::string dat = "theta_" + FileNamePart(id) + ".dat";
     std::vector<std::pair<std::string, std::string>> scripts = {
         {ThetaTimeStem(id), ThetaTimeScript(data, options, cal)}};
-    if (m.harmonics > 0) scripts.push_back({ThetaUStem(id), ThetaUScript(data, options, cal)});
+    if (m.harmonics > 0)
+      scripts.push_back({ThetaUStem(id), ThetaUScript(data, options, cal)});
     if (!WriteTextFile(dir + "/" + dat, ThetaPlotData(data, options, run, cal), error))
       return false;
     files->push_back(dat);
@@ -263,8 +288,10 @@ bool WriteThetaModelPlots(const std::string& dir, const CalibrationData& data,
       files->push_back(stem + ".gp");
       const bool drawn = run_gnuplot && RunGnuplot(dir, stem + ".gp");
       if (drawn) files->push_back(stem + ".png");
-      line += (k > 0 ? "; " : "") + std::string("`") + stem + (drawn ? ".png`" : ".gp` (not drawn: no gnuplot)") +
-              (k == 0 ? " theta over the campaign" : " the orbit-periodic part against u");
+      line +=
+          (k > 0 ? "; " : "") + std::string("`") + stem +
+          (drawn ? ".png`" : ".gp` (not drawn: no gnuplot)") +
+          (k == 0 ? " theta over the campaign" : " the orbit-periodic part against u");
     }
     report_lines->push_back(line);
   }

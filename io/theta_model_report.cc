@@ -16,7 +16,8 @@ std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 
 }  // namespace
 
-std::string ThetaModelReportMarkdown(const CalibrationData& data, const CalibrateOptions& options,
+std::string ThetaModelReportMarkdown(const CalibrationData& data,
+                                     const CalibrateOptions& options,
                                      const CalibrationRun& run,
                                      const std::vector<std::string>& plot_lines) {
   const ThetaModel& model = options.ceres.theta_model;
@@ -35,12 +36,15 @@ std::string ThetaModelReportMarkdown(const CalibrationData& data, const Calibrat
     }
   }
   md << "theta(t) = theta0 + rate (t - t0) + sum_k [a_k cos(k u) + b_k sin(k u)], t0 the "
-        "first exposure (" << FormatIsoUtc(data.exposures[first].epoch, 6) << ", image '"
+        "first exposure ("
+     << FormatIsoUtc(data.exposures[first].epoch, 6) << ", image '"
      << set.images[first].id << "'), u the argument of latitude. The exposures span "
      << F("%.4f", days) << " days";
-  if (u_min <= u_max) md << " and u from " << F("%.2f", u_min) << " to " << F("%.2f", u_max) << " deg";
+  if (u_min <= u_max)
+    md << " and u from " << F("%.2f", u_min) << " to " << F("%.2f", u_max) << " deg";
   md << ". calibration.csv holds theta0 (theta at t0); theta_model.csv the terms and "
-        "theta_per_image.csv theta at each exposure, with its sd. Orbital terms in arcsec, "
+        "theta_per_image.csv theta at each exposure, with its sd. Orbital terms in "
+        "arcsec, "
         "the rate in arcsec per day, ± one sd.\n\n";
   std::vector<std::string> names = model.TermNames();
   names.insert(names.begin(), "theta0");
@@ -65,7 +69,10 @@ std::string ThetaModelReportMarkdown(const CalibrationData& data, const Calibrat
         }
         md << F("%+.4f", v[a] * kRadToArcsec);
         if (cal.theta_model_covariance_rad2)
-          md << " ± " << F("%.4f", std::sqrt(std::max(0.0, (*cal.theta_model_covariance_rad2)(k, k))) * kRadToArcsec);
+          md << " ± "
+             << F("%.4f",
+                  std::sqrt(std::max(0.0, (*cal.theta_model_covariance_rad2)(k, k))) *
+                      kRadToArcsec);
       }
       md << " | ";
       for (int a = 0; a < 3 && obs != nullptr; ++a)
@@ -91,10 +98,13 @@ std::string ThetaModelReportMarkdown(const CalibrationData& data, const Calibrat
           "parameters | p |\n|---|---|---|---|---|---|\n";
     for (size_t k = 0; k < c.fits.size(); ++k) {
       const ThetaModelFit& f = c.fits[k];
-      md << "| " << ThetaModelName(f.model) << (f.converged ? "" : " (not converged)") << " | "
-         << F("%.6g", f.chi2) << " | " << f.degrees_of_freedom << " | ";
-      if (k == 0) md << "- | - | - |\n";
-      else md << F("%.4g", f.lr) << " | " << f.lr_dof << " | " << F("%.3g", f.p_value) << " |\n";
+      md << "| " << ThetaModelName(f.model) << (f.converged ? "" : " (not converged)")
+         << " | " << F("%.6g", f.chi2) << " | " << f.degrees_of_freedom << " | ";
+      if (k == 0)
+        md << "- | - | - |\n";
+      else
+        md << F("%.4g", f.lr) << " | " << f.lr_dof << " | " << F("%.3g", f.p_value)
+           << " |\n";
     }
     md << "\nThe data support **" << ThetaModelName(c.supported) << "** at level "
        << F("%g", c.alpha) << " (the largest model whose own step has p below it).";

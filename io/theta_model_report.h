@@ -14,7 +14,8 @@ namespace boresight::io {
 
 // Empty for a constant theta (the report as before the model existed).
 // plot_lines: the lines naming the plots (io/theta_model_plot.h), listed at the end.
-std::string ThetaModelReportMarkdown(const CalibrationData& data, const CalibrateOptions& options,
+std::string ThetaModelReportMarkdown(const CalibrationData& data,
+                                     const CalibrateOptions& options,
                                      const CalibrationRun& run,
                                      const std::vector<std::string>& plot_lines = {});
 

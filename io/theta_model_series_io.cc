@@ -20,16 +20,20 @@ std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 std::string ThetaModelSeriesTable(const ThetaModelSeriesOptions& o,
                                   const ThetaModelSeriesSummary& s) {
   std::ostringstream md;
-  md << "# Campaign series: --theta_model=" << ThetaModelName(o.ceres.theta_model) << "\n\n";
-  md << s.runs << " runs (seed " << o.seed << ", run k on streams (seed, k)) of a campaign of "
-     << o.campaign.passes << " passes over " << F("%g", o.campaign.span_days) << " days at "
-     << (o.campaign.sites.empty() ? 1 : o.campaign.sites.size())
-     << " site(s), " << o.scenario.pitches_rad.size() << " images a pass; truth "
+  md << "# Campaign series: --theta_model=" << ThetaModelName(o.ceres.theta_model)
+     << "\n\n";
+  md << s.runs << " runs (seed " << o.seed
+     << ", run k on streams (seed, k)) of a campaign of " << o.campaign.passes
+     << " passes over " << F("%g", o.campaign.span_days) << " days at "
+     << (o.campaign.sites.empty() ? 1 : o.campaign.sites.size()) << " site(s), "
+     << o.scenario.pitches_rad.size() << " images a pass; truth "
      << "--theta_model_true=" << ThetaModelName(o.scenario.theta_model_true)
-     << ". Each run: simulate, calibrate with Ceres (the terms and every nuisance with its "
+     << ". Each run: simulate, calibrate with Ceres (the terms and every nuisance with "
+        "its "
         "prior), and the Cramer-Rao bound of [theta0; terms] at the run's truth from the "
         "same specification. Arcsec; the rate in arcsec per day.\n\n";
-  md << "| term | angle | truth | mean error | MC sd | reported sd | bound | reported / MC | "
+  md << "| term | angle | truth | mean error | MC sd | reported sd | bound | reported / "
+        "MC | "
         "MC / bound |\n|---|---|---|---|---|---|---|---|---|\n";
   const std::vector<std::string> simulated = o.scenario.theta_model_true.TermNames();
   for (size_t j = 0; j < s.terms.size(); ++j)
@@ -56,10 +60,13 @@ std::string ThetaModelSeriesTable(const ThetaModelSeriesOptions& o,
          << F("%.3f", s.mc_sd[i] / s.bound_sd[i]) << " |\n";
     }
   const bool consistent = s.nees_mean >= s.nees_lo99 && s.nees_mean <= s.nees_hi99;
-  md << "\nNEES of the " << s.dof << " estimated components with the reported covariance: "
+  md << "\nNEES of the " << s.dof
+     << " estimated components with the reported covariance: "
      << "mean " << F("%.3f", s.nees_mean) << ", 99 % interval of the mean ["
      << F("%.3f", s.nees_lo99) << ", " << F("%.3f", s.nees_hi99) << "]: "
-     << (consistent ? "the reported covariance holds" : "**outside: the reported covariance does not describe the scatter**")
+     << (consistent
+             ? "the reported covariance holds"
+             : "**outside: the reported covariance does not describe the scatter**")
      << ".\n";
   md << "\nThe MC sd of " << s.runs << " runs is itself uncertain by about "
      << F("%.1f", 100.0 / std::sqrt(2.0 * (s.runs - 1))) << " % (one sd).\n";
@@ -78,8 +85,8 @@ std::string ThetaModelSeriesTable(const ThetaModelSeriesOptions& o,
 }
 
 bool WriteThetaModelRunsCsv(const ThetaModelSeriesSummary& s,
-                            const std::vector<ThetaModelRun>& runs, const std::string& path,
-                            std::string* error) {
+                            const std::vector<ThetaModelRun>& runs,
+                            const std::string& path, std::string* error) {
   std::vector<std::string> columns{"run", "nees", "picked"};
   for (const std::string& term : s.terms)
     for (const char* a : kAngle) columns.push_back(term + "_" + a + "_error_arcsec");
@@ -87,8 +94,10 @@ bool WriteThetaModelRunsCsv(const ThetaModelSeriesSummary& s,
   for (const ThetaModelRun& r : runs) {
     w.Integer(r.run);
     w.Number(r.nees);
-    if (r.picked.empty()) w.Empty();
-    else w.Id(r.picked);
+    if (r.picked.empty())
+      w.Empty();
+    else
+      w.Id(r.picked);
     for (int i = 0; i < r.error.size(); ++i) w.Number(r.error[i] * kRadToArcsec);
     w.EndRow();
   }

@@ -17,8 +17,8 @@ std::string ThetaModelSeriesTable(const ThetaModelSeriesOptions& options,
                                   const ThetaModelSeriesSummary& summary);
 
 bool WriteThetaModelRunsCsv(const ThetaModelSeriesSummary& summary,
-                            const std::vector<ThetaModelRun>& runs, const std::string& path,
-                            std::string* error);
+                            const std::vector<ThetaModelRun>& runs,
+                            const std::string& path, std::string* error);
 
 }  // namespace boresight::io
 

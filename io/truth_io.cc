@@ -126,7 +126,8 @@ bool ReadThetaModel(const std::string& path, const ImageSet& set, Truth* truth,
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return true;
   const CsvSchema schema{"truth/theta_model.csv",
-                         {"camera_id", "term", "t1_arcsec", "t2_arcsec", "t3_arcsec"}, {}};
+                         {"camera_id", "term", "t1_arcsec", "t2_arcsec", "t3_arcsec"},
+                         {}};
   CsvTable csv;
   if (!csv.Read(path, schema, error)) return false;
   std::map<std::string, int> seen;
@@ -225,7 +226,8 @@ bool WriteTruth(const Truth& truth, const std::string& truth_dir, std::string* e
     return false;
   if (truth.theta_terms.empty()) return true;
   const std::string model_path = JoinPath(truth_dir, "theta_model.csv");
-  CsvWriter model(model_path, {"camera_id", "term", "t1_arcsec", "t2_arcsec", "t3_arcsec"});
+  CsvWriter model(model_path,
+                  {"camera_id", "term", "t1_arcsec", "t2_arcsec", "t3_arcsec"});
   for (const Truth::ThetaTermTruth& t : truth.theta_terms) {
     model.Id(t.camera_id);
     model.Id(t.term);

@@ -25,7 +25,8 @@ bool ThetaModelResidual::Evaluate(double const* const* parameters, double* resid
   const size_t blocks = parameter_block_sizes().size();
   std::vector<const double*> inner_parameters(parameters, parameters + blocks);
   inner_parameters[0] = theta;
-  if (jacobians == nullptr) return inner_->Evaluate(inner_parameters.data(), residuals, nullptr);
+  if (jacobians == nullptr)
+    return inner_->Evaluate(inner_parameters.data(), residuals, nullptr);
 
   const int n = num_residuals();
   std::vector<double> d_theta(jacobians[0] != nullptr ? 3 * n : 0);  // row-major n x 3

@@ -7,10 +7,10 @@
 #ifndef BORESIGHT_RESIDUALS_THETA_MODEL_RESIDUAL_H_
 #define BORESIGHT_RESIDUALS_THETA_MODEL_RESIDUAL_H_
 
+#include <ceres/cost_function.h>
+
 #include <memory>
 #include <vector>
-
-#include <ceres/cost_function.h>
 
 namespace boresight {
 
@@ -18,7 +18,8 @@ class ThetaModelResidual final : public ceres::CostFunction {
  public:
   // `inner`: any residual whose block 0 is theta (3); `basis`: the exposure's basis of
   // the terms after theta0 (ThetaModel::Basis), m values. Owns inner.
-  ThetaModelResidual(std::unique_ptr<ceres::CostFunction> inner, std::vector<double> basis);
+  ThetaModelResidual(std::unique_ptr<ceres::CostFunction> inner,
+                     std::vector<double> basis);
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;

@@ -194,8 +194,11 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
   if (!model.IsConstant()) {
     for (SolverKind kind : options.solvers)
       if (kind != SolverKind::kCeres) {
-        *error = "--theta_model=" + ThetaModelName(model) + " is estimated by the ceres "
-                 "solver only (solver '" + SolverName(kind) + "' estimates one constant "
+        *error = "--theta_model=" + ThetaModelName(model) +
+                 " is estimated by the ceres "
+                 "solver only (solver '" +
+                 SolverName(kind) +
+                 "' estimates one constant "
                  "theta): use --solver=ceres";
         return false;
       }
@@ -275,13 +278,15 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
     if (ThetaModelName(choice.supported) != ThetaModelName(model))
       run->warnings.push_back(
           "the likelihood-ratio test supports --theta_model=" +
-          ThetaModelName(choice.supported) + ", not the requested " + ThetaModelName(model) +
-          " (level " + std::to_string(options.model_alpha).substr(0, 6) +
+          ThetaModelName(choice.supported) + ", not the requested " +
+          ThetaModelName(model) + " (level " +
+          std::to_string(options.model_alpha).substr(0, 6) +
           "): its further terms are not significant; report.md lists each step");
     run->theta_model_choice = choice;
     // georef reads one theta per camera: it would apply theta0 to every exposure.
     run->warnings.push_back(
-        "calibration.csv holds theta0, the boresight at the first exposure; georef applies "
+        "calibration.csv holds theta0, the boresight at the first exposure; georef "
+        "applies "
         "it as one constant theta, which the time-varying model says it is not: "
         "theta_per_image.csv gives theta at each exposure");
     run->pass_estimates.resize(n_cameras);

@@ -39,7 +39,8 @@ CameraCalibration CameraRecordOf(const ImageSet& set, const EstimationProblem& p
   *slot = next;
   if (covariance == nullptr) return cal;
   cal.covariance_rad2 = Eigen::Matrix3d(covariance->blocks[theta].topLeftCorner<3, 3>());
-  if (!cal.theta_terms_rad.empty()) cal.theta_model_covariance_rad2 = covariance->blocks[theta];
+  if (!cal.theta_terms_rad.empty())
+    cal.theta_model_covariance_rad2 = covariance->blocks[theta];
   if (spec.focal_sigma_rel)
     cal.sd_focal_m = camera.focal_m * std::sqrt(covariance->blocks[focal](0, 0));
   if (spec.EstimatesInterior())

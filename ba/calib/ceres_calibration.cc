@@ -39,7 +39,8 @@ bool ThetaModelApplies(const CalibrationData& data, const ThetaModel& model,
       *error = "image '" + data.set->images[i].id +
                "': --theta_model=" + ThetaModelName(model) +
                " needs its argument of latitude: a velocity (ephemeris.csv) or another "
-               "exposure within " + std::to_string(static_cast<int>(kPhaseNeighbourS)) +
+               "exposure within " +
+               std::to_string(static_cast<int>(kPhaseNeighbourS)) +
                " s of it, found neither";
       return false;
     }

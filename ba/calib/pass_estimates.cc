@@ -9,7 +9,8 @@
 namespace boresight {
 
 std::vector<PassEstimate> EstimatePerPass(const CalibrationData& data,
-                                          const CeresCalibrationOptions& options, int camera) {
+                                          const CeresCalibrationOptions& options,
+                                          int camera) {
   const ImageSet& set = *data.set;
   std::vector<int> order;
   for (size_t i = 0; i < set.images.size(); ++i)

@@ -6,10 +6,9 @@
 #ifndef BORESIGHT_BA_CALIB_PASS_ESTIMATES_H_
 #define BORESIGHT_BA_CALIB_PASS_ESTIMATES_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/calib/ceres_calibration.h"
 #include "ba/calib/sightings.h"
@@ -22,8 +21,8 @@ struct PassEstimate {
   std::vector<int> images;  // set indices, in time order
   double days = 0.0;        // mean over the pass's images
   bool has_u = false;
-  double u_rad = 0.0;       // circular mean over the pass's images, [0, 2 pi)
-  bool ok = false;          // solved (a pass without markers, or failing, is not)
+  double u_rad = 0.0;  // circular mean over the pass's images, [0, 2 pi)
+  bool ok = false;     // solved (a pass without markers, or failing, is not)
   Eigen::Vector3d theta_rad = Eigen::Vector3d::Zero();
   std::optional<Eigen::Matrix3d> covariance_rad2;
 };
@@ -31,7 +30,8 @@ struct PassEstimate {
 // The passes of camera `camera`'s images, each solved with `options` (theta model
 // constant). A pass that cannot be solved is kept with ok = false.
 std::vector<PassEstimate> EstimatePerPass(const CalibrationData& data,
-                                          const CeresCalibrationOptions& options, int camera);
+                                          const CeresCalibrationOptions& options,
+                                          int camera);
 
 }  // namespace boresight
 

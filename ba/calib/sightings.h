@@ -4,10 +4,9 @@
 #ifndef BORESIGHT_BA_CALIB_SIGHTINGS_H_
 #define BORESIGHT_BA_CALIB_SIGHTINGS_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/model/exposure.h"
 #include "ba/model/image_set.h"

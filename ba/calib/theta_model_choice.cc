@@ -8,7 +8,8 @@
 
 namespace boresight {
 
-bool CompareThetaModels(const CalibrationData& data, const CeresCalibrationOptions& options,
+bool CompareThetaModels(const CalibrationData& data,
+                        const CeresCalibrationOptions& options,
                         const CalibrationResult& primary, double alpha,
                         ThetaModelChoice* choice, std::string* error) {
   *choice = ThetaModelChoice{};
@@ -19,7 +20,8 @@ bool CompareThetaModels(const CalibrationData& data, const CeresCalibrationOptio
   // The primary solve's rejected sightings stay out of every fit: the models must be
   // compared on the same data for the test to hold.
   std::map<int, bool> outlier;
-  for (const ObservationResidual& r : primary.residuals) outlier[r.observation] = r.outlier;
+  for (const ObservationResidual& r : primary.residuals)
+    outlier[r.observation] = r.outlier;
   CeresCalibrationOptions o = options;
   o.compute_covariance = false;
   o.reject_sigma = 0.0;

@@ -38,7 +38,8 @@ struct ThetaModelChoice {
 
 // `options` as the requested model's solve used them; `primary` its result (its
 // rejected observations are left out of every fit). False with *error when a fit fails.
-bool CompareThetaModels(const CalibrationData& data, const CeresCalibrationOptions& options,
+bool CompareThetaModels(const CalibrationData& data,
+                        const CeresCalibrationOptions& options,
                         const CalibrationResult& primary, double alpha,
                         ThetaModelChoice* choice, std::string* error);
 

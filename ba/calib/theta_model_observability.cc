@@ -2,13 +2,12 @@
 // theta_model_observability.h).
 #include "ba/calib/theta_model_observability.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <set>
-
-#include <Eigen/Dense>
 
 #include "ba/calib/calibration_result.h"
 #include "ba/calib/problem_terms.h"
@@ -45,7 +44,8 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
       const std::vector<double> basis = model.Basis(phase.days, phase.u_rad);
       Eigen::MatrixXd jb(2, width);
       jb.leftCols<3>() = j;
-      for (size_t k = 0; k < basis.size(); ++k) jb.middleCols<3>(3 * (k + 1)) = basis[k] * j;
+      for (size_t k = 0; k < basis.size(); ++k)
+        jb.middleCols<3>(3 * (k + 1)) = basis[k] * j;
       o.information += jb.transpose() * jb;
       if (images.insert(s.image).second) {
         day_min = std::min(day_min, phase.days);
@@ -72,21 +72,24 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
       for (int b = 0; b < n; ++b) info(a, b) = o.information(keep[a], keep[b]);
     o.sd = Eigen::VectorXd::Zero(width);
     Eigen::VectorXd scale(n);
-    for (int a = 0; a < n; ++a) scale[a] = info(a, a) > 0.0 ? 1.0 / std::sqrt(info(a, a)) : 0.0;
+    for (int a = 0; a < n; ++a)
+      scale[a] = info(a, a) > 0.0 ? 1.0 / std::sqrt(info(a, a)) : 0.0;
     const Eigen::MatrixXd scaled = scale.asDiagonal() * info * scale.asDiagonal();
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(scaled);
     const Eigen::VectorXd lambda = eig.eigenvalues();  // ascending
     const double top = lambda[n - 1];
-    o.scaled_condition = lambda[0] > 0.0 ? top / lambda[0] : std::numeric_limits<double>::infinity();
+    o.scaled_condition =
+        lambda[0] > 0.0 ? top / lambda[0] : std::numeric_limits<double>::infinity();
     const bool degenerate = !(lambda[0] > top / max_condition) || scale.minCoeff() == 0.0;
     if (model.drift && o.days_span < kMinDriftDays) {
       char buf[300];
-      std::snprintf(buf, sizeof(buf),
-                    "camera '%s': --theta_model=%s: term 'rate_per_day' is not determined by "
-                    "the data: expected sighting images spanning %.0f day or more (within a "
-                    "day a rate cannot be told from the orbit-periodic terms), found %.4f days",
-                    data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(),
-                    kMinDriftDays, o.days_span);
+      std::snprintf(
+          buf, sizeof(buf),
+          "camera '%s': --theta_model=%s: term 'rate_per_day' is not determined by "
+          "the data: expected sighting images spanning %.0f day or more (within a "
+          "day a rate cannot be told from the orbit-periodic terms), found %.4f days",
+          data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(), kMinDriftDays,
+          o.days_span);
       o.diagnostic = buf;
     }
     if (degenerate) {
@@ -96,21 +99,21 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
       const int col = keep[dominant];
       const std::string& term = names[col / 3];
       char buf[400];
-      std::snprintf(buf, sizeof(buf),
-                    "camera '%s': --theta_model=%s: term '%s' (%s) is not determined by the "
-                    "data: expected a scaled information condition below %.3g, found %.3g "
-                    "(the sighting images span %.4f days and arguments of latitude %.2f to "
-                    "%.2f deg, %d distinct values over 1 deg apart)",
-                    data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(),
-                    term.c_str(), kAngleName[col % 3], max_condition, o.scaled_condition,
-                    o.days_span, o.u_min_rad * kRadToDeg, o.u_max_rad * kRadToDeg,
-                    o.distinct_u);
+      std::snprintf(
+          buf, sizeof(buf),
+          "camera '%s': --theta_model=%s: term '%s' (%s) is not determined by the "
+          "data: expected a scaled information condition below %.3g, found %.3g "
+          "(the sighting images span %.4f days and arguments of latitude %.2f to "
+          "%.2f deg, %d distinct values over 1 deg apart)",
+          data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(), term.c_str(),
+          kAngleName[col % 3], max_condition, o.scaled_condition, o.days_span,
+          o.u_min_rad * kRadToDeg, o.u_max_rad * kRadToDeg, o.distinct_u);
       o.diagnostic = buf;
       for (int col2 = 0; col2 < width; ++col2)
         o.sd[col2] = h[col2 % 3] ? 0.0 : std::numeric_limits<double>::infinity();
     } else {
-      const Eigen::MatrixXd cov = scale.asDiagonal() *
-                                  eig.eigenvectors() * lambda.cwiseInverse().asDiagonal() *
+      const Eigen::MatrixXd cov = scale.asDiagonal() * eig.eigenvectors() *
+                                  lambda.cwiseInverse().asDiagonal() *
                                   eig.eigenvectors().transpose() * scale.asDiagonal();
       for (int a = 0; a < n; ++a) o.sd[keep[a]] = std::sqrt(cov(a, a));
       // The largest effect over the campaign beyond max_sd_rad names the term; theta0
@@ -121,7 +124,8 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
       for (int col = 3; col < width + 3; ++col) {
         if (col == width && worst >= 0) break;
         const int k = col % width;
-        const double effect = o.sd[k] * (names[k / 3] == "rate_per_day" ? o.days_span : 1.0);
+        const double effect =
+            o.sd[k] * (names[k / 3] == "rate_per_day" ? o.days_span : 1.0);
         if (effect > worst_effect) {
           worst = k;
           worst_effect = effect;
@@ -129,15 +133,16 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
       }
       if (worst >= 0 && o.diagnostic.empty()) {
         char buf[400];
-        std::snprintf(buf, sizeof(buf),
-                      "camera '%s': --theta_model=%s: term '%s' (%s) is not determined by the "
-                      "data: expected an sd of its effect over the campaign from the data "
-                      "alone of at most --max_sd_arcsec=%.3g, found %.3g arcsec (the sighting "
-                      "images span %.4f days and arguments of latitude %.2f to %.2f deg)",
-                      data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(),
-                      names[worst / 3].c_str(), kAngleName[worst % 3],
-                      max_sd_rad * kRadToArcsec, worst_effect * kRadToArcsec, o.days_span,
-                      o.u_min_rad * kRadToDeg, o.u_max_rad * kRadToDeg);
+        std::snprintf(
+            buf, sizeof(buf),
+            "camera '%s': --theta_model=%s: term '%s' (%s) is not determined by the "
+            "data: expected an sd of its effect over the campaign from the data "
+            "alone of at most --max_sd_arcsec=%.3g, found %.3g arcsec (the sighting "
+            "images span %.4f days and arguments of latitude %.2f to %.2f deg)",
+            data.set->cameras[c].id.c_str(), ThetaModelName(model).c_str(),
+            names[worst / 3].c_str(), kAngleName[worst % 3], max_sd_rad * kRadToArcsec,
+            worst_effect * kRadToArcsec, o.days_span, o.u_min_rad * kRadToDeg,
+            o.u_max_rad * kRadToDeg);
         o.diagnostic = buf;
       }
     }

@@ -13,10 +13,9 @@
 #ifndef BORESIGHT_BA_CALIB_THETA_MODEL_OBSERVABILITY_H_
 #define BORESIGHT_BA_CALIB_THETA_MODEL_OBSERVABILITY_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/calib/sightings.h"
 #include "ba/model/theta_model.h"
@@ -28,12 +27,12 @@ constexpr double kMinDriftDays = 1.0;
 struct ThetaModelObservability {
   int camera = -1;
   Eigen::MatrixXd information;  // of [theta0; terms] (3 (1 + m)), rad^-2 (rate: per day)
-  Eigen::VectorXd sd;           // conditional sds, rad (rate rad/day); inf if undetermined
+  Eigen::VectorXd sd;  // conditional sds, rad (rate rad/day); inf if undetermined
   double scaled_condition = 0.0;
   double days_span = 0.0;                   // of the camera's sighting images
   double u_min_rad = 0.0, u_max_rad = 0.0;  // the same, argument of latitude
   int distinct_u = 0;                       // u values more than 1 deg apart
-  std::string diagnostic;  // empty when every term is determined
+  std::string diagnostic;                   // empty when every term is determined
 };
 
 // Per camera with sightings (held angles skipped in every term). Requires the model to

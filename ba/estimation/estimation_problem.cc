@@ -4,10 +4,10 @@
 // loss scale is whitened like the residuals (px / sigma_px).
 #include "ba/estimation/estimation_problem.h"
 
+#include <ceres/ceres.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <ceres/ceres.h>
 
 #include "residuals/clocked_collinearity_residual.h"
 #include "residuals/collinearity_residual.h"
@@ -47,7 +47,8 @@ Eigen::Vector3d ModelTheta(const Eigen::Vector3d& theta0,
                            const std::vector<Eigen::Vector3d>& terms,
                            const std::vector<double>& basis) {
   Eigen::Vector3d theta = theta0;
-  for (size_t j = 0; j < basis.size() && j < terms.size(); ++j) theta += basis[j] * terms[j];
+  for (size_t j = 0; j < basis.size() && j < terms.size(); ++j)
+    theta += basis[j] * terms[j];
   return theta;
 }
 
@@ -55,7 +56,8 @@ Eigen::Vector3d ModelTheta(const Eigen::Vector3d& theta0,
 // when the problem has terms, else as it is (the problem as before the terms).
 ceres::CostFunction* WithThetaModel(ceres::CostFunction* cost, const ImageSpec& image) {
   if (image.theta_basis.empty()) return cost;
-  return new ThetaModelResidual(std::unique_ptr<ceres::CostFunction>(cost), image.theta_basis);
+  return new ThetaModelResidual(std::unique_ptr<ceres::CostFunction>(cost),
+                                image.theta_basis);
 }
 
 }  // namespace
@@ -99,8 +101,8 @@ bool EstimationProblem::MeasurementResidual(size_t index, ObservationResidual* r
   const MeasurementSpec& m = spec_.measurements[index];
   Eigen::Vector2d pixel;
   if (!ProjectPoint(spec_.cameras[m.camera].pinhole, PoseOf(m),
-                    ThetaAt(m.camera, m.image), Focal(m.camera), Interior(m.camera), Attitude(m.image),
-                    Position(m.image), Point(m.point), &pixel))
+                    ThetaAt(m.camera, m.image), Focal(m.camera), Interior(m.camera),
+                    Attitude(m.image), Position(m.image), Point(m.point), &pixel))
     return false;
   r->observation = m.observation;
   r->res_col_px = pixel.x() - m.pixel.col_px;
@@ -176,24 +178,25 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
         return false;
       }
       if (camera.clock_sigma_s) {
-        cost = WithThetaModel(new ClockedCollinearityResidual(camera.pinhole, image.pose, m.pixel),
-                              image);
+        cost = WithThetaModel(
+            new ClockedCollinearityResidual(camera.pinhole, image.pose, m.pixel), image);
         problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
                                  p.focal(m.camera), p.interior(m.camera),
                                  p.attitude(m.image), p.position(m.image), p.point(m.point),
                                  p.clock(m.camera));
       } else {
-        cost = WithThetaModel(new CollinearityResidual(camera.pinhole, image.pose, m.pixel),
-                              image);
+        cost = WithThetaModel(
+            new CollinearityResidual(camera.pinhole, image.pose, m.pixel), image);
         problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
                                  p.focal(m.camera), p.interior(m.camera),
                                  p.attitude(m.image), p.position(m.image),
                                  p.point(m.point));
       }
     } else {
-      cost = WithThetaModel(new DirectionResidual(camera.pinhole, image.pose, m.pixel.col_px,
-                                                  m.pixel.row_px, m.direction_sigma_rad),
-                            image);
+      cost =
+          WithThetaModel(new DirectionResidual(camera.pinhole, image.pose, m.pixel.col_px,
+                                               m.pixel.row_px, m.direction_sigma_rad),
+                         image);
       problem.AddResidualBlock(cost, MakeLoss(s, m.pixel.sigma_px), p.theta(m.camera),
                                p.focal(m.camera), p.attitude(m.image),
                                p.position(m.image), p.point(m.point));
@@ -216,9 +219,9 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
         residuals += 3 - camera.held.sum();
       }
       if (camera.held.sum() > 0)
-        problem.SetManifold(p.theta(c),
-                            new ceres::SubsetManifold(p.ThetaWidth(),
-                                                      HeldIndices(camera.held, p.ThetaWidth())));
+        problem.SetManifold(
+            p.theta(c), new ceres::SubsetManifold(
+                            p.ThetaWidth(), HeldIndices(camera.held, p.ThetaWidth())));
     }
     if (camera.focal_sigma_rel) {
       problem.AddResidualBlock(new FocalPriorResidual(*camera.focal_sigma_rel), nullptr,

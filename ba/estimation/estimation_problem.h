@@ -2,8 +2,8 @@
 // where a ceres::Problem is made): from a ProblemSpec, every measurement residual, every
 // prior and every held block. All parameter blocks live in one buffer, in this layout:
 //   theta (3, or 3 (1 + terms) with a theta model) per camera | df (1) per camera |
-//   interior (7) per camera | dt (1) per camera | delta (3) per image | dR (3) per image |
-//   P (3) per point.
+//   interior (7) per camera | dt (1) per camera | delta (3) per image | dR (3) per image
+//   | P (3) per point.
 // A camera's dt block enters the problem only when its clock is estimated, so a problem
 // without clocks has the blocks, and the order, it had before they existed.
 // Ceres orders the blocks of an elimination group, and the covariance walks them, by
@@ -44,13 +44,17 @@ class EstimationProblem {
   double* interior(int c) {
     return buffer_.data() + (ThetaWidth() + 1) * nc_ + kInteriorSize * c;
   }
-  double* clock(int c) { return buffer_.data() + (ThetaWidth() + 1 + kInteriorSize) * nc_ + c; }
+  double* clock(int c) {
+    return buffer_.data() + (ThetaWidth() + 1 + kInteriorSize) * nc_ + c;
+  }
   double* attitude(int i) { return buffer_.data() + CameraEnd() + 3 * i; }
   double* position(int i) { return buffer_.data() + CameraEnd() + 3 * (ni_ + i); }
   double* point(int k) { return buffer_.data() + CameraEnd() + 6 * ni_ + 3 * k; }
   Eigen::Vector3d Theta(int c) const { return V(ThetaWidth() * c); }  // theta0
   // Term j (0-based, after theta0) of camera c's theta model.
-  Eigen::Vector3d ThetaTerm(int c, int j) const { return V(ThetaWidth() * c + 3 * (j + 1)); }
+  Eigen::Vector3d ThetaTerm(int c, int j) const {
+    return V(ThetaWidth() * c + 3 * (j + 1));
+  }
   // Camera c's theta at image i's exposure: theta0 + sum_j basis_j term_j.
   Eigen::Vector3d ThetaAt(int c, int i) const;
   int ThetaWidth() const { return static_cast<int>(3 * (1 + nt_)); }
@@ -59,7 +63,9 @@ class EstimationProblem {
     return Eigen::Map<const InteriorVector>(buffer_.data() + (ThetaWidth() + 1) * nc_ +
                                             kInteriorSize * c);
   }
-  double Clock(int c) const { return buffer_[(ThetaWidth() + 1 + kInteriorSize) * nc_ + c]; }
+  double Clock(int c) const {
+    return buffer_[(ThetaWidth() + 1 + kInteriorSize) * nc_ + c];
+  }
   Eigen::Vector3d Attitude(int i) const { return V(CameraEnd() + 3 * i); }
   Eigen::Vector3d Position(int i) const { return V(CameraEnd() + 3 * (ni_ + i)); }
   Eigen::Vector3d Point(int k) const { return V(CameraEnd() + 6 * ni_ + 3 * k); }
@@ -93,7 +99,9 @@ class EstimationProblem {
 
  private:
   friend bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error);
-  size_t CameraEnd() const { return (ThetaWidth() + 2 + kInteriorSize) * nc_; }  // first delta
+  size_t CameraEnd() const {
+    return (ThetaWidth() + 2 + kInteriorSize) * nc_;
+  }  // first delta
   // The measured pose of image i as measurement m's camera sees it: moved by the
   // camera's dt when its clock is estimated.
   MeasuredPose PoseOf(const MeasurementSpec& m) const;

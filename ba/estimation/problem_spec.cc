@@ -64,8 +64,8 @@ bool ProblemSpec::IsValid(std::string* why) const {
       return false;
     }
     if (!theta_terms.empty() &&
-        (cam.theta_prior ||
-         (!cam.theta_terms_rad.empty() && cam.theta_terms_rad.size() != theta_terms.size()))) {
+        (cam.theta_prior || (!cam.theta_terms_rad.empty() &&
+                             cam.theta_terms_rad.size() != theta_terms.size()))) {
       *why = "camera #" + std::to_string(c) +
              ": a theta model takes no theta prior and one start per term";
       return false;

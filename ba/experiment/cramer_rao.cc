@@ -136,10 +136,12 @@ bool CramerRaoTheta(const CalibrationData& data, const CeresCalibrationOptions& 
   return CameraBlockBounds(data, model, truth, &EstimationProblem::theta, covariance, error);
 }
 
-bool CramerRaoThetaModel(const CalibrationData& data, const CeresCalibrationOptions& model,
-                         const CalibrationTruth& truth, std::vector<Eigen::MatrixXd>* covariance,
-                         std::string* error) {
-  return CameraBlockBounds(data, model, truth, &EstimationProblem::theta, covariance, error);
+bool CramerRaoThetaModel(const CalibrationData& data,
+                         const CeresCalibrationOptions& model,
+                         const CalibrationTruth& truth,
+                         std::vector<Eigen::MatrixXd>* covariance, std::string* error) {
+  return CameraBlockBounds(data, model, truth, &EstimationProblem::theta, covariance,
+                           error);
 }
 
 bool CramerRaoInterior(const CalibrationData& data, const CeresCalibrationOptions& model,

@@ -56,9 +56,10 @@ ProblemSpec CalibrationSpecAtTruth(const CalibrationData& data,
 
 // Per camera that has control sightings, in camera order: the bound on the covariance
 // of [theta0; terms] of model.theta_model (3 (1 + m) square, rad^2, the rate per day).
-bool CramerRaoThetaModel(const CalibrationData& data, const CeresCalibrationOptions& model,
-                         const CalibrationTruth& truth, std::vector<Eigen::MatrixXd>* covariance,
-                         std::string* error);
+bool CramerRaoThetaModel(const CalibrationData& data,
+                         const CeresCalibrationOptions& model,
+                         const CalibrationTruth& truth,
+                         std::vector<Eigen::MatrixXd>* covariance, std::string* error);
 
 // Per camera that has control sightings, in camera order: the bound on the covariance
 // of its interior block (px and unitless; rows and columns of held parameters zero).

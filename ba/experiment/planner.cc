@@ -114,9 +114,9 @@ bool BoundThetaModel(const ScenarioOptions& scenario, const CampaignOptions& cam
     CampaignReport report;
     CalibrationData data;
     std::vector<Eigen::MatrixXd> cov;
-    bool ok = SimulateCampaign(scenario, campaign, options.seed, k, &set, error, &report) &&
-              BuildCalibrationData(set, &data, error) &&
-              ThetaModelApplies(data, model, error);
+    bool ok =
+        SimulateCampaign(scenario, campaign, options.seed, k, &set, error, &report) &&
+        BuildCalibrationData(set, &data, error) && ThetaModelApplies(data, model, error);
     if (ok) {
       CalibrationTruth truth = TruthOfSimulation(data, report.truth);
       truth.theta_terms_rad.assign(

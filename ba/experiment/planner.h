@@ -11,13 +11,12 @@
 #ifndef BORESIGHT_BA_EXPERIMENT_PLANNER_H_
 #define BORESIGHT_BA_EXPERIMENT_PLANNER_H_
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/calib/ceres_calibration.h"
 #include "ba/experiment/cramer_rao_objects.h"

@@ -1,13 +1,12 @@
 // The campaign series and its summary (see theta_model_series.h).
 #include "ba/experiment/theta_model_series.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <thread>
-
-#include <Eigen/Dense>
 
 #include "ba/calib/theta_model_choice.h"
 #include "ba/experiment/cramer_rao.h"
@@ -20,14 +19,17 @@ namespace {
 Eigen::VectorXd Coefficients(const CameraCalibration& cal) {
   Eigen::VectorXd c(3 * (1 + cal.theta_terms_rad.size()));
   c.head<3>() = cal.theta_rad;
-  for (size_t j = 0; j < cal.theta_terms_rad.size(); ++j) c.segment<3>(3 * (j + 1)) = cal.theta_terms_rad[j];
+  for (size_t j = 0; j < cal.theta_terms_rad.size(); ++j)
+    c.segment<3>(3 * (j + 1)) = cal.theta_terms_rad[j];
   return c;
 }
 
-bool OneRun(const ThetaModelSeriesOptions& o, int k, ThetaModelRun* out, std::string* error) {
+bool OneRun(const ThetaModelSeriesOptions& o, int k, ThetaModelRun* out,
+            std::string* error) {
   ImageSet set;
   CampaignReport report;
-  if (!SimulateCampaign(o.scenario, o.campaign, o.seed, k, &set, error, &report)) return false;
+  if (!SimulateCampaign(o.scenario, o.campaign, o.seed, k, &set, error, &report))
+    return false;
   CalibrationData data;
   if (!BuildCalibrationData(set, &data, error)) return false;
   CeresCalibrationOptions ceres = o.ceres;
@@ -45,11 +47,13 @@ bool OneRun(const ThetaModelSeriesOptions& o, int k, ThetaModelRun* out, std::st
       o.scenario.theta_model_true, report.truth.theta_terms_rad, o.ceres.theta_model);
   Eigen::VectorXd true_c(3 * (1 + true_terms.size()));
   true_c.head<3>() = report.truth.theta_rad;
-  for (size_t j = 0; j < true_terms.size(); ++j) true_c.segment<3>(3 * (j + 1)) = true_terms[j];
+  for (size_t j = 0; j < true_terms.size(); ++j)
+    true_c.segment<3>(3 * (j + 1)) = true_terms[j];
   CalibrationTruth at_truth = TruthOfSimulation(data, report.truth);
   at_truth.theta_terms_rad.assign(set.cameras.size(), true_terms);
   std::vector<Eigen::MatrixXd> bound;
-  if (!CramerRaoThetaModel(data, ceres, at_truth, &bound, error) || bound.empty()) return false;
+  if (!CramerRaoThetaModel(data, ceres, at_truth, &bound, error) || bound.empty())
+    return false;
   out->run = k;
   out->error = Coefficients(cal) - true_c;
   out->reported = *cal.theta_model_covariance_rad2;
@@ -118,8 +122,8 @@ bool RunThetaModelSeries(const ThetaModelSeriesOptions& options,
   return true;
 }
 
-ThetaModelSeriesSummary SummariseThetaModelSeries(const ThetaModelSeriesOptions& options,
-                                                  const std::vector<ThetaModelRun>& runs) {
+ThetaModelSeriesSummary SummariseThetaModelSeries(
+    const ThetaModelSeriesOptions& options, const std::vector<ThetaModelRun>& runs) {
   ThetaModelSeriesSummary s;
   s.terms = options.ceres.theta_model.TermNames();
   s.terms.insert(s.terms.begin(), "theta0");
@@ -137,7 +141,8 @@ ThetaModelSeriesSummary SummariseThetaModelSeries(const ThetaModelSeriesOptions&
     if (options.model_choice) ++s.picked[r.picked];
   }
   s.mean_error /= s.runs;
-  for (const ThetaModelRun& r : runs) s.mc_sd += (r.error - s.mean_error).array().square().matrix();
+  for (const ThetaModelRun& r : runs)
+    s.mc_sd += (r.error - s.mean_error).array().square().matrix();
   s.mc_sd = (s.mc_sd / std::max(1, s.runs - 1)).cwiseSqrt();
   s.reported_sd = (s.reported_sd / s.runs).cwiseSqrt();
   s.bound_sd = (s.bound_sd / s.runs).cwiseSqrt();

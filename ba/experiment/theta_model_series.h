@@ -8,13 +8,12 @@
 #ifndef BORESIGHT_BA_EXPERIMENT_THETA_MODEL_SERIES_H_
 #define BORESIGHT_BA_EXPERIMENT_THETA_MODEL_SERIES_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/calib/ceres_calibration.h"
 #include "ba/sim/campaign.h"
@@ -26,7 +25,7 @@ struct ThetaModelSeriesOptions {
   ScenarioOptions scenario;  // with its theta_model_true and terms
   CampaignOptions campaign;
   CeresCalibrationOptions ceres;  // its theta_model is the estimated one
-  int runs = 100;   // >= 1
+  int runs = 100;                 // >= 1
   uint64_t seed = 1;
   int threads = 1;  // >= 1
   bool model_choice = false;
@@ -43,7 +42,7 @@ struct ThetaModelRun {
   int run = 0;
   Eigen::VectorXd error;
   Eigen::MatrixXd reported, bound;
-  double nees = 0.0;  // error^T reported^-1 error over the estimated components
+  double nees = 0.0;   // error^T reported^-1 error over the estimated components
   std::string picked;  // model_choice only
 };
 
@@ -51,7 +50,7 @@ struct ThetaModelSeriesSummary {
   std::vector<std::string> terms;  // "theta0", then the model's terms
   int runs = 0, dof = 0;           // dof: estimated components (held angles left out)
   Eigen::VectorXd mean_error, mc_sd, reported_sd, bound_sd;  // per component (RMS of sds)
-  Eigen::VectorXi estimated;       // 1 where the component is estimated
+  Eigen::VectorXi estimated;  // 1 where the component is estimated
   double nees_mean = 0.0, nees_lo99 = 0.0, nees_hi99 = 0.0;
   std::map<std::string, int> picked;  // model_choice: model name -> runs
 };

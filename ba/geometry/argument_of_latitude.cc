@@ -1,9 +1,8 @@
 // Argument of latitude from the orbit normal and the node (see argument_of_latitude.h).
 #include "ba/geometry/argument_of_latitude.h"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace boresight {
 

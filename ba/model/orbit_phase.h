@@ -19,7 +19,7 @@ namespace boresight {
 constexpr double kPhaseNeighbourS = 600.0;
 
 struct OrbitPhase {
-  double days = 0.0;  // since the earliest exposure epoch of the set
+  double days = 0.0;   // since the earliest exposure epoch of the set
   bool has_u = false;  // false: no velocity and no other exposure within kPhaseNeighbourS
   double u_rad = 0.0;  // [0, 2 pi)
 };

@@ -27,11 +27,12 @@ std::vector<double> ThetaModel::Basis(double days, double u_rad) const {
 }
 
 Eigen::Vector3d ThetaModel::Evaluate(const Eigen::Vector3d& theta0,
-                                     const std::vector<Eigen::Vector3d>& terms, double days,
-                                     double u_rad) const {
+                                     const std::vector<Eigen::Vector3d>& terms,
+                                     double days, double u_rad) const {
   const std::vector<double> basis = Basis(days, u_rad);
   Eigen::Vector3d theta = theta0;
-  for (size_t j = 0; j < basis.size() && j < terms.size(); ++j) theta += basis[j] * terms[j];
+  for (size_t j = 0; j < basis.size() && j < terms.size(); ++j)
+    theta += basis[j] * terms[j];
   return theta;
 }
 

@@ -7,10 +7,9 @@
 #ifndef BORESIGHT_BA_MODEL_THETA_MODEL_H_
 #define BORESIGHT_BA_MODEL_THETA_MODEL_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace boresight {
 
@@ -29,8 +28,9 @@ struct ThetaModel {
   // u_rad (theta0's basis, 1, is not included).
   std::vector<double> Basis(double days, double u_rad) const;
   // theta at that exposure from theta0 and the further terms (TermCount() of them).
-  Eigen::Vector3d Evaluate(const Eigen::Vector3d& theta0, const std::vector<Eigen::Vector3d>& terms,
-                           double days, double u_rad) const;
+  Eigen::Vector3d Evaluate(const Eigen::Vector3d& theta0,
+                           const std::vector<Eigen::Vector3d>& terms, double days,
+                           double u_rad) const;
   bool NeedsOrbitPhase() const { return harmonics > 0; }
 };
 

@@ -49,7 +49,9 @@ void AppendPass(const ImageSet& set, const SimulationReport& r, const std::strin
     }
   }
   SimTruth& t = report->truth;
-  auto append = [](auto* to, const auto& from) { to->insert(to->end(), from.begin(), from.end()); };
+  auto append = [](auto* to, const auto& from) {
+    to->insert(to->end(), from.begin(), from.end());
+  };
   append(&t.point_position_j, r.truth.point_position_j);
   append(&t.image_position_j, r.truth.image_position_j);
   append(&t.image_c_je, r.truth.image_c_je);
@@ -62,7 +64,8 @@ void AppendPass(const ImageSet& set, const SimulationReport& r, const std::strin
   append(&t.gps_error_m, r.truth.gps_error_m);
   append(&t.pointing_error_en_m, r.truth.pointing_error_en_m);
   append(&t.catalogue_error_enu_m, r.truth.catalogue_error_enu_m);
-  for (int k : r.truth.outlier_observations) t.outlier_observations.push_back(observation0 + k);
+  for (int k : r.truth.outlier_observations)
+    t.outlier_observations.push_back(observation0 + k);
   report->n_observed += r.n_observed;
   report->n_off_sensor += r.n_off_sensor;
   report->n_behind += r.n_behind;
@@ -80,10 +83,11 @@ bool CampaignOptions::IsValid(std::string* why) const {
   if (!(span_days >= 0.0 && span_days <= 3650.0) ||
       (passes > 1 && span_days / (passes - 1) < 0.01)) {
     char buf[200];
-    std::snprintf(buf, sizeof(buf),
-                  "campaign_days: expected 0.01 day or more between passes and at most 3650 "
-                  "days, found %g days for %d passes",
-                  span_days, passes);
+    std::snprintf(
+        buf, sizeof(buf),
+        "campaign_days: expected 0.01 day or more between passes and at most 3650 "
+        "days, found %g days for %d passes",
+        span_days, passes);
     *why = buf;
     return false;
   }
@@ -105,15 +109,19 @@ bool SimulateCampaign(const ScenarioOptions& scenario, const CampaignOptions& ca
   }
   ScenarioOptions pass_options = scenario;
   for (int p = 0; p < campaign.passes; ++p) {
-    const double day = campaign.passes > 1 ? p * campaign.span_days / (campaign.passes - 1) : 0.0;
+    const double day =
+        campaign.passes > 1 ? p * campaign.span_days / (campaign.passes - 1) : 0.0;
     pass_options.epoch_utc = FormatIsoUtc(AddSeconds(epoch0, day * 86400.0), 6);
-    if (!campaign.sites.empty()) pass_options.target = campaign.sites[p % campaign.sites.size()];
-    pass_options.ascending = scenario.ascending != (campaign.alternate_direction && p % 2 == 1);
+    if (!campaign.sites.empty())
+      pass_options.target = campaign.sites[p % campaign.sites.size()];
+    pass_options.ascending =
+        scenario.ascending != (campaign.alternate_direction && p % 2 == 1);
     pass_options.error_pass = scenario.error_pass + static_cast<uint64_t>(p);
     ImageSet set;
     SimulationReport pass_report;
     if (!Simulate(pass_options, seed, run, &set, error, &pass_report)) {
-      *error = "pass " + std::to_string(p + 1) + " (" + pass_options.epoch_utc + "): " + *error;
+      *error = "pass " + std::to_string(p + 1) + " (" + pass_options.epoch_utc +
+               "): " + *error;
       return false;
     }
     if (campaign.passes == 1) {
@@ -136,7 +144,8 @@ bool SimulateCampaign(const ScenarioOptions& scenario, const CampaignOptions& ca
         out->truth->cameras = set.truth->cameras;
         out->truth->theta_terms = set.truth->theta_terms;
       }
-      // The camera's truth; the per-image and per-point vectors are appended pass by pass.
+      // The camera's truth; the per-image and per-point vectors are appended pass by
+      // pass.
       r->truth = SimTruth{};
       r->truth.theta_rad = pass_report.truth.theta_rad;
       r->truth.focal_m = pass_report.truth.focal_m;

@@ -19,8 +19,8 @@
 namespace boresight {
 
 struct CampaignOptions {
-  int passes = 1;                // >= 1; 1 is the scenario's one pass (ids unprefixed)
-  double span_days = 0.0;        // first to last pass, passes evenly spread; >= 0
+  int passes = 1;          // >= 1; 1 is the scenario's one pass (ids unprefixed)
+  double span_days = 0.0;  // first to last pass, passes evenly spread; >= 0
   // Targets: pass p over sites[p % n] (its marker layout moved there); empty: the
   // scenario's target for every pass.
   std::vector<Geodetic> sites;
@@ -32,7 +32,7 @@ struct CampaignOptions {
 };
 
 struct CampaignReport {
-  SimTruth truth;             // merged: per image and per point of the campaign's set
+  SimTruth truth;  // merged: per image and per point of the campaign's set
   std::vector<int> pass_of_image;
   int n_observed = 0, n_off_sensor = 0, n_behind = 0;
 };

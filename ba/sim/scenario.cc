@@ -171,8 +171,8 @@ bool ScenarioOptions::IsValid(std::string* why) const {
 bool ScenarioOptions::IsValidThetaModel(std::string* why) const {
   const int terms = theta_model_true.TermCount();
   if (static_cast<int>(theta_terms_true_rad.size()) != terms)
-    return Fail(why, "theta_terms_true", std::to_string(terms) + " terms of " +
-                ThetaModelName(theta_model_true),
+    return Fail(why, "theta_terms_true",
+                std::to_string(terms) + " terms of " + ThetaModelName(theta_model_true),
                 static_cast<double>(theta_terms_true_rad.size()));
   for (const Eigen::Vector3d& t : theta_terms_true_rad)
     if (!t.allFinite() || !(t.cwiseAbs().maxCoeff() <= 1.0 * kDegToRad))

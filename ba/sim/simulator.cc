@@ -301,8 +301,9 @@ class Simulation {
   }
 
   // True C_JE of that camera (the truth of both modes), its mount C_EK at the exposure.
-  Eigen::Quaterniond TrueAttitude(const EarthFixedState& state, const Eigen::Vector3d& aim_j,
-                                  double t_s, const Eigen::Matrix3d& c_ek) const {
+  Eigen::Quaterniond TrueAttitude(const EarthFixedState& state,
+                                  const Eigen::Vector3d& aim_j, double t_s,
+                                  const Eigen::Matrix3d& c_ek) const {
     return CanonicalQuaternion(CameraAt(state, aim_j, t_s) * c_ek.transpose());
   }
   Eigen::Quaterniond TrueAttitude(const EarthFixedState& state, const Eigen::Vector3d& aim_j,
@@ -323,10 +324,12 @@ class Simulation {
     if (!ArgumentOfLatitude(r_i, v_i, u_rad)) *u_rad = 0.0;  // an equatorial orbit
     if (o_.theta_model_true.IsConstant()) return true;
     if (o_.theta_model_true.NeedsOrbitPhase() && !ArgumentOfLatitude(r_i, v_i, u_rad)) {
-      *error = "theta_model_true: the orbit is equatorial, its argument of latitude undefined";
+      *error =
+          "theta_model_true: the orbit is equatorial, its argument of latitude undefined";
       return false;
     }
-    *theta = o_.theta_model_true.Evaluate(t.theta_rad, o_.theta_terms_true_rad, *days, *u_rad);
+    *theta =
+        o_.theta_model_true.Evaluate(t.theta_rad, o_.theta_terms_true_rad, *days, *u_rad);
     return true;
   }
 
@@ -342,7 +345,8 @@ class Simulation {
     if (!o_.theta_model_true.IsConstant()) {
       const Truth::CameraTruth& ct = truth_.cameras.front();
       truth_.theta_terms.push_back(
-          {ct.camera_id, "theta0", Eigen::Vector3d(ct.t1_arcsec, ct.t2_arcsec, ct.t3_arcsec)});
+          {ct.camera_id, "theta0",
+           Eigen::Vector3d(ct.t1_arcsec, ct.t2_arcsec, ct.t3_arcsec)});
       const std::vector<std::string> names = o_.theta_model_true.TermNames();
       for (size_t j = 0; j < names.size(); ++j)
         truth_.theta_terms.push_back(

@@ -39,23 +39,27 @@ class ThetaModelAppTest : public ::testing::Test {
 };
 
 TEST_F(ThetaModelAppTest, CalibrateWritesTheTermsAndEachExposuresTheta) {
-  const CommandResult sim = RunBoresight(
-      "simulate --flagfile=" + kSource + "/data/experiments/campaign.flags --campaign_passes=6 "
-      "--campaign_days=40 --out=" + dir_ + "/set --seed=2");
+  const CommandResult sim =
+      RunBoresight("simulate --flagfile=" + kSource +
+                   "/data/experiments/campaign.flags --campaign_passes=6 "
+                   "--campaign_days=40 --out=" +
+                   dir_ + "/set --seed=2");
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
-  EXPECT_NE(sim.out.find("a campaign of 6 passes over 40 days"), std::string::npos) << sim.out;
+  EXPECT_NE(sim.out.find("a campaign of 6 passes over 40 days"), std::string::npos)
+      << sim.out;
   EXPECT_TRUE(fs::exists(dir_ + "/set/truth/theta_model.csv"));
-  const CommandResult cal = RunBoresight("calibrate --dataset=" + dir_ +
-                                         "/set --theta_model=drift+orbital:1 --out=" + dir_ + "/cal");
+  const CommandResult cal =
+      RunBoresight("calibrate --dataset=" + dir_ +
+                   "/set --theta_model=drift+orbital:1 --out=" + dir_ + "/cal");
   ASSERT_EQ(cal.exit_code, 0) << cal.err;
   EXPECT_NE(cal.out.find("CAM1 rate_per_day:"), std::string::npos) << cal.out;
   EXPECT_NE(cal.err.find("calibration.csv holds theta0"), std::string::npos) << cal.err;
 
   const auto model = Csv(ReadFile(dir_ + "/cal/theta_model.csv"));
   ASSERT_EQ(model.size(), 5u);
-  EXPECT_EQ(model[0], (std::vector<std::string>{"camera_id", "term", "t1_arcsec", "t2_arcsec",
-                                                "t3_arcsec", "sd1_arcsec", "sd2_arcsec",
-                                                "sd3_arcsec"}));
+  EXPECT_EQ(model[0], (std::vector<std::string>{"camera_id", "term", "t1_arcsec",
+                                                "t2_arcsec", "t3_arcsec", "sd1_arcsec",
+                                                "sd2_arcsec", "sd3_arcsec"}));
   const std::vector<std::string> terms = {"theta0", "rate_per_day", "cos1", "sin1"};
   double c[4][3];
   for (int j = 0; j < 4; ++j) {
@@ -65,9 +69,9 @@ TEST_F(ThetaModelAppTest, CalibrateWritesTheTermsAndEachExposuresTheta) {
   const auto per_image = Csv(ReadFile(dir_ + "/cal/theta_per_image.csv"));
   const auto images = Csv(ReadFile(dir_ + "/set/images.csv"));
   ASSERT_EQ(per_image.size(), images.size());
-  EXPECT_EQ(per_image[0], (std::vector<std::string>{"image_id", "u_deg", "t1_arcsec",
-                                                    "t2_arcsec", "t3_arcsec", "sd1_arcsec",
-                                                    "sd2_arcsec", "sd3_arcsec"}));
+  EXPECT_EQ(per_image[0], (std::vector<std::string>{
+                              "image_id", "u_deg", "t1_arcsec", "t2_arcsec", "t3_arcsec",
+                              "sd1_arcsec", "sd2_arcsec", "sd3_arcsec"}));
   // The file has no days column: each row's theta less theta0 and the orbital terms at
   // its u must be rate * days with one days for all three angles, within [0, 40].
   for (size_t i = 1; i < per_image.size(); ++i) {
@@ -75,7 +79,8 @@ TEST_F(ThetaModelAppTest, CalibrateWritesTheTermsAndEachExposuresTheta) {
     double days[3];
     for (int a = 0; a < 3; ++a) {
       const double theta = std::stod(per_image[i][2 + a]);
-      days[a] = (theta - c[0][a] - c[2][a] * std::cos(u) - c[3][a] * std::sin(u)) / c[1][a];
+      days[a] =
+          (theta - c[0][a] - c[2][a] * std::cos(u) - c[3][a] * std::sin(u)) / c[1][a];
     }
     EXPECT_NEAR(days[0], days[1], 1e-6) << per_image[i][0];
     EXPECT_NEAR(days[0], days[2], 1e-6) << per_image[i][0];
@@ -84,7 +89,8 @@ TEST_F(ThetaModelAppTest, CalibrateWritesTheTermsAndEachExposuresTheta) {
     EXPECT_GT(std::stod(per_image[i][5]), 0.0);
   }
   const std::string report = ReadFile(dir_ + "/cal/report.md");
-  EXPECT_NE(report.find("## Boresight over time (--theta_model=drift+orbital:1)"), std::string::npos);
+  EXPECT_NE(report.find("## Boresight over time (--theta_model=drift+orbital:1)"),
+            std::string::npos);
   EXPECT_NE(report.find("The data support **"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ + "/cal/theta_CAM1.dat"));
   EXPECT_TRUE(fs::exists(dir_ + "/cal/theta_time_CAM1.gp"));

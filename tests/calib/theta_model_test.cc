@@ -24,7 +24,8 @@ TEST(ThetaModelTest, ParsesItsFourFormsAndNamesItsTerms) {
   ASSERT_TRUE(ParseThetaModel("drift+orbital:2", &m, &why));
   EXPECT_TRUE(m.drift);
   EXPECT_EQ(m.harmonics, 2);
-  EXPECT_EQ(m.TermNames(), (std::vector<std::string>{"rate_per_day", "cos1", "sin1", "cos2", "sin2"}));
+  EXPECT_EQ(m.TermNames(),
+            (std::vector<std::string>{"rate_per_day", "cos1", "sin1", "cos2", "sin2"}));
   EXPECT_EQ(ThetaModelName(m), "drift+orbital:2");
   const std::vector<double> b = m.Basis(3.5, 0.25);
   ASSERT_EQ(b.size(), 5u);
@@ -35,14 +36,17 @@ TEST(ThetaModelTest, ParsesItsFourFormsAndNamesItsTerms) {
     ASSERT_TRUE(ParseThetaModel(text, &m, &why)) << text;
     EXPECT_EQ(ThetaModelName(m), text);
   }
-  for (const char* bad : {"", "orbital", "orbital:0", "orbital:5", "drift+", "Drift", "orbital:12"}) {
+  for (const char* bad :
+       {"", "orbital", "orbital:0", "orbital:5", "drift+", "Drift", "orbital:12"}) {
     EXPECT_FALSE(ParseThetaModel(bad, &m, &why)) << bad;
-    EXPECT_NE(why.find("expected constant, drift, orbital:K or drift+orbital:K"), std::string::npos);
+    EXPECT_NE(why.find("expected constant, drift, orbital:K or drift+orbital:K"),
+              std::string::npos);
   }
   ASSERT_TRUE(ParseThetaModel("drift+orbital:2", &m, &why));
   std::vector<std::string> chain;
   for (const ThetaModel& n : NestedThetaModels(m)) chain.push_back(ThetaModelName(n));
-  EXPECT_EQ(chain, (std::vector<std::string>{"constant", "drift", "drift+orbital:1", "drift+orbital:2"}));
+  EXPECT_EQ(chain, (std::vector<std::string>{"constant", "drift", "drift+orbital:1",
+                                             "drift+orbital:2"}));
 }
 
 // Table 2's pass repeated 8 times over 60 days at four sites, ascending and descending.
@@ -50,7 +54,8 @@ CampaignOptions EightPasses() {
   CampaignOptions c;
   c.passes = 8;
   c.span_days = 60.0;
-  for (auto [lat, lon] : {std::pair{50.0, 30.0}, {20.0, 10.0}, {-30.0, 140.0}, {60.0, -100.0}})
+  for (auto [lat, lon] :
+       {std::pair{50.0, 30.0}, {20.0, 10.0}, {-30.0, 140.0}, {60.0, -100.0}})
     c.sites.push_back(Geodetic{lat * kDegToRad, lon * kDegToRad, 0.0});
   return c;
 }
@@ -82,8 +87,8 @@ TEST(ThetaModelTest, ANoiseFreeCampaignGivesEveryTermBack) {
   ImageSet set;
   std::string error;
   CampaignReport report;
-  ASSERT_TRUE(SimulateCampaign(WithModel(NoiseFree(PaperTable2())), EightPasses(), 1, 0, &set,
-                               &error, &report))
+  ASSERT_TRUE(SimulateCampaign(WithModel(NoiseFree(PaperTable2())), EightPasses(), 1, 0,
+                               &set, &error, &report))
       << error;
   ASSERT_EQ(set.images.size(), 96u);
   CalibrationData data;
@@ -92,13 +97,17 @@ TEST(ThetaModelTest, ANoiseFreeCampaignGivesEveryTermBack) {
   const CameraCalibration& cal = run.results.front().cameras.front();
   ASSERT_EQ(cal.theta_terms_rad.size(), 3u);
   // theta0 is the camera's draw at the first exposure (the simulator's theta epoch).
-  EXPECT_LT((cal.theta_rad - report.truth.theta_rad).cwiseAbs().maxCoeff() * kRadToArcsec, 1e-4);
+  EXPECT_LT((cal.theta_rad - report.truth.theta_rad).cwiseAbs().maxCoeff() * kRadToArcsec,
+            1e-4);
   const ScenarioOptions s = WithModel(PaperTable2());
   EXPECT_LT((cal.theta_terms_rad[0] - s.theta_terms_true_rad[0]).cwiseAbs().maxCoeff() *
-                kRadToArcsec, 1e-6);  // arcsec per day
+                kRadToArcsec,
+            1e-6);  // arcsec per day
   for (int j = 1; j < 3; ++j)
     EXPECT_LT((cal.theta_terms_rad[j] - s.theta_terms_true_rad[j]).cwiseAbs().maxCoeff() *
-                  kRadToArcsec, 1e-4) << "term " << j;
+                  kRadToArcsec,
+              1e-4)
+        << "term " << j;
   ASSERT_TRUE(run.theta_model_choice.has_value());
   EXPECT_EQ(ThetaModelName(run.theta_model_choice->supported), "drift+orbital:1");
 }
@@ -110,8 +119,8 @@ TEST(ThetaModelTest, TheArgumentOfLatitudeFromMeasuredPositionsIsTheOrbits) {
   ImageSet set;
   std::string error;
   CampaignReport report;
-  ASSERT_TRUE(SimulateCampaign(NoiseFree(PaperTable2()), EightPasses(), 1, 0, &set, &error,
-                               &report))
+  ASSERT_TRUE(SimulateCampaign(NoiseFree(PaperTable2()), EightPasses(), 1, 0, &set,
+                               &error, &report))
       << error;
   std::vector<Exposure> exposures;
   std::vector<OrbitPhase> phases;
@@ -121,8 +130,10 @@ TEST(ThetaModelTest, TheArgumentOfLatitudeFromMeasuredPositionsIsTheOrbits) {
   double worst = 0.0, days_worst = 0.0;
   for (size_t i = 0; i < phases.size(); ++i) {
     ASSERT_TRUE(phases[i].has_u);
-    worst = std::max(worst, std::fabs(std::remainder(phases[i].u_rad - report.truth.image_u_rad[i], 2 * kPi)));
-    days_worst = std::max(days_worst, std::fabs(phases[i].days - report.truth.image_days[i]));
+    worst = std::max(worst, std::fabs(std::remainder(
+                                phases[i].u_rad - report.truth.image_u_rad[i], 2 * kPi)));
+    days_worst =
+        std::max(days_worst, std::fabs(phases[i].days - report.truth.image_days[i]));
   }
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(days_worst, 1e-12);
@@ -141,12 +152,15 @@ TEST(ThetaModelTest, TermsTheDataCannotDetermineAreRefusedByName) {
   CalibrationData data;
   CalibrationRun run;
   EXPECT_FALSE(Calibrate(set, "orbital:1", &data, &run, &error));
-  EXPECT_NE(error.find("term 'sin1' (t3) is not determined by the data"), std::string::npos)
+  EXPECT_NE(error.find("term 'sin1' (t3) is not determined by the data"),
+            std::string::npos)
       << error;
-  EXPECT_NE(error.find("arguments of latitude 126.62 to 132.33 deg"), std::string::npos) << error;
+  EXPECT_NE(error.find("arguments of latitude 126.62 to 132.33 deg"), std::string::npos)
+      << error;
   // A rate from a single pass (a few minutes): refused as well.
   ImageSet pass;
-  ASSERT_TRUE(SimulateCampaign(PaperTable2(), CampaignOptions{}, 1, 0, &pass, &error)) << error;
+  ASSERT_TRUE(SimulateCampaign(PaperTable2(), CampaignOptions{}, 1, 0, &pass, &error))
+      << error;
   EXPECT_FALSE(Calibrate(pass, "drift", &data, &run, &error));
   EXPECT_NE(error.find("term 'rate_per_day'"), std::string::npos) << error;
   // An orbital model on a pass of one image: no neighbour, no plane, no u.

@@ -5,12 +5,12 @@
 // a direct computation from the runs; and a truth model smaller than the estimated one
 // (its missing terms' truth is zero).
 #include "ba/experiment/theta_model_series.h"
-#include "ba/experiment/planner.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "ba/experiment/planner.h"
 #include "ba/model/units.h"
 #include "ba/sim/paper_scenarios.h"
 
@@ -70,7 +70,8 @@ TEST(ThetaModelSeriesTest, TheBoundAtTheTruthIsTheReportedCovarianceAndTheSummar
       mean += r.error[i] / runs.size();
       rep += r.reported(i, i) / runs.size();
     }
-    for (const ThetaModelRun& r : runs) var += std::pow(r.error[i] - mean, 2) / (runs.size() - 1);
+    for (const ThetaModelRun& r : runs)
+      var += std::pow(r.error[i] - mean, 2) / (runs.size() - 1);
     EXPECT_NEAR(s.mean_error[i], mean, 1e-15);
     EXPECT_NEAR(s.mc_sd[i], std::sqrt(var), 1e-15);
     EXPECT_NEAR(s.reported_sd[i], std::sqrt(rep), 1e-15);
@@ -93,7 +94,8 @@ TEST(ThetaModelSeriesTest, ATermTheTruthLacksHasZeroTruth) {
   ASSERT_TRUE(RunThetaModelSeries(o, &runs, &error)) << error;
   for (const ThetaModelRun& r : runs) {
     for (int i = 3; i < 6; ++i)
-      EXPECT_LT(std::fabs(r.error[i]), 4.0 * std::sqrt(r.reported(i, i))) << "component " << i;
+      EXPECT_LT(std::fabs(r.error[i]), 4.0 * std::sqrt(r.reported(i, i)))
+          << "component " << i;
     EXPECT_TRUE(r.picked == "constant" || r.picked == "drift") << r.picked;
   }
   o.ceres.theta_model = ThetaModel{};
@@ -118,7 +120,8 @@ TEST(ThetaModelPlanTest, ThePlanOfOneDrawIsTheSeriesBoundOfThatRunAndFallsWithPa
   plan.draws = 1;
   plan.seed = o.seed;
   ThetaModelBound bound;
-  ASSERT_TRUE(BoundThetaModel(o.scenario, o.campaign, o.ceres.theta_model, plan, &bound, &error))
+  ASSERT_TRUE(
+      BoundThetaModel(o.scenario, o.campaign, o.ceres.theta_model, plan, &bound, &error))
       << error;
   ASSERT_EQ(bound.sd.size(), 6);
   for (int i = 0; i < 6; ++i)

@@ -27,7 +27,8 @@ TEST(ArgumentOfLatitudeTest, RecoversTheElementsU) {
         const Eigen::Vector3d v = OrbitPoint(raan, inclination, u + M_PI / 2, 7.5e3);
         double got = -1.0;
         ASSERT_TRUE(ArgumentOfLatitude(r, v, &got));
-        EXPECT_NEAR(std::remainder(got - u, 2 * M_PI), 0.0, 1e-12) << inclination << " " << raan << " " << u;
+        EXPECT_NEAR(std::remainder(got - u, 2 * M_PI), 0.0, 1e-12)
+            << inclination << " " << raan << " " << u;
         EXPECT_GE(got, 0.0);
         EXPECT_LT(got, 2 * M_PI);
         // The position 10 s later instead of the velocity: the same plane, the same u.
@@ -41,7 +42,8 @@ TEST(ArgumentOfLatitudeTest, RecoversTheElementsU) {
 
 TEST(ArgumentOfLatitudeTest, RefusesAnEquatorialOrbitAndParallelVectors) {
   double u = 0.0;
-  EXPECT_FALSE(ArgumentOfLatitude(OrbitPoint(0, 0, 1, 7e6), OrbitPoint(0, 0, 1 + M_PI / 2, 7e3), &u));
+  EXPECT_FALSE(ArgumentOfLatitude(OrbitPoint(0, 0, 1, 7e6),
+                                  OrbitPoint(0, 0, 1 + M_PI / 2, 7e3), &u));
   const Eigen::Vector3d r = OrbitPoint(1, 1, 1, 7e6);
   EXPECT_FALSE(ArgumentOfLatitude(r, 2.0 * r, &u));
 }

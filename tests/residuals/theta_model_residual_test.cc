@@ -2,15 +2,15 @@
 // autodiff twin that forms theta = theta0 + sum_j basis_j term_j itself and hands it to
 // the collinearity twin, and against ceres::GradientChecker, over the edge pixels with a
 // drift + orbital basis; with all terms zero it is the plain residual bit for bit.
-#include <gtest/gtest.h>
+#include "residuals/theta_model_residual.h"
 
 #include <ceres/autodiff_cost_function.h>
+#include <gtest/gtest.h>
 
 #include <memory>
 #include <vector>
 
 #include "residuals/collinearity_residual.h"
-#include "residuals/theta_model_residual.h"
 #include "tests/residuals/collinearity_twin.h"
 #include "tests/residuals/residual_test_util.h"
 
@@ -33,7 +33,8 @@ struct ThetaModelTwin {
     T theta[3];
     for (int a = 0; a < 3; ++a) {
       theta[a] = coefficients[a];
-      for (int j = 0; j < kTerms; ++j) theta[a] += basis[j] * coefficients[3 * (j + 1) + a];
+      for (int j = 0; j < kTerms; ++j)
+        theta[a] += basis[j] * coefficients[3 * (j + 1) + a];
     }
     const CollinearityTwin plain{camera, pose, observation};
     return plain(theta, focal_rel, interior, delta, dr, point, residual);
@@ -46,8 +47,8 @@ struct Blocks {
   InteriorVector interior = InteriorVector::Zero();
   Eigen::Vector3d delta, dr, point;
   std::vector<const double*> Pointers() const {
-    return {coefficients.data(), &focal_rel, interior.data(), delta.data(), dr.data(),
-            point.data()};
+    return {coefficients.data(), &focal_rel, interior.data(),
+            delta.data(),        dr.data(),  point.data()};
   }
 };
 
@@ -70,9 +71,9 @@ Blocks AtPixel(const Scene& scene, const Eigen::Vector2d& pixel) {
 }
 
 TEST(ThetaModelResidualTest, MatchesTwinAndGradientCheckerAtTheEdges) {
-  const Scene scene = MakeScene(Eigen::Vector3d(1, -2, 3) * kArcmin, 1e-3,
-                                Eigen::Vector3d(2, -3, 5) * kArcsec,
-                                Eigen::Vector3d(1.5, -2.0, 0.7));
+  const Scene scene =
+      MakeScene(Eigen::Vector3d(1, -2, 3) * kArcmin, 1e-3,
+                Eigen::Vector3d(2, -3, 5) * kArcsec, Eigen::Vector3d(1.5, -2.0, 0.7));
   int cases = 0;
   for (const Eigen::Vector2d& pixel : EdgePixels()) {
     SCOPED_TRACE(std::to_string(pixel.x()) + "," + std::to_string(pixel.y()));
@@ -94,9 +95,9 @@ TEST(ThetaModelResidualTest, MatchesTwinAndGradientCheckerAtTheEdges) {
 }
 
 TEST(ThetaModelResidualTest, TheCoefficientColumnsAreTheThetaColumnsTimesTheBasis) {
-  const Scene scene = MakeScene(Eigen::Vector3d(1, 2, 3) * kArcmin, 1e-3,
-                                Eigen::Vector3d(2, -3, 5) * kArcsec,
-                                Eigen::Vector3d(1.5, -2.0, 0.7));
+  const Scene scene =
+      MakeScene(Eigen::Vector3d(1, 2, 3) * kArcmin, 1e-3,
+                Eigen::Vector3d(2, -3, 5) * kArcsec, Eigen::Vector3d(1.5, -2.0, 0.7));
   const Blocks b = AtPixel(scene, Eigen::Vector2d(10, 11000));
   const PixelObservation obs{12.0, 10990.0, 0.3};
   const ThetaModelResidual model(
@@ -104,7 +105,8 @@ TEST(ThetaModelResidualTest, TheCoefficientColumnsAreTheThetaColumnsTimesTheBasi
   const Evaluation a = EvaluateAll(model, b.Pointers());
   // The plain residual at the combined theta.
   Eigen::Vector3d theta = b.coefficients.head<3>();
-  for (int j = 0; j < kTerms; ++j) theta += kBasis[j] * b.coefficients.segment<3>(3 * (j + 1));
+  for (int j = 0; j < kTerms; ++j)
+    theta += kBasis[j] * b.coefficients.segment<3>(3 * (j + 1));
   std::vector<const double*> plain_blocks = b.Pointers();
   plain_blocks[0] = theta.data();
   const CollinearityResidual plain(scene.camera, scene.pose, obs);

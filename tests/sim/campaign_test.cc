@@ -19,7 +19,8 @@ TEST(CampaignTest, OnePassIsTheSimulatorsSetBitForBit) {
   ImageSet a, b;
   std::string error;
   ASSERT_TRUE(Simulate(PaperTable2(), 3, 1, &a, &error)) << error;
-  ASSERT_TRUE(SimulateCampaign(PaperTable2(), CampaignOptions{}, 3, 1, &b, &error)) << error;
+  ASSERT_TRUE(SimulateCampaign(PaperTable2(), CampaignOptions{}, 3, 1, &b, &error))
+      << error;
   ASSERT_EQ(a.images.size(), b.images.size());
   for (size_t i = 0; i < a.images.size(); ++i) {
     EXPECT_EQ(a.images[i].id, b.images[i].id);
@@ -38,7 +39,8 @@ TEST(CampaignTest, PassesShareTheCameraAndDrawTheirOwnErrors) {
   CampaignOptions c;
   c.passes = 3;
   c.span_days = 10.0;
-  c.sites = {Geodetic{50 * kDegToRad, 30 * kDegToRad, 0}, Geodetic{-20 * kDegToRad, 100 * kDegToRad, 0}};
+  c.sites = {Geodetic{50 * kDegToRad, 30 * kDegToRad, 0},
+             Geodetic{-20 * kDegToRad, 100 * kDegToRad, 0}};
   ImageSet set;
   std::string error;
   CampaignReport r;
@@ -50,7 +52,8 @@ TEST(CampaignTest, PassesShareTheCameraAndDrawTheirOwnErrors) {
   EXPECT_EQ(set.points[2].id, "P02-M1");
   EXPECT_EQ(set.observations.back().image_id, "P03-I12");
   EXPECT_EQ(set.images[set.observations.back().image].id, "P03-I12");
-  EXPECT_EQ(set.points[set.observations.back().point].id, set.observations.back().point_id);
+  EXPECT_EQ(set.points[set.observations.back().point].id,
+            set.observations.back().point_id);
   // The third pass flies over the first site again (sites alternate), 10 days on.
   EXPECT_NEAR(r.truth.image_days[24] - r.truth.image_days[0], 10.0, 1e-3);
   EXPECT_EQ(r.pass_of_image[35], 2);
@@ -86,14 +89,17 @@ TEST(CampaignTest, TheTrueThetaOfEachExposureIsTheModelsAndTheImagesObeyIt) {
   EXPECT_EQ(r.truth.image_days[0], 0.0);  // t0: the first exposure
   double spread = 0.0;
   for (size_t k = 0; k < set.images.size(); ++k) {
-    const Eigen::Vector3d expected = s.theta_model_true.Evaluate(
-        r.truth.theta_rad, s.theta_terms_true_rad, r.truth.image_days[k], r.truth.image_u_rad[k]);
+    const Eigen::Vector3d expected =
+        s.theta_model_true.Evaluate(r.truth.theta_rad, s.theta_terms_true_rad,
+                                    r.truth.image_days[k], r.truth.image_u_rad[k]);
     EXPECT_LT((r.truth.image_theta_rad[k] - expected).norm(), 1e-15) << k;
     spread = std::max(spread, (r.truth.image_theta_rad[k] - r.truth.theta_rad).norm());
     // The noise-free star-tracker attitude times the exposure's C_EK is the camera the
     // observations were projected with: the marker lands on its pixel.
     const Camera& camera = set.cameras[0];
-    const Eigen::Matrix3d c_jk = r.truth.image_c_je[k] * CorrectedCek(r.truth.image_theta_rad[k], camera.CekModel());
+    const Eigen::Matrix3d c_jk =
+        r.truth.image_c_je[k] *
+        CorrectedCek(r.truth.image_theta_rad[k], camera.CekModel());
     for (const Observation& obs : set.observations) {
       if (obs.image != static_cast<int>(k)) continue;
       Eigen::Vector2d px;
