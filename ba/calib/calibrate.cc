@@ -195,11 +195,8 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
     for (SolverKind kind : options.solvers)
       if (kind != SolverKind::kCeres) {
         *error = "--theta_model=" + ThetaModelName(model) +
-                 " is estimated by the ceres "
-                 "solver only (solver '" +
-                 SolverName(kind) +
-                 "' estimates one constant "
-                 "theta): use --solver=ceres";
+                 " is estimated by the ceres solver only (solver '" + SolverName(kind) +
+                 "' estimates one constant theta): use --solver=ceres";
         return false;
       }
     if (!ThetaModelApplies(data, model, error)) return false;
@@ -275,18 +272,19 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
     if (!CompareThetaModels(data, o, run->results.front(), options.model_alpha, &choice,
                             error))
       return false;
-    if (ThetaModelName(choice.supported) != ThetaModelName(model))
-      run->warnings.push_back(
-          "the likelihood-ratio test supports --theta_model=" +
-          ThetaModelName(choice.supported) + ", not the requested " +
-          ThetaModelName(model) + " (level " +
-          std::to_string(options.model_alpha).substr(0, 6) +
-          "): its further terms are not significant; report.md lists each step");
+    if (ThetaModelName(choice.supported) != ThetaModelName(model)) {
+      char level[32];
+      std::snprintf(level, sizeof(level), "%g", options.model_alpha);
+      run->warnings.push_back("the likelihood-ratio test supports --theta_model=" +
+                              ThetaModelName(choice.supported) + ", not the requested " +
+                              ThetaModelName(model) + " (level " + level +
+                              "): its further terms are not significant; report.md lists "
+                              "each step");
+    }
     run->theta_model_choice = choice;
     // georef reads one theta per camera: it would apply theta0 to every exposure.
     run->warnings.push_back(
-        "calibration.csv holds theta0, the boresight at the first exposure; georef "
-        "applies "
+        "calibration.csv holds theta0, the boresight at the first exposure; georef applies "
         "it as one constant theta, which the time-varying model says it is not: "
         "theta_per_image.csv gives theta at each exposure");
     run->pass_estimates.resize(n_cameras);

@@ -36,12 +36,11 @@ bool ThetaModelApplies(const CalibrationData& data, const ThetaModel& model,
   if (!model.NeedsOrbitPhase()) return true;
   for (size_t i = 0; i < data.phases.size(); ++i)
     if (!data.phases[i].has_u) {
-      *error = "image '" + data.set->images[i].id +
-               "': --theta_model=" + ThetaModelName(model) +
-               " needs its argument of latitude: a velocity (ephemeris.csv) or another "
-               "exposure within " +
-               std::to_string(static_cast<int>(kPhaseNeighbourS)) +
-               " s of it, found neither";
+      *error = "image '" + data.set->images[i].id + "': --theta_model=" +
+               ThetaModelName(model) +
+               " needs its argument of latitude: expected a velocity (ephemeris.csv) or "
+               "another exposure within " +
+               std::to_string(static_cast<int>(kPhaseNeighbourS)) + " s of it, found neither";
       return false;
     }
   return true;
