@@ -14,7 +14,6 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -66,20 +65,30 @@ std::vector<double> Numbers(const std::string& text) {
   return v;
 }
 
-// ogrinfo -al -so: layer name -> (feature count, the layer's text).
+// The word after `key` in `text` (up to white space), "" when `key` is absent.
+std::string WordAfter(const std::string& text, const std::string& key) {
+  const size_t at = text.find(key);
+  if (at == std::string::npos) return "";
+  std::istringstream in(text.substr(at + key.size()));
+  std::string word;
+  in >> word;
+  return word;
+}
+
+// ogrinfo -al -so: layer name -> (feature count, the layer's text). Plain string search,
+// not <regex>: GCC 12's regex trips -Wmaybe-uninitialized in the sanitizers' build.
 std::map<std::string, std::pair<int, std::string>> Layers(const std::string& gpkg) {
   const std::string info = RunTool("ogrinfo -ro -al -so " + gpkg);
   std::map<std::string, std::pair<int, std::string>> layers;
-  const std::regex name("Layer name: (\\S+)"), count("Feature Count: (\\d+)");
   size_t at = info.find("Layer name: ");
   while (at != std::string::npos) {
     const size_t next = info.find("Layer name: ", at + 1);
     const std::string block =
         info.substr(at, next == std::string::npos ? next : next - at);
-    std::smatch n, c;
-    EXPECT_TRUE(std::regex_search(block, n, name) && std::regex_search(block, c, count))
-        << block;
-    layers[n[1]] = {std::stoi(c[1]), block};
+    const std::string name = WordAfter(block, "Layer name: ");
+    const std::string count = WordAfter(block, "Feature Count: ");
+    EXPECT_FALSE(name.empty() || count.empty()) << block;
+    layers[name] = {count.empty() ? -1 : std::stoi(count), block};
     at = next;
   }
   return layers;
