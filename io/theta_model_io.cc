@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "ba/calib/theta_coefficients.h"
 #include "ba/model/units.h"
 #include "io/csv_writer.h"
 #include "io/text_file.h"
@@ -35,13 +36,9 @@ Eigen::Vector3d ThetaAtImage(const CalibrationData& data, const ThetaModel& mode
   const OrbitPhase& phase = data.phases[image];
   const std::vector<double> basis = model.Basis(phase.days, phase.u_rad);
   const Eigen::MatrixXd b = BasisMatrix(basis);
-  Eigen::VectorXd c(b.cols());
-  c.head<3>() = cal.theta_rad;
-  for (size_t j = 0; j < cal.theta_terms_rad.size(); ++j)
-    c.segment<3>(3 * (j + 1)) = cal.theta_terms_rad[j];
   if (covariance != nullptr && cal.theta_model_covariance_rad2)
     *covariance = b * *cal.theta_model_covariance_rad2 * b.transpose();
-  return b * c;
+  return b * ThetaCoefficients(cal);
 }
 
 bool WriteThetaModelCsv(const ImageSet& set, const CalibrationResult& result,

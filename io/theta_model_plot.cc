@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "ba/calib/theta_coefficients.h"
 #include "ba/model/units.h"
 #include "io/gnuplot_runner.h"
 #include "io/number_format.h"
@@ -25,14 +26,6 @@ int TermIndex(const ThetaModel& model, const std::string& name) {
   for (size_t j = 0; j < names.size(); ++j)
     if (names[j] == name) return static_cast<int>(j + 1);
   return -1;
-}
-
-Eigen::VectorXd CoefficientsOf(const CameraCalibration& cal) {
-  Eigen::VectorXd c(3 * (1 + cal.theta_terms_rad.size()));
-  c.head<3>() = cal.theta_rad;
-  for (size_t j = 0; j < cal.theta_terms_rad.size(); ++j)
-    c.segment<3>(3 * (j + 1)) = cal.theta_terms_rad[j];
-  return c;
 }
 
 // Gradients of the drift part (theta0 + rate d) and of the harmonic part at u, per
@@ -87,7 +80,7 @@ std::string ThetaPlotData(const CalibrationData& data, const CalibrateOptions& o
                           const CalibrationRun& run, const CameraCalibration& cal) {
   const ThetaModel& m = options.ceres.theta_model;
   const ImageSet& set = *data.set;
-  const Eigen::VectorXd c = CoefficientsOf(cal);
+  const Eigen::VectorXd c = ThetaCoefficients(cal);
   const int n = static_cast<int>(c.size());
   const Eigen::MatrixXd cov = cal.theta_model_covariance_rad2
                                   ? *cal.theta_model_covariance_rad2

@@ -121,16 +121,18 @@ std::vector<ThetaModelObservability> AnalyseThetaModelObservability(
       // be told from, and the term is the cause).
       int worst = -1;
       double worst_effect = max_sd_rad;
-      for (int col = 3; col < width + 3; ++col) {
-        if (col == width && worst >= 0) break;
-        const int k = col % width;
-        const double effect =
-            o.sd[k] * (names[k / 3] == "rate_per_day" ? o.days_span : 1.0);
-        if (effect > worst_effect) {
-          worst = k;
-          worst_effect = effect;
+      auto largest = [&](int from, int to) {
+        for (int k = from; k < to; ++k) {
+          const double effect =
+              o.sd[k] * (names[k / 3] == "rate_per_day" ? o.days_span : 1.0);
+          if (effect > worst_effect) {
+            worst = k;
+            worst_effect = effect;
+          }
         }
-      }
+      };
+      largest(3, width);                // the further terms
+      if (worst < 0) largest(0, 3);     // theta0 itself
       if (worst >= 0 && o.diagnostic.empty()) {
         char buf[400];
         std::snprintf(

@@ -8,21 +8,13 @@
 #include <cmath>
 #include <thread>
 
+#include "ba/calib/theta_coefficients.h"
 #include "ba/calib/theta_model_choice.h"
 #include "ba/experiment/cramer_rao.h"
 #include "ba/stats/chi_square.h"
 
 namespace boresight {
 namespace {
-
-// [theta0; terms] of a calibrated camera.
-Eigen::VectorXd Coefficients(const CameraCalibration& cal) {
-  Eigen::VectorXd c(3 * (1 + cal.theta_terms_rad.size()));
-  c.head<3>() = cal.theta_rad;
-  for (size_t j = 0; j < cal.theta_terms_rad.size(); ++j)
-    c.segment<3>(3 * (j + 1)) = cal.theta_terms_rad[j];
-  return c;
-}
 
 bool OneRun(const ThetaModelSeriesOptions& o, int k, ThetaModelRun* out,
             std::string* error) {
@@ -45,17 +37,13 @@ bool OneRun(const ThetaModelSeriesOptions& o, int k, ThetaModelRun* out,
   // The truth in the estimated model's terms (zero for a term the truth lacks).
   const std::vector<Eigen::Vector3d> true_terms = TermsInModel(
       o.scenario.theta_model_true, report.truth.theta_terms_rad, o.ceres.theta_model);
-  Eigen::VectorXd true_c(3 * (1 + true_terms.size()));
-  true_c.head<3>() = report.truth.theta_rad;
-  for (size_t j = 0; j < true_terms.size(); ++j)
-    true_c.segment<3>(3 * (j + 1)) = true_terms[j];
   CalibrationTruth at_truth = TruthOfSimulation(data, report.truth);
   at_truth.theta_terms_rad.assign(set.cameras.size(), true_terms);
   std::vector<Eigen::MatrixXd> bound;
   if (!CramerRaoThetaModel(data, ceres, at_truth, &bound, error) || bound.empty())
     return false;
   out->run = k;
-  out->error = Coefficients(cal) - true_c;
+  out->error = ThetaCoefficients(cal) - StackTheta(report.truth.theta_rad, true_terms);
   out->reported = *cal.theta_model_covariance_rad2;
   out->bound = bound.front();
   // NEES over the estimated components (held ones have zero rows).

@@ -1,0 +1,29 @@
+// A time-varying theta's coefficient vector [theta0; term_1; ...; term_m] (3 (1 + m)):
+// the order of the core's theta block and of CameraCalibration::
+// theta_model_covariance_rad2, so one stacking serves the outputs, the plots and the
+// series' errors.
+#ifndef BORESIGHT_BA_CALIB_THETA_COEFFICIENTS_H_
+#define BORESIGHT_BA_CALIB_THETA_COEFFICIENTS_H_
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "ba/calib/calibration_result.h"
+
+namespace boresight {
+
+inline Eigen::VectorXd StackTheta(const Eigen::Vector3d& theta0,
+                                  const std::vector<Eigen::Vector3d>& terms) {
+  Eigen::VectorXd c(3 * (1 + terms.size()));
+  c.head<3>() = theta0;
+  for (size_t j = 0; j < terms.size(); ++j) c.segment<3>(3 * (j + 1)) = terms[j];
+  return c;
+}
+
+inline Eigen::VectorXd ThetaCoefficients(const CameraCalibration& cal) {
+  return StackTheta(cal.theta_rad, cal.theta_terms_rad);
+}
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_CALIB_THETA_COEFFICIENTS_H_
