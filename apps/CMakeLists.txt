@@ -17,6 +17,6 @@ target_include_directories(boresight PRIVATE ${PROJECT_SOURCE_DIR}
 target_link_libraries(boresight PRIVATE boresight_app_checks ba_model gflags glog::glog boresight_io residuals
                       ba_sim ba_calib ba_georef ba_experiment ba_stats)
 # The flags of the outputs for the next tools (objects.gpkg, rpc/): georef, adjust, rpc.
-target_sources(boresight PRIVATE geodata_flags.cc)
+target_sources(boresight PRIVATE geodata_flags.cc theta_model_flags.cc)
 set_target_properties(boresight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS boresight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

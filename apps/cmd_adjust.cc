@@ -31,6 +31,8 @@
 #include "io/image_set_io.h"
 #include "io/output_dir.h"
 #include "io/text_file.h"
+#include "io/theta_model_io.h"
+#include "io/theta_model_report.h"
 
 DEFINE_string(objects_height, "ellipsoid",
               "height prior for objects seen in one image: ellipsoid (h = 0) | points "
@@ -42,6 +44,8 @@ DEFINE_bool(adjust_focal, true,
             "(with that prior); --noadjust_focal holds it at the model value");
 DEFINE_int32(adjust_max_iterations, 100, "maximum Levenberg-Marquardt iterations (>= 1)");
 DEFINE_bool(compare, true, "also run calibrate-then-georef and compare in report.md");
+
+DECLARE_string(theta_model);  // apps/calibration_flags.cc: the same model, as calibrate's
 
 namespace boresight::app {
 namespace {
@@ -85,6 +89,9 @@ int RunAdjustCommand() {
                        &error) ||
       !InteriorFromFlags(&options.estimate_interior, &error))
     return UsageError(kName, error);
+  std::string model_why;
+  if (!ParseThetaModel(FLAGS_theta_model, &options.theta_model, &model_why))
+    return UsageError(kName, "--theta_model: " + model_why);
   if (!options.IsValid(&error)) return UsageError(kName, "invalid options: " + error);
 
   ImageSet set;
@@ -120,7 +127,7 @@ int RunAdjustCommand() {
       return kExitBadData;
     }
   std::optional<TwoStepComparison> two_step;
-  if (FLAGS_compare) two_step = RunTwoStep(set, options.height);
+  if (FLAGS_compare) two_step = RunTwoStep(set, options.height, options.theta_model);
   CalibrationRun run;
   run.results.push_back(result.calibration);
   for (const CameraCalibration& c : result.calibration.cameras)
@@ -135,7 +142,9 @@ int RunAdjustCommand() {
   adjusted.calibration = CalibrationInputs(set, result.calibration);
   io::RpcExport rpc;
   std::vector<std::string> geodata_warnings;
-  if (!dir.Open(FLAGS_out, &error) ||
+  if (!ResolveThetaModels(set, adjusted.exposures, &adjusted.calibration,
+                          &adjusted.warnings, &error) ||
+      !dir.Open(FLAGS_out, &error) ||
       !io::WriteRpcDirectory(adjusted, &result.points, FLAGS_rpc_height_margin_m,
                              "adjusted", false, dir.path(), &rpc, &error) ||
       !io::WriteGeodata(adjusted, result.points, options.height.terrain, output_crs,
@@ -143,9 +152,13 @@ int RunAdjustCommand() {
     std::cerr << "boresight adjust: " << error << "\n";
     return kExitBadData;
   }
-  report += io::GeodataReportSection(result.points, output_crs, geodata_warnings) +
+  report += io::AdjustThetaModelSection(set, result.calibration) +
+            io::GeodataReportSection(result.points, output_crs, geodata_warnings) +
             io::RpcReportSection(set, rpc);
   if (!io::WriteCalibrationCsv(set, run, dir.path() + "/calibration.csv", &error) ||
+      (!options.theta_model.IsConstant() &&
+       !io::WriteThetaModelFiles(set, result.exposures, result.phases, result.calibration,
+                                 options.theta_model, dir.path(), &error)) ||
       !io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),
                           dir.path() + "/points.csv", &error) ||
       !io::WriteObjectsCsv(set, result.points, HeightSourceName(options.height.kind),
@@ -185,7 +198,11 @@ int RunAdjustCommand() {
   std::cout << io::AdjustTimingLine(result) << "\n";
   std::cout << "wrote " << FLAGS_out
             << "/{calibration.csv,points.csv,objects.csv,residuals.csv,report.md,"
-               "objects.gpkg,rpc/}\n";
+               "objects.gpkg,rpc/"
+            << (options.theta_model.IsConstant()
+                    ? ""
+                    : ",theta_model.csv,theta_model_covariance.csv,theta_per_image.csv")
+            << "}\n";
   return kExitOk;
 }
 
@@ -196,12 +213,13 @@ const Registrar kRegistrar({
         "boresight adjust --dataset=DIR --out=DIR [--objects_height=ellipsoid|points|"
         "terrain:FILE|dem:FILE] [--noadjust_focal] [--robust=none|huber|cauchy] "
         "[--robust_scale_px=PX] [--reject_sigma=K] [--output_crs=wgs84|dataset] "
-        "[--rpc_height_margin_m=M]",
+        "[--rpc_height_margin_m=M] [--theta_model=constant|drift|orbital:K|"
+        "drift+orbital:K]",
     .flag_files = {"apps/cmd_adjust.cc", "apps/telemetry_flags.cc",
                    "apps/robust_flags.cc", "apps/interior_flags.cc",
                    "apps/convergence_flags.cc", "apps/terrain_flags.cc",
                    "apps/geodata_flags.cc"},
-    .common_flags = {"dataset", "out"},
+    .common_flags = {"dataset", "out", "theta_model"},
     .run = RunAdjustCommand,
 });
 

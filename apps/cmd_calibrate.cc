@@ -209,10 +209,8 @@ int RunCalibrate() {
       (FLAGS_trace &&
        !io::WriteTextFile(dir.path() + "/trace.csv", TraceCsv(set, run), &error)) ||
       (!model.IsConstant() &&
-       (!io::WriteThetaModelCsv(set, primary, model, dir.path() + "/theta_model.csv",
-                                &error) ||
-        !io::WriteThetaPerImageCsv(data, primary, model,
-                                   dir.path() + "/theta_per_image.csv", &error))) ||
+       !io::WriteThetaModelFiles(set, data.exposures, data.phases, primary, model,
+                                 dir.path(), &error)) ||
       !dir.Commit(&error)) {
     std::cerr << "boresight calibrate: " << error << "\n";
     return kExitBadData;
@@ -250,7 +248,9 @@ int RunCalibrate() {
     }
   std::cout << "wrote " << FLAGS_out
             << "/{calibration.csv,residuals.csv,points.csv,report.md"
-            << (model.IsConstant() ? "" : ",theta_model.csv,theta_per_image.csv")
+            << (model.IsConstant()
+                    ? ""
+                    : ",theta_model.csv,theta_model_covariance.csv,theta_per_image.csv")
             << "}\n";
   for (const std::string& f : theta_files) plot_files.files.push_back(f);
   if (!plot_files.files.empty()) {

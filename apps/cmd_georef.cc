@@ -17,7 +17,9 @@
 #include "apps/geodata_flags.h"
 #include "apps/telemetry_flags.h"
 #include "apps/terrain_flags.h"
+#include "apps/theta_model_flags.h"
 #include "ba/georef/georef.h"
+#include "io/applied_theta_model_report.h"
 #include "io/calibration_io.h"
 #include "io/fit_warnings.h"
 #include "io/geodata_export.h"
@@ -150,6 +152,8 @@ int RunGeorefCommand() {
   std::vector<io::CameraCalibrationRecord> records;
   std::vector<CameraCalibrationInput> calibration;
   std::vector<std::string> calibration_warnings;  // report.md lists them first
+  std::vector<std::string>
+      theta_said;  // of those, what stderr says too (the theta model)
   TerrainGrid terrain;
   GeorefContext context;
   GeorefResult result;
@@ -157,6 +161,8 @@ int RunGeorefCommand() {
       !io::ReadCalibrationCsv(FLAGS_calibration, &records, &error) ||
       !io::CalibrationInputsFromRecords(set, records, FLAGS_calibration, &calibration,
                                         &calibration_warnings, &error) ||
+      !ApplyThetaModelFlag(set, FLAGS_calibration, &calibration, &calibration_warnings,
+                           &error, /*said=*/&theta_said) ||
       !ReadTerrainInput(terrain_input, &terrain, &error)) {
     std::cerr << error << "\n";
     return kExitBadData;
@@ -171,6 +177,11 @@ int RunGeorefCommand() {
     std::cerr << FLAGS_dataset << "/" << error << "\n";
     return kExitBadData;
   }
+  // Which theta is applied is said on stderr too: theta0 as a constant where the
+  // calibration has a model, or a model carried beyond its data.
+  theta_said.insert(theta_said.end(), context.warnings.begin(), context.warnings.end());
+  for (const std::string& w : theta_said)
+    std::cerr << "boresight georef: warning: " << w << "\n";
   if (!RunGeoref(context, options, &result, &error)) {
     std::cerr << "boresight georef: " << error << "\n";
     return kExitBadData;
@@ -211,7 +222,8 @@ int RunGeorefCommand() {
   io::OutputDir dir;
   const std::string source = HeightSourceName(options.height.kind);
   std::string report =
-      io::GeorefReportMarkdown(FLAGS_dataset, FLAGS_calibration, set, options, result);
+      io::GeorefReportMarkdown(FLAGS_dataset, FLAGS_calibration, set, options, result) +
+      io::AppliedThetaModelSection(set, context.calibration, FLAGS_theta_model_csv);
   io::RpcExport rpc;
   std::vector<std::string> geodata_warnings;
   if (!dir.Open(FLAGS_out, &error) ||
@@ -254,9 +266,11 @@ const Registrar kRegistrar({
     .usage = "boresight georef --dataset=DIR --calibration=FILE --out=DIR "
              "[--method=auto|multi|single] "
              "[--height_source=ellipsoid|points|terrain:FILE|dem:FILE] "
-             "[--output_crs=wgs84|dataset] [--rpc_height_margin_m=M]",
+             "[--output_crs=wgs84|dataset] [--rpc_height_margin_m=M] "
+             "[--theta_model_csv=FILE]",
     .flag_files = {"apps/cmd_georef.cc", "apps/telemetry_flags.cc",
-                   "apps/terrain_flags.cc", "apps/geodata_flags.cc"},
+                   "apps/terrain_flags.cc", "apps/geodata_flags.cc",
+                   "apps/theta_model_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunGeorefCommand,
 });

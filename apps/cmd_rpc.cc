@@ -14,7 +14,9 @@
 #include "apps/common_flags.h"
 #include "apps/geodata_flags.h"
 #include "apps/telemetry_flags.h"
+#include "apps/theta_model_flags.h"
 #include "ba/georef/georef.h"
+#include "io/applied_theta_model_report.h"
 #include "io/calibration_io.h"
 #include "io/geodata_export.h"
 #include "io/georef_io.h"
@@ -46,7 +48,8 @@ int RunRpcCommand() {
   if (!ReadDatasetWithFlags(FLAGS_dataset, &set, &error) ||
       !io::ReadCalibrationCsv(FLAGS_calibration, &records, &error) ||
       !io::CalibrationInputsFromRecords(set, records, FLAGS_calibration, &calibration,
-                                        &warnings, &error)) {
+                                        &warnings, &error) ||
+      !ApplyThetaModelFlag(set, FLAGS_calibration, &calibration, &warnings, &error)) {
     std::cerr << error << "\n";
     return kExitBadData;
   }
@@ -55,6 +58,7 @@ int RunRpcCommand() {
     std::cerr << FLAGS_dataset << "/" << error << "\n";
     return kExitBadData;
   }
+  warnings.insert(warnings.end(), context.warnings.begin(), context.warnings.end());
   io::OutputDir dir;
   io::RpcExport rpc;
   if (!dir.Open(FLAGS_out, &error) ||
@@ -70,7 +74,9 @@ int RunRpcCommand() {
     for (const std::string& w : warnings) report += "- " + w + "\n";
     report += "\n";
   }
-  report += io::RpcReportSection(set, rpc);
+  report +=
+      io::AppliedThetaModelSection(set, context.calibration, FLAGS_theta_model_csv) +
+      io::RpcReportSection(set, rpc);
   if (!io::WriteTextFile(dir.path() + "/report.md", report, &error) ||
       !dir.Commit(&error)) {
     std::cerr << "boresight rpc: " << error << "\n";
@@ -92,8 +98,8 @@ const Registrar kRegistrar({
     .name = kName,
     .summary = "each image's calibrated camera as a GDAL RPC00B model (rpc/), alone",
     .usage = "boresight rpc --dataset=DIR --calibration=FILE --out=DIR "
-             "[--rpc_height_margin_m=M]",
-    .flag_files = {"apps/telemetry_flags.cc"},
+             "[--rpc_height_margin_m=M] [--theta_model_csv=FILE]",
+    .flag_files = {"apps/telemetry_flags.cc", "apps/theta_model_flags.cc"},
     .common_flags = {"dataset", "out", "calibration", "rpc_height_margin_m"},
     .run = RunRpcCommand,
 });

@@ -326,10 +326,12 @@ bool CsvTable::Read(const std::string& path, const CsvSchema& schema, std::strin
                    std::to_string(i + 1) + ", found an empty field";
           return false;
         }
-        if (name.rfind("extra_", 0) == 0) continue;  // ignored by the tool, by design
         bool known = false;
         for (const auto* list : {&schema.required, &schema.optional})
           for (const std::string& c : *list) known = known || c == name;
+        // An extra_* column is ignored by design, unless the schema names it (one the
+        // tool itself writes for its own reader, as theta_model.csv's extra_t0_utc).
+        if (!known && name.rfind("extra_", 0) == 0) continue;
         if (!known) {
           std::string columns;
           for (const auto* list : {&schema.required, &schema.optional})

@@ -300,7 +300,13 @@ std::string CheckPointLine(const CheckPointStats& checks) {
                 "check points: %d, RMSE E/N/U %.3f/%.3f/%.3f m, CE90 %.3f m, LE90 %.3f m",
                 checks.n, checks.rmse_enu_m.x(), checks.rmse_enu_m.y(), checks.rmse_enu_m.z(),
                 checks.ce90_m, checks.le90_m);
-  return buf;
+  std::string line = buf;
+  if (checks.nees_n > 0) {
+    std::snprintf(buf, sizeof(buf), ", mean NEES %.2f over %d (3 if the sds are right)",
+                  checks.mean_nees, checks.nees_n);
+    line += buf;
+  }
+  return line;
 }
 
 }  // namespace boresight::io

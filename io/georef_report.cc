@@ -80,6 +80,12 @@ std::string CheckPointsSection(const ImageSet& set,
      << F("%.3f", stats.ce90_m) << " m, LE90 " << F("%.3f", stats.le90_m)
      << " m (90th percentiles of the horizontal and vertical errors"
      << (stats.n < 10 ? "; with fewer than 10 points these are rough" : "") << ").\n";
+  if (stats.nees_n > 0)
+    md << "Each error against its covariance (the estimate's and the catalogue's "
+          "sigma_e/n/u_m): mean NEES "
+       << F("%.2f", stats.mean_nees) << " over " << stats.nees_n
+       << " point(s), 3 if the sds are right (the points share theta's error, so the "
+          "mean scatters more than for independent points).\n";
   return md.str();
 }
 

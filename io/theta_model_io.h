@@ -1,34 +1,41 @@
 // The outputs of a time-varying boresight (FLIGHT-DATA.md "Boresight that changes over
-// time"): theta_model.csv, the ceres solver's terms per camera with their sds (theta0
-// and the orbital terms arcsec, the rate arcsec per day), and theta_per_image.csv, the
-// model evaluated at each exposure with its sd propagated from the terms' covariance
-// (sd_i^2 = diag(B_i Sigma B_i^T), B_i = [I, basis_1 I, ...]).
+// time"), from calibrate and adjust:
+// - theta_model.csv: each camera's terms with their sds (theta0 and the orbital terms
+//   arcsec, the rate arcsec per day), and extra_t0_utc / extra_t_last_utc, the epochs the
+//   model's days count from and its data end at (georef needs t0 to apply the model to
+//   another set; the spec's reader ignores extra_ columns);
+// - theta_model_covariance.csv: the full covariance of [theta0; terms] per camera
+//   (camera_id, term_a, axis_a, term_b, axis_b, covariance; arcsec^2, a rate index
+//   arcsec per day), which georef carries into the objects' sds: the sds alone would
+//   drop the strong theta0-rate correlation;
+// - theta_per_image.csv: the model at each exposure with its sd propagated from the
+//   covariance (sd_i^2 = diag(B_i Sigma B_i^T), B_i = [I, basis_1 I, ...]).
 #ifndef BORESIGHT_IO_THETA_MODEL_IO_H_
 #define BORESIGHT_IO_THETA_MODEL_IO_H_
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
-#include "ba/calib/calibrate.h"
+#include "ba/calib/calibration_result.h"
+#include "ba/model/exposure.h"
 #include "ba/model/image_set.h"
+#include "ba/model/orbit_phase.h"
+#include "ba/model/theta_model.h"
 
 namespace boresight::io {
 
-// Camera `cal`'s theta at image i (rad) and its covariance (rad^2; none without the
-// terms' covariance).
-Eigen::Vector3d ThetaAtImage(const CalibrationData& data, const ThetaModel& model,
-                             const CameraCalibration& cal, int image,
-                             Eigen::Matrix3d* covariance);
+// Camera `cal`'s theta at an exposure of orbit phase `phase` (rad) and its covariance
+// (rad^2; left unset without the terms' covariance).
+Eigen::Vector3d ThetaAtPhase(const OrbitPhase& phase, const ThetaModel& model,
+                             const CameraCalibration& cal, Eigen::Matrix3d* covariance);
 
-bool WriteThetaModelCsv(const ImageSet& set, const CalibrationResult& result,
-                        const ThetaModel& model, const std::string& path,
-                        std::string* error);
-
-// Every image of a camera in `result`, in images.csv order; u_deg empty where the image
-// has no argument of latitude (a drift model needs none).
-bool WriteThetaPerImageCsv(const CalibrationData& data, const CalibrationResult& result,
-                           const ThetaModel& model, const std::string& path,
-                           std::string* error);
+// The three files into directory `dir`, for the cameras of `result` (exposures and
+// phases per image of `set`, phases' days from the set's earliest exposure).
+bool WriteThetaModelFiles(const ImageSet& set, const std::vector<Exposure>& exposures,
+                          const std::vector<OrbitPhase>& phases,
+                          const CalibrationResult& result, const ThetaModel& model,
+                          const std::string& dir, std::string* error);
 
 }  // namespace boresight::io
 

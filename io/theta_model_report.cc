@@ -14,6 +14,62 @@ namespace {
 
 std::string F(const char* fmt, double v) { return FormatWith(fmt, v); }
 
+// The terms of every camera of `r` with their sds, what the data alone give for each
+// (when `observability` has the camera) and the error against truth/theta_model.csv.
+std::string ThetaTermsTable(const ImageSet& set, const ThetaModel& model,
+                            const CalibrationResult& r,
+                            const std::vector<ThetaModelObservability>& observability) {
+  std::ostringstream md;
+  std::vector<std::string> names = model.TermNames();
+  names.insert(names.begin(), "theta0");
+  const bool truth = set.truth && !set.truth->theta_terms.empty();
+  const bool alone = !observability.empty();
+  md << "| camera | term | t1 | t2 | t3 |"
+     << (alone ? " sd from the data alone (t1, t2, t3) |" : "")
+     << (truth ? " estimate - truth (t1, t2, t3) |" : "") << "\n|---|---|---|---|---|"
+     << (alone ? "---|" : "") << (truth ? "---|" : "") << "\n";
+  for (const CameraCalibration& cal : r.cameras) {
+    const ThetaModelObservability* obs = nullptr;
+    for (const ThetaModelObservability& o : observability)
+      if (o.camera == cal.camera) obs = &o;
+    for (size_t j = 0; j < names.size(); ++j) {
+      const Eigen::Vector3d v = j == 0 ? cal.theta_rad : cal.theta_terms_rad.at(j - 1);
+      md << "| " << set.cameras[cal.camera].id << " | " << names[j];
+      for (int a = 0; a < 3; ++a) {
+        const int k = static_cast<int>(3 * j) + a;
+        md << " | ";
+        if (cal.held[a]) {
+          md << "held";
+          continue;
+        }
+        md << F("%+.4f", v[a] * kRadToArcsec);
+        if (cal.theta_model_covariance_rad2)
+          md << " ± "
+             << F("%.4f",
+                  std::sqrt(std::max(0.0, (*cal.theta_model_covariance_rad2)(k, k))) *
+                      kRadToArcsec);
+      }
+      md << " |";
+      if (alone) {
+        md << " ";
+        for (int a = 0; a < 3 && obs != nullptr; ++a)
+          md << (a > 0 ? ", " : "") << F("%.3g", obs->sd[3 * j + a] * kRadToArcsec);
+        md << " |";
+      }
+      if (truth) {
+        md << " ";
+        for (const Truth::ThetaTermTruth& t : set.truth->theta_terms)
+          if (t.camera_id == set.cameras[cal.camera].id && t.term == names[j])
+            for (int a = 0; a < 3; ++a)
+              md << (a > 0 ? ", " : "") << F("%+.4f", v[a] * kRadToArcsec - t.arcsec[a]);
+        md << " |";
+      }
+      md << "\n";
+    }
+  }
+  return md.str();
+}
+
 }  // namespace
 
 std::string ThetaModelReportMarkdown(const CalibrationData& data,
@@ -42,53 +98,12 @@ std::string ThetaModelReportMarkdown(const CalibrationData& data,
      << F("%.4f", days) << " days";
   if (u_min <= u_max)
     md << " and u from " << F("%.2f", u_min) << " to " << F("%.2f", u_max) << " deg";
-  md << ". calibration.csv holds theta0 (theta at t0); theta_model.csv the terms and "
-        "theta_per_image.csv theta at each exposure, with its sd. Orbital terms in "
-        "arcsec, "
-        "the rate in arcsec per day, ± one sd.\n\n";
-  std::vector<std::string> names = model.TermNames();
-  names.insert(names.begin(), "theta0");
-  const CalibrationResult& r = run.results.front();
-  const bool truth = set.truth && !set.truth->theta_terms.empty();
-  md << "| camera | term | t1 | t2 | t3 | sd from the data alone (t1, t2, t3) |"
-     << (truth ? " estimate - truth (t1, t2, t3) |" : "") << "\n|---|---|---|---|---|---|"
-     << (truth ? "---|" : "") << "\n";
-  for (const CameraCalibration& cal : r.cameras) {
-    const ThetaModelObservability* obs = nullptr;
-    for (const ThetaModelObservability& o : run.theta_observability)
-      if (o.camera == cal.camera) obs = &o;
-    for (size_t j = 0; j < names.size(); ++j) {
-      const Eigen::Vector3d v = j == 0 ? cal.theta_rad : cal.theta_terms_rad.at(j - 1);
-      md << "| " << set.cameras[cal.camera].id << " | " << names[j];
-      for (int a = 0; a < 3; ++a) {
-        const int k = static_cast<int>(3 * j) + a;
-        md << " | ";
-        if (cal.held[a]) {
-          md << "held";
-          continue;
-        }
-        md << F("%+.4f", v[a] * kRadToArcsec);
-        if (cal.theta_model_covariance_rad2)
-          md << " ± "
-             << F("%.4f",
-                  std::sqrt(std::max(0.0, (*cal.theta_model_covariance_rad2)(k, k))) *
-                      kRadToArcsec);
-      }
-      md << " | ";
-      for (int a = 0; a < 3 && obs != nullptr; ++a)
-        md << (a > 0 ? ", " : "") << F("%.3g", obs->sd[3 * j + a] * kRadToArcsec);
-      md << " |";
-      if (truth) {
-        md << " ";
-        for (const Truth::ThetaTermTruth& t : set.truth->theta_terms)
-          if (t.camera_id == set.cameras[cal.camera].id && t.term == names[j])
-            for (int a = 0; a < 3; ++a)
-              md << (a > 0 ? ", " : "") << F("%+.4f", v[a] * kRadToArcsec - t.arcsec[a]);
-        md << " |";
-      }
-      md << "\n";
-    }
-  }
+  md << ". calibration.csv holds theta0 (theta at t0); theta_model.csv the terms (with "
+        "t0), theta_model_covariance.csv their covariance and theta_per_image.csv theta "
+        "at each exposure, with its sd; `georef --theta_model_csv=theta_model.csv` "
+        "applies the model. Orbital terms in arcsec, the rate in arcsec per day, ± one "
+        "sd.\n\n";
+  md << ThetaTermsTable(set, model, run.results.front(), run.theta_observability);
   if (run.theta_model_choice) {
     const ThetaModelChoice& c = *run.theta_model_choice;
     md << "\nModel choice: the nested models solved on the same sightings; each step's "
@@ -115,6 +130,24 @@ std::string ThetaModelReportMarkdown(const CalibrationData& data,
     md << "\nPlots (each pass calibrated alone with a constant theta, as points):\n\n";
     for (const std::string& line : plot_lines) md << line << "\n";
   }
+  return md.str();
+}
+
+std::string AdjustThetaModelSection(const ImageSet& set, const CalibrationResult& r) {
+  if (r.theta_model.IsConstant()) return "";
+  std::ostringstream md;
+  md << "\n## Boresight over time (--theta_model=" << ThetaModelName(r.theta_model)
+     << ")\n\ntheta(t) = theta0 + rate (t - t0) + sum_k [a_k cos(k u) + b_k sin(k u)], "
+        "t0 the first exposure ("
+     << FormatIsoUtc(r.theta_t0, 6)
+     << "), u the argument of latitude; the exposures span "
+     << F("%.4f", r.theta_span_days)
+     << " days. Estimated with the objects and every nuisance parameter; the terms were "
+        "first checked on the control points' sightings as calibrate checks them. "
+        "theta_model.csv, theta_model_covariance.csv and theta_per_image.csv as "
+        "calibrate writes them; calibration.csv holds theta0. Orbital terms in arcsec, "
+        "the rate in arcsec per day, ± one sd.\n\n"
+     << ThetaTermsTable(set, r.theta_model, r, {}) << "\n";
   return md.str();
 }
 

@@ -19,6 +19,10 @@ std::string ThetaModelReportMarkdown(const CalibrationData& data,
                                      const CalibrationRun& run,
                                      const std::vector<std::string>& plot_lines = {});
 
+// adjust's section for a theta model (r.theta_model): the terms with their sds and,
+// for a simulated set, their errors. Empty for a constant theta.
+std::string AdjustThetaModelSection(const ImageSet& set, const CalibrationResult& r);
+
 }  // namespace boresight::io
 
 #endif  // BORESIGHT_IO_THETA_MODEL_REPORT_H_

@@ -282,11 +282,11 @@ bool RunCalibration(const CalibrationData& data, const CalibrateOptions& options
                               "each step");
     }
     run->theta_model_choice = choice;
-    // georef reads one theta per camera: it would apply theta0 to every exposure.
+    // calibration.csv has one theta per camera: alone, it is theta0 at every exposure.
     run->warnings.push_back(
-        "calibration.csv holds theta0, the boresight at the first exposure; georef applies "
-        "it as one constant theta, which the time-varying model says it is not: "
-        "theta_per_image.csv gives theta at each exposure");
+        "calibration.csv holds theta0, the boresight at the first exposure; georef and rpc "
+        "apply the model only with --theta_model_csv=<out>/theta_model.csv, else theta0 "
+        "as one constant theta, which the time-varying model says it is not");
     run->pass_estimates.resize(n_cameras);
     for (size_t c = 0; c < n_cameras; ++c)
       if (!data.sightings_of_camera[c].empty())

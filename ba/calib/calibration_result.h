@@ -4,15 +4,16 @@
 #ifndef BORESIGHT_BA_CALIB_CALIBRATION_RESULT_H_
 #define BORESIGHT_BA_CALIB_CALIBRATION_RESULT_H_
 
+#include <Eigen/Core>
 #include <bitset>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "ba/estimation/estimation_problem.h"  // ObservationResidual
+#include "ba/geometry/utc_time.h"
 #include "ba/model/camera_model.h"
+#include "ba/model/theta_model.h"
 
 namespace boresight {
 
@@ -76,6 +77,12 @@ struct CalibrationResult {
   std::vector<std::optional<Eigen::Matrix3d>> point_covariances_m2;
   std::vector<std::string> warnings;
   double seconds = 0.0;  // wall time of the solve
+  // A theta model (the ceres solver, adjust): the model of every camera's
+  // theta_terms_rad, the epoch t0 its days count from and the days its exposures span
+  // (what georef needs to apply it: CalibrationInputs).
+  ThetaModel theta_model;
+  UtcTime theta_t0;
+  double theta_span_days = 0.0;
 };
 
 }  // namespace boresight

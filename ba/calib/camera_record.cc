@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ba/calib/problem_terms.h"
+#include "ba/model/orbit_phase.h"
 
 namespace boresight {
 
@@ -48,6 +49,18 @@ CameraCalibration CameraRecordOf(const ImageSet& set, const EstimationProblem& p
   if (cal.clock_estimated)
     cal.sd_time_offset_s = std::sqrt(std::max(0.0, covariance->blocks[clock](0, 0)));
   return cal;
+}
+
+void RecordThetaModel(const ThetaModel& model, const std::vector<Exposure>& exposures,
+                      CalibrationResult* result) {
+  if (model.IsConstant() || exposures.empty()) return;
+  result->theta_model = model;
+  result->theta_t0 = EarliestEpoch(exposures);
+  result->theta_span_days = 0.0;
+  for (const Exposure& e : exposures)
+    result->theta_span_days =
+        std::max(result->theta_span_days,
+                 SecondsBetween(result->theta_t0, e.epoch) / kSecondsPerDay);
 }
 
 }  // namespace boresight

@@ -4,14 +4,15 @@
 #ifndef BORESIGHT_BA_CALIB_CAMERA_RECORD_H_
 #define BORESIGHT_BA_CALIB_CAMERA_RECORD_H_
 
-#include <cstddef>
-
 #include <Eigen/Core>
+#include <cstddef>
 
 #include "ba/calib/calibration_result.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/estimation_problem.h"
+#include "ba/model/exposure.h"
 #include "ba/model/image_set.h"
+#include "ba/model/theta_model.h"
 
 namespace boresight {
 
@@ -23,6 +24,11 @@ void RequestCameraBlocks(EstimationProblem* p, int c, CovarianceRequest* request
 CameraCalibration CameraRecordOf(const ImageSet& set, const EstimationProblem& p, int c,
                                  const Eigen::Vector3i& held,
                                  const CovarianceResult* covariance, size_t* slot);
+
+// Records a theta model in `result`: the model and its epochs from the exposures (t0 the
+// earliest, the span to the latest). Nothing for a constant theta.
+void RecordThetaModel(const ThetaModel& model, const std::vector<Exposure>& exposures,
+                      CalibrationResult* result);
 
 }  // namespace boresight
 

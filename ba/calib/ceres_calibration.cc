@@ -105,6 +105,7 @@ bool SolveCeres(const CalibrationData& data, const CeresCalibrationOptions& opti
     result->cameras.push_back(CameraRecordOf(set, p, ci, HeldAngles(options.held, ci),
                                              have_covariance ? &covariance : nullptr, &slot));
   }
+  RecordThetaModel(options.theta_model, data.exposures, result);
   result->residuals = p.PixelResiduals();
   if (options.estimate_points) {
     // The markers' own marginals, asked separately: the sparse method refuses many

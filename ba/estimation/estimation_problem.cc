@@ -213,10 +213,15 @@ bool BuildProblem(ProblemSpec spec, EstimationProblem* out, std::string* error) 
     } else {
       free += (3 - camera.held.sum()) * (1 + static_cast<int>(p.nt_));
       if (camera.theta_prior) {
-        problem.AddResidualBlock(new GaussianPriorResidual(camera.theta_prior->mean_rad,
-                                                           camera.theta_prior->sqrt_information),
-                                 nullptr, p.theta(c));
-        residuals += 3 - camera.held.sum();
+        const ThetaPrior& prior = *camera.theta_prior;
+        ceres::CostFunction* cost =
+            p.nt_ == 0
+                ? static_cast<ceres::CostFunction*>(
+                      new GaussianPriorResidual(Eigen::Vector3d(prior.mean_rad),
+                                                Eigen::Matrix3d(prior.sqrt_information)))
+                : new GaussianBlockPriorResidual(prior.mean_rad, prior.sqrt_information);
+        problem.AddResidualBlock(cost, nullptr, p.theta(c));
+        residuals += (3 - camera.held.sum()) * (1 + static_cast<int>(p.nt_));
       }
       if (camera.held.sum() > 0)
         problem.SetManifold(

@@ -63,11 +63,17 @@ bool ProblemSpec::IsValid(std::string* why) const {
              "collinearity model";
       return false;
     }
-    if (!theta_terms.empty() &&
-        (cam.theta_prior || (!cam.theta_terms_rad.empty() &&
-                             cam.theta_terms_rad.size() != theta_terms.size()))) {
-      *why = "camera #" + std::to_string(c) +
-             ": a theta model takes no theta prior and one start per term";
+    if (!theta_terms.empty() && !cam.theta_terms_rad.empty() &&
+        cam.theta_terms_rad.size() != theta_terms.size()) {
+      *why = "camera #" + std::to_string(c) + ": a theta model takes one start per term";
+      return false;
+    }
+    const int width = 3 * (1 + static_cast<int>(theta_terms.size()));
+    if (cam.theta_prior && (cam.theta_prior->mean_rad.size() != width ||
+                            cam.theta_prior->sqrt_information.rows() != width ||
+                            cam.theta_prior->sqrt_information.cols() != width)) {
+      *why = "camera #" + std::to_string(c) + ": a theta prior must be " +
+             std::to_string(width) + " wide, as the theta block";
       return false;
     }
     if (cam.EstimatesInterior() && model == MeasurementModel::kDirection) {

@@ -32,11 +32,13 @@ struct HeightConstraint {
   double sigma_m = 1.0;
 };
 
-// A Gaussian prior N(mean, W^-1 W^-T) on theta, W the square-root information
-// (residuals/gaussian_prior_residual.h; zero rows for held components).
+// A Gaussian prior N(mean, W^-1 W^-T) on a camera's whole theta block, W the
+// square-root information (residuals/gaussian_prior_residual.h; zero rows for held
+// components): 3 values for a constant theta, 3 (1 + m) for [theta0; terms] of a theta
+// model (the rate's rows in rad per day), as a calibration's covariance gives them.
 struct ThetaPrior {
-  Eigen::Vector3d mean_rad = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d sqrt_information = Eigen::Matrix3d::Zero();
+  Eigen::VectorXd mean_rad = Eigen::VectorXd::Zero(3);
+  Eigen::MatrixXd sqrt_information = Eigen::MatrixXd::Zero(3, 3);
 };
 
 struct CameraSpec {
@@ -132,7 +134,8 @@ struct ProblemSpec {
 
   // False with *why naming the first inconsistent entry (index out of range,
   // a sigma that is not > 0, every angle of a camera held, a clock estimated with the
-  // direction model, a theta basis of the wrong size, a theta prior with terms).
+  // direction model, a theta basis of the wrong size, a theta prior not as wide as the
+  // theta block).
   bool IsValid(std::string* why) const;
 };
 

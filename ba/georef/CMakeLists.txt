@@ -4,7 +4,7 @@
 # estimation core), the calibrate-then-georef comparison of the adjust report, and the
 # outputs for the next tools: RPC00B fits of each image's camera, ground shapes (95 %
 # ellipses, check vectors, footprints).
-boresight_add_library(ba_georef SOURCES line_of_sight.cc terrain.cc locate.cc georef.cc
+boresight_add_library(ba_georef SOURCES line_of_sight.cc theta_model_input.cc terrain.cc locate.cc georef.cc
             adjust_spec.cc adjust.cc two_step.cc rpc_fit.cc image_rpc.cc ground_shapes.cc)
 target_link_libraries(ba_georef PUBLIC ba_estimation ba_model ba_calib ba_stats residuals
                       Ceres::ceres)

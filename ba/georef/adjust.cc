@@ -7,7 +7,11 @@
 #include <cstdio>
 
 #include "ba/calib/camera_record.h"
+#include "ba/calib/ceres_calibration.h"
+#include "ba/calib/observability.h"
 #include "ba/calib/problem_terms.h"
+#include "ba/calib/sightings.h"
+#include "ba/calib/theta_model_observability.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/fit_statistics.h"
 #include "ba/estimation/outlier_rejection.h"
@@ -27,11 +31,47 @@ std::vector<CameraCalibrationInput> CalibrationInputs(const ImageSet& set,
     in.focal_m = cal.focal_m;
     in.sd_focal_m = cal.sd_focal_m;
     in.interior = cal.interior;
+    if (!result.theta_model.IsConstant())
+      in.theta_model = ThetaModelInput{result.theta_model,
+                                       cal.theta_terms_rad,
+                                       cal.theta_model_covariance_rad2,
+                                       result.theta_t0,
+                                       result.theta_span_days,
+                                       {},
+                                       {}};
   }
   return out;
 }
 
 namespace {
+
+// A theta model in the adjustment, checked as calibrate checks it on the same markers
+// (ba/calib/theta_model_observability.h): each image's argument of latitude for
+// orbital terms, and every term determined by the control sightings. The objects add
+// little on theta (each is a free point), so a term the markers cannot tell is refused
+// here too, by name and with its figure.
+bool AdjustThetaModelApplies(const ImageSet& set, const AdjustOptions& options,
+                             std::vector<OrbitPhase>* phases, std::string* error) {
+  CalibrationData data;
+  if (!BuildCalibrationData(set, &data, error) ||
+      !ThetaModelApplies(data, options.theta_model, error))
+    return false;
+  std::vector<Eigen::Vector3i> held = options.held;
+  held.resize(set.cameras.size(), Eigen::Vector3i::Zero());
+  const ObservabilityOptions limits;
+  std::string refused;
+  for (const ThetaModelObservability& o : AnalyseThetaModelObservability(
+           data, options.theta_model, held, limits.max_condition, limits.max_sd_rad))
+    if (!o.diagnostic.empty()) refused += (refused.empty() ? "" : "; ") + o.diagnostic;
+  if (!refused.empty()) {
+    *error = refused +
+             " (from the control points' sightings). Spread the passes over "
+             "more days or over the orbit, or choose a smaller --theta_model";
+    return false;
+  }
+  *phases = data.phases;
+  return true;
+}
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -119,11 +159,10 @@ void RecordCameras(const ImageSet& set, const AdjustOptions& options,
 // Every point of the set in set order: the adjusted objects and estimated markers, the
 // check points located with the adjusted calibration (`checks`), the rest with a note.
 void RecordPoints(const ImageSet& set, const std::vector<Exposure>& exposures,
+                  const std::vector<CameraCalibrationInput>& adjusted,
                   const AdjustmentStart& start, EstimationProblem& p,
                   const CovarianceResult* covariance, const std::vector<int>& point_slot,
                   const GeorefResult& checks, AdjustResult* result) {
-  const std::vector<CameraCalibrationInput> adjusted =
-      CalibrationInputs(set, result->calibration);
   for (size_t k = 0; k < set.points.size(); ++k) {
     LocatedPoint lp;
     lp.point = static_cast<int>(k);
@@ -173,6 +212,9 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
   if (!ComputeExposures(set, &exposures, error) ||
       !AdjustmentStartOf(set, exposures, options.height, &start, error))
     return false;
+  if (!options.theta_model.IsConstant() &&
+      !AdjustThetaModelApplies(set, options, &start.phases, error))
+    return false;
   ProblemSpec spec = AdjustmentSpec(set, exposures, options, start);
   if (spec.measurements.empty()) {
     *error = "no observation of a control or object point to adjust";
@@ -193,6 +235,8 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
   std::vector<int> point_slot;
   const bool have_cov = AdjustCovariances(set, &p, result, &covariance, &point_slot);
   RecordCameras(set, options, p, have_cov ? &covariance : nullptr, &result->calibration);
+  RecordThetaModel(options.theta_model, exposures, &result->calibration);
+  result->phases = start.phases;
   result->calibration.residuals = p.PixelResiduals();
   // The adjusted poses (C_JE = C_JE* Exp(delta), O = R* + dR), for the RPC export.
   result->exposures = exposures;
@@ -225,8 +269,8 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
     return false;
   for (const std::string& w : checks.warnings) result->warnings.push_back(w);
   result->checks = checks.checks;
-  RecordPoints(set, exposures, start, p, have_cov ? &covariance : nullptr, point_slot,
-               checks, result);
+  RecordPoints(set, exposures, context.calibration, start, p,
+               have_cov ? &covariance : nullptr, point_slot, checks, result);
   result->calibration.seconds = SecondsSince(start_time);
   return true;
 }

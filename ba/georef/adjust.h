@@ -44,6 +44,8 @@ struct AdjustResult {
   int residual_blocks = 0;
   int reject_rounds = 1;  // solves (rejection rounds)
   std::vector<std::string> warnings;
+  // With a theta model: per image, days since the set's first exposure and u.
+  std::vector<OrbitPhase> phases;
 };
 
 bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,

@@ -75,6 +75,12 @@ ProblemSpec AdjustmentSpec(const ImageSet& set, const std::vector<Exposure>& exp
                            options.estimate_interior, options.estimate_attitudes,
                            options.estimate_positions, &spec);
   CorrelateStarTrackerErrors(set, exposures, &spec);
+  if (!options.theta_model.IsConstant()) {
+    spec.theta_terms = options.theta_model.TermNames();
+    for (size_t i = 0; i < spec.images.size(); ++i)
+      spec.images[i].theta_basis =
+          options.theta_model.Basis(start.phases.at(i).days, start.phases.at(i).u_rad);
+  }
   for (size_t k = 0; k < set.points.size(); ++k) {
     const Point& point = set.points[k];
     // Markers as everywhere; objects free, with the height prior of a single image.

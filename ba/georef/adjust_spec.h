@@ -6,11 +6,10 @@
 #ifndef BORESIGHT_BA_GEOREF_ADJUST_SPEC_H_
 #define BORESIGHT_BA_GEOREF_ADJUST_SPEC_H_
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "ba/calib/interior_selection.h"
 #include "ba/estimation/problem_spec.h"
@@ -18,6 +17,8 @@
 #include "ba/georef/georef.h"
 #include "ba/model/exposure.h"
 #include "ba/model/image_set.h"
+#include "ba/model/orbit_phase.h"
+#include "ba/model/theta_model.h"
 
 namespace boresight {
 
@@ -42,6 +43,9 @@ struct AdjustOptions {
   double reject_sigma = 0.0;  // 0 = off, else >= 2
   int max_reject_rounds = 10;
   SolverSettings solver;  // 100 iterations; DENSE_SCHUR up to 2000 reduced columns
+  // How theta changes over the set's exposures (FLIGHT-DATA.md --theta_model), as in
+  // calibrate: every camera's theta block is [theta0; terms].
+  ThetaModel theta_model;
   bool IsValid(std::string* why) const;
 };
 
@@ -54,6 +58,8 @@ struct AdjustmentStart {
   std::vector<std::optional<HeightConstraint>> height;  // per point
   std::vector<int> n_images;                            // per point, images that see it
   std::vector<std::vector<int>> observations;           // per point, its observations
+  // Per image, with a theta model: days since the set's first exposure and u.
+  std::vector<OrbitPhase> phases;
 };
 bool AdjustmentStartOf(const ImageSet& set, const std::vector<Exposure>& exposures,
                        const HeightSource& height, AdjustmentStart* start,

@@ -2,6 +2,7 @@
 // closed form, refine with LocatePoint, and attach accuracy and check-point errors.
 #include "ba/georef/georef.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -62,6 +63,18 @@ bool GeorefOptions::IsValid(std::string* why) const {
   return locate.IsValid(why) && fuzzy.IsValid(why);
 }
 
+void AddCheckNees(const std::vector<LocatedPoint>& points, CheckPointStats* stats) {
+  double sum = 0.0;
+  int n = 0;
+  for (const LocatedPoint& p : points)
+    if (p.check_nees) {
+      sum += *p.check_nees;
+      ++n;
+    }
+  stats->nees_n = n;
+  stats->mean_nees = n > 0 ? sum / n : 0.0;
+}
+
 CheckPointStats CheckStatsOf(const std::vector<Eigen::Vector3d>& errors) {
   CheckPointStats s;
   s.n = static_cast<int>(errors.size());
@@ -102,7 +115,10 @@ bool MakeGeorefContext(const ImageSet& set,
     }
   context->set = &set;
   context->calibration = cal;
-  return ComputeExposures(set, &context->exposures, error);
+  context->warnings.clear();
+  return ComputeExposures(set, &context->exposures, error) &&
+         ResolveThetaModels(set, context->exposures, &context->calibration,
+                            &context->warnings, error);
 }
 
 void FinishLocatedPoint(const ImageSet& set, LocatedPoint* p) {
@@ -114,8 +130,17 @@ void FinishLocatedPoint(const ImageSet& set, LocatedPoint* p) {
   const Point& point = set.points[p->point];
   if (point.role == PointRole::kCheck && point.has_position) {
     const Geodetic g = point.GeodeticRad();
-    p->check_error_enu_m =
-        EcefFromEnu(g.lat_rad, g.lon_rad).transpose() * (p->position_m - point.EcefM());
+    const Eigen::Matrix3d enu_from_ecef = EcefFromEnu(g.lat_rad, g.lon_rad).transpose();
+    p->check_error_enu_m = enu_from_ecef * (p->position_m - point.EcefM());
+    if (p->covariance_m2 && point.sigma_e_m && point.sigma_n_m && point.sigma_u_m) {
+      const Eigen::Vector3d sigma(*point.sigma_e_m, *point.sigma_n_m, *point.sigma_u_m);
+      const Eigen::Matrix3d c =
+          enu_from_ecef * *p->covariance_m2 * enu_from_ecef.transpose() +
+          Eigen::Matrix3d(sigma.cwiseAbs2().asDiagonal());
+      const Eigen::LDLT<Eigen::Matrix3d> ldlt(c);
+      if (ldlt.info() == Eigen::Success && ldlt.isPositive())
+        p->check_nees = p->check_error_enu_m->dot(ldlt.solve(*p->check_error_enu_m));
+    }
   }
 }
 
@@ -175,6 +200,7 @@ bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
   if (!options.IsValid(error)) return false;
   const ImageSet& set = *context.set;
   *result = GeorefResult{};
+  result->warnings = context.warnings;
   std::vector<std::vector<int>> obs_of_point(set.points.size());
   for (size_t i = 0; i < set.observations.size(); ++i)
     obs_of_point[set.observations[i].point].push_back(static_cast<int>(i));
@@ -300,6 +326,7 @@ bool RunGeoref(const GeorefContext& context, const GeorefOptions& options,
     result->points.push_back(lp);
   }
   result->checks = CheckStatsOf(check_errors);
+  AddCheckNees(result->points, &result->checks);
   std::sort(result->residuals.begin(), result->residuals.end(),
             [](const ObservationResidual& a, const ObservationResidual& b) {
               return a.observation < b.observation;

@@ -81,8 +81,10 @@ struct LocatedPoint {
   std::optional<double> height_used_m, height_sigma_m;
   std::optional<double> closed_form_difference_m;  // fuzzy: |fuzzy - closed form|
   int iterations = 0;
-  // Check points: estimate - catalogue in the catalogue's east/north/up frame.
+  // Check points: estimate - catalogue in the catalogue's east/north/up frame, and its
+  // squared Mahalanobis norm with the estimate's and the catalogue's covariance.
   std::optional<Eigen::Vector3d> check_error_enu_m;
+  std::optional<double> check_nees;
 };
 
 // Empirical accuracy over check points: RMSE per axis, CE90 / LE90 as the 90th
@@ -94,8 +96,16 @@ struct CheckPointStats {
   double rmse_horizontal_m = 0.0;
   double ce90_m = 0.0;
   double le90_m = 0.0;
+  // The errors against their own covariance (the estimate's plus the catalogue's
+  // sigma_e/n/u_m): mean of e^T (C + S)^-1 e over the nees_n check points that have
+  // both; 3 when the covariances are right (the points share theta's error, so the mean
+  // scatters more than chi2(3 n) / n would).
+  int nees_n = 0;
+  double mean_nees = 0.0;
 };
 CheckPointStats CheckStatsOf(const std::vector<Eigen::Vector3d>& errors_enu_m);
+// Fills stats' nees_n and mean_nees from the points' check_nees.
+void AddCheckNees(const std::vector<LocatedPoint>& points, CheckPointStats* stats);
 
 struct GeorefResult {
   std::vector<LocatedPoint> points;  // the set's object and check points, in set order

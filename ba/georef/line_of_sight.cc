@@ -12,6 +12,17 @@
 
 namespace boresight {
 
+bool ThetaOfImage(const CameraCalibrationInput& cal, int image, Eigen::Vector3d* theta) {
+  if (!cal.theta_model) {
+    *theta = cal.theta_rad;
+    return true;
+  }
+  if (image < 0 || image >= static_cast<int>(cal.theta_model->image_theta_rad.size()))
+    return false;
+  *theta = cal.theta_model->image_theta_rad[image];
+  return true;
+}
+
 bool MakePixelLineOfSight(const ImageSet& set, const std::vector<Exposure>& exposures,
                           const std::vector<CameraCalibrationInput>& calibration,
                           int image, double col_px, double row_px, LineOfSight* line,
@@ -19,7 +30,12 @@ bool MakePixelLineOfSight(const ImageSet& set, const std::vector<Exposure>& expo
   const Image& im = set.images[image];
   const CameraCalibrationInput& cal = calibration[im.camera];
   const Camera& camera = set.cameras[im.camera];
-  const Eigen::Matrix3d c_ek = CorrectedCek(cal.theta_rad, camera.CekModel());
+  Eigen::Vector3d theta;
+  if (!ThetaOfImage(cal, image, &theta)) {
+    *error = "image '" + im.id + "': its camera's theta model was not resolved for it";
+    return false;
+  }
+  const Eigen::Matrix3d c_ek = CorrectedCek(theta, camera.CekModel());
   Eigen::Vector3d d_k;
   if (!RayInCamera(cal.interior ? WithInterior(camera, *cal.interior) : camera,
                    cal.focal_m, col_px, row_px, &d_k, error)) {
@@ -38,7 +54,9 @@ bool PixelOfPoint(const ImageSet& set, const std::vector<Exposure>& exposures,
   const Image& im = set.images[image];
   const CameraCalibrationInput& cal = calibration[im.camera];
   const Camera& camera = set.cameras[im.camera];
-  const Eigen::Matrix3d c_ek = CorrectedCek(cal.theta_rad, camera.CekModel());
+  Eigen::Vector3d theta;
+  if (!ThetaOfImage(cal, image, &theta)) return false;
+  const Eigen::Matrix3d c_ek = CorrectedCek(theta, camera.CekModel());
   const Eigen::Vector3d d_k =
       c_ek.transpose() *
       (exposures[image].c_je.transpose() * (point_m - exposures[image].position_m));

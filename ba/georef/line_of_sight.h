@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "ba/georef/theta_model_input.h"
 #include "ba/model/camera_model.h"
 #include "ba/model/exposure.h"
 #include "ba/model/image_set.h"
@@ -26,7 +27,14 @@ struct CameraCalibrationInput {
   std::optional<double> sd_focal_m;                     // its sd, when known
   // The calibrated principal point and distortion; none: the camera's (camera.csv).
   std::optional<InteriorOrientation> interior;
+  // A theta that changes over time: theta_rad is then theta0, and each image's theta is
+  // the model's there (ResolveThetaModels, which MakeGeorefContext calls).
+  std::optional<ThetaModelInput> theta_model;
 };
+
+// The theta camera calibration `cal` applies to image `image` of the set: theta_rad,
+// or the resolved model's value there. False when the model was not resolved for it.
+bool ThetaOfImage(const CameraCalibrationInput& cal, int image, Eigen::Vector3d* theta);
 
 // A line of sight in J: from the measured position O of an image towards the point.
 struct LineOfSight {

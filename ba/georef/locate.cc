@@ -9,6 +9,7 @@
 #include "ba/calib/problem_terms.h"
 #include "ba/calib/spec_entries.h"
 #include "ba/calib/star_tracker_correlation.h"
+#include "ba/calib/theta_coefficients.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/estimation_problem.h"
 #include "residuals/gaussian_prior_residual.h"
@@ -26,6 +27,12 @@ ProblemSpec LocateSpec(const GeorefContext& context, const std::vector<int>& obs
     image_of.emplace(o.image, 0);
   }
   ProblemSpec spec;
+  // A theta model (one for every camera that has one, ResolveThetaModels): its terms
+  // are the core's, and a camera without a model holds them at zero.
+  for (const auto& [c, index] : camera_of)
+    if (context.calibration[c].theta_model)
+      spec.theta_terms = context.calibration[c].theta_model->model.TermNames();
+  const size_t m = spec.theta_terms.size();
   for (auto& [c, index] : camera_of) {
     index = static_cast<int>(spec.cameras.size());
     const CameraCalibrationInput& cal = context.calibration[c];
@@ -34,9 +41,29 @@ ProblemSpec LocateSpec(const GeorefContext& context, const std::vector<int>& obs
     camera.pinhole = PinholeOf(set.cameras[c]);
     camera.pinhole.focal_m = cal.focal_m;
     camera.theta_rad = cal.theta_rad;
-    Eigen::Matrix3d w;
-    if (options.propagate_theta && cal.covariance_rad2 && cal.held.sum() < 3 &&
-        SqrtInformationOf(*cal.covariance_rad2, cal.held, &w)) {
+    camera.theta_terms_rad =
+        cal.theta_model ? cal.theta_model->terms_rad
+                        : std::vector<Eigen::Vector3d>(m, Eigen::Vector3d::Zero());
+    if (!options.propagate_theta || cal.held.sum() == 3) {
+      camera.theta_constant = true;
+    } else if (cal.theta_model) {
+      // The prior on the whole [theta0; terms]: the model's correlations (theta0 with
+      // the rate above all) decide the sd of theta at an image far from the data.
+      std::vector<int> held;
+      for (size_t j = 0; j <= m; ++j)
+        for (int a = 0; a < 3; ++a)
+          if (cal.held[a]) held.push_back(static_cast<int>(3 * j) + a);
+      Eigen::MatrixXd w;
+      if (cal.theta_model->covariance_rad2 &&
+          SqrtInformationOf(*cal.theta_model->covariance_rad2, held, &w)) {
+        camera.theta_prior =
+            ThetaPrior{StackTheta(cal.theta_rad, camera.theta_terms_rad), w};
+        camera.held = cal.held;
+      } else {
+        camera.theta_constant = true;
+      }
+    } else if (Eigen::Matrix3d w; cal.covariance_rad2 &&
+                                  SqrtInformationOf(*cal.covariance_rad2, cal.held, &w)) {
       camera.theta_prior = ThetaPrior{cal.theta_rad, w};
       camera.held = cal.held;
     } else {
@@ -54,6 +81,12 @@ ProblemSpec LocateSpec(const GeorefContext& context, const std::vector<int>& obs
     index = static_cast<int>(spec.images.size());
     spec.images.push_back(ImageEntry(set, context.exposures, i, options.estimate_attitudes,
                                      options.estimate_positions));
+    if (m > 0) {
+      const CameraCalibrationInput& cal = context.calibration[set.images[i].camera];
+      spec.images.back().theta_basis = cal.theta_model
+                                           ? cal.theta_model->image_basis.at(i)
+                                           : std::vector<double>(m, 0.0);
+    }
   }
   CorrelateStarTrackerErrors(set, context.exposures, &spec);
   PointSpec point;

@@ -27,7 +27,8 @@ namespace boresight {
 struct GeorefContext {
   const ImageSet* set = nullptr;
   std::vector<Exposure> exposures;                  // per image
-  std::vector<CameraCalibrationInput> calibration;  // per camera
+  std::vector<CameraCalibrationInput> calibration;  // per camera (theta models resolved)
+  std::vector<std::string> warnings;  // a theta model carried beyond its data
 };
 
 struct LocateOptions {

@@ -5,11 +5,13 @@
 
 namespace boresight {
 
-TwoStepComparison RunTwoStep(const ImageSet& set, const HeightSource& height) {
+TwoStepComparison RunTwoStep(const ImageSet& set, const HeightSource& height,
+                             const ThetaModel& theta_model) {
   TwoStepComparison t;
   CalibrationData data;
   CalibrateOptions co;
   co.hold_unobservable = true;
+  co.ceres.theta_model = theta_model;
   GeorefContext context;
   GeorefOptions go;
   go.height = height;

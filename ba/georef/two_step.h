@@ -1,6 +1,6 @@
 // The comparison the adjust report makes: calibrate (Ceres, default options,
-// unobservable angles held) then georef (auto) on the same set. Not part of the
-// estimator: the command runs it when asked and hands it to the report.
+// unobservable angles held, adjust's theta model) then georef (auto) on the same set. Not
+// part of the estimator: the command runs it when asked and hands it to the report.
 #ifndef BORESIGHT_BA_GEOREF_TWO_STEP_H_
 #define BORESIGHT_BA_GEOREF_TWO_STEP_H_
 
@@ -20,7 +20,8 @@ struct TwoStepComparison {
 };
 
 // Never fails: a step that cannot run is recorded in `error`.
-TwoStepComparison RunTwoStep(const ImageSet& set, const HeightSource& height);
+TwoStepComparison RunTwoStep(const ImageSet& set, const HeightSource& height,
+                             const ThetaModel& theta_model = {});
 
 }  // namespace boresight
 

@@ -10,14 +10,20 @@
 
 namespace boresight {
 
+UtcTime EarliestEpoch(const std::vector<Exposure>& exposures) {
+  size_t first = 0;
+  for (size_t i = 1; i < exposures.size(); ++i)
+    if (SecondsBetween(exposures[first].epoch, exposures[i].epoch) < 0.0) first = i;
+  return exposures.at(first).epoch;
+}
+
 bool ComputeOrbitPhases(const ImageSet& set, const std::vector<Exposure>& exposures,
-                        std::vector<OrbitPhase>* phases, std::string* error) {
+                        std::vector<OrbitPhase>* phases, std::string* error,
+                        const UtcTime* t0) {
   const size_t n = exposures.size();
   phases->assign(n, OrbitPhase{});
   if (n == 0) return true;
-  size_t first = 0;
-  for (size_t i = 1; i < n; ++i)
-    if (SecondsBetween(exposures[first].epoch, exposures[i].epoch) < 0.0) first = i;
+  const UtcTime start = t0 != nullptr ? *t0 : EarliestEpoch(exposures);
   std::vector<Eigen::Vector3d> r_i(n), v_i(n);
   for (size_t i = 0; i < n; ++i) {
     const Exposure& e = exposures[i];
@@ -29,7 +35,7 @@ bool ComputeOrbitPhases(const ImageSet& set, const std::vector<Exposure>& exposu
     const Eigen::Matrix3d c_ij = CelestialToTerrestrial(e.epoch, eop).transpose();
     r_i[i] = c_ij * e.position_m;
     v_i[i] = c_ij * (e.velocity_mps + EarthRotationRateItrs(eop).cross(e.position_m));
-    (*phases)[i].days = SecondsBetween(exposures[first].epoch, e.epoch) / kSecondsPerDay;
+    (*phases)[i].days = SecondsBetween(start, e.epoch) / kSecondsPerDay;
   }
   for (size_t i = 0; i < n; ++i) {
     OrbitPhase& phase = (*phases)[i];

@@ -19,15 +19,21 @@ namespace boresight {
 constexpr double kPhaseNeighbourS = 600.0;
 
 struct OrbitPhase {
-  double days = 0.0;   // since the earliest exposure epoch of the set
+  double days = 0.0;   // since t0: the earliest exposure epoch of the set, or as given
   bool has_u = false;  // false: no velocity and no other exposure within kPhaseNeighbourS
   double u_rad = 0.0;  // [0, 2 pi)
 };
 
-// Per image of `set` (exposures as ComputeExposures gives them). False with *error only
-// when an epoch lies outside the set's EOP table (ComputeExposures has checked that).
+// Per image of `set` (exposures as ComputeExposures gives them), days counted from *t0
+// when given (a calibration's epoch applied to another set), else from the set's
+// earliest exposure. False with *error only when an epoch lies outside the set's EOP
+// table (ComputeExposures has checked that).
 bool ComputeOrbitPhases(const ImageSet& set, const std::vector<Exposure>& exposures,
-                        std::vector<OrbitPhase>* phases, std::string* error);
+                        std::vector<OrbitPhase>* phases, std::string* error,
+                        const UtcTime* t0 = nullptr);
+
+// The earliest exposure epoch (t0 of a theta model); exposures must not be empty.
+UtcTime EarliestEpoch(const std::vector<Exposure>& exposures);
 
 }  // namespace boresight
 
