@@ -180,9 +180,12 @@ bool ReadThetaModelInputs(const std::string& path, const ImageSet& set,
     }
     UtcTime t_last;
     std::string why;
-    if (!ParseIsoUtc(r.t0_text, &m.t0, &why) ||
-        !ParseIsoUtc(r.t_last_text, &t_last, &why)) {
-      *error = where + "column extra_t0_utc / extra_t_last_utc: " + why;
+    if (!ParseIsoUtc(r.t0_text, &m.t0, &why)) {
+      *error = where + "column extra_t0_utc: " + why;
+      return false;
+    }
+    if (!ParseIsoUtc(r.t_last_text, &t_last, &why)) {
+      *error = where + "column extra_t_last_utc: " + why;
       return false;
     }
     m.span_days = SecondsBetween(m.t0, t_last) / kSecondsPerDay;
