@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "ba/calib/theta_coefficients.h"
 #include "ba/geometry/utc_time.h"
 #include "ba/model/units.h"
 #include "io/number_format.h"
@@ -14,10 +15,7 @@ namespace {
 
 // sd of theta at an image: diag(B Sigma B^T), B = [I, basis_1 I, ...].
 Eigen::Vector3d SdAt(const ThetaModelInput& m, const std::vector<double>& basis) {
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(3, 3 * (1 + basis.size()));
-  b.leftCols<3>().setIdentity();
-  for (size_t j = 0; j < basis.size(); ++j)
-    b.middleCols<3>(3 * (j + 1)) = basis[j] * Eigen::Matrix3d::Identity();
+  const Eigen::MatrixXd b = ThetaBasisMatrix(basis);
   const Eigen::Matrix3d cov = b * *m.covariance_rad2 * b.transpose();
   return cov.diagonal().cwiseMax(0.0).cwiseSqrt();
 }

@@ -13,15 +13,6 @@
 namespace boresight::io {
 namespace {
 
-// B_i = [I, basis_1 I, ...] (3 x 3 (1 + m)).
-Eigen::MatrixXd BasisMatrix(const std::vector<double>& basis) {
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(3, 3 * (1 + basis.size()));
-  b.leftCols<3>().setIdentity();
-  for (size_t j = 0; j < basis.size(); ++j)
-    b.middleCols<3>(3 * (j + 1)) = basis[j] * Eigen::Matrix3d::Identity();
-  return b;
-}
-
 bool Finish(const CsvWriter& w, const std::string& path, std::string* error) {
   if (!w.ok()) {
     *error = w.error();
@@ -130,7 +121,7 @@ bool WriteThetaPerImageCsv(const ImageSet& set, const std::vector<OrbitPhase>& p
 
 Eigen::Vector3d ThetaAtPhase(const OrbitPhase& phase, const ThetaModel& model,
                              const CameraCalibration& cal, Eigen::Matrix3d* covariance) {
-  const Eigen::MatrixXd b = BasisMatrix(model.Basis(phase.days, phase.u_rad));
+  const Eigen::MatrixXd b = ThetaBasisMatrix(model.Basis(phase.days, phase.u_rad));
   if (covariance != nullptr && cal.theta_model_covariance_rad2)
     *covariance = b * *cal.theta_model_covariance_rad2 * b.transpose();
   return b * ThetaCoefficients(cal);

@@ -20,6 +20,16 @@ inline Eigen::VectorXd StackTheta(const Eigen::Vector3d& theta0,
   return c;
 }
 
+// B = [I, basis_1 I, ...] (3 x 3 (1 + m)): theta at an exposure is B c, its covariance
+// B Sigma B^T.
+inline Eigen::MatrixXd ThetaBasisMatrix(const std::vector<double>& basis) {
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(3, 3 * (1 + basis.size()));
+  b.leftCols<3>().setIdentity();
+  for (size_t j = 0; j < basis.size(); ++j)
+    b.middleCols<3>(3 * (j + 1)) = basis[j] * Eigen::Matrix3d::Identity();
+  return b;
+}
+
 inline Eigen::VectorXd ThetaCoefficients(const CameraCalibration& cal) {
   return StackTheta(cal.theta_rad, cal.theta_terms_rad);
 }
