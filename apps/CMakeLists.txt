@@ -9,7 +9,7 @@ add_library(boresight_app_checks STATIC flag_ranges.cc finite_results.cc)
 target_include_directories(boresight_app_checks PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(boresight_app_checks PUBLIC ba_calib ba_georef ba_model boresight_io)
 add_executable(boresight main.cc log_filter.cc common_flags.cc scenario_flags.cc calibration_flags.cc robust_flags.cc
-  interior_flags.cc convergence_flags.cc telemetry_flags.cc terrain_flags.cc campaign_flags.cc
+  interior_flags.cc convergence_flags.cc covariance_flags.cc telemetry_flags.cc terrain_flags.cc campaign_flags.cc
   row_flags.cc ${BORESIGHT_COMMANDS})
 # "apps/command.h" and "boresight/version.h" (the libraries bring the rest).
 target_include_directories(boresight PRIVATE ${PROJECT_SOURCE_DIR}

@@ -15,6 +15,7 @@
 #include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/convergence_flags.h"
+#include "apps/covariance_flags.h"
 #include "apps/finite_results.h"
 #include "apps/geodata_flags.h"
 #include "apps/interior_flags.h"
@@ -22,6 +23,7 @@
 #include "apps/telemetry_flags.h"
 #include "apps/terrain_flags.h"
 #include "ba/georef/adjust.h"
+#include "ba/georef/adjust_sigma0_scaling.h"
 #include "ba/georef/two_step.h"
 #include "io/adjust_report.h"
 #include "io/calibration_io.h"
@@ -119,6 +121,12 @@ int RunAdjustCommand() {
       std::cerr << "boresight adjust: " << bad << "\n";
       return kExitBadData;
     }
+  // Before anything is written: every output shows the same (scaled) figures.
+  if (FLAGS_scale_covariance_by_sigma0) {
+    std::string why;
+    if (!ScaleAdjustCovarianceBySigma0(&result, &why))
+      result.warnings.push_back("--scale_covariance_by_sigma0 not applied: " + why);
+  }
   std::optional<TwoStepComparison> two_step;
   if (FLAGS_compare) two_step = RunTwoStep(set, options.height);
   CalibrationRun run;
@@ -200,7 +208,7 @@ const Registrar kRegistrar({
     .flag_files = {"apps/cmd_adjust.cc", "apps/telemetry_flags.cc",
                    "apps/robust_flags.cc", "apps/interior_flags.cc",
                    "apps/convergence_flags.cc", "apps/terrain_flags.cc",
-                   "apps/geodata_flags.cc"},
+                   "apps/geodata_flags.cc", "apps/covariance_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunAdjustCommand,
 });

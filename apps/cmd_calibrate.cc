@@ -18,9 +18,11 @@
 #include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/convergence_flags.h"
+#include "apps/covariance_flags.h"
 #include "apps/finite_results.h"
 #include "apps/telemetry_flags.h"
 #include "ba/calib/calibrate.h"
+#include "ba/calib/sigma0_scaling.h"
 #include "io/calibration_io.h"
 #include "io/calibration_report.h"
 #include "io/csv_writer.h"
@@ -179,6 +181,17 @@ int RunCalibrate() {
       std::cerr << "boresight calibrate: " << bad << "\n";
       return kExitBadData;
     }
+  // Before anything is written, so that every output shows the same (scaled) figures;
+  // only a solver with a covariance (ceres) has one to scale.
+  if (FLAGS_scale_covariance_by_sigma0)
+    for (CalibrationResult& r : run.results) {
+      std::string why;
+      const bool has_covariance = std::any_of(
+          r.cameras.begin(), r.cameras.end(),
+          [](const CameraCalibration& c) { return c.covariance_rad2.has_value(); });
+      if (has_covariance && !ScaleCovarianceBySigma0(&r, &why))
+        r.warnings.push_back("--scale_covariance_by_sigma0 not applied: " + why);
+    }
   // Every finding also on stderr: a user who does not open report.md must see it.
   // The fit failures first, as WARNING lines with what to try (io/fit_warnings.h).
   for (const std::string& w : io::CalibrationWarnings(run))
@@ -267,8 +280,10 @@ const Registrar kRegistrar({
     .summary = "estimate the boresight angles of each camera from control points",
     .usage = "boresight calibrate --dataset=DIR --solver=ceres|iterated|linear|fuzzy|all "
              "--out=DIR",
-    .flag_files = {"apps/cmd_calibrate.cc", "apps/telemetry_flags.cc", "apps/calibration_flags.cc", "apps/robust_flags.cc",
-                   "apps/interior_flags.cc", "apps/convergence_flags.cc"},
+    .flag_files = {"apps/cmd_calibrate.cc", "apps/telemetry_flags.cc",
+                   "apps/calibration_flags.cc", "apps/robust_flags.cc",
+                   "apps/interior_flags.cc", "apps/convergence_flags.cc",
+                   "apps/covariance_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunCalibrate,
 });

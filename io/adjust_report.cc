@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "io/fit_summary.h"
 #include "io/fit_warnings.h"
 #include "io/georef_report.h"
 #include "io/interior_report.h"
@@ -74,10 +75,7 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
        << "; residuals.csv: outlier = 1)\n";
   else
     md << "off\n";
-  if (cal.sigma0)
-    md << "- sigma0 " << F("%.4f", *cal.sigma0) << " with " << cal.degrees_of_freedom
-       << " degrees of freedom (chi-square p = "
-       << F("%.3g", cal.chi2_p_value.value_or(0)) << ")\n";
+  md << Sigma0Line(cal) << CovarianceScaleLine(cal);
   md << "\n## Boresight angles (arcsec)\n\n";
   for (const CameraCalibration& c : cal.cameras)
     md << "- " << set.cameras[c.camera].id << ": " << Angles(c) << "; focal "
@@ -119,6 +117,9 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
         md << sd(j) << " | " << sd(t) << " |\n";
       }
     }
+    if (cal.covariance_scaled_by_sigma0)
+      md << "\nThe two-step sds are not scaled by sigma0^2: they are the covariance of "
+            "the stated sigmas.\n";
     md << "\nThe two-step object sds treat the per-image corrections of each point "
           "independently; the joint sds account for the corrections shared by all "
           "points.\n";

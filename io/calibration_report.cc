@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "io/fit_summary.h"
 #include "io/fit_warnings.h"
 #include "io/interior_report.h"
 #include "io/number_format.h"
@@ -181,17 +182,7 @@ std::string CalibrationReportMarkdown(const std::string& dataset,
            << " ms)\n";
       }
     }
-    if (r.sigma0) {
-      md << "- a-posteriori sigma0 = " << F("%.4f", *r.sigma0) << " with "
-         << r.degrees_of_freedom << " degrees of freedom; chi-square test of 2 x cost: p = "
-         << F("%.3g", *r.chi2_p_value)
-         << (*r.chi2_p_value < 0.01 ? " (**the data do not fit the stated sigmas**)"
-                                    : " (consistent with the stated sigmas)")
-         << ".\n";
-    } else {
-      md << "- no redundancy (degrees of freedom " << r.degrees_of_freedom
-         << "): sigma0 cannot be estimated.\n";
-    }
+    md << Sigma0Line(r) << CovarianceScaleLine(r);
   }
 
   md << ThetaModelReportMarkdown(data, options, run, theta_plot_lines);

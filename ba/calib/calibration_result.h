@@ -40,6 +40,12 @@ struct CameraCalibration {
   double time_offset_s = 0.0;
   bool clock_estimated = false;
   std::optional<double> sd_time_offset_s;
+  // The joint covariance of the camera's estimated parameters, named in
+  // parameter_names (t1 t2 t3, df the relative focal correction, the estimated interior
+  // parameters, dt; held ones left out): where their correlations are read. None when
+  // the covariance method gave marginal blocks only (sparse).
+  std::optional<Eigen::MatrixXd> parameter_covariance;
+  std::vector<std::string> parameter_names;
 };
 
 // One line of a solver's per-pass trace (fuzzy observer, iterated least squares).
@@ -65,6 +71,9 @@ struct CalibrationResult {
   std::optional<double> sigma0;
   int degrees_of_freedom = 0;
   std::optional<double> chi2_p_value;
+  // Set when every covariance of this result was multiplied by sigma0^2
+  // (--scale_covariance_by_sigma0, ba/calib/sigma0_scaling.h): the sigma0 applied.
+  std::optional<double> covariance_scaled_by_sigma0;
   std::vector<PassTrace> trace;
   // Pixel residuals of the control sightings at the solution (nuisance at their
   // estimates for ceres, at their measured values for the reference solvers).

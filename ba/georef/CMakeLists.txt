@@ -8,3 +8,5 @@ boresight_add_library(ba_georef SOURCES line_of_sight.cc terrain.cc locate.cc ge
             adjust_spec.cc adjust.cc two_step.cc rpc_fit.cc image_rpc.cc ground_shapes.cc)
 target_link_libraries(ba_georef PUBLIC ba_estimation ba_model ba_calib ba_stats residuals
                       Ceres::ceres)
+# --scale_covariance_by_sigma0 of adjust (the calibration part is ba_calib's).
+target_sources(ba_georef PRIVATE adjust_sigma0_scaling.cc)
