@@ -2,7 +2,7 @@
 # and checked text files. Uses ba_model's types; nothing in ba/ depends on it.
 boresight_add_library(boresight_io SOURCES
   csv_table.cc number_format.cc csv_writer.cc field_readers.cc eop_io.cc iers_eop_io.cc truth_io.cc
-  fit_warnings.cc fit_summary.cc
+  fit_warnings.cc fit_summary.cc residual_tables.cc correlation_table.cc
   image_set_reader.cc image_set_writer.cc telemetry_io.cc output_dir.cc text_file.cc)
 target_link_libraries(boresight_io PUBLIC ba_model PRIVATE PkgConfig::ERFA)
 # Outputs of calibrate: calibration.csv, residuals.csv, points.csv, report.md, and the

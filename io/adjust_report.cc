@@ -6,11 +6,15 @@
 #include <cstdio>
 #include <sstream>
 
+#include "ba/calib/residuals_at.h"
+#include "ba/calib/sightings.h"
+#include "io/correlation_table.h"
 #include "io/fit_summary.h"
 #include "io/fit_warnings.h"
 #include "io/georef_report.h"
 #include "io/interior_report.h"
 #include "io/number_format.h"
+#include "io/residual_tables.h"
 
 namespace boresight::io {
 namespace {
@@ -80,9 +84,28 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
   for (const CameraCalibration& c : cal.cameras)
     md << "- " << set.cameras[c.camera].id << ": " << Angles(c) << "; focal "
        << F("%.6f", c.focal_m) << " m\n";
+  md << ParameterCorrelationMarkdown(set, cal);
   CalibrationRun run;  // the interior section reads the adjustment as a calibration run
   run.results.push_back(cal);
   md << InteriorReportMarkdown(set, run);
+  // Before: the control points at the model; the objects' starting positions are not
+  // kept by the adjustment, so they have residuals after only.
+  CalibrationData data;
+  std::string no_data;
+  const bool have_before = BuildCalibrationData(set, &data, &no_data);
+  const std::vector<ObservationResidual> before =
+      have_before ? ResidualsAtModel(data, {}) : std::vector<ObservationResidual>{};
+  md << "\n## Residuals (px, predicted - measured)\n\nAfter: at the adjustment, every "
+        "observation used (control and object points); before: the control points at the "
+        "model (theta 0, camera.csv's focal length, measured poses, catalogue markers), "
+        "which is all the adjustment's start has without its intersections. Observations "
+        "and RMS over the used ones; rejected ones are counted apart.\n\n"
+        "### Per image\n\n"
+     << ResidualTableMarkdown(set, cal.residuals, have_before ? &before : nullptr,
+                              ResidualGrouping::kImage)
+     << "\n### Per point\n\n"
+     << ResidualTableMarkdown(set, cal.residuals, have_before ? &before : nullptr,
+                              ResidualGrouping::kPoint);
   md << "\n## Points\n\n"
      << LocatedPointsTable(set, r.points) << CheckPointsSection(set, r.points, r.checks)
      << TruthSection(set, r.points);

@@ -6,10 +6,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "ba/calib/residuals_at.h"
+#include "io/correlation_table.h"
 #include "io/fit_summary.h"
 #include "io/fit_warnings.h"
 #include "io/interior_report.h"
 #include "io/number_format.h"
+#include "io/residual_tables.h"
 #include "io/theta_model_report.h"
 
 namespace boresight::io {
@@ -139,18 +142,39 @@ std::string CalibrationReportMarkdown(const std::string& dataset,
   md << "\n## Results\n\n";
   // No wall times here: the files of a run are byte-identical for the same inputs; the
   // command logs times, and boresight_bench measures them properly.
-  md << "| camera | solver | t1 | t2 | t3 | iterations | final cost |\n"
-        "|---|---|---|---|---|---|---|\n";
+  // The one measure the solvers share: each solution's angles (and focal length) with
+  // every nuisance at its measured value (ba/calib/residuals_at.h).
+  std::vector<std::string> common(run.results.size(), "-");
+  for (size_t k = 0; k < run.results.size(); ++k)
+    if (const auto r = ResidualsAtAngles(data, run.results[k].cameras))
+      common[k] = F("%.6g", PixelChiSquare(*r));
+  md << "| camera | solver | t1 | t2 | t3 | iterations | final cost (own objective) | "
+        "pixel chi-square at measured nuisance |\n"
+        "|---|---|---|---|---|---|---|---|\n";
   for (size_t cam = 0; cam < set.cameras.size(); ++cam) {
-    for (const CalibrationResult& r : run.results) {
+    for (size_t k = 0; k < run.results.size(); ++k) {
+      const CalibrationResult& r = run.results[k];
       for (const CameraCalibration& cal : r.cameras) {
         if (cal.camera != static_cast<int>(cam)) continue;
         md << "| " << set.cameras[cam].id << " | " << r.solver;
         for (int i = 0; i < 3; ++i) md << " | " << AngleCell(cal, i);
-        md << " | " << r.iterations << " | " << F("%.6g", r.final_cost) << " |\n";
+        md << " | " << r.iterations << " | " << F("%.6g", r.final_cost) << " | "
+           << common[k] << " |\n";
       }
     }
   }
+  md << "\nThe final costs are not comparable between solvers: each is half the sum of "
+        "squares of its own residuals (ceres: the pixel residuals over their sigmas and "
+        "every nuisance prior; iterated, linear, fuzzy: equation (1)'s direction "
+        "residuals), so a smaller one is not a better fit. The pixel chi-square is one "
+        "measure for all: the sum of (|pixel residual| / sigma_px)^2 over the control "
+        "sightings at each solution's angles and focal length, poses and markers at "
+        "their measured values (all cameras together; \"-\" where a solution also "
+        "changes the interior, the clock or theta over time). It is close to what the "
+        "reference solvers minimise (equation (1) at the measured nuisance, weighted by "
+        "the expected noise of each direction); ceres moves the nuisance as well, so it "
+        "is not ceres' objective either: ceres is judged by its sigma0 below, and every "
+        "solver against the truth when the set has one.\n";
   md << "\nSolvers:\n";
   for (const CalibrationResult& r : run.results) {
     std::string term = r.termination;
@@ -182,18 +206,34 @@ std::string CalibrationReportMarkdown(const std::string& dataset,
            << " ms)\n";
       }
     }
-    md << Sigma0Line(r) << CovarianceScaleLine(r);
+    md << Sigma0Line(r) << CovarianceScaleLine(r) << ParameterCorrelationMarkdown(set, r);
   }
 
   md << ThetaModelReportMarkdown(data, options, run, theta_plot_lines);
 
   md << "\n## Residuals (pixels, predicted - measured)\n\n| solver | observations | "
-        "rejected | RMS col | RMS row | max |res|/sigma |\n|---|---|---|---|---|---|\n";
+        "rejected | RMS col | RMS row | max \\|res\\|/sigma |\n"
+        "|---|---|---|---|---|---|\n";
   for (const CalibrationResult& r : run.results) {
     const ResidualStats s = Stats(r);
     md << "| " << r.solver << " | " << s.n << " | " << r.rejected_observations << " | "
        << F("%.4f", s.rms_col) << " | "
        << F("%.4f", s.rms_row) << " | " << F("%.3f", s.max_norm) << " |\n";
+  }
+
+  // The first solver's (the one residuals.csv holds) residuals per image and per
+  // point; before: at the model, for every solver the same.
+  if (!run.results.empty()) {
+    const CalibrationResult& first = run.results.front();
+    const std::vector<ObservationResidual> before = ResidualsAtModel(data, {});
+    md << "\n### Per image, `" << first.solver << "` (px)\n\nAfter: at the solution"
+       << (first.solver == "ceres" ? " (nuisance at its estimates)" : "")
+       << "; before: at the model (theta 0, camera.csv's focal length, measured poses, "
+          "catalogue markers). Observations and RMS over the used ones; "
+          "rejected ones are counted apart.\n\n"
+       << ResidualTableMarkdown(set, first.residuals, &before, ResidualGrouping::kImage)
+       << "\n### Per point, `" << first.solver << "` (px)\n\n"
+       << ResidualTableMarkdown(set, first.residuals, &before, ResidualGrouping::kPoint);
   }
 
   if (set.truth) {

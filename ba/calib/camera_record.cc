@@ -10,6 +10,7 @@ namespace boresight {
 
 void RequestCameraBlocks(EstimationProblem* p, int c, CovarianceRequest* request) {
   const CameraSpec& spec = p->spec().cameras[c];
+  request->joint = true;  // the report's correlation matrix of the camera's parameters
   request->blocks.push_back(p->theta(c));
   request->blocks.push_back(p->focal(c));
   if (spec.EstimatesInterior()) request->blocks.push_back(p->interior(c));
@@ -47,6 +48,42 @@ CameraCalibration CameraRecordOf(const ImageSet& set, const EstimationProblem& p
     cal.interior_covariance = Eigen::Matrix<double, 7, 7>(covariance->blocks[interior]);
   if (cal.clock_estimated)
     cal.sd_time_offset_s = std::sqrt(std::max(0.0, covariance->blocks[clock](0, 0)));
+  if (covariance->joint.size() > 0) {
+    // The estimated ones of theta0, df, the interior and dt, read from the joint
+    // covariance at their blocks' offsets (held: left out, their variance is zero).
+    auto offset = [&](size_t block) {
+      Eigen::Index o = 0;
+      for (size_t k = 0; k < block; ++k) o += covariance->blocks[k].rows();
+      return o;
+    };
+    static const char* kInterior[kInteriorSize] = {"cx", "cy", "k1", "k2",
+                                                   "k3", "p1", "p2"};
+    std::vector<Eigen::Index> at;
+    for (int i = 0; i < 3; ++i)
+      if (!held[i]) {
+        at.push_back(offset(theta) + i);
+        cal.parameter_names.push_back(std::string(1, 't') + static_cast<char>('1' + i));
+      }
+    if (spec.focal_sigma_rel) {
+      at.push_back(offset(focal));
+      cal.parameter_names.push_back("df");
+    }
+    if (spec.EstimatesInterior())
+      for (int j = 0; j < kInteriorSize; ++j)
+        if (cal.interior_estimated[j]) {
+          at.push_back(offset(interior) + j);
+          cal.parameter_names.push_back(kInterior[j]);
+        }
+    if (cal.clock_estimated) {
+      at.push_back(offset(clock));
+      cal.parameter_names.push_back("dt");
+    }
+    Eigen::MatrixXd joint(at.size(), at.size());
+    for (size_t a = 0; a < at.size(); ++a)
+      for (size_t b = 0; b < at.size(); ++b)
+        joint(a, b) = covariance->joint(at[a], at[b]);
+    cal.parameter_covariance = joint;
+  }
   return cal;
 }
 

@@ -32,6 +32,17 @@ Eigen::MatrixXd TangentToAmbientCovariance(ceres::Problem* problem, const double
   return plus * tangent_cov * plus.transpose();
 }
 
+Eigen::MatrixXd AmbientFromTangent(ceres::Problem* problem, const double* b) {
+  const int ambient = problem->ParameterBlockSize(b);
+  const int tangent = problem->ParameterBlockTangentSize(b);
+  if (tangent == ambient) return Eigen::MatrixXd::Identity(ambient, ambient);
+  const ceres::Manifold* manifold = problem->GetManifold(const_cast<double*>(b));
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> plus(ambient,
+                                                                              tangent);
+  manifold->PlusJacobian(b, plus.data());
+  return plus;
+}
+
 namespace {
 
 using ColumnMap = std::map<const double*, std::pair<int, int>>;
@@ -187,9 +198,12 @@ bool DenseInformation(ceres::Problem* problem,
   return true;
 }
 
-bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double*>& blocks,
+bool MarginalCovariances(ceres::Problem* problem,
+                         const std::vector<const double*>& blocks,
                          const CovarianceOptions& options,
-                         std::vector<Eigen::MatrixXd>* covariances, std::string* error) {
+                         std::vector<Eigen::MatrixXd>* covariances, std::string* error,
+                         Eigen::MatrixXd* joint) {
+  if (joint) joint->resize(0, 0);
   std::vector<double*> all;
   problem->GetParameterBlocks(&all);
   ceres::Problem::EvaluateOptions eval;
@@ -233,6 +247,30 @@ bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double
     covariances->push_back(
         TangentToAmbientCovariance(problem, b, inv.block(first, first, tangent, tangent)));
   }
+  if (joint) {
+    // The same inverse, read across blocks (a constant block: zero rows and columns).
+    int n = 0;
+    for (const double* b : blocks) n += problem->ParameterBlockSize(b);
+    *joint = Eigen::MatrixXd::Zero(n, n);
+    int row = 0;
+    for (const double* a : blocks) {
+      const int na = problem->ParameterBlockSize(a);
+      const auto ia = column_of.find(a);
+      int col = 0;
+      for (const double* b : blocks) {
+        const int nb = problem->ParameterBlockSize(b);
+        const auto ib = column_of.find(b);
+        if (ia != column_of.end() && ib != column_of.end())
+          joint->block(row, col, na, nb) =
+              AmbientFromTangent(problem, a) *
+              inv.block(ia->second.first, ib->second.first, ia->second.second,
+                        ib->second.second) *
+              AmbientFromTangent(problem, b).transpose();
+        col += nb;
+      }
+      row += na;
+    }
+  }
   return true;
 }
 
@@ -264,6 +302,9 @@ bool ComputeCovariances(ceres::Problem* problem, const CovarianceRequest& reques
     };
     zeros(request.blocks, &result->blocks);
     zeros(request.eliminated, &result->eliminated);
+    int n = 0;
+    for (const double* b : request.blocks) n += problem->ParameterBlockSize(b);
+    if (request.joint) result->joint = Eigen::MatrixXd::Zero(n, n);
     result->method = request.method;
     return true;
   }
@@ -276,11 +317,13 @@ bool ComputeCovariances(ceres::Problem* problem, const CovarianceRequest& reques
     input.eliminated_names = request.eliminated_names;
     input.wanted = request.blocks;
     input.drop_singular = request.drop_singular;
+    input.joint = request.joint;
     SchurCovariances schur;
     std::string why;
     if (SchurMarginalCovariances(problem, input, options, &schur, &why)) {
       result->method = CovarianceMethod::kSchur;
       result->blocks = std::move(schur.wanted);
+      result->joint = std::move(schur.joint);
       result->eliminated = std::move(schur.eliminated);
       result->dropped = std::move(schur.dropped);
       return true;
@@ -292,7 +335,8 @@ bool ComputeCovariances(ceres::Problem* problem, const CovarianceRequest& reques
     // The dense or sparse method serves a few columns of any size of problem.
     result->eliminated_failure = why;
     result->method = CovarianceMethod::kAuto;  // dense or sparse, by size
-    return MarginalCovariances(problem, request.blocks, options, &result->blocks, error);
+    return MarginalCovariances(problem, request.blocks, options, &result->blocks, error,
+                               request.joint ? &result->joint : nullptr);
   }
   CovarianceOptions forced = options;
   if (method == CovarianceMethod::kDense) forced.max_dense_columns = INT_MAX;
@@ -300,7 +344,15 @@ bool ComputeCovariances(ceres::Problem* problem, const CovarianceRequest& reques
   std::vector<const double*> all = request.blocks;
   all.insert(all.end(), request.eliminated.begin(), request.eliminated.end());
   std::vector<Eigen::MatrixXd> covariances;
-  if (!MarginalCovariances(problem, all, forced, &covariances, error)) return false;
+  Eigen::MatrixXd joint;
+  if (!MarginalCovariances(problem, all, forced, &covariances, error,
+                           request.joint ? &joint : nullptr))
+    return false;
+  if (joint.size() > 0) {
+    int n = 0;
+    for (const double* b : request.blocks) n += problem->ParameterBlockSize(b);
+    result->joint = joint.topLeftCorner(n, n);
+  }
   result->method = method;
   result->blocks.assign(covariances.begin(), covariances.begin() + request.blocks.size());
   result->eliminated.assign(covariances.begin() + request.blocks.size(), covariances.end());

@@ -37,6 +37,10 @@ struct CovarianceOptions {
 Eigen::MatrixXd TangentToAmbientCovariance(ceres::Problem* problem, const double* b,
                                            const Eigen::MatrixXd& tangent_cov);
 
+// d(ambient)/d(tangent) of block b at its value (identity without a manifold): the
+// map of a tangent-space covariance, also between two blocks (P_a C_ab P_b^T).
+Eigen::MatrixXd AmbientFromTangent(ceres::Problem* problem, const double* b);
+
 enum class CovarianceMethod {
   kAuto,    // kSchur when blocks to eliminate are given, else kDense up to
             // max_dense_columns free parameters, else kSparse
@@ -57,10 +61,17 @@ struct CovarianceRequest {
   // its rows (listed in CovarianceResult::dropped) instead of failing the call.
   bool drop_singular = false;
   CovarianceMethod method = CovarianceMethod::kAuto;
+  // Also the joint covariance of `blocks` (CovarianceResult::joint): for a few blocks
+  // whose correlations a report shows (its size is the square of theirs).
+  bool joint = false;
 };
 
 struct CovarianceResult {
   std::vector<Eigen::MatrixXd> blocks;      // ambient space, in request order
+  // The joint covariance of `blocks` (ambient, concatenated in request order: block i's
+  // diagonal block is blocks[i]), where their correlations are read; empty when the
+  // method gave marginal blocks only (sparse).
+  Eigen::MatrixXd joint;
   std::vector<Eigen::MatrixXd> eliminated;  // in request order; empty when not computed,
                                             // 0x0 for a dropped block
   std::vector<std::pair<int, double>> dropped;  // eliminated index, condition of its W_k
@@ -94,13 +105,16 @@ bool DenseInformation(ceres::Problem* problem,
                       std::vector<std::pair<const double*, int>>* first_column,
                       std::string* error);
 
-// The dense or sparse method. The marginal covariance of each block in `blocks` (tangent space of each block; a
-// held angle of a SubsetManifold block gets a zero row and column). All non-constant
-// blocks of the problem are marginalised. Returns false with *error when the
-// information is singular or too ill-conditioned.
-bool MarginalCovariances(ceres::Problem* problem, const std::vector<const double*>& blocks,
+// The dense or sparse method. The marginal covariance of each block in `blocks` (tangent
+// space of each block; a held angle of a SubsetManifold block gets a zero row and
+// column). All non-constant blocks of the problem are marginalised. Returns false with
+// *error when the information is singular or too ill-conditioned. `joint` (optional): the
+// joint covariance of `blocks` as CovarianceResult::joint, left empty by the sparse path.
+bool MarginalCovariances(ceres::Problem* problem,
+                         const std::vector<const double*>& blocks,
                          const CovarianceOptions& options,
-                         std::vector<Eigen::MatrixXd>* covariances, std::string* error);
+                         std::vector<Eigen::MatrixXd>* covariances, std::string* error,
+                         Eigen::MatrixXd* joint = nullptr);
 
 }  // namespace boresight
 

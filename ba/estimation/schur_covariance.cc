@@ -304,6 +304,34 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
                               d.asDiagonal();
     out->wanted.push_back(TangentToAmbientCovariance(problem, b, c));
   }
+  if (input.joint) {
+    // The wanted blocks across each other, from the same inverse of S (a block outside
+    // the reduced system: zero rows and columns).
+    int n = 0;
+    for (const double* b : input.wanted) n += problem->ParameterBlockSize(b);
+    out->joint = Eigen::MatrixXd::Zero(n, n);
+    int row = 0;
+    for (const double* a : input.wanted) {
+      const int na = problem->ParameterBlockSize(a);
+      const auto ia = reduced_column.find(a);
+      int col = 0;
+      for (const double* b : input.wanted) {
+        const int nb = problem->ParameterBlockSize(b);
+        const auto ib = reduced_column.find(b);
+        if (ia != reduced_column.end() && ib != reduced_column.end()) {
+          const auto [fa, ta] = ia->second;
+          const auto [fb, tb] = ib->second;
+          const Eigen::MatrixXd c = scale.segment(ne + fa, ta).asDiagonal() *
+                                    s_inv.block(fa, fb, ta, tb) *
+                                    scale.segment(ne + fb, tb).asDiagonal();
+          out->joint.block(row, col, na, nb) = AmbientFromTangent(problem, a) * c *
+                                               AmbientFromTangent(problem, b).transpose();
+        }
+        col += nb;
+      }
+      row += na;
+    }
+  }
 
   Eigen::MatrixXd s_tt;
   for (int k = 0; k < worker.blocks(); ++k) {

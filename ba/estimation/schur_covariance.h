@@ -33,10 +33,12 @@ struct SchurCovarianceInput {
   // is dropped with its rows (the rest is then conditioned on fewer observations, never
   // on a point taken as known) and listed in SchurCovariances::dropped.
   bool drop_singular = false;
+  bool joint = false;  // also SchurCovariances::joint (CovarianceRequest::joint)
 };
 
 struct SchurCovariances {
   std::vector<Eigen::MatrixXd> wanted;      // ambient space, in SchurCovarianceInput order
+  Eigen::MatrixXd joint;  // of all wanted blocks (input.joint), ambient, in input order
   std::vector<Eigen::MatrixXd> eliminated;  // ambient space, in input order; 0x0 if dropped
   std::vector<std::pair<int, double>> dropped;  // eliminated index, condition of its W_k
   int reduced_columns = 0;                  // tangent size of the reduced system

@@ -50,13 +50,33 @@ void ExpectEqualsDenseInverse(ceres::Problem* problem, const SchurCovarianceInpu
                               double relative) {
   SchurCovariances schur;
   std::string error;
-  ASSERT_TRUE(SchurMarginalCovariances(problem, input, CovarianceOptions{}, &schur, &error))
+  SchurCovarianceInput with_joint = input;
+  with_joint.joint = true;
+  ASSERT_TRUE(
+      SchurMarginalCovariances(problem, with_joint, CovarianceOptions{}, &schur, &error))
       << error;
   std::vector<const double*> blocks = input.wanted;
   blocks.insert(blocks.end(), input.eliminated.begin(), input.eliminated.end());
   std::vector<Eigen::MatrixXd> dense;
-  ASSERT_TRUE(MarginalCovariances(problem, blocks, CovarianceOptions{}, &dense, &error))
+  Eigen::MatrixXd dense_joint;
+  ASSERT_TRUE(MarginalCovariances(problem, blocks, CovarianceOptions{}, &dense, &error,
+                                  &dense_joint))
       << error;
+  // The joint covariance of the wanted blocks: the dense inverse's, read across blocks
+  // (its diagonal blocks are the marginals exactly: the same matrix), against the
+  // Schur complement's.
+  Eigen::Index n = 0, at = 0;
+  for (const double* b : input.wanted) n += problem->ParameterBlockSize(b);
+  ASSERT_EQ(schur.joint.rows(), n);
+  for (size_t i = 0; i < dense.size(); ++i) {
+    const Eigen::Index size = dense[i].rows();
+    EXPECT_EQ(dense_joint.block(at, at, size, size), dense[i]) << "block " << i;
+    at += size;
+  }
+  const Eigen::MatrixXd expected_joint = dense_joint.topLeftCorner(n, n);
+  EXPECT_LE((schur.joint - expected_joint).norm(), relative * expected_joint.norm())
+      << schur.joint << "\n"
+      << expected_joint;
   std::vector<Eigen::MatrixXd> got = schur.wanted;
   got.insert(got.end(), schur.eliminated.begin(), schur.eliminated.end());
   ASSERT_EQ(got.size(), dense.size());
