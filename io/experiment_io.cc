@@ -428,6 +428,16 @@ std::string FormatTriple(const Eigen::Vector3d& v) {
 namespace {
 
 // "-" for a solver that was not run (its statistics are NaN).
+// What a row changes against the flagfile: its rows-file flags (the N_L column is its
+// other setting), or that it runs the flagfile as it is.
+std::string RowSettings(const ExperimentReport& r, size_t k) {
+  if (k >= r.row_flags.size() || r.row_flags[k].empty()) return "the flagfile's";
+  std::string cell;
+  std::istringstream flags(r.row_flags[k]);
+  for (std::string f; flags >> f;) cell += (cell.empty() ? "`" : " `") + f + "`";
+  return cell;
+}
+
 std::string Ratios(const Eigen::Vector3d& v) {
   if (!v.allFinite()) return "- / - / -";
   char buf[64];
@@ -515,6 +525,10 @@ void GeorefMarkdown(const ExperimentReport& r, std::ostringstream& md) {
         "its WGS84 geocentric X, Y, Z error (estimate - truth) over the runs. The "
         "calibration before is the fuzzy observer with the row's N_L on the row's "
         "calibration set (same seed and run: same camera).\n\n";
+  md << "Rows, with what each changes against the flagfile (N_L aside):\n\n";
+  for (size_t k = 0; k < r.row_names.size(); ++k)
+    md << "- " << r.row_names[k] << ": " << RowSettings(r, k) << "\n";
+  md << "\n";
   for (const std::string& solver : solvers) {
     for (int what = 0; what < 2; ++what) {
       md << "### " << (what == 0 ? "sd" : "|mean|") << ": " << SolverTitle(solver) << " ("
@@ -580,20 +594,21 @@ std::string MarkdownTable(const ExperimentReport& r) {
   md << r.runs << " runs per row, seed " << r.seed << ", error sources: " << r.error_source
      << ". Each cell: sd of t1 / t2 / t3 over the runs (sample sd). Residual = "
         "theta_true - theta_estimated.\n\n";
-  md << "| row | N_L | paper | fuzzy observer (N_L) | iterated LS (N_L) | Ceres full LS | "
-        "CRLB | runs ok/failed |\n|---|---|---|---|---|---|---|---|\n";
+  md << "| row | settings (against the flagfile) | N_L | paper | fuzzy observer (N_L) | "
+        "iterated LS (N_L) | Ceres full LS | CRLB | runs ok/failed |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (size_t k = 0; k < r.row_names.size(); ++k) {
     const RowSummary& s = r.summaries[k];
     std::string paper = "-";
     if (budget && r.paper_budget_sd_arcsec) paper = FormatTriple(*r.paper_budget_sd_arcsec);
     else if (!budget && r.paper[k] && !r.paper[k]->georef)
       paper = FormatTriple(r.paper[k]->sd_arcsec);
-    md << "| " << r.row_names[k] << " | " << r.n_l[k] << " | " << paper << " | "
-       << FormatTriple(s.fuzzy.sd_rad * kRadToArcsec) << " | "
+    md << "| " << r.row_names[k] << " | " << RowSettings(r, k) << " | " << r.n_l[k]
+       << " | " << paper << " | " << FormatTriple(s.fuzzy.sd_rad * kRadToArcsec) << " | "
        << FormatTriple(s.iterated.sd_rad * kRadToArcsec) << " | "
        << FormatTriple(s.ceres.sd_rad * kRadToArcsec) << " | "
-       << (s.has_crlb ? FormatTriple(s.crlb_sd_rad * kRadToArcsec) : "-") << " | "
-       << s.n << "/" << s.failed << " |\n";
+       << (s.has_crlb ? FormatTriple(s.crlb_sd_rad * kRadToArcsec) : "-") << " | " << s.n
+       << "/" << s.failed << " |\n";
   }
   if (budget) {
     md << "\nError budget: only the named source is on; the weights of every solver are "
@@ -616,11 +631,30 @@ std::string MarkdownTable(const ExperimentReport& r) {
        << FormatTriple(s.ceres.mean_rad * kRadToArcsec) << " |\n";
   }
   if (!budget) {
+    // Ceres' reported sd / MC sd repeats the Ceres efficiency column whenever the
+    // reported sd is the bound's to rounding (the usual case: both are the inverse
+    // information, at the estimate and at the truth): shown only where it differs.
+    bool reported_differs = false;
+    double reported_vs_bound = 0.0;  // largest |reported sd / CRLB sd - 1|
+    for (const RowSummary& s : r.summaries) {
+      if (s.n_nees == 0 || !s.has_crlb) continue;
+      const Eigen::Vector3d reported =
+          s.ceres_reported_sd_rad.cwiseQuotient(s.ceres.sd_rad);
+      if (Ratios(reported) != Ratios(s.efficiency_ceres)) reported_differs = true;
+      for (int i = 0; i < 3; ++i)
+        reported_vs_bound =
+            std::max(reported_vs_bound,
+                     std::abs(s.ceres_reported_sd_rad[i] / s.crlb_sd_rad[i] - 1.0));
+    }
+    const bool any_nees = std::any_of(r.summaries.begin(), r.summaries.end(),
+                                      [](const RowSummary& s) { return s.n_nees > 0; });
+    const bool reported_column = any_nees && reported_differs;
     md << "\n### Consistency: efficiency = CRLB sd / Monte-Carlo sd (t1 / t2 / t3), NEES "
           "of Ceres' covariance\n\n"
-          "| row | fuzzy | iterated LS | Ceres | Ceres reported sd / MC sd | NEES mean "
-          "[95 % interval] | Ceres within 10 % of the bound |\n"
-          "|---|---|---|---|---|---|---|\n";
+          "| row | fuzzy | iterated LS | Ceres |"
+       << (reported_column ? " Ceres reported sd / MC sd |" : "")
+       << " NEES mean [95 % interval] | Ceres efficiency within 1 ± 0.10 |\n"
+       << "|---|---|---|---|" << (reported_column ? "---|" : "") << "---|---|\n";
     for (size_t k = 0; k < r.row_names.size(); ++k) {
       const RowSummary& s = r.summaries[k];
       md << "| " << r.row_names[k] << " | ";
@@ -634,11 +668,34 @@ std::string MarkdownTable(const ExperimentReport& r) {
       if (s.n_nees > 0)
         std::snprintf(nees, sizeof(nees), "%.2f [%.2f, %.2f]%s", s.nees_mean, s.nees_lo,
                       s.nees_hi, s.nees_consistent ? "" : " outside");
-      md << (s.n_nees > 0 ? Ratios(s.ceres_reported_sd_rad.cwiseQuotient(s.ceres.sd_rad))
-                          : std::string("-"))
-         << " | " << nees << " | "
-         << (!s.has_crlb ? "no bound" : s.flagged ? "**no**: " + s.reason : "yes") << " |\n";
+      if (reported_column)
+        md << (s.n_nees > 0
+                   ? Ratios(s.ceres_reported_sd_rad.cwiseQuotient(s.ceres.sd_rad))
+                   : std::string("-"))
+           << " | ";
+      md << nees << " | "
+         << (!s.has_crlb         ? "no bound"
+             : !s.flagged        ? "yes"
+             : s.beyond_sampling ? "**no**: " + s.reason
+                                 : "not resolved: " + s.reason)
+         << " |\n";
     }
+    md << "\nThe last column judges the Ceres column as shown: yes when every axis's "
+          "efficiency is within 0.90-1.10; otherwise each axis beyond it is named with "
+          "its "
+          "efficiency, **no** when one of them is also outside the 95 % sampling "
+          "interval of "
+          "an efficiency from that many runs (1 / the interval of a sample sd over the "
+          "true "
+          "sd), not resolved when all of them are inside it (more runs would tell).";
+    if (any_nees && !reported_column)
+      md << " Ceres' reported sd / MC sd is not a column of its own: in every row it "
+            "equals the Ceres efficiency as printed (the reported sd is the bound's "
+            "within "
+         << FormatWith("%.2g", 100.0 * reported_vs_bound)
+         << " % on every axis: both are the inverse information, at the estimate and at "
+            "the truth); the NEES checks the reported covariance against the scatter.";
+    md << "\n";
   }
   InteriorMarkdown(r, md);
   md << "\nSolvers: fuzzy observer = our reconstruction of the paper's fuzzy state observer "

@@ -482,30 +482,34 @@ RowSummary SummariseRow(const std::vector<RunRecord>& records, double tolerance)
   s.efficiency_fuzzy = s.crlb_sd_rad.cwiseQuotient(s.fuzzy.sd_rad);
   s.efficiency_iterated = s.crlb_sd_rad.cwiseQuotient(s.iterated.sd_rad);
   s.efficiency_ceres = s.crlb_sd_rad.cwiseQuotient(s.ceres.sd_rad);
-  std::string axes;
-  bool beyond_sampling = false;
+  // Judged on the efficiency the table shows (CRLB sd / MC sd), each axis against the
+  // tolerance and against the sampling interval of that same ratio: the true sd over a
+  // sample sd of n runs lies in [1 / sd_ratio_hi, 1 / sd_ratio_lo] with 95 %.
+  // Everything at the two decimals the table prints, so that the verdict and the
+  // numbers beside it agree (1.1003 is shown, and judged, as 1.10).
+  auto shown = [](double v) { return std::round(v * 100.0) / 100.0; };
+  const double eff_lo = shown(1.0 / s.sd_ratio_hi), eff_hi = shown(1.0 / s.sd_ratio_lo);
+  std::string inside, outside;
   for (int i = 0; i < 3; ++i) {
-    const double ratio = s.ceres.sd_rad[i] / s.crlb_sd_rad[i];
-    if (std::abs(ratio - 1.0) > tolerance) {
-      axes += (axes.empty() ? "t" : ", t") + std::to_string(i + 1);
-      if (ratio < s.sd_ratio_lo || ratio > s.sd_ratio_hi) beyond_sampling = true;
-    }
+    const double e = shown(s.efficiency_ceres[i]);
+    if (std::abs(e - 1.0) <= shown(tolerance) + 1e-9) continue;
+    char axis[48];
+    std::snprintf(axis, sizeof(axis), "t%d %.2f", i + 1, e);
+    std::string& list = (e < eff_lo || e > eff_hi) ? outside : inside;
+    list += (list.empty() ? "" : ", ") + std::string(axis);
   }
-  if (axes.empty()) return s;
+  if (inside.empty() && outside.empty()) return s;
   s.flagged = true;
-  char buf[160];
-  if (!beyond_sampling) {
-    std::snprintf(buf, sizeof(buf),
-                  "%s: within the 95 %% sampling interval [%.2f, %.2f] of an sd from %d runs; "
-                  "run more",
-                  axes.c_str(), s.sd_ratio_lo, s.sd_ratio_hi, s.n);
-  } else {
-    std::snprintf(buf, sizeof(buf),
-                  "%s: outside the 95 %% sampling interval [%.2f, %.2f] of %d runs; cause "
-                  "not identified",
-                  axes.c_str(), s.sd_ratio_lo, s.sd_ratio_hi, s.n);
-  }
-  s.reason = buf;
+  s.beyond_sampling = !outside.empty();
+  char interval[96];
+  std::snprintf(interval, sizeof(interval),
+                " the 95 %% sampling interval [%.2f, %.2f] of %d runs", eff_lo, eff_hi,
+                s.n);
+  if (!outside.empty())
+    s.reason = outside + ": outside" + interval + "; cause not identified";
+  if (!inside.empty())
+    s.reason += (s.reason.empty() ? "" : "; ") + inside + ": within" + interval +
+                (outside.empty() ? ": run more" : "");
   if (s.failed > 0) s.reason += "; " + std::to_string(s.failed) + " runs failed";
   return s;
 }

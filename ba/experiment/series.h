@@ -163,8 +163,11 @@ struct RowSummary {
   bool nees_consistent = false;
   // 95 % interval of (sample sd / true sd) for n runs: the sampling noise of any sd here.
   double sd_ratio_lo = NAN, sd_ratio_hi = NAN;
-  // Ceres sd not within `tolerance` of the bound on some axis, and why if known.
+  // Ceres' efficiency (CRLB sd / MC sd) beyond 1 +- `tolerance` on some axis, and why
+  // if known; beyond_sampling: on some axis also outside the sampling interval of n runs
+  // (else the runs cannot tell the flagged axes from efficient ones).
   bool flagged = false;
+  bool beyond_sampling = false;
   std::string reason;
   std::vector<ObjectSeries> objects;  // geo-referencing rows: one per georef solver
   std::optional<InteriorSeries> interior;  // rows whose camera has interior priors

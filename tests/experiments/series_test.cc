@@ -1,11 +1,13 @@
 // The series' consistency logic: the NEES interval of a mean of chi2(3) variables, and
 // the flag "Ceres not within 10 % of the bound" with its sampling reason.
+#include "ba/experiment/series.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
-#include "ba/experiment/series.h"
 #include "ba/stats/chi_square.h"
 
 namespace boresight {
@@ -65,7 +67,40 @@ TEST(SeriesTest, FewRunsNameSamplingAsTheReason) {
   for (RunRecord& x : r) x.ceres_rad[0] *= scale;
   const RowSummary s = SummariseRow(r);
   EXPECT_TRUE(s.flagged);
+  EXPECT_FALSE(s.beyond_sampling);  // not resolved, rather than "no"
   EXPECT_NE(s.reason.find("within the 95 % sampling interval"), std::string::npos) << s.reason;
+}
+
+// The verdict judges the efficiency CRLB sd / MC sd as the table prints it, two
+// decimals: 1.1003 is shown as 1.10 and within 1 +- 0.10, 1.106 is shown as 1.11 and
+// beyond it; with 1000 runs the sampling interval of an efficiency is about [0.96, 1.05],
+// so 1.11 is outside it (no) and the axes at exactly 1 are not named.
+TEST(SeriesTest, TheVerdictJudgesTheEfficiencyAsPrinted) {
+  const double bound = 1e-5;
+  std::vector<RunRecord> r = Records(1000, bound, bound, 5);
+  auto with_efficiency = [&](double e0) {
+    const RowSummary base = SummariseRow(r);
+    std::vector<RunRecord> scaled = r;
+    for (int i = 0; i < 3; ++i) {
+      const double target = bound / (i == 0 ? e0 : 1.0);  // MC sd = CRLB sd / efficiency
+      for (RunRecord& x : scaled) x.ceres_rad[i] *= target / base.ceres.sd_rad[i];
+    }
+    return SummariseRow(scaled);
+  };
+  const RowSummary shown_110 = with_efficiency(1.1003);
+  EXPECT_NEAR(shown_110.efficiency_ceres[0], 1.1003, 1e-9);
+  EXPECT_FALSE(shown_110.flagged) << shown_110.reason;
+  const RowSummary shown_111 = with_efficiency(1.106);
+  EXPECT_TRUE(shown_111.flagged);
+  EXPECT_TRUE(shown_111.beyond_sampling);
+  EXPECT_EQ(shown_111.reason.find("t1 1.11: outside the 95 % sampling interval ["), 0u)
+      << shown_111.reason;
+  EXPECT_EQ(shown_111.reason.find("t2"), std::string::npos) << shown_111.reason;
+  // The interval printed is that of the efficiency: 1 / the interval of sd / sigma.
+  char interval[32];
+  std::snprintf(interval, sizeof(interval), "[%.2f, %.2f]", 1.0 / shown_111.sd_ratio_hi,
+                1.0 / shown_111.sd_ratio_lo);
+  EXPECT_NE(shown_111.reason.find(interval), std::string::npos) << shown_111.reason;
 }
 
 TEST(SeriesTest, FailedRunsAreExcludedAndCounted) {
