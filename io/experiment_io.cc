@@ -682,19 +682,17 @@ std::string MarkdownTable(const ExperimentReport& r) {
     }
     md << "\nThe last column judges the Ceres column as shown: yes when every axis's "
           "efficiency is within 0.90-1.10; otherwise each axis beyond it is named with "
-          "its "
-          "efficiency, **no** when one of them is also outside the 95 % sampling "
-          "interval of "
-          "an efficiency from that many runs (1 / the interval of a sample sd over the "
-          "true "
-          "sd), not resolved when all of them are inside it (more runs would tell).";
+          "its efficiency, **no** when one of them is also outside the 95 % sampling "
+          "interval of an efficiency from that many runs (1 / the interval of a sample "
+          "sd over the true sd), not resolved when all of them are inside it (more runs "
+          "would tell).";
     if (any_nees && !reported_column)
       md << " Ceres' reported sd / MC sd is not a column of its own: in every row it "
-            "equals the Ceres efficiency as printed (the reported sd is the bound's "
-            "within "
+            "equals the Ceres efficiency as printed (the reported sd is within "
          << FormatWith("%.2g", 100.0 * reported_vs_bound)
-         << " % on every axis: both are the inverse information, at the estimate and at "
-            "the truth); the NEES checks the reported covariance against the scatter.";
+         << " % of the bound's on every axis: both are the inverse information, at the "
+            "estimate and at the truth); the NEES checks the reported covariance against "
+            "the scatter.";
     md << "\n";
   }
   InteriorMarkdown(r, md);
