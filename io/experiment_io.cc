@@ -814,23 +814,31 @@ std::string PlotData(const ExperimentReport& r) {
 }
 
 std::string PlotScript(const ExperimentReport& r) {
+  // Rows are categories, each its own scenario: points side by side within a row and
+  // the bound as a bar across it, no line from one row to the next; the labels slanted
+  // so that long row names do not run into each other.
   std::ostringstream g;
   g << "# gnuplot script: sd of t3 per row of " << GnuplotString(r.title)
     << " (run: gnuplot t3_sd.gp)\n"
-    << "set terminal png size 960,560\nset output 't3_sd.png'\n"
-    << "set datafile missing '?'\nset logscale y\nset grid\nset key outside right\n"
+    << "set terminal png size 1000,600\nset output 't3_sd.png'\n"
+    << "set datafile missing '?'\nset logscale y\nset grid ytics mytics\n"
+    << "set key outside top center horizontal\n"
     << "set title "
     << GnuplotString(r.title + ": sd of t3 after calibration (" + std::to_string(r.runs) +
                      " runs, errors " + r.error_source + ")")
     << "\n"
-    << "set xlabel 'row (N_L)'\nset ylabel 'sd of t3, arcsec'\nset xrange [0.5:"
-    << r.row_names.size() + 0.5 << "]\n"
-    << "plot 't3_sd.dat' using 1:4:xtic(stringcolumn(2).' ('.stringcolumn(3).')') with "
-       "linespoints pt 7 title 'paper', \\\n"
-    << "     '' using 1:5 with linespoints pt 5 title 'fuzzy observer', \\\n"
-    << "     '' using 1:6 with linespoints pt 9 title 'iterated LS', \\\n"
-    << "     '' using 1:7 with linespoints pt 11 title 'Ceres full LS', \\\n"
-    << "     '' using 1:8 with lines dt 2 lw 2 title 'CRLB'\n";
+    << "set xlabel 'row (N_L): each row its own scenario, so no line joins them'\n"
+    << "set ylabel 'sd of t3, arcsec (log scale)'\nset xrange [0.5:"
+    << r.row_names.size() + 0.5 << "]\nset xtics rotate by 35 right nomirror\n"
+    << "set bmargin 8\n"
+    << "plot 't3_sd.dat' using ($1-0.24):4:xtic(stringcolumn(2).' "
+       "('.stringcolumn(3).')') "
+       "with points pt 7 ps 1.5 title 'paper', \\\n"
+    << "     '' using ($1-0.08):5 with points pt 5 ps 1.3 title 'fuzzy observer', \\\n"
+    << "     '' using ($1+0.08):6 with points pt 9 ps 1.5 title 'iterated LS', \\\n"
+    << "     '' using ($1+0.24):7 with points pt 11 ps 1.5 title 'Ceres full LS', \\\n"
+    << "     '' using 1:8:(0.4) with xerrorbars pt 0 lw 2 lc rgb 'black' "
+       "title 'CRLB (bar across each row)'\n";
   return g.str();
 }
 
