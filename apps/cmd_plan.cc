@@ -332,7 +332,12 @@ int RunPlan() {
               io::WriteTextFile(dir.path() + "/plan.md", table.str(), &error);
     std::string plot_note;
     if (ok && georef) {
+      // The table the plot is of, by its flagfile's name (table3.flags: table3).
+      std::string flagfile;
+      gflags::GetCommandLineOption("flagfile", &flagfile);
+      const std::string table = std::filesystem::path(flagfile).stem().string();
       const std::string title =
+          (table.empty() ? std::string() : table + ": ") +
           "Cramer-Rao bound of the object sd" +
           (FLAGS_row.empty() ? std::string() : ", row " + FLAGS_row) + " (" +
           std::to_string(FLAGS_draws) + " draws)";

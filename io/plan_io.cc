@@ -227,15 +227,16 @@ std::string PlanObjectPlotData(const std::vector<PlanObjectLine>& lines) {
   d << "# Cramer-Rao bound of the objects' sd, m, per value of the swept flag: index "
        "value "
        "sd_x_min sd_x_max sd_y_min sd_y_max sd_z_min sd_z_max sd_e_max sd_n_max sd_u_max "
-       "('?' = none)\n";
+       "sd_e_min sd_n_min sd_u_min ('?' = none)\n";
   for (size_t k = 0; k < lines.size(); ++k) {
     std::string value = lines[k].value.empty() ? "base" : lines[k].value;
     std::replace(value.begin(), value.end(), ' ', '_');
     const Eigen::Vector3d lo = lines[k].bound.XyzMin(), hi = lines[k].bound.XyzMax(),
-                          enu = lines[k].bound.EnuMax();
+                          enu = lines[k].bound.EnuMax(), enu_lo = lines[k].bound.EnuMin();
     d << k + 1 << " " << value;
     for (int i = 0; i < 3; ++i) d << " " << DatNumber(lo[i]) << " " << DatNumber(hi[i]);
     for (int i = 0; i < 3; ++i) d << " " << DatNumber(enu[i]);
+    for (int i = 0; i < 3; ++i) d << " " << DatNumber(enu_lo[i]);
     d << "\n";
   }
   return d.str();
@@ -251,16 +252,16 @@ std::string PlanObjectPlotScript(const std::string& title, const std::string& xl
     << "set terminal png size 960,560 noenhanced\nset output 'object_sd.png'\n"
     << "set datafile missing '?'\nset grid\nset key outside right\n"
     << "set title " << quoted(title) << "\n"
-    << "set xlabel " << quoted(xlabel) << "\nset ylabel 'Cramer-Rao bound of sd, m'\n"
+    << "set xlabel " << quoted(xlabel)
+    << "\nset ylabel 'Cramer-Rao bound of the sd, m (east, north, up of each object)'\n"
     << "set yrange [0:*]\nset offsets 0.3, 0.3, 0, 0\n"
-    << "plot 'object_sd.dat' using 1:4:xtic(2) with linespoints lc 1 pt 7 title 'X, "
-       "largest', "
-       "\\\n"
-    << "     '' using 1:3 with linespoints lc 1 dt 2 pt 6 title 'X, smallest', \\\n"
-    << "     '' using 1:6 with linespoints lc 2 pt 5 title 'Y, largest', \\\n"
-    << "     '' using 1:5 with linespoints lc 2 dt 2 pt 4 title 'Y, smallest', \\\n"
-    << "     '' using 1:8 with linespoints lc 3 pt 9 title 'Z, largest', \\\n"
-    << "     '' using 1:7 with linespoints lc 3 dt 2 pt 8 title 'Z, smallest'";
+    << "plot 'object_sd.dat' using 1:9:xtic(2) with linespoints lc 1 pt 7 "
+       "title 'east, largest', \\\n"
+    << "     '' using 1:12 with linespoints lc 1 dt 2 pt 6 title 'east, smallest', \\\n"
+    << "     '' using 1:10 with linespoints lc 2 pt 5 title 'north, largest', \\\n"
+    << "     '' using 1:13 with linespoints lc 2 dt 2 pt 4 title 'north, smallest', \\\n"
+    << "     '' using 1:11 with linespoints lc 3 pt 9 title 'up, largest', \\\n"
+    << "     '' using 1:14 with linespoints lc 3 dt 2 pt 8 title 'up, smallest'";
   if (target_sd_m > 0)
     g << ", \\\n     " << FormatNumber(target_sd_m)
       << " with lines lc 0 dt 3 lw 2 title 'target'";

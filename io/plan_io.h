@@ -57,11 +57,12 @@ std::string PlanObjectsLine(const PlanObjectLine& line, double target_sd_m);
 std::string PlanObjectsCsv(const std::vector<PlanObjectLine>& lines);
 
 // object_sd.dat: one line per value: index, value (spaces replaced by '_'), then the
-// smallest and largest over the objects of sd X, Y, Z, and the largest sd E, N, U ('?'
-// when none).
+// smallest and largest over the objects of sd X, Y, Z, the largest sd E, N, U, and the
+// smallest sd E, N, U ('?' when none).
 std::string PlanObjectPlotData(const std::vector<PlanObjectLine>& lines);
-// object_sd.gp: the largest (solid) and smallest (dashed) sd X, Y, Z against the value;
-// `target_sd_m` > 0 draws the target as a horizontal line.
+// object_sd.gp: the largest (solid) and smallest (dashed) sd east, north, up (m, each
+// object's local frame: what a user of a map reads) against the value; `title` names
+// the table and row; `target_sd_m` > 0 draws the target as a horizontal line.
 std::string PlanObjectPlotScript(const std::string& title, const std::string& xlabel,
                                  double target_sd_m);
 

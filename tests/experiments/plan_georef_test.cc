@@ -73,7 +73,7 @@ TEST(PlanGeorefTest, BoundOfTheObjectsAgainstPitchWithPlotFiles) {
 
   const auto dat = DataLines(Read(out + "/object_sd.dat"));
   ASSERT_EQ(dat.size(), 2u);
-  for (const auto& line : dat) ASSERT_EQ(line.size(), 11u);
+  for (const auto& line : dat) ASSERT_EQ(line.size(), 14u);
   EXPECT_EQ(dat[0][1], "2.5,-2.5");
   EXPECT_EQ(dat[1][1], "24.8,-25.1");
   // Columns 3-8: smallest and largest sd X, Y, Z; the wider base shrinks every one, and
@@ -84,7 +84,15 @@ TEST(PlanGeorefTest, BoundOfTheObjectsAgainstPitchWithPlotFiles) {
   EXPECT_LT(std::stod(dat[1][7]), 10.0);
 
   const std::string gp = Read(out + "/object_sd.gp");
-  EXPECT_NE(gp.find("plot 'object_sd.dat' using 1:4:xtic(2)"), std::string::npos);
+  EXPECT_NE(gp.find("plot 'object_sd.dat' using 1:9:xtic(2)"), std::string::npos);
+  EXPECT_NE(gp.find("title 'up, largest'"), std::string::npos);
+  EXPECT_NE(gp.find("set title 'table3: Cramer-Rao bound of the object sd, row 1"),
+            std::string::npos)
+      << gp;
+  // Columns 9-11 the largest, 12-14 the smallest sd E, N, U.
+  for (const auto& line : dat)
+    for (int c = 8; c < 11; ++c)
+      EXPECT_LE(std::stod(line[c + 3]), std::stod(line[c])) << c;
   EXPECT_NE(gp.find("set output 'object_sd.png'"), std::string::npos);
   EXPECT_NE(gp.find("title 'target'"), std::string::npos);
   if (Gnuplot()) {
