@@ -1,6 +1,7 @@
 // `boresight calibrate --dataset=DIR --solver=ceres|iterated|linear|fuzzy|all --out=DIR`:
 // estimates each camera's boresight angles from the control points of an image set and
-// writes calibration.csv, residuals.csv, points.csv and report.md into --out (atomic);
+// writes calibration.csv, residuals.csv, points.csv, report.md and the per-image
+// residual plot residual_vectors_<camera>.{dat,gp} into --out (atomic);
 // for each camera with interior orientation also distortion_<camera>.{dat,gp} and
 // residuals_<camera>.{dat,gp}, with their PNGs when gnuplot is on PATH.
 // Exit 0 ok, 1 bad data / unobservable / failed solve, 2 bad usage.
@@ -31,6 +32,7 @@
 #include "io/image_set_io.h"
 #include "io/interior_plot.h"
 #include "io/output_dir.h"
+#include "io/residual_vector_plot.h"
 #include "io/text_file.h"
 #include "io/theta_model_io.h"
 #include "io/theta_model_plot.h"
@@ -203,7 +205,8 @@ int RunCalibrate() {
   // pinhole cameras has none, and its directory is as it was without them.
   const std::vector<io::InteriorPlots> plots = io::InteriorPlotsOf(data, run);
   io::InteriorPlotOutput plot_files;
-  std::vector<std::string> theta_files, theta_lines;
+  std::vector<std::string> theta_files, theta_lines, vector_files;
+  std::string vector_line;
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteThetaModelPlots(dir.path(), data, options, run, io::GnuplotAvailable(),
                                 &theta_files, &theta_lines, &error) ||
@@ -214,11 +217,14 @@ int RunCalibrate() {
       !io::WriteInteriorPlots(dir.path(), plots, static_cast<int>(set.cameras.size()),
                               !plots.empty() && io::GnuplotAvailable(), &plot_files,
                               &error) ||
-      !io::WriteTextFile(
-          dir.path() + "/report.md",
-          io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run,
-                                        plot_files.report_lines, theta_lines),
-          &error) ||
+      !io::WriteResidualVectorPlots(
+          dir.path(), set, io::ResidualVectorPlotsOf(set, primary),
+          io::GnuplotAvailable(), &vector_files, &vector_line, &error) ||
+      !io::WriteTextFile(dir.path() + "/report.md",
+                         io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run,
+                                                       plot_files.report_lines,
+                                                       theta_lines, vector_line),
+                         &error) ||
       (FLAGS_trace &&
        !io::WriteTextFile(dir.path() + "/trace.csv", TraceCsv(set, run), &error)) ||
       (!model.IsConstant() &&
@@ -266,6 +272,7 @@ int RunCalibrate() {
             << (model.IsConstant() ? "" : ",theta_model.csv,theta_per_image.csv")
             << "}\n";
   for (const std::string& f : theta_files) plot_files.files.push_back(f);
+  for (const std::string& f : vector_files) plot_files.files.push_back(f);
   if (!plot_files.files.empty()) {
     std::cout << "wrote " << FLAGS_out << "/{";
     for (size_t k = 0; k < plot_files.files.size(); ++k)

@@ -84,7 +84,8 @@ std::string CalibrationReportMarkdown(const std::string& dataset,
                                       const CalibrateOptions& options,
                                       const CalibrationRun& run,
                                       const std::vector<std::string>& interior_plot_lines,
-                                      const std::vector<std::string>& theta_plot_lines) {
+                                      const std::vector<std::string>& theta_plot_lines,
+                                      const std::string& residual_plot_line) {
   const ImageSet& set = *data.set;
   std::ostringstream md;
   md << "# Boresight calibration\n\n";
@@ -232,6 +233,7 @@ std::string CalibrationReportMarkdown(const std::string& dataset,
           "catalogue markers). Observations and RMS over the used ones; "
           "rejected ones are counted apart.\n\n"
        << ResidualTableMarkdown(set, first.residuals, &before, ResidualGrouping::kImage)
+       << (residual_plot_line.empty() ? "" : "\n" + residual_plot_line + "\n")
        << "\n### Per point, `" << first.solver << "` (px)\n\n"
        << ResidualTableMarkdown(set, first.residuals, &before, ResidualGrouping::kPoint);
   }

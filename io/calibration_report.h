@@ -3,7 +3,8 @@
 // Ceres adjustment's statistics (sigma0 and its chi-square test), pixel residuals, the
 // error against the truth when the set has truth/, and every warning.
 // `interior_plot_lines`: per camera, the line pointing to its interior-orientation plots
-// (io/interior_plot.h WriteInteriorPlots), or empty.
+// (io/interior_plot.h WriteInteriorPlots), or empty. `residual_plot_line`: the line
+// naming the per-image residual plots (io/residual_vector_plot.h), or empty.
 #ifndef BORESIGHT_IO_CALIBRATION_REPORT_H_
 #define BORESIGHT_IO_CALIBRATION_REPORT_H_
 
@@ -19,7 +20,8 @@ std::string CalibrationReportMarkdown(
     const std::string& dataset, const CalibrationData& data,
     const CalibrateOptions& options, const CalibrationRun& run,
     const std::vector<std::string>& interior_plot_lines = {},
-    const std::vector<std::string>& theta_plot_lines = {});
+    const std::vector<std::string>& theta_plot_lines = {},
+    const std::string& residual_plot_line = "");
 
 // The run's warnings as calibrate says them on stderr and report.md lists them: the fit
 // failures first (io/fit_warnings.h: not converged, chi-square, a sigma0 far from 1,

@@ -43,9 +43,16 @@ TEST_F(CalibrateAppTest, SimulateThenCalibrateWithEverySolver) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir_ + "/cal"))
     files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{"calibration.csv", "points.csv", "report.md",
-                                             "residuals.csv"}));
-  EXPECT_EQ(std::count(cal.out.begin(), cal.out.end(), '\n'), 4 + 1) << cal.out;
+  // The four files and the per-image residual plot (its PNG when gnuplot is there).
+  const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  std::vector<std::string> expected = {"calibration.csv", "points.csv", "report.md",
+                                       "residual_vectors_CAM1.dat",
+                                       "residual_vectors_CAM1.gp"};
+  if (gnuplot) expected.push_back("residual_vectors_CAM1.png");
+  expected.push_back("residuals.csv");
+  EXPECT_EQ(files, expected);
+  // Four solvers' lines, the files written, the plot files written.
+  EXPECT_EQ(std::count(cal.out.begin(), cal.out.end(), '\n'), 4 + 2) << cal.out;
   const std::string report = ReadFile(dir_ + "/cal/report.md");
   EXPECT_NE(report.find("Error against the truth"), std::string::npos);
   EXPECT_NE(report.find("RECONSTRUCTION"), std::string::npos);
