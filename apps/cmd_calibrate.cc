@@ -1,7 +1,8 @@
 // `boresight calibrate --dataset=DIR --solver=ceres|iterated|linear|fuzzy|all --out=DIR`:
 // estimates each camera's boresight angles from the control points of an image set and
 // writes calibration.csv, residuals.csv, points.csv, report.md and the per-image
-// residual plot residual_vectors_<camera>.{dat,gp} into --out (atomic);
+// residual plot residual_vectors_<camera>.{dat,gp} and each solver's angles
+// angles_<camera>.{dat,gp} into --out (atomic);
 // for each camera with interior orientation also distortion_<camera>.{dat,gp} and
 // residuals_<camera>.{dat,gp}, with their PNGs when gnuplot is on PATH.
 // Exit 0 ok, 1 bad data / unobservable / failed solve, 2 bad usage.
@@ -25,6 +26,7 @@
 #include "ba/calib/calibrate.h"
 #include "ba/calib/sigma0_scaling.h"
 #include "io/calibration_io.h"
+#include "io/calibration_plot.h"
 #include "io/calibration_report.h"
 #include "io/csv_writer.h"
 #include "io/fit_warnings.h"
@@ -206,7 +208,7 @@ int RunCalibrate() {
   const std::vector<io::InteriorPlots> plots = io::InteriorPlotsOf(data, run);
   io::InteriorPlotOutput plot_files;
   std::vector<std::string> theta_files, theta_lines, vector_files;
-  std::string vector_line;
+  std::string vector_line, angles_line;
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteThetaModelPlots(dir.path(), data, options, run, io::GnuplotAvailable(),
                                 &theta_files, &theta_lines, &error) ||
@@ -220,10 +222,12 @@ int RunCalibrate() {
       !io::WriteResidualVectorPlots(
           dir.path(), set, io::ResidualVectorPlotsOf(set, primary),
           io::GnuplotAvailable(), &vector_files, &vector_line, &error) ||
+      !io::WriteAnglesPlots(dir.path(), set, run, io::GnuplotAvailable(), &vector_files,
+                            &angles_line, &error) ||
       !io::WriteTextFile(dir.path() + "/report.md",
-                         io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run,
-                                                       plot_files.report_lines,
-                                                       theta_lines, vector_line),
+                         io::CalibrationReportMarkdown(
+                             FLAGS_dataset, data, options, run, plot_files.report_lines,
+                             theta_lines, vector_line, angles_line),
                          &error) ||
       (FLAGS_trace &&
        !io::WriteTextFile(dir.path() + "/trace.csv", TraceCsv(set, run), &error)) ||

@@ -8,6 +8,7 @@ target_link_libraries(boresight_io PUBLIC ba_model PRIVATE PkgConfig::ERFA)
 # Outputs of calibrate: calibration.csv, residuals.csv, points.csv, report.md, and the
 # interior-orientation plots (distortion field, residuals before/after; gnuplot files).
 target_sources(boresight_io PRIVATE calibration_io.cc calibration_report.cc interior_report.cc residual_vector_plot.cc
+  calibration_plot.cc
   interior_plot.cc theta_model_io.cc theta_model_report.cc theta_model_plot.cc)
 target_link_libraries(boresight_io PUBLIC ba_calib ba_stats)
 # Outputs of experiment, merge and plan (tables, CSV, JSON, gnuplot files) from

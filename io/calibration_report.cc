@@ -85,7 +85,8 @@ std::string CalibrationReportMarkdown(const std::string& dataset,
                                       const CalibrationRun& run,
                                       const std::vector<std::string>& interior_plot_lines,
                                       const std::vector<std::string>& theta_plot_lines,
-                                      const std::string& residual_plot_line) {
+                                      const std::string& residual_plot_line,
+                                      const std::string& angles_plot_line) {
   const ImageSet& set = *data.set;
   std::ostringstream md;
   md << "# Boresight calibration\n\n";
@@ -176,6 +177,7 @@ std::string CalibrationReportMarkdown(const std::string& dataset,
         "the expected noise of each direction); ceres moves the nuisance as well, so it "
         "is not ceres' objective either: ceres is judged by its sigma0 below, and every "
         "solver against the truth when the set has one.\n";
+  if (!angles_plot_line.empty()) md << "\n" << angles_plot_line << "\n";
   md << "\nSolvers:\n";
   for (const CalibrationResult& r : run.results) {
     std::string term = r.termination;

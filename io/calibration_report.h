@@ -4,7 +4,8 @@
 // error against the truth when the set has truth/, and every warning.
 // `interior_plot_lines`: per camera, the line pointing to its interior-orientation plots
 // (io/interior_plot.h WriteInteriorPlots), or empty. `residual_plot_line`: the line
-// naming the per-image residual plots (io/residual_vector_plot.h), or empty.
+// naming the per-image residual plots (io/residual_vector_plot.h), `angles_plot_line`
+// the one naming each solver's angles plot (io/calibration_plot.h); empty: none.
 #ifndef BORESIGHT_IO_CALIBRATION_REPORT_H_
 #define BORESIGHT_IO_CALIBRATION_REPORT_H_
 
@@ -21,7 +22,7 @@ std::string CalibrationReportMarkdown(
     const CalibrateOptions& options, const CalibrationRun& run,
     const std::vector<std::string>& interior_plot_lines = {},
     const std::vector<std::string>& theta_plot_lines = {},
-    const std::string& residual_plot_line = "");
+    const std::string& residual_plot_line = "", const std::string& angles_plot_line = "");
 
 // The run's warnings as calibrate says them on stderr and report.md lists them: the fit
 // failures first (io/fit_warnings.h: not converged, chi-square, a sigma0 far from 1,

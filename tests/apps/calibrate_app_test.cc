@@ -43,11 +43,14 @@ TEST_F(CalibrateAppTest, SimulateThenCalibrateWithEverySolver) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir_ + "/cal"))
     files.push_back(e.path().filename().string());
   std::sort(files.begin(), files.end());
-  // The four files and the per-image residual plot (its PNG when gnuplot is there).
+  // The four files, the angles and the per-image residual plots (their PNGs when
+  // gnuplot is there).
   const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
-  std::vector<std::string> expected = {"calibration.csv", "points.csv", "report.md",
-                                       "residual_vectors_CAM1.dat",
-                                       "residual_vectors_CAM1.gp"};
+  std::vector<std::string> expected = {"angles_CAM1.dat", "angles_CAM1.gp"};
+  if (gnuplot) expected.push_back("angles_CAM1.png");
+  for (const char* f : {"calibration.csv", "points.csv", "report.md",
+                        "residual_vectors_CAM1.dat", "residual_vectors_CAM1.gp"})
+    expected.push_back(f);
   if (gnuplot) expected.push_back("residual_vectors_CAM1.png");
   expected.push_back("residuals.csv");
   EXPECT_EQ(files, expected);

@@ -41,10 +41,10 @@ TEST(DeterminismTest, SimulateAndCalibrateAreByteIdenticalRunAfterRun) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     outputs.push_back(Files(out));
   }
-  // The four files and residual_vectors_CAM1.{dat,gp}, and its PNG with gnuplot (whose
-  // pngcairo output is byte-identical too).
+  // The four files, residual_vectors_CAM1.{dat,gp} and angles_CAM1.{dat,gp}, and their
+  // PNGs with gnuplot (whose pngcairo output is byte-identical too).
   const bool gnuplot = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
-  ASSERT_EQ(outputs[0].size(), gnuplot ? 7u : 6u);
+  ASSERT_EQ(outputs[0].size(), gnuplot ? 10u : 8u);
   for (size_t i = 1; i < outputs.size(); ++i) EXPECT_EQ(outputs[i], outputs[0]) << "run " << i;
   fs::remove_all(dir);
 }

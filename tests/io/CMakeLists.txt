@@ -7,7 +7,7 @@ boresight_add_test(NAME test_io
           telemetry_exposure_test.cc crs_test.cc dem_io_test.cc gis_tools.cc
           iers_eop_io_test.cc fit_warnings_test.cc convention_diagnosis_test.cc
           residual_tables_test.cc correlation_table_test.cc experiment_table_test.cc
-          residual_vector_plot_test.cc
+          residual_vector_plot_test.cc calibration_plot_test.cc
           ../calib/calib_test_util.cc
   LIBS boresight_io ba_model ba_calib ba_sim)
 # The app test runs the real executable.
