@@ -23,6 +23,7 @@ TEST(CorrelationTableTest, CorrelationsAndSdsByHand) {
   Eigen::Matrix2d held;
   held << 0, 0, 0, 4;
   EXPECT_EQ(CorrelationOf(held)(0, 1), 0.0);
+  EXPECT_EQ(CorrelationOf(held)(1, 0), 0.0);
 
   ImageSet set;
   set.cameras.emplace_back();
