@@ -1,6 +1,8 @@
 // `boresight calibrate --dataset=DIR --solver=ceres|iterated|linear|fuzzy|all --out=DIR`:
 // estimates each camera's boresight angles from the control points of an image set and
-// writes calibration.csv, residuals.csv, points.csv and report.md into --out (atomic);
+// writes calibration.csv, residuals.csv, points.csv, report.md and the per-image
+// residual plot residual_vectors_<camera>.{dat,gp} and each solver's angles
+// angles_<camera>.{dat,gp} into --out (atomic);
 // for each camera with interior orientation also distortion_<camera>.{dat,gp} and
 // residuals_<camera>.{dat,gp}, with their PNGs when gnuplot is on PATH.
 // Exit 0 ok, 1 bad data / unobservable / failed solve, 2 bad usage.
@@ -18,10 +20,13 @@
 #include "apps/command.h"
 #include "apps/common_flags.h"
 #include "apps/convergence_flags.h"
+#include "apps/covariance_flags.h"
 #include "apps/finite_results.h"
 #include "apps/telemetry_flags.h"
 #include "ba/calib/calibrate.h"
+#include "ba/calib/sigma0_scaling.h"
 #include "io/calibration_io.h"
+#include "io/calibration_plot.h"
 #include "io/calibration_report.h"
 #include "io/csv_writer.h"
 #include "io/fit_warnings.h"
@@ -29,6 +34,7 @@
 #include "io/image_set_io.h"
 #include "io/interior_plot.h"
 #include "io/output_dir.h"
+#include "io/residual_vector_plot.h"
 #include "io/text_file.h"
 #include "io/theta_model_io.h"
 #include "io/theta_model_plot.h"
@@ -179,6 +185,17 @@ int RunCalibrate() {
       std::cerr << "boresight calibrate: " << bad << "\n";
       return kExitBadData;
     }
+  // Before anything is written, so that every output shows the same (scaled) figures;
+  // only a solver with a covariance (ceres) has one to scale.
+  if (FLAGS_scale_covariance_by_sigma0)
+    for (CalibrationResult& r : run.results) {
+      std::string why;
+      const bool has_covariance = std::any_of(
+          r.cameras.begin(), r.cameras.end(),
+          [](const CameraCalibration& c) { return c.covariance_rad2.has_value(); });
+      if (has_covariance && !ScaleCovarianceBySigma0(&r, &why))
+        r.warnings.push_back("--scale_covariance_by_sigma0 not applied: " + why);
+    }
   // Every finding also on stderr: a user who does not open report.md must see it.
   // The fit failures first, as WARNING lines with what to try (io/fit_warnings.h).
   for (const std::string& w : io::CalibrationWarnings(run))
@@ -190,7 +207,8 @@ int RunCalibrate() {
   // pinhole cameras has none, and its directory is as it was without them.
   const std::vector<io::InteriorPlots> plots = io::InteriorPlotsOf(data, run);
   io::InteriorPlotOutput plot_files;
-  std::vector<std::string> theta_files, theta_lines;
+  std::vector<std::string> theta_files, theta_lines, vector_files;
+  std::string vector_line, angles_line;
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteThetaModelPlots(dir.path(), data, options, run, io::GnuplotAvailable(),
                                 &theta_files, &theta_lines, &error) ||
@@ -201,11 +219,16 @@ int RunCalibrate() {
       !io::WriteInteriorPlots(dir.path(), plots, static_cast<int>(set.cameras.size()),
                               !plots.empty() && io::GnuplotAvailable(), &plot_files,
                               &error) ||
-      !io::WriteTextFile(
-          dir.path() + "/report.md",
-          io::CalibrationReportMarkdown(FLAGS_dataset, data, options, run,
-                                        plot_files.report_lines, theta_lines),
-          &error) ||
+      !io::WriteResidualVectorPlots(
+          dir.path(), set, io::ResidualVectorPlotsOf(set, primary),
+          io::GnuplotAvailable(), &vector_files, &vector_line, &error) ||
+      !io::WriteAnglesPlots(dir.path(), set, run, io::GnuplotAvailable(), &vector_files,
+                            &angles_line, &error) ||
+      !io::WriteTextFile(dir.path() + "/report.md",
+                         io::CalibrationReportMarkdown(
+                             FLAGS_dataset, data, options, run, plot_files.report_lines,
+                             theta_lines, vector_line, angles_line),
+                         &error) ||
       (FLAGS_trace &&
        !io::WriteTextFile(dir.path() + "/trace.csv", TraceCsv(set, run), &error)) ||
       (!model.IsConstant() &&
@@ -253,6 +276,7 @@ int RunCalibrate() {
                     : ",theta_model.csv,theta_model_covariance.csv,theta_per_image.csv")
             << "}\n";
   for (const std::string& f : theta_files) plot_files.files.push_back(f);
+  for (const std::string& f : vector_files) plot_files.files.push_back(f);
   if (!plot_files.files.empty()) {
     std::cout << "wrote " << FLAGS_out << "/{";
     for (size_t k = 0; k < plot_files.files.size(); ++k)
@@ -267,8 +291,10 @@ const Registrar kRegistrar({
     .summary = "estimate the boresight angles of each camera from control points",
     .usage = "boresight calibrate --dataset=DIR --solver=ceres|iterated|linear|fuzzy|all "
              "--out=DIR",
-    .flag_files = {"apps/cmd_calibrate.cc", "apps/telemetry_flags.cc", "apps/calibration_flags.cc", "apps/robust_flags.cc",
-                   "apps/interior_flags.cc", "apps/convergence_flags.cc"},
+    .flag_files = {"apps/cmd_calibrate.cc", "apps/telemetry_flags.cc",
+                   "apps/calibration_flags.cc", "apps/robust_flags.cc",
+                   "apps/interior_flags.cc", "apps/convergence_flags.cc",
+                   "apps/covariance_flags.cc"},
     .common_flags = {"dataset", "out"},
     .run = RunCalibrate,
 });
