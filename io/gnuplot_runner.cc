@@ -64,4 +64,12 @@ bool RunGnuplot(const std::string& dir, const std::string& script) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
+std::string DrawnPlotName(const std::string& dir, const std::string& stem,
+                          bool run_gnuplot, std::vector<std::string>* files) {
+  if (!run_gnuplot) return "`" + stem + ".dat`/`.gp`";
+  if (!RunGnuplot(dir, stem + ".gp")) return "`" + stem + ".gp` (gnuplot failed on it)";
+  files->push_back(stem + ".png");
+  return "`" + stem + ".png`";
+}
+
 }  // namespace boresight::io

@@ -5,6 +5,7 @@
 #define BORESIGHT_IO_GNUPLOT_RUNNER_H_
 
 #include <string>
+#include <vector>
 
 namespace boresight::io {
 
@@ -18,6 +19,12 @@ bool GnuplotAvailable();
 // Runs `gnuplot SCRIPT` with `dir` as its working directory, its output discarded; true
 // when it exits 0.
 bool RunGnuplot(const std::string& dir, const std::string& script);
+
+// A plot's stem.dat/stem.gp written in `dir`: with run_gnuplot, draws stem.png (added to
+// *files when drawn). Returns how report.md names it: "`stem.png`", "`stem.gp` (gnuplot
+// failed on it)", or "`stem.dat`/`.gp`" without gnuplot.
+std::string DrawnPlotName(const std::string& dir, const std::string& stem,
+                          bool run_gnuplot, std::vector<std::string>* files);
 
 }  // namespace boresight::io
 

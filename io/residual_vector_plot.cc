@@ -149,15 +149,7 @@ bool WriteResidualVectorPlots(const std::string& dir, const ImageSet& set,
       return false;
     files->push_back(stem + ".dat");
     files->push_back(stem + ".gp");
-    std::string name = "`" + stem + ".dat`/`.gp`";
-    if (run_gnuplot) {
-      if (RunGnuplot(dir, stem + ".gp")) {
-        files->push_back(stem + ".png");
-        name = "`" + stem + ".png`";
-      } else {
-        name = "`" + stem + ".gp` (gnuplot failed on it)";
-      }
-    }
+    const std::string name = DrawnPlotName(dir, stem, run_gnuplot, files);
     drawn += (drawn.empty() ? "" : ", ") + name + " (camera " + p.camera_id +
              ", arrows x" + N(p.magnification) + ")";
   }

@@ -17,17 +17,9 @@ std::vector<ObservationResidual> ResidualsAtModel(
     const bool started =
         obs.point < static_cast<int>(start_m.size()) && start_m[obs.point];
     if (!control && !started) continue;
-    Sighting s;
-    s.observation = static_cast<int>(k);
-    s.image = obs.image;
-    s.camera = set.images[obs.image].camera;
-    s.point = obs.point;
-    s.col_px = obs.col_px;
-    s.row_px = obs.row_px;
-    s.sigma_px = obs.sigma_px;
-    s.c_je = data.exposures[obs.image].c_je;
-    s.position_m = data.exposures[obs.image].position_m;
-    s.point_m = control ? data.points_m[obs.point] : *start_m[obs.point];
+    const Sighting s =
+        SightingOf(set, data.exposures, static_cast<int>(k),
+                   control ? data.points_m[obs.point] : *start_m[obs.point]);
     ObservationResidual r;
     if (PixelResidual(data, s, Eigen::Vector3d::Zero(), 0.0, Eigen::Vector3d::Zero(),
                       Eigen::Vector3d::Zero(), s.point_m, &r))

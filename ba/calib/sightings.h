@@ -40,6 +40,10 @@ struct CalibrationData {
 
 // Builds the calibration data of `set`. Fails (with *error) when an image lies outside
 // the EOP table or no camera has a control sighting.
+// Observation k as a sighting of point_m with its image's measured exposure geometry.
+Sighting SightingOf(const ImageSet& set, const std::vector<Exposure>& exposures, int k,
+                    const Eigen::Vector3d& point_m);
+
 bool BuildCalibrationData(const ImageSet& set, CalibrationData* data, std::string* error);
 
 }  // namespace boresight
