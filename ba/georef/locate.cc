@@ -27,8 +27,8 @@ ProblemSpec LocateSpec(const GeorefContext& context, const std::vector<int>& obs
     image_of.emplace(o.image, 0);
   }
   ProblemSpec spec;
-  // A theta model (one for every camera that has one, ResolveThetaModels): its terms
-  // are the core's, and a camera without a model holds them at zero.
+  // A theta model (every camera has the same one, ResolveThetaModels): its terms are
+  // the core's.
   for (const auto& [c, index] : camera_of)
     if (context.calibration[c].theta_model)
       spec.theta_terms = context.calibration[c].theta_model->model.TermNames();

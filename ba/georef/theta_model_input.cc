@@ -14,6 +14,15 @@ bool ResolveThetaModels(const ImageSet& set, const std::vector<Exposure>& exposu
                         std::vector<CameraCalibrationInput>* calibration,
                         std::vector<std::string>* warnings, std::string* error) {
   const ThetaModelInput* first = nullptr;
+  int with = -1, without = -1;  // a camera with a model, one without
+  for (size_t c = 0; c < calibration->size(); ++c)
+    ((*calibration)[c].theta_model ? with : without) = static_cast<int>(c);
+  if (with >= 0 && without >= 0) {
+    *error = "camera '" + set.cameras[without].id +
+             "': expected a theta model as camera '" + set.cameras[with].id +
+             "' has (the core estimates one list of terms), found none";
+    return false;
+  }
   for (size_t c = 0; c < calibration->size(); ++c) {
     const std::optional<ThetaModelInput>& m = (*calibration)[c].theta_model;
     if (!m) continue;

@@ -36,7 +36,8 @@ struct CameraCalibrationInput;
 // Fills image_basis and image_theta_rad of every camera with a model, for `set`'s
 // images (exposures as ComputeExposures gives them). False with *error naming the image
 // when an orbital model meets an image without an argument of latitude, or when the
-// cameras' models differ (the core estimates one list of terms). An image outside the
+// cameras' models differ or only some cameras have one (the core estimates one list of
+// terms). An image outside the
 // calibration's span (by more than a day) gets a line in *warnings: its theta is the
 // model carried beyond its data.
 bool ResolveThetaModels(const ImageSet& set, const std::vector<Exposure>& exposures,

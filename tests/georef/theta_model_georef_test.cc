@@ -150,5 +150,22 @@ TEST(ThetaModelGeorefTest, AnOrbitalModelNeedsEachImagesArgumentOfLatitude) {
       << error;
 }
 
+TEST(ThetaModelGeorefTest, EveryCameraHasTheModelOrNone) {
+  auto c = SimulateGeoref(NoiseFree(Table4()), 36, 0);
+  Camera second = c->set.cameras[0];
+  second.id = "CAM2";
+  c->set.cameras.push_back(second);
+  // A model for the first camera only; CAM2 keeps a constant theta.
+  const std::vector<CameraCalibrationInput> cal = DriftCalibration(*c, 5.0, 10.0);
+  ASSERT_EQ(cal.size(), 2u);
+  ASSERT_FALSE(cal[1].theta_model.has_value());
+  GeorefContext context;
+  std::string error;
+  EXPECT_FALSE(MakeGeorefContext(c->set, cal, &context, &error));
+  EXPECT_EQ(error, "camera 'CAM2': expected a theta model as camera '" +
+                       c->set.cameras[0].id +
+                       "' has (the core estimates one list of terms), found none");
+}
+
 }  // namespace
 }  // namespace boresight::testing
