@@ -66,6 +66,13 @@ std::string AnglesData(const ImageSet& set, const CalibrationRun& run, int camer
 std::string AnglesScript(const std::string& camera_id, const CalibrationRun& run,
                          const Eigen::Vector3d* truth_arcsec) {
   const std::string stem = AnglesStem(camera_id);
+  // With a theta model the ceres point is theta0, theta at the first exposure.
+  std::string model;
+  for (const CalibrationResult& r : run.results)
+    if (!r.theta_model.IsConstant())
+      model = " (" + r.solver +
+              ": theta0 of --theta_model=" + ThetaModelName(r.theta_model) +
+              ", at the first exposure)";
   std::ostringstream g;
   g << "# gnuplot script: each solver's boresight angles of camera "
     << GnuplotString(camera_id) << " (run: gnuplot " << stem << ".gp)\n"
@@ -75,8 +82,8 @@ std::string AnglesScript(const std::string& camera_id, const CalibrationRun& run
     << "set xrange [0.5:" << run.results.size() + 0.5 << "]\nset offsets 0, 0, 0.1, 0.1\n"
     << "set ylabel 'arcsec'\n"
     << "set multiplot layout 1,3 title "
-    << GnuplotString("camera " + camera_id +
-                     ": boresight angles by solver, +-1 sd where the solver gives one" +
+    << GnuplotString("camera " + camera_id + ": boresight angles by solver" + model +
+                     ", +-1 sd where the solver gives one" +
                      (truth_arcsec ? "; dashed: the truth (truth/)" : ""))
     << "\n";
   for (int i = 0; i < 3; ++i) {

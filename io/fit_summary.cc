@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "ba/estimation/fit_statistics.h"
 #include "ba/stats/chi_square.h"
 #include "io/number_format.h"
 
@@ -32,8 +33,8 @@ std::string Sigma0Line(const CalibrationResult& r) {
          "the 95 % confidence interval of the factor the sigmas are off by is [" +
          FormatWith("%.3f", i.factor_lo) + ", " + FormatWith("%.3f", i.factor_hi) +
          "]; chi-square test of 2 x cost: p = " + FormatWith("%.3g", p) +
-         (p < 0.01 ? " (**the data do not fit the stated sigmas**)"
-                   : " (consistent with the stated sigmas)") +
+         (p < kChiSquareTestLevel ? " (**the data do not fit the stated sigmas**)"
+                                  : " (consistent with the stated sigmas)") +
          ".\n";
 }
 

@@ -3,6 +3,7 @@
 // once, where it was found, and only ordered and given advice here.
 #include "io/fit_warnings.h"
 
+#include "ba/estimation/fit_statistics.h"
 #include "io/number_format.h"
 
 namespace boresight::io {
@@ -36,7 +37,7 @@ std::string Advice(const std::string& w) {
 
 std::string Sigma0Warning(const std::optional<double>& sigma0, int degrees_of_freedom,
                           const std::optional<double>& chi2_p_value) {
-  if (!sigma0 || !chi2_p_value || *chi2_p_value < 0.01) return "";
+  if (!sigma0 || !chi2_p_value || *chi2_p_value < kChiSquareTestLevel) return "";
   if (*sigma0 <= kSigma0Far && *sigma0 >= 1.0 / kSigma0Far) return "";
   return "sigma0 = " + FormatWith("%.4g", *sigma0) + " with only " +
          std::to_string(degrees_of_freedom) + " degrees of freedom: " + kSigma0 +

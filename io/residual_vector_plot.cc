@@ -91,14 +91,16 @@ std::string ResidualVectorScript(const ImageSet& set, const ResidualVectorPlot& 
   const int layout_cols = panels ? static_cast<int>(std::ceil(std::sqrt(n))) : 1;
   const int layout_rows = panels ? (n + layout_cols - 1) / layout_cols : 1;
   const double margin = 0.03 * std::max(p.cols, p.rows);
-  // Panels 420 px wide, as tall as the frame's shape needs (and room for the labels).
+  // Panels 420 px wide, as tall as the frame's shape needs (and room for the labels);
+  // the canvas at least as wide as the two title lines.
   const int panel_height =
       110 + static_cast<int>(std::lround(330.0 * p.rows / std::max(1, p.cols)));
+  const int width = std::max(420 * layout_cols + 80, 760);
   std::ostringstream g;
   g << "# gnuplot script: the control residuals of camera " << GnuplotString(p.camera_id)
     << " per image (run: gnuplot " << stem << ".gp)\n"
-    << "set terminal pngcairo size " << 420 * layout_cols + 80 << ","
-    << panel_height * layout_rows + 120 << " noenhanced font 'sans,9'\n"
+    << "set terminal pngcairo size " << width << "," << panel_height * layout_rows + 120
+    << " noenhanced font 'sans,9'\n"
     << "set output '" << stem << ".png'\n"
     << "set size ratio -1\nset key off\n"
     << "set xrange [" << N(-0.5 - margin) << ":" << N(p.cols - 0.5 + margin) << "]\n"

@@ -22,13 +22,8 @@ namespace boresight {
 
 Eigen::MatrixXd TangentToAmbientCovariance(ceres::Problem* problem, const double* b,
                                            const Eigen::MatrixXd& tangent_cov) {
-  const int ambient = problem->ParameterBlockSize(b);
-  const int tangent = static_cast<int>(tangent_cov.rows());
-  if (tangent == ambient) return tangent_cov;
-  const ceres::Manifold* manifold = problem->GetManifold(const_cast<double*>(b));
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> plus(ambient,
-                                                                             tangent);
-  manifold->PlusJacobian(b, plus.data());
+  if (tangent_cov.rows() == problem->ParameterBlockSize(b)) return tangent_cov;
+  const Eigen::MatrixXd plus = AmbientFromTangent(problem, b);
   return plus * tangent_cov * plus.transpose();
 }
 
@@ -41,6 +36,30 @@ Eigen::MatrixXd AmbientFromTangent(ceres::Problem* problem, const double* b) {
                                                                               tangent);
   manifold->PlusJacobian(b, plus.data());
   return plus;
+}
+
+Eigen::MatrixXd JointAmbientCovariance(
+    ceres::Problem* problem, const std::vector<const double*>& blocks,
+    const std::function<bool(const double*, const double*, Eigen::MatrixXd*)>&
+        tangent_block) {
+  int n = 0;
+  for (const double* b : blocks) n += problem->ParameterBlockSize(b);
+  Eigen::MatrixXd joint = Eigen::MatrixXd::Zero(n, n);
+  int row = 0;
+  for (const double* a : blocks) {
+    const int na = problem->ParameterBlockSize(a);
+    int col = 0;
+    for (const double* b : blocks) {
+      const int nb = problem->ParameterBlockSize(b);
+      Eigen::MatrixXd c;
+      if (tangent_block(a, b, &c))
+        joint.block(row, col, na, nb) = AmbientFromTangent(problem, a) * c *
+                                        AmbientFromTangent(problem, b).transpose();
+      col += nb;
+    }
+    row += na;
+  }
+  return joint;
 }
 
 namespace {
@@ -249,27 +268,14 @@ bool MarginalCovariances(ceres::Problem* problem,
   }
   if (joint) {
     // The same inverse, read across blocks (a constant block: zero rows and columns).
-    int n = 0;
-    for (const double* b : blocks) n += problem->ParameterBlockSize(b);
-    *joint = Eigen::MatrixXd::Zero(n, n);
-    int row = 0;
-    for (const double* a : blocks) {
-      const int na = problem->ParameterBlockSize(a);
-      const auto ia = column_of.find(a);
-      int col = 0;
-      for (const double* b : blocks) {
-        const int nb = problem->ParameterBlockSize(b);
-        const auto ib = column_of.find(b);
-        if (ia != column_of.end() && ib != column_of.end())
-          joint->block(row, col, na, nb) =
-              AmbientFromTangent(problem, a) *
-              inv.block(ia->second.first, ib->second.first, ia->second.second,
-                        ib->second.second) *
-              AmbientFromTangent(problem, b).transpose();
-        col += nb;
-      }
-      row += na;
-    }
+    *joint = JointAmbientCovariance(
+        problem, blocks, [&](const double* a, const double* b, Eigen::MatrixXd* c) {
+          const auto ia = column_of.find(a), ib = column_of.find(b);
+          if (ia == column_of.end() || ib == column_of.end()) return false;
+          *c = inv.block(ia->second.first, ib->second.first, ia->second.second,
+                         ib->second.second);
+          return true;
+        });
   }
   return true;
 }

@@ -8,12 +8,13 @@
 #ifndef BORESIGHT_BA_ESTIMATION_COVARIANCE_H_
 #define BORESIGHT_BA_ESTIMATION_COVARIANCE_H_
 
+#include <ceres/problem.h>
+
+#include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <ceres/problem.h>
-#include <Eigen/Core>
 
 namespace boresight {
 
@@ -40,6 +41,15 @@ Eigen::MatrixXd TangentToAmbientCovariance(ceres::Problem* problem, const double
 // d(ambient)/d(tangent) of block b at its value (identity without a manifold): the
 // map of a tangent-space covariance, also between two blocks (P_a C_ab P_b^T).
 Eigen::MatrixXd AmbientFromTangent(ceres::Problem* problem, const double* b);
+
+// The joint ambient covariance of `blocks` (concatenated in order) from a tangent-space
+// one: tangent_block(a, b) gives the tangent covariance of blocks a and b, or false for
+// a block outside it (its rows and columns stay zero). The dense and the Schur methods
+// read their CovarianceResult::joint through it.
+Eigen::MatrixXd JointAmbientCovariance(
+    ceres::Problem* problem, const std::vector<const double*>& blocks,
+    const std::function<bool(const double*, const double*, Eigen::MatrixXd*)>&
+        tangent_block);
 
 enum class CovarianceMethod {
   kAuto,    // kSchur when blocks to eliminate are given, else kDense up to

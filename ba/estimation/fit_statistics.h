@@ -20,10 +20,14 @@ struct FitStatistics {
 // Gaussian residuals). No sigma0 when dof <= 0.
 FitStatistics FitStatisticsOf(double final_cost, int residuals, int free_parameters);
 
+// The level of the variance test in every verdict, warning and report line.
+constexpr double kChiSquareTestLevel = 0.01;
+
 // The verdict said out loud: a sentence when the variance test rejects the fit at
 // level alpha (two-sided p below it), naming sigma0, the degrees of freedom and p, and
 // the usual cause; empty when the fit passes or has no test.
-std::string ChiSquareVerdict(const FitStatistics& fit, double alpha = 0.01);
+std::string ChiSquareVerdict(const FitStatistics& fit,
+                             double alpha = kChiSquareTestLevel);
 
 }  // namespace boresight
 

@@ -307,30 +307,16 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
   if (input.joint) {
     // The wanted blocks across each other, from the same inverse of S (a block outside
     // the reduced system: zero rows and columns).
-    int n = 0;
-    for (const double* b : input.wanted) n += problem->ParameterBlockSize(b);
-    out->joint = Eigen::MatrixXd::Zero(n, n);
-    int row = 0;
-    for (const double* a : input.wanted) {
-      const int na = problem->ParameterBlockSize(a);
-      const auto ia = reduced_column.find(a);
-      int col = 0;
-      for (const double* b : input.wanted) {
-        const int nb = problem->ParameterBlockSize(b);
-        const auto ib = reduced_column.find(b);
-        if (ia != reduced_column.end() && ib != reduced_column.end()) {
+    out->joint = JointAmbientCovariance(
+        problem, input.wanted, [&](const double* a, const double* b, Eigen::MatrixXd* c) {
+          const auto ia = reduced_column.find(a), ib = reduced_column.find(b);
+          if (ia == reduced_column.end() || ib == reduced_column.end()) return false;
           const auto [fa, ta] = ia->second;
           const auto [fb, tb] = ib->second;
-          const Eigen::MatrixXd c = scale.segment(ne + fa, ta).asDiagonal() *
-                                    s_inv.block(fa, fb, ta, tb) *
-                                    scale.segment(ne + fb, tb).asDiagonal();
-          out->joint.block(row, col, na, nb) = AmbientFromTangent(problem, a) * c *
-                                               AmbientFromTangent(problem, b).transpose();
-        }
-        col += nb;
-      }
-      row += na;
-    }
+          *c = scale.segment(ne + fa, ta).asDiagonal() * s_inv.block(fa, fb, ta, tb) *
+               scale.segment(ne + fb, tb).asDiagonal();
+          return true;
+        });
   }
 
   Eigen::MatrixXd s_tt;
