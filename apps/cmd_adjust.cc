@@ -165,8 +165,8 @@ int RunAdjustCommand() {
             io::RpcReportSection(set, rpc);
   if (!io::WriteCalibrationCsv(set, run, dir.path() + "/calibration.csv", &error) ||
       (!options.theta_model.IsConstant() &&
-       !io::WriteThetaModelFiles(set, result.exposures, result.phases, result.calibration,
-                                 options.theta_model, dir.path(), &error)) ||
+       !io::WriteThetaModelFiles(set, result.phases, result.calibration, dir.path(),
+                                 &error)) ||
       !io::WritePointsCsv(set, io::PointEstimatesOf(set, result.points),
                           dir.path() + "/points.csv", &error) ||
       !io::WriteObjectsCsv(set, result.points, HeightSourceName(options.height.kind),

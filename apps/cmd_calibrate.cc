@@ -232,8 +232,7 @@ int RunCalibrate() {
       (FLAGS_trace &&
        !io::WriteTextFile(dir.path() + "/trace.csv", TraceCsv(set, run), &error)) ||
       (!model.IsConstant() &&
-       !io::WriteThetaModelFiles(set, data.exposures, data.phases, primary, model,
-                                 dir.path(), &error)) ||
+       !io::WriteThetaModelFiles(set, data.phases, primary, dir.path(), &error)) ||
       !dir.Commit(&error)) {
     std::cerr << "boresight calibrate: " << error << "\n";
     return kExitBadData;

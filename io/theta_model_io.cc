@@ -27,16 +27,14 @@ std::vector<std::string> AllTermNames(const ThetaModel& model) {
   return names;
 }
 
-bool WriteThetaModelCsv(const ImageSet& set, const std::vector<Exposure>& exposures,
-                        const CalibrationResult& result, const ThetaModel& model,
-                        const std::string& path, std::string* error) {
+bool WriteThetaModelCsv(const ImageSet& set, const CalibrationResult& result,
+                        const ThetaModel& model, const std::string& path,
+                        std::string* error) {
   CsvWriter w("theta_model.csv",
               {"camera_id", "term", "t1_arcsec", "t2_arcsec", "t3_arcsec", "sd1_arcsec",
                "sd2_arcsec", "sd3_arcsec", "extra_t0_utc", "extra_t_last_utc"});
-  const UtcTime t0 = EarliestEpoch(exposures);
-  UtcTime last = t0;
-  for (const Exposure& e : exposures)
-    if (SecondsBetween(last, e.epoch) > 0.0) last = e.epoch;
+  const UtcTime t0 = result.theta_t0;
+  const UtcTime last = AddSeconds(t0, result.theta_span_days * kSecondsPerDay);
   const std::vector<std::string> names = AllTermNames(model);
   for (const CameraCalibration& cal : result.cameras) {
     for (size_t j = 0; j < names.size(); ++j) {
@@ -127,12 +125,11 @@ Eigen::Vector3d ThetaAtPhase(const OrbitPhase& phase, const ThetaModel& model,
   return b * ThetaCoefficients(cal);
 }
 
-bool WriteThetaModelFiles(const ImageSet& set, const std::vector<Exposure>& exposures,
-                          const std::vector<OrbitPhase>& phases,
-                          const CalibrationResult& result, const ThetaModel& model,
-                          const std::string& dir, std::string* error) {
-  return WriteThetaModelCsv(set, exposures, result, model, dir + "/theta_model.csv",
-                            error) &&
+bool WriteThetaModelFiles(const ImageSet& set, const std::vector<OrbitPhase>& phases,
+                          const CalibrationResult& result, const std::string& dir,
+                          std::string* error) {
+  const ThetaModel& model = result.theta_model;
+  return WriteThetaModelCsv(set, result, model, dir + "/theta_model.csv", error) &&
          WriteThetaModelCovarianceCsv(set, result, model,
                                       dir + "/theta_model_covariance.csv", error) &&
          WriteThetaPerImageCsv(set, phases, result, model, dir + "/theta_per_image.csv",

@@ -18,7 +18,6 @@
 #include <vector>
 
 #include "ba/calib/calibration_result.h"
-#include "ba/model/exposure.h"
 #include "ba/model/image_set.h"
 #include "ba/model/orbit_phase.h"
 #include "ba/model/theta_model.h"
@@ -30,12 +29,12 @@ namespace boresight::io {
 Eigen::Vector3d ThetaAtPhase(const OrbitPhase& phase, const ThetaModel& model,
                              const CameraCalibration& cal, Eigen::Matrix3d* covariance);
 
-// The three files into directory `dir`, for the cameras of `result` (exposures and
-// phases per image of `set`, phases' days from the set's earliest exposure).
-bool WriteThetaModelFiles(const ImageSet& set, const std::vector<Exposure>& exposures,
-                          const std::vector<OrbitPhase>& phases,
-                          const CalibrationResult& result, const ThetaModel& model,
-                          const std::string& dir, std::string* error);
+// The three files into directory `dir`, for the cameras of `result` and its model and
+// epochs (result.theta_model, theta_t0, theta_span_days: RecordThetaModel); phases per
+// image of `set`, their days from theta_t0.
+bool WriteThetaModelFiles(const ImageSet& set, const std::vector<OrbitPhase>& phases,
+                          const CalibrationResult& result, const std::string& dir,
+                          std::string* error);
 
 }  // namespace boresight::io
 

@@ -8,6 +8,7 @@
 
 #include <filesystem>
 
+#include "ba/calib/camera_record.h"
 #include "ba/geometry/utc_time.h"
 #include "ba/model/units.h"
 #include "io/theta_model_io.h"
@@ -63,6 +64,8 @@ Written MakeWritten() {
     p.u_rad = 0.3 * days;
     w.phases.push_back(p);
   }
+  RecordThetaModel(w.model, w.exposures,
+                   &w.result);  // its t0 and span, as the solvers do
   for (int i = 0; i < 3; ++i) {
     Image im;
     im.id = "I" + std::to_string(i);
@@ -83,8 +86,7 @@ TEST(ThetaModelReadTest, WhatCalibrateWritesReadsBack) {
   const ScratchDir dir("theta_read");
   const Written w = MakeWritten();
   std::string error;
-  ASSERT_TRUE(WriteThetaModelFiles(w.set, w.exposures, w.phases, w.result, w.model,
-                                   dir.path(), &error))
+  ASSERT_TRUE(WriteThetaModelFiles(w.set, w.phases, w.result, dir.path(), &error))
       << error;
   std::vector<CameraCalibrationInput> in = Inputs(w);
   std::vector<std::string> warnings;
@@ -115,8 +117,7 @@ std::string ReadWith(const std::string& file, const std::string& content,
   const ScratchDir dir("theta_read_bad");
   const Written w = MakeWritten();
   std::string error;
-  EXPECT_TRUE(WriteThetaModelFiles(w.set, w.exposures, w.phases, w.result, w.model,
-                                   dir.path(), &error))
+  EXPECT_TRUE(WriteThetaModelFiles(w.set, w.phases, w.result, dir.path(), &error))
       << error;
   if (!file.empty()) WriteWholeFile(dir.path() + "/" + file, content);
   std::vector<CameraCalibrationInput> in = Inputs(w);
@@ -184,8 +185,7 @@ TEST(ThetaModelReadTest, WithoutTheCovarianceTheModelIsAppliedAndSaid) {
   const ScratchDir dir("theta_read_nocov");
   const Written w = MakeWritten();
   std::string error;
-  ASSERT_TRUE(WriteThetaModelFiles(w.set, w.exposures, w.phases, w.result, w.model,
-                                   dir.path(), &error))
+  ASSERT_TRUE(WriteThetaModelFiles(w.set, w.phases, w.result, dir.path(), &error))
       << error;
   std::filesystem::remove(dir.path() + "/theta_model_covariance.csv");
   std::vector<CameraCalibrationInput> in = Inputs(w);
