@@ -8,9 +8,11 @@
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 #include "apps/command.h"
 #include "apps/common_flags.h"
@@ -84,6 +86,12 @@ int RunAdjustCommand() {
                                : FLAGS_objects_height_sigma_m;
   options.estimate_focal = FLAGS_adjust_focal;
   options.solver.max_iterations = FLAGS_adjust_max_iterations;
+  // The batched Schur step's threads (the bits do not depend on them); Ceres' own solver
+  // (a reduced system over dense_schur_max_columns) stays on one.
+  options.solver.schur_threads =
+      FLAGS_threads > 0
+          ? FLAGS_threads
+          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::string error;
   if (!DemVerticalFlagValid(&error) || !OutputCrsFlagValid(&error))
     return UsageError(kName, error);
@@ -222,12 +230,12 @@ const Registrar kRegistrar({
         "terrain:FILE|dem:FILE] [--noadjust_focal] [--robust=none|huber|cauchy] "
         "[--robust_scale_px=PX] [--reject_sigma=K] [--output_crs=wgs84|dataset] "
         "[--rpc_height_margin_m=M] [--theta_model=constant|drift|orbital:K|"
-        "drift+orbital:K]",
+        "drift+orbital:K] [--threads=N]",
     .flag_files = {"apps/cmd_adjust.cc", "apps/telemetry_flags.cc",
                    "apps/robust_flags.cc", "apps/interior_flags.cc",
                    "apps/convergence_flags.cc", "apps/terrain_flags.cc",
                    "apps/geodata_flags.cc", "apps/covariance_flags.cc"},
-    .common_flags = {"dataset", "out", "theta_model"},
+    .common_flags = {"dataset", "out", "theta_model", "threads"},
     .run = RunAdjustCommand,
 });
 

@@ -1,9 +1,11 @@
 // The dense Schur step of the joint adjustment against the machine's arithmetic limit
 // (issue "performance at campaign scale"; docs/performance.md):
-// - BM_AdjustSchurStep/grid:N: `RunAdjustment` on scripts/scale.sh's campaign (100
-//   images from +25 to -25 deg, 20 markers 300 m apart, an N x N object grid over 6 km,
-//   every point in every image), once per benchmark iteration. Counters: the linear
-//   solver's seconds per Levenberg-Marquardt iteration (Ceres' clock), the flops of the
+// - BM_AdjustSchurStep/grid:N/step:S: `RunAdjustment` on scripts/scale.sh's campaign
+//   (100 images from +25 to -25 deg, 20 markers 300 m apart, an N x N object grid over
+//   6 km, every point in every image), once per benchmark iteration, with Ceres'
+//   DENSE_SCHUR (step 0), the batched Schur step on one thread (1) or on two (2).
+//   Counters: the linear solver's seconds per Levenberg-Marquardt iteration (for the
+//   batched step: forming S, factorising it, back-substituting), the flops of the
 //   Schur step by formula, and their rate. Each point k seen in n_k images updates the
 //   reduced system by a rank-3 product on the m_k = c + 6 n_k columns it touches (c: the
 //   camera's theta and focal columns; 6: an image's star-tracker and GPS corrections),
@@ -68,9 +70,12 @@ void BM_AdjustSchurStep(benchmark::State& state) {
     state.SkipWithError(error.c_str());
     return;
   }
+  AdjustOptions options;
+  options.solver.batched_schur = state.range(1) > 0;
+  options.solver.schur_threads = state.range(1) > 1 ? 2 : 1;
   AdjustResult result;
   for (auto _ : state) {
-    if (!RunAdjustment(set, AdjustOptions{}, &result, &error)) {
+    if (!RunAdjustment(set, options, &result, &error)) {
       state.SkipWithError(error.c_str());
       return;
     }
@@ -85,9 +90,8 @@ void BM_AdjustSchurStep(benchmark::State& state) {
   state.counters["schur_gflops"] = flops * 1e-9 / seconds;
 }
 BENCHMARK(BM_AdjustSchurStep)
-    ->ArgName("grid")
-    ->Arg(10)
-    ->Arg(34)
+    ->ArgNames({"grid", "step"})
+    ->ArgsProduct({{10, 34}, {0, 1, 2}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -148,17 +148,23 @@ class SchurWorker {
   std::vector<int> row_start_, rows_;  // rows of block k: rows_[row_start_[k]...]
 };
 
-// W^-1 of a scaled point block, or false with its condition number.
+// W^-1 of a scaled point block and a root R of it (W^-1 = R R^T), or false with its
+// condition number.
 bool InvertPoint(const SmallMatrix& w, double max_condition, SmallMatrix* inv,
-                 double* condition) {
+                 SmallMatrix* root, double* condition) {
   Eigen::SelfAdjointEigenSolver<SmallMatrix> eig(w);
   const double lo = eig.eigenvalues()[0], hi = eig.eigenvalues()[w.rows() - 1];
   *condition = lo > 0.0 ? hi / lo : INFINITY;
   if (!(lo > 0.0) || *condition > max_condition) return false;
-  *inv = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
-         eig.eigenvectors().transpose();
+  *root = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().cwiseSqrt().asDiagonal();
+  *inv = *root * root->transpose();
   return true;
 }
+
+// Points whose rows touch every reduced column, a batch at a time: one symmetric
+// product (S -= X X^T, X = [B_k R_k ...]) or one matrix product (S^-1 [G_k ...]) per
+// batch instead of one per point, at the machine's product rate (docs/performance.md).
+constexpr int kBatchPoints = 64;
 
 }  // namespace
 
@@ -240,13 +246,19 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
   Eigen::MatrixXd s = Eigen::MatrixXd::Zero(nf, nf);
   worker.AddReducedInformation(&s);
   PointSystem p;
-  SmallMatrix w_inv;
-  Eigen::MatrixXd g, m;
+  SmallMatrix w_inv, root;
+  Eigen::MatrixXd g, m, batch(nf, kMaxBlock * kBatchPoints);
+  Eigen::Index filled = 0;    // columns of `batch` in use
+  const auto flush = [&]() {  // S's lower triangle only; the upper is copied below
+    if (filled > 0)
+      s.selfadjointView<Eigen::Lower>().rankUpdate(batch.leftCols(filled), -1.0);
+    filled = 0;
+  };
   double condition = 0.0;
   std::vector<bool> dropped(input.eliminated.size(), false);
   for (int k = 0; k < worker.blocks(); ++k) {
     worker.Build(k, &p);
-    if (!InvertPoint(p.w, options.max_condition, &w_inv, &condition)) {
+    if (!InvertPoint(p.w, options.max_condition, &w_inv, &root, &condition)) {
       if (!input.drop_singular) {
         *error = "covariance: rank-deficient information of " + name(k) +
                  Figure(" (condition number %.3g after scaling, limit ", condition) +
@@ -258,21 +270,24 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
       worker.RemoveRowsInformation(k, &s);
       continue;
     }
-    g.noalias() = p.b * w_inv;
     const int t = static_cast<int>(p.touched.size());
     if (t == nf) {
-      s.noalias() -= g * p.b.transpose();
+      if (filled + p.w.rows() > batch.cols()) flush();
+      batch.middleCols(filled, p.w.rows()).noalias() = p.b * root;
+      filled += p.w.rows();
     } else {
+      g.noalias() = p.b * w_inv;
       m.noalias() = g * p.b.transpose();
       for (int a = 0; a < t; ++a)
-        for (int b = 0; b < t; ++b) s(p.touched[a], p.touched[b]) -= m(a, b);
+        for (int b = 0; b <= a; ++b) s(p.touched[a], p.touched[b]) -= m(a, b);
     }
   }
+  flush();
   m.resize(0, 0);
 
   Eigen::MatrixXd s_inv = Eigen::MatrixXd::Identity(nf, nf);
   if (nf > 0) {
-    s = 0.5 * (s + s.transpose());
+    s.triangularView<Eigen::StrictlyUpper>() = s.transpose();
     const Eigen::LLT<Eigen::MatrixXd> llt(s);
     s.resize(0, 0);  // the factor holds its own copy
     const double rcond = llt.info() == Eigen::Success ? llt.rcond() : 0.0;
@@ -319,30 +334,48 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
         });
   }
 
-  Eigen::MatrixXd s_tt;
-  for (int k = 0; k < worker.blocks(); ++k) {
-    if (dropped[k]) {
-      out->eliminated.emplace_back();
-      continue;
-    }
-    worker.Build(k, &p);
-    InvertPoint(p.w, INFINITY, &w_inv, &condition);  // succeeded in the first pass
-    g.noalias() = p.b * w_inv;
-    const int t = static_cast<int>(p.touched.size());
-    Eigen::MatrixXd c;
-    if (t == nf) {
-      c = w_inv + g.transpose() * (s_inv * g);
-    } else {
-      s_tt.resize(t, t);
-      for (int a = 0; a < t; ++a)
-        for (int b = 0; b < t; ++b) s_tt(a, b) = s_inv(p.touched[a], p.touched[b]);
-      c = w_inv + g.transpose() * (s_tt * g);
-    }
+  // Each point's marginal W^-1 + G^T S^-1 G (G = B W^-1), in input order.
+  out->eliminated.assign(worker.blocks(), Eigen::MatrixXd());
+  const auto finish = [&](int k, const Eigen::MatrixXd& c) {
     const Eigen::VectorXd d = scale.segment(first[k], size[k]);
     const Eigen::MatrixXd symmetric = 0.5 * (c + c.transpose());
-    out->eliminated.push_back(TangentToAmbientCovariance(
-        problem, input.eliminated[k], d.asDiagonal() * symmetric * d.asDiagonal()));
+    out->eliminated[k] = TangentToAmbientCovariance(
+        problem, input.eliminated[k], d.asDiagonal() * symmetric * d.asDiagonal());
+  };
+  std::vector<std::pair<int, SmallMatrix>> pending;  // the batch's points and W^-1
+  Eigen::MatrixXd y;
+  const auto flush_marginals = [&]() {
+    if (pending.empty()) return;
+    y.noalias() = s_inv * batch.leftCols(filled);
+    Eigen::Index at = 0;
+    for (const auto& [k, inv] : pending) {
+      const Eigen::Index e = inv.rows();
+      finish(k, inv + batch.middleCols(at, e).transpose() * y.middleCols(at, e));
+      at += e;
+    }
+    pending.clear();
+    filled = 0;
+  };
+  Eigen::MatrixXd s_tt;
+  for (int k = 0; k < worker.blocks(); ++k) {
+    if (dropped[k]) continue;
+    worker.Build(k, &p);
+    InvertPoint(p.w, INFINITY, &w_inv, &root, &condition);  // succeeded in the first pass
+    const int t = static_cast<int>(p.touched.size());
+    if (t == nf) {
+      if (filled + p.w.rows() > batch.cols()) flush_marginals();
+      batch.middleCols(filled, p.w.rows()).noalias() = p.b * w_inv;
+      filled += p.w.rows();
+      pending.emplace_back(k, w_inv);
+      continue;
+    }
+    g.noalias() = p.b * w_inv;
+    s_tt.resize(t, t);
+    for (int a = 0; a < t; ++a)
+      for (int b = 0; b < t; ++b) s_tt(a, b) = s_inv(p.touched[a], p.touched[b]);
+    finish(k, w_inv + g.transpose() * (s_tt * g));
   }
+  flush_marginals();
   return true;
 }
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "ba/estimation/levenberg_marquardt.h"
+
 namespace boresight {
 
 bool SolverSettings::IsValid(std::string* why) const {
@@ -26,8 +28,8 @@ bool SolverSettings::IsValid(std::string* why) const {
     *why = "dense_qr_max_columns and dense_schur_max_columns must be >= 0";
     return false;
   }
-  if (num_threads < 1) {
-    *why = "num_threads must be >= 1";
+  if (num_threads < 1 || schur_threads < 1) {
+    *why = "num_threads and schur_threads must be >= 1";
     return false;
   }
   return true;
@@ -46,6 +48,15 @@ class AfterIteration : public ceres::IterationCallback {
  private:
   const std::function<void(int)>& f_;
 };
+
+// A NaN or infinite cost (a weight beyond double range, a robust scale of 1e-300) is
+// no solution: said here, not later by a writer refusing the file's final_cost.
+bool FiniteCost(double cost, std::string* error) {
+  if (std::isfinite(cost)) return true;
+  *error = "expected a finite final cost, found " + std::to_string(cost) +
+           " (a sigma or robust scale too small for double precision)";
+  return false;
+}
 
 }  // namespace
 
@@ -105,6 +116,23 @@ bool SolveProblem(EstimationProblem* p, const SolverSettings& settings,
   }
   report->linear_solver = ceres::LinearSolverTypeToString(so.linear_solver_type);
   report->reduced_columns = p->ReducedColumns();
+  if (settings.batched_schur && so.linear_solver_type == ceres::DENSE_SCHUR) {
+    const std::vector<double*> eliminated = p->EliminatedBlocks();
+    bool applies = false;
+    std::string why;
+    if (!eliminated.empty()) {
+      if (SolveBatchedSchur(p->problem(), eliminated, settings, after_iteration, report,
+                            &applies, &why)) {
+        report->schur_structure = "batched";
+        return FiniteCost(report->final_cost, error);
+      }
+      if (applies) {
+        *error = why;
+        return false;
+      }
+    }
+    // Not the structure the batched step needs (it says why): Ceres' DENSE_SCHUR.
+  }
   ceres::Solver::Summary summary;
   ceres::Solve(so, p->problem(), &summary);
   report->termination = ceres::TerminationTypeToString(summary.termination_type) +
@@ -113,13 +141,7 @@ bool SolveProblem(EstimationProblem* p, const SolverSettings& settings,
     *error = "ceres failed: " + summary.message;
     return false;
   }
-  // A NaN or infinite cost (a weight beyond double range, a robust scale of 1e-300) is
-  // no solution: said here, not later by a writer refusing the file's final_cost.
-  if (!std::isfinite(summary.final_cost)) {
-    *error = "expected a finite final cost, found " + std::to_string(summary.final_cost) +
-             " (a sigma or robust scale too small for double precision)";
-    return false;
-  }
+  if (!FiniteCost(summary.final_cost, error)) return false;
   report->iterations = static_cast<int>(summary.iterations.size()) - 1;
   report->final_cost = summary.final_cost;
   report->converged = summary.termination_type == ceres::CONVERGENCE;

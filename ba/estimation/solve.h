@@ -34,9 +34,16 @@ struct SolverSettings {
   int dense_qr_max_columns = 0;
   // 2000 columns factorise in about a second.
   int dense_schur_max_columns = 2000;
-  // Ceres sums residual blocks and Schur cells in a thread-dependent order, so more than
-  // one thread makes the last digits differ from run to run.
+  // Ceres' threads. Ceres sums residual blocks and Schur cells in a thread-dependent
+  // order, so more than one thread makes the last digits differ from run to run.
   int num_threads = 1;
+  // The batched Schur step's threads (it uses up to 2): the same bits with any count.
+  int schur_threads = 1;
+  // DENSE_SCHUR with points eliminated: boresight's own Levenberg-Marquardt with the
+  // batched Schur step (levenberg_marquardt.h), about an order of magnitude faster per
+  // iteration at campaign scale; false: Ceres' own DENSE_SCHUR (the reference the
+  // batched step is tested against).
+  bool batched_schur = true;
   bool IsValid(std::string* why) const;
 };
 
@@ -55,7 +62,8 @@ struct SolveReport {
   bool converged = false;   // Ceres' CONVERGENCE (NO_CONVERGENCE: iteration limit)
   std::string termination;  // Ceres' own words
   std::string linear_solver;  // "DENSE_QR", "DENSE_SCHUR" or "SPARSE_SCHUR"
-  std::string schur_structure;  // Ceres' eliminator, e.g. "2,3,3" or "d,d,d"
+  // Ceres' eliminator, e.g. "2,3,3" or "d,d,d"; "batched" for the batched Schur step.
+  std::string schur_structure;
   int reduced_columns = 0;
   SolveTimings timings;
 };

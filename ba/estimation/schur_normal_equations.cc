@@ -1,0 +1,606 @@
+// The batched Schur normal equations (see schur_normal_equations.h).
+#include "ba/estimation/schur_normal_equations.h"
+
+#include <ceres/cost_function.h>
+#include <ceres/loss_function.h>
+#include <ceres/manifold.h>
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <thread>
+#include <unordered_map>
+
+namespace boresight {
+namespace {
+
+// Points a batch stacks: 3 x 64 = 192 columns, where a 604-row symmetric product runs
+// at its full rate (bench/schur_limit_bench.cc, BM_BlockedProduct).
+constexpr int kBatchPoints = 64;
+constexpr int kMaxPointSize = 6;
+
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
+                                  kMaxPointSize, kMaxPointSize>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxPointSize, 1>;
+
+bool HasBounds(const ceres::Problem& problem, double* b, int size) {
+  const double lowest = -std::numeric_limits<double>::max();
+  const double highest = std::numeric_limits<double>::max();
+  for (int i = 0; i < size; ++i)
+    if (problem.GetParameterLowerBound(b, i) > lowest ||
+        problem.GetParameterUpperBound(b, i) < highest)
+      return true;
+  return false;
+}
+
+}  // namespace
+
+bool SchurNormalEquations::Init(ceres::Problem* problem,
+                                const std::vector<double*>& eliminated,
+                                std::string* why) {
+  problem_ = problem;
+  std::unordered_map<const double*, int> point_of, block_of;
+  point_of.reserve(eliminated.size());
+  for (double* b : eliminated) {
+    if (!problem->HasParameterBlock(b) || problem->IsParameterBlockConstant(b)) {
+      *why = "an eliminated block is not a free block of the problem";
+      return false;
+    }
+    Point p;
+    p.block.values = b;
+    p.block.ambient = problem->ParameterBlockSize(b);
+    p.block.tangent = problem->ParameterBlockTangentSize(b);
+    p.block.manifold = problem->GetManifold(b);
+    if (p.block.tangent < 1 || p.block.tangent > kMaxPointSize ||
+        !point_of.emplace(b, static_cast<int>(points_.size())).second) {
+      *why = "an eliminated block is listed twice or has 0 or over 6 tangent parameters";
+      return false;
+    }
+    if (HasBounds(*problem, b, p.block.ambient)) {
+      *why = "an eliminated block has bounds";
+      return false;
+    }
+    points_.push_back(p);
+  }
+  std::vector<double*> all;
+  problem->GetParameterBlocks(&all);
+  for (double* b : all) {
+    if (problem->IsParameterBlockConstant(b) || point_of.count(b)) continue;
+    Block r;
+    r.values = b;
+    r.ambient = problem->ParameterBlockSize(b);
+    r.tangent = problem->ParameterBlockTangentSize(b);
+    r.manifold = problem->GetManifold(b);
+    if (HasBounds(*problem, b, r.ambient)) {
+      *why = "a parameter block has bounds";
+      return false;
+    }
+    if (r.tangent == 0) continue;  // every component held: a constant in effect
+    r.column = nf_;
+    nf_ += r.tangent;
+    block_of.emplace(b, static_cast<int>(reduced_.size()));
+    reduced_.push_back(r);
+  }
+  for (Point& p : points_) {
+    p.block.column = nf_ + ne_;
+    ne_ += p.block.tangent;
+  }
+
+  std::vector<ceres::ResidualBlockId> ids;
+  problem->GetResidualBlocks(&ids);
+  residuals_.resize(ids.size());
+  std::vector<double*> blocks;
+  size_t max_residuals = 0, max_params = 0;
+  for (size_t i = 0; i < ids.size(); ++i) {
+    Residual& r = residuals_[i];
+    r.cost = problem->GetCostFunctionForResidualBlock(ids[i]);
+    r.loss = problem->GetLossFunctionForResidualBlock(ids[i]);
+    max_residuals = std::max(max_residuals, static_cast<size_t>(r.cost->num_residuals()));
+    problem->GetParameterBlocksForResidualBlock(ids[i], &blocks);
+    max_params = std::max(max_params, blocks.size());
+    r.first = static_cast<uint32_t>(params_.size());
+    r.count = static_cast<uint32_t>(blocks.size());
+    int point = -1;
+    for (double* b : blocks) {
+      Param q;
+      q.values = b;
+      if (auto it = point_of.find(b); it != point_of.end()) {
+        if (point >= 0) {
+          *why = "a residual touches two eliminated blocks";
+          return false;
+        }
+        point = it->second;
+        q.block = kPoint;
+      } else if (auto jt = block_of.find(b); jt != block_of.end()) {
+        q.block = jt->second;
+      }
+      params_.push_back(q);
+    }
+    if (point >= 0)
+      points_[point].residuals.push_back(static_cast<int>(i));
+    else
+      free_residuals_.push_back(static_cast<int>(i));
+  }
+
+  // Groups: the reduced blocks each point's residuals touch, ascending by column.
+  std::map<std::pair<int, std::vector<int>>, int> group_of;
+  std::vector<int> local(reduced_.size(), -1);
+  size_t c_size = 0, w_size = 0;
+  for (size_t k = 0; k < points_.size(); ++k) {
+    Point& p = points_[k];
+    std::vector<int> touched;
+    for (int i : p.residuals)
+      for (uint32_t j = 0; j < residuals_[i].count; ++j)
+        if (const Param& q = params_[residuals_[i].first + j]; q.block >= 0)
+          touched.push_back(q.block);
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    auto [it, added] = group_of.emplace(std::make_pair(p.block.tangent, touched),
+                                        static_cast<int>(groups_.size()));
+    if (added) {
+      Group g;
+      g.blocks = touched;
+      for (int b : touched)
+        for (int c = 0; c < reduced_[b].tangent; ++c)
+          g.columns.push_back(reduced_[b].column + c);
+      groups_.push_back(std::move(g));
+    }
+    p.group = it->second;
+    Group& g = groups_[p.group];
+    g.points.push_back(static_cast<int>(k));
+    int row = 0;
+    for (int b : g.blocks) {
+      local[b] = row;
+      row += reduced_[b].tangent;
+    }
+    for (int i : p.residuals)
+      for (uint32_t j = 0; j < residuals_[i].count; ++j)
+        if (Param& q = params_[residuals_[i].first + j]; q.block >= 0)
+          q.local = local[q.block];
+    p.c_offset = c_size;
+    c_size += g.columns.size() * p.block.tangent;
+    p.w_offset = w_size;
+    w_size += p.block.tangent * p.block.tangent;
+  }
+  c_.assign(c_size, 0.0);
+  w_.assign(w_size, 0.0);
+  g_e_.assign(ne_, 0.0);
+  l_.assign(w_size, 0.0);
+  u_.resize(nf_, nf_);
+  g_f_.resize(nf_);
+  for (Workspace& ws : pieces_) {
+    ws.residual.resize(max_residuals);
+    ws.ambient.resize(max_params);
+    ws.tangent.resize(max_params);
+    ws.jacobian.resize(max_params);
+    ws.jacobian_ptrs.resize(max_params);
+    ws.param_ptrs.resize(max_params);
+    ws.u.resize(nf_, nf_);
+    ws.g_f.resize(nf_);
+  }
+  plus_jacobian_.resize(reduced_.size());
+  return true;
+}
+
+template <typename F>
+void SchurNormalEquations::ForEachPiece(F f) {
+  if (threads_ < 2) {
+    for (int piece = 0; piece < kPieces; ++piece) f(piece);
+    return;
+  }
+  std::thread other([&]() {
+    for (int piece = 1; piece < kPieces; ++piece) f(piece);
+  });
+  f(0);
+  other.join();
+}
+
+template <typename F>
+bool SchurNormalEquations::ForEachResidualOf(int piece, F f) const {
+  const size_t n = points_.size();
+  const size_t from = n * piece / kPieces, to = n * (piece + 1) / kPieces;
+  for (size_t k = from; k < to; ++k)
+    for (int i : points_[k].residuals)
+      if (!f(residuals_[i], static_cast<int>(k))) return false;
+  if (piece == kPieces - 1)
+    for (int i : free_residuals_)
+      if (!f(residuals_[i], -1)) return false;
+  return true;
+}
+
+bool SchurNormalEquations::EvaluateResidual(const Residual& r, int point, bool jacobians,
+                                            Workspace* ws) const {
+  const int nr = r.cost->num_residuals();
+  const Param* params = params_.data() + r.first;
+  const std::vector<int32_t>& sizes = r.cost->parameter_block_sizes();
+  for (uint32_t i = 0; i < r.count; ++i) {
+    ws->param_ptrs[i] = params[i].values;
+    if (jacobians && params[i].block != -1) {
+      ws->ambient[i].resize(static_cast<size_t>(nr) * sizes[i]);
+      ws->jacobian_ptrs[i] = ws->ambient[i].data();
+    } else {
+      ws->jacobian_ptrs[i] = nullptr;
+    }
+  }
+  double* res = ws->residual.data();
+  if (!r.cost->Evaluate(ws->param_ptrs.data(), res,
+                        jacobians ? ws->jacobian_ptrs.data() : nullptr))
+    return false;
+  double sq = 0.0;
+  for (int a = 0; a < nr; ++a) {
+    if (!std::isfinite(res[a])) return false;
+    sq += res[a] * res[a];
+  }
+  double rho[3] = {sq, 1.0, 0.0};
+  if (r.loss) r.loss->Evaluate(sq, rho);
+  // A cost beyond double range (a robust scale of 1e-300) is the caller's to report: it
+  // is not an evaluation failure.
+  ws->cost = 0.5 * rho[0];
+  if (!jacobians) return true;
+
+  // Tangent Jacobians (row-major nr x tangent), then the loss correction.
+  for (uint32_t i = 0; i < r.count; ++i) {
+    const Param& q = params[i];
+    if (q.block == -1) continue;
+    const Block& b = q.block >= 0 ? reduced_[q.block] : points_[point].block;
+    if (!b.manifold) {
+      ws->jacobian[i] = ws->ambient[i].data();  // the ambient Jacobian is the tangent one
+    } else {
+      Eigen::Map<const RowMajor> ja(ws->ambient[i].data(), nr, b.ambient);
+      ws->tangent[i].resize(static_cast<size_t>(nr) * b.tangent);
+      Eigen::Map<RowMajor> jt(ws->tangent[i].data(), nr, b.tangent);
+      if (q.block >= 0) {
+        jt.noalias() = ja * plus_jacobian_[q.block];
+      } else {
+        RowMajor plus(b.ambient, b.tangent);
+        if (!b.manifold->PlusJacobian(b.values, plus.data())) return false;
+        jt.noalias() = ja * plus;
+      }
+      ws->jacobian[i] = ws->tangent[i].data();
+    }
+    for (int v = 0; v < nr * b.tangent; ++v)
+      if (!std::isfinite(ws->jacobian[i][v])) return false;
+  }
+  if (r.loss) {
+    // Triggs' correction: the robustified problem's Gauss-Newton model at this residual.
+    const double sqrt_rho1 = std::sqrt(rho[1]);
+    double residual_scaling = sqrt_rho1, alpha_sq_norm = 0.0;
+    if (sq > 0.0 && rho[2] > 0.0) {
+      const double alpha = 1.0 - std::sqrt(1.0 + 2.0 * sq * rho[2] / rho[1]);
+      residual_scaling = sqrt_rho1 / (1.0 - alpha);
+      alpha_sq_norm = alpha / sq;
+    }
+    Eigen::Map<Eigen::VectorXd> rv(res, nr);
+    for (uint32_t i = 0; i < r.count; ++i) {
+      const Param& q = params[i];
+      if (q.block == -1) continue;
+      const int t =
+          q.block >= 0 ? reduced_[q.block].tangent : points_[point].block.tangent;
+      Eigen::Map<RowMajor> jt(ws->jacobian[i], nr, t);
+      if (alpha_sq_norm != 0.0) {
+        const Eigen::RowVectorXd rj = rv.transpose() * jt;
+        jt -= alpha_sq_norm * rv * rj;
+      }
+      jt *= sqrt_rho1;
+    }
+    rv *= residual_scaling;
+  }
+  return true;
+}
+
+// Plain loops: the blocks are 1 to 7 wide and 2 or 3 rows deep, where Eigen's
+// dynamic-size products cost more in dispatch than in arithmetic.
+void SchurNormalEquations::AccumulateResidual(const Residual& r, int k, Workspace* ws) {
+  const int nr = r.cost->num_residuals();
+  const double* res = ws->residual.data();
+  const Param* params = params_.data() + r.first;
+  if (k >= 0) {
+    const Point& p = points_[k];
+    const int e = p.block.tangent;
+    const int m = static_cast<int>(groups_[p.group].columns.size());
+    const double* je = nullptr;
+    for (uint32_t i = 0; i < r.count; ++i)
+      if (params[i].block == kPoint) je = ws->jacobian[i];
+    double* w = w_.data() + p.w_offset;
+    double* ge = g_e_.data() + (p.block.column - nf_);
+    double* c = c_.data() + p.c_offset;
+    for (int row = 0; row < nr; ++row) {
+      const double* er = je + row * e;
+      for (int b = 0; b < e; ++b) {
+        ge[b] += er[b] * res[row];
+        for (int a = 0; a < e; ++a) w[a + b * e] += er[a] * er[b];
+      }
+    }
+    for (uint32_t i = 0; i < r.count; ++i) {
+      const Param& q = params[i];
+      if (q.block < 0) continue;
+      const int t = reduced_[q.block].tangent;
+      const double* f = ws->jacobian[i];
+      for (int row = 0; row < nr; ++row)
+        for (int j = 0; j < e; ++j) {
+          const double ej = je[row * e + j];
+          double* cj = c + static_cast<size_t>(j) * m + q.local;
+          for (int a = 0; a < t; ++a) cj[a] += f[row * t + a] * ej;
+        }
+    }
+  }
+  double* u = ws->u.data();
+  for (uint32_t i = 0; i < r.count; ++i) {
+    const Param& qa = params[i];
+    if (qa.block < 0) continue;
+    const Block& ba = reduced_[qa.block];
+    const double* fa = ws->jacobian[i];
+    for (int row = 0; row < nr; ++row)
+      for (int a = 0; a < ba.tangent; ++a)
+        ws->g_f[ba.column + a] += fa[row * ba.tangent + a] * res[row];
+    for (uint32_t j = 0; j < r.count; ++j) {
+      const Param& qb = params[j];
+      if (qb.block < 0) continue;
+      const Block& bb = reduced_[qb.block];
+      if (bb.column > ba.column) continue;  // the lower triangle only
+      const double* fb = ws->jacobian[j];
+      for (int row = 0; row < nr; ++row)
+        for (int b = 0; b < bb.tangent; ++b) {
+          const double fbv = fb[row * bb.tangent + b];
+          double* col = u + static_cast<size_t>(bb.column + b) * nf_ + ba.column;
+          for (int a = 0; a < ba.tangent; ++a) col[a] += fa[row * ba.tangent + a] * fbv;
+        }
+    }
+  }
+}
+
+bool SchurNormalEquations::Cost(double* cost) {
+  // The same pieces and order as Linearize, so equal states give equal bits.
+  double sums[kPieces];
+  ForEachPiece([&](int piece) {
+    Workspace& ws = pieces_[piece];
+    sums[piece] = 0.0;
+    ws.ok = ForEachResidualOf(piece, [&](const Residual& r, int k) {
+      if (!EvaluateResidual(r, k, false, &ws)) return false;
+      sums[piece] += ws.cost;
+      return true;
+    });
+  });
+  double sum = 0.0;
+  for (int piece = 0; piece < kPieces; ++piece) {
+    if (!pieces_[piece].ok) return false;
+    sum += sums[piece];
+  }
+  *cost = sum;
+  return true;
+}
+
+bool SchurNormalEquations::Linearize(double* cost) {
+  std::fill(w_.begin(), w_.end(), 0.0);
+  std::fill(g_e_.begin(), g_e_.end(), 0.0);
+  std::fill(c_.begin(), c_.end(), 0.0);
+  for (size_t b = 0; b < reduced_.size(); ++b) {
+    const Block& r = reduced_[b];
+    if (!r.manifold) continue;
+    RowMajor plus(r.ambient, r.tangent);
+    if (!r.manifold->PlusJacobian(r.values, plus.data())) return false;
+    plus_jacobian_[b] = plus;
+  }
+  double sums[kPieces];
+  ForEachPiece([&](int piece) {
+    Workspace& ws = pieces_[piece];
+    ws.u.setZero();
+    ws.g_f.setZero();
+    sums[piece] = 0.0;
+    ws.ok = ForEachResidualOf(piece, [&](const Residual& r, int k) {
+      if (!EvaluateResidual(r, k, true, &ws)) return false;
+      sums[piece] += ws.cost;
+      AccumulateResidual(r, k, &ws);
+      return true;
+    });
+  });
+  double sum = 0.0;
+  u_.setZero();
+  g_f_.setZero();
+  for (int piece = 0; piece < kPieces; ++piece) {
+    if (!pieces_[piece].ok) return false;
+    sum += sums[piece];
+    u_ += pieces_[piece].u;
+    g_f_ += pieces_[piece].g_f;
+  }
+  *cost = sum;
+  gradient_.resize(nf_ + ne_);
+  Eigen::VectorXd h(nf_ + ne_);  // diag(J^T J), unscaled
+  gradient_.head(nf_) = g_f_;
+  h.head(nf_) = u_.diagonal();
+  for (const Point& p : points_) {
+    const int e = p.block.tangent;
+    Eigen::Map<const Eigen::MatrixXd> w(w_.data() + p.w_offset, e, e);
+    gradient_.segment(p.block.column, e) =
+        Eigen::Map<const Eigen::VectorXd>(g_e_.data() + (p.block.column - nf_), e);
+    h.segment(p.block.column, e) = w.diagonal();
+  }
+  if (!scaled_) {
+    scale_ = (1.0 + h.array().sqrt()).inverse().matrix();
+    scaled_ = true;
+  }
+  diagonal_ = (scale_.array().square() * h.array()).matrix();
+  return true;
+}
+
+void SchurNormalEquations::SubtractGram(Eigen::MatrixXd* target,
+                                        const Eigen::Ref<const Eigen::MatrixXd>& g) {
+  const Eigen::Index n = target->rows();
+  // Two tiles of equal area of the lower triangle: columns [0, c) (a triangle over a
+  // rectangle) and [c, n) (a triangle), c = n (1 - 1/sqrt 2).
+  const Eigen::Index c =
+      static_cast<Eigen::Index>(static_cast<double>(n) * (1.0 - M_SQRT1_2));
+  if (n < 64 || c < 1) {
+    target->selfadjointView<Eigen::Lower>().rankUpdate(g, -1.0);
+    return;
+  }
+  const auto left = [&]() {
+    target->topLeftCorner(c, c).selfadjointView<Eigen::Lower>().rankUpdate(g.topRows(c),
+                                                                           -1.0);
+    target->bottomLeftCorner(n - c, c).noalias() -=
+        g.bottomRows(n - c) * g.topRows(c).transpose();
+  };
+  const auto right = [&]() {
+    target->bottomRightCorner(n - c, n - c)
+        .selfadjointView<Eigen::Lower>()
+        .rankUpdate(g.bottomRows(n - c), -1.0);
+  };
+  if (threads_ < 2) {
+    left();
+    right();
+    return;
+  }
+  std::thread other(right);
+  left();
+  other.join();
+}
+
+bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
+  const Eigen::VectorXd sf = scale_.head(nf_);
+  s_.resize(nf_, nf_);
+  for (int j = 0; j < nf_; ++j)
+    for (int i = j; i < nf_; ++i) s_(i, j) = sf[i] * u_(i, j) * sf[j];
+  s_.diagonal() += d.head(nf_);
+  Eigen::VectorXd b = -(sf.array() * g_f_.array()).matrix();
+
+  Eigen::MatrixXd batch, partial;
+  Eigen::VectorXd h_batch;
+  SmallMatrix ws;
+  for (const Group& g : groups_) {
+    const int m = static_cast<int>(g.columns.size());
+    const bool all = m == nf_;  // columns ascending and distinct: 0 .. nf - 1
+    if (!all) partial.setZero(m, m);
+    Eigen::MatrixXd& target = all ? s_ : partial;
+    Eigen::VectorXd sg(m), bg = Eigen::VectorXd::Zero(m);
+    for (int a = 0; a < m; ++a) sg[a] = sf[g.columns[a]];
+    const int e = points_[g.points.front()].block.tangent;
+    batch.resize(m, static_cast<Eigen::Index>(e) * kBatchPoints);
+    h_batch.resize(static_cast<Eigen::Index>(e) * kBatchPoints);
+    int filled = 0;
+    const auto flush = [&]() {
+      if (filled == 0) return;
+      const auto gb = batch.leftCols(static_cast<Eigen::Index>(e) * filled);
+      SubtractGram(&target, gb);
+      bg.noalias() += gb * h_batch.head(static_cast<Eigen::Index>(e) * filled);
+      filled = 0;
+    };
+    for (int k : g.points) {
+      const Point& p = points_[k];
+      const Eigen::VectorXd se = scale_.segment(p.block.column, e);
+      Eigen::Map<const Eigen::MatrixXd> w(w_.data() + p.w_offset, e, e);
+      ws = se.asDiagonal() * w * se.asDiagonal();
+      ws.diagonal() += d.segment(p.block.column, e);
+      Eigen::LLT<SmallMatrix> llt(ws);
+      if (llt.info() != Eigen::Success) return false;
+      Eigen::Map<Eigen::MatrixXd> l(l_.data() + p.w_offset, e, e);
+      l = llt.matrixL();
+      Eigen::Map<const Eigen::MatrixXd> c(c_.data() + p.c_offset, m, e);
+      auto slot = batch.middleCols(static_cast<Eigen::Index>(e) * filled, e);
+      slot = sg.asDiagonal() * c * se.asDiagonal();
+      // G_k = C_s L^-T, h_k = L^-1 g_s.
+      l.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(slot);
+      auto h = h_batch.segment(static_cast<Eigen::Index>(e) * filled, e);
+      h = se.cwiseProduct(
+          Eigen::Map<const Eigen::VectorXd>(g_e_.data() + (p.block.column - nf_), e));
+      l.triangularView<Eigen::Lower>().solveInPlace(h);
+      if (++filled == kBatchPoints) flush();
+    }
+    flush();
+    for (int a = 0; a < m; ++a) b[g.columns[a]] += bg[a];
+    if (!all)
+      for (int bcol = 0; bcol < m; ++bcol)
+        for (int a = bcol; a < m; ++a)
+          s_(g.columns[a], g.columns[bcol]) += partial(a, bcol);
+  }
+
+  y->resize(nf_ + ne_);
+  if (nf_ > 0) {
+    Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt(s_);
+    if (llt.info() != Eigen::Success) return false;
+    y->head(nf_) = llt.solve(b);
+  }
+  // Each point: y_k = -(W_k + D_k)^-1 (g_s,k + C_s,k^T y_f).
+  const Eigen::VectorXd z = sf.cwiseProduct(y->head(nf_));
+  Eigen::VectorXd zg;
+  for (const Group& g : groups_) {
+    const int m = static_cast<int>(g.columns.size());
+    zg.resize(m);
+    for (int a = 0; a < m; ++a) zg[a] = z[g.columns[a]];
+    for (int k : g.points) {
+      const Point& p = points_[k];
+      const int e = p.block.tangent;
+      const Eigen::VectorXd se = scale_.segment(p.block.column, e);
+      Eigen::Map<const Eigen::MatrixXd> c(c_.data() + p.c_offset, m, e);
+      Eigen::Map<const Eigen::MatrixXd> l(l_.data() + p.w_offset, e, e);
+      SmallVector v = se.cwiseProduct(
+          Eigen::Map<const Eigen::VectorXd>(g_e_.data() + (p.block.column - nf_), e) +
+          c.transpose() * zg);
+      l.triangularView<Eigen::Lower>().solveInPlace(v);
+      l.transpose().triangularView<Eigen::Upper>().solveInPlace(v);
+      y->segment(p.block.column, e) = -v;
+    }
+  }
+  return y->allFinite();
+}
+
+double SchurNormalEquations::ModelCostChange(const Eigen::VectorXd& y) const {
+  const Eigen::VectorXd delta = scale_.cwiseProduct(y);
+  const Eigen::VectorXd df = delta.head(nf_);
+  double quadratic = df.dot(u_.selfadjointView<Eigen::Lower>() * df);
+  Eigen::VectorXd dg;
+  for (const Group& g : groups_) {
+    const int m = static_cast<int>(g.columns.size());
+    dg.resize(m);
+    for (int a = 0; a < m; ++a) dg[a] = df[g.columns[a]];
+    for (int k : g.points) {
+      const Point& p = points_[k];
+      const int e = p.block.tangent;
+      Eigen::Map<const Eigen::MatrixXd> c(c_.data() + p.c_offset, m, e);
+      Eigen::Map<const Eigen::MatrixXd> w(w_.data() + p.w_offset, e, e);
+      const auto dk = delta.segment(p.block.column, e);
+      quadratic += 2.0 * dk.dot(c.transpose() * dg) + dk.dot(w * dk);
+    }
+  }
+  return -(gradient_.dot(delta) + 0.5 * quadratic);
+}
+
+void SchurNormalEquations::Save(std::vector<double>* x) const {
+  x->clear();
+  for (const Block& b : reduced_) x->insert(x->end(), b.values, b.values + b.ambient);
+  for (const Point& p : points_)
+    x->insert(x->end(), p.block.values, p.block.values + p.block.ambient);
+}
+
+void SchurNormalEquations::Restore(const std::vector<double>& x) {
+  size_t at = 0;
+  for (const Block& b : reduced_) {
+    std::copy(x.begin() + at, x.begin() + at + b.ambient, b.values);
+    at += b.ambient;
+  }
+  for (const Point& p : points_) {
+    std::copy(x.begin() + at, x.begin() + at + p.block.ambient, p.block.values);
+    at += p.block.ambient;
+  }
+}
+
+bool SchurNormalEquations::Plus(const std::vector<double>& x,
+                                const Eigen::VectorXd& delta) {
+  size_t at = 0;
+  const auto plus = [&](const Block& b) {
+    const double* from = x.data() + at;
+    at += b.ambient;
+    if (b.manifold) return b.manifold->Plus(from, delta.data() + b.column, b.values);
+    for (int i = 0; i < b.ambient; ++i) b.values[i] = from[i] + delta[b.column + i];
+    return true;
+  };
+  for (const Block& b : reduced_)
+    if (!plus(b)) return false;
+  for (const Point& p : points_)
+    if (!plus(p.block)) return false;
+  return true;
+}
+
+}  // namespace boresight

@@ -1,0 +1,164 @@
+// The Gauss-Newton normal equations of a ceres::Problem whose points (the eliminated
+// blocks; each residual touches at most one) are eliminated by the Schur complement,
+// with the reduced system formed by batched matrix products instead of Ceres' cell by
+// cell updates (docs/performance.md: those run 12x below the machine's product rate).
+//
+// Linearize() evaluates every residual block through its CostFunction (loss corrected as
+// Ceres does, Triggs et al. 1999; Jacobians moved to tangent space by each block's
+// manifold) and keeps, per point k: its information W_k, its gradient g_k and its
+// coupling C_k = F^T E to the reduced columns it touches; and the reduced information U
+// and gradient g_f. Solve() then forms, for a Levenberg-Marquardt diagonal D,
+//   S = U + D_f - sum_k C_k (W_k + D_k)^-1 C_k^T
+// a batch of points at a time (points that touch the same reduced columns stacked into
+// one m x 3B matrix G, one symmetric rank-3B product per batch), factorises S by
+// Cholesky and back-substitutes each point. Everything is in the column-scaled space of
+// the Jacobian (scale 1 / (1 + |J column|), as Ceres' jacobian_scaling).
+//
+// Every sum runs in a fixed order (points in the caller's order, residuals in the
+// problem's order, one thread), so a solve gives the same bits in every run.
+#ifndef BORESIGHT_BA_ESTIMATION_SCHUR_NORMAL_EQUATIONS_H_
+#define BORESIGHT_BA_ESTIMATION_SCHUR_NORMAL_EQUATIONS_H_
+
+#include <ceres/problem.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace boresight {
+
+class SchurNormalEquations {
+ public:
+  // The structure of `problem` with `eliminated` (free blocks of at most 6 tangent
+  // parameters) eliminated. False with *why when the problem does not have it: a residual
+  // touching two eliminated blocks, a block with bounds, an eliminated block that is not
+  // a free block of the problem.
+  bool Init(ceres::Problem* problem, const std::vector<double*>& eliminated,
+            std::string* why);
+  // Threads for Linearize, Cost and Solve: 1 or 2 (more are taken as 2). The work is cut
+  // into the same fixed pieces, summed in the same order, whatever the count, so the
+  // bits do not depend on it.
+  void set_threads(int threads) { threads_ = threads > 1 ? 2 : 1; }
+
+  int reduced_columns() const { return nf_; }
+  // Tangent columns of all free blocks: the reduced ones, then the points'.
+  int columns() const { return nf_ + ne_; }
+
+  // 1/2 sum of rho(|r|^2) at the blocks' current values (may be infinite or NaN: a robust
+  // scale beyond double range); false when a residual cannot be evaluated there (its
+  // cost function fails, or a residual is not finite).
+  bool Cost(double* cost);
+  // Residuals and Jacobians at the current values: the normal equations' pieces, the
+  // cost (as Cost), the gradient. The column scale is fixed at the first call. False
+  // when a residual or a Jacobian cannot be evaluated.
+  bool Linearize(double* cost);
+
+  // diag(J_s^T J_s), J_s the scaled Jacobian (reduced columns, then points').
+  const Eigen::VectorXd& ScaledDiagonal() const { return diagonal_; }
+  // J^T r (unscaled tangent space), for the gradient test.
+  const Eigen::VectorXd& Gradient() const { return gradient_; }
+  const Eigen::VectorXd& Scale() const { return scale_; }
+
+  // Solves (J_s^T J_s + diag(d)) y = -J_s^T r for the scaled step y (reduced columns,
+  // then points'); the tangent step is Scale() .* y. False when S or a point's
+  // (W_k + D_k) is not positive definite.
+  bool Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y);
+  // -(g_s^T y + 1/2 y^T J_s^T J_s y): the decrease the linear model predicts.
+  double ModelCostChange(const Eigen::VectorXd& y) const;
+
+  // The free blocks' values (ambient), in a fixed order; Restore writes them back.
+  void Save(std::vector<double>* x) const;
+  void Restore(const std::vector<double>& x);
+  // Writes x [+] delta (tangent step, Scale() .* y) into the blocks; x as Save gave it.
+  bool Plus(const std::vector<double>& x, const Eigen::VectorXd& delta);
+
+ private:
+  static constexpr int kPoint = -2;  // Param::block of the residual's point
+  // The pieces Linearize and Cost cut the points into (the last also takes the residuals
+  // without a point), one per thread at most; fixed, so sums do not depend on threads.
+  static constexpr int kPieces = 2;
+
+  struct Block {
+    double* values = nullptr;
+    int ambient = 0, tangent = 0;
+    int column = 0;  // first tangent column (reduced: in S; points: after nf_)
+    const ceres::Manifold* manifold = nullptr;
+  };
+  struct Param {
+    double* values = nullptr;  // as the cost function takes it
+    int block = -1;            // reduced block index, kPoint, or -1 (constant)
+    int local = 0;             // first row in the point's C_k (reduced blocks only)
+  };
+  struct Residual {  // params_[first .. first + count)
+    const ceres::CostFunction* cost = nullptr;
+    const ceres::LossFunction* loss = nullptr;
+    uint32_t first = 0, count = 0;
+  };
+  struct Point {
+    Block block;
+    std::vector<int> residuals;
+    int group = 0;
+    size_t c_offset = 0;  // C_k at c_[c_offset], m x e column-major (m: group columns)
+    size_t w_offset = 0;  // W_k and its factor at w_[w_offset], l_[w_offset], e x e
+  };
+  // Points that touch the same reduced blocks share one batched product.
+  struct Group {
+    std::vector<int> blocks;   // reduced blocks, ascending column
+    std::vector<int> columns;  // their reduced columns, ascending
+    std::vector<int> points;
+  };
+  // One piece's work space: one residual's values and Jacobians, and the piece's share
+  // of the reduced information and gradient.
+  struct Workspace {
+    std::vector<double> residual;
+    std::vector<std::vector<double>> ambient, tangent;
+    std::vector<double*> jacobian;  // per parameter: its tangent Jacobian (nr x tangent)
+    std::vector<double*> jacobian_ptrs;
+    std::vector<const double*> param_ptrs;
+    Eigen::MatrixXd u;    // nf x nf, lower triangle
+    Eigen::VectorXd g_f;  // nf
+    double cost = 0.0;
+    bool ok = true;
+  };
+
+  // Residual r (of point `point`, or -1) into ws: its values, cost and (on request)
+  // tangent Jacobians, loss corrected.
+  bool EvaluateResidual(const Residual& r, int point, bool jacobians,
+                        Workspace* ws) const;
+  void AccumulateResidual(const Residual& r, int point, Workspace* ws);
+  // Runs f(piece) for every piece, on up to threads_ threads.
+  template <typename F>
+  void ForEachPiece(F f);
+  // The residuals of piece `piece`: its points', then (last piece) the free ones.
+  template <typename F>
+  bool ForEachResidualOf(int piece, F f) const;
+  // target's lower triangle -= g g^T, cut into two fixed column tiles (one per thread).
+  void SubtractGram(Eigen::MatrixXd* target, const Eigen::Ref<const Eigen::MatrixXd>& g);
+
+  ceres::Problem* problem_ = nullptr;
+  int threads_ = 1;
+  std::vector<Block> reduced_;
+  std::vector<Point> points_;
+  std::vector<Residual> residuals_;
+  std::vector<Param> params_;
+  std::vector<int> free_residuals_;  // touching no point
+  std::vector<Group> groups_;
+  int nf_ = 0, ne_ = 0;
+  bool scaled_ = false;
+
+  // Normal equations at the last linearization (unscaled tangent space).
+  Eigen::MatrixXd u_;                // nf x nf, lower triangle
+  Eigen::VectorXd g_f_;              // nf
+  std::vector<double> w_, g_e_, c_;  // per point: e x e, e, m x e
+  Eigen::VectorXd gradient_, diagonal_, scale_;
+  std::vector<Eigen::MatrixXd> plus_jacobian_;  // per reduced block with a manifold
+  Workspace pieces_[kPieces];
+  // Work space of Solve.
+  Eigen::MatrixXd s_;
+  std::vector<double> l_;  // per point: Cholesky factor of W_k + D_k
+};
+
+}  // namespace boresight
+
+#endif  // BORESIGHT_BA_ESTIMATION_SCHUR_NORMAL_EQUATIONS_H_
