@@ -48,6 +48,10 @@ DEFINE_bool(adjust_focal, true,
             "(with that prior); --noadjust_focal holds it at the model value");
 DEFINE_int32(adjust_max_iterations, 100, "maximum Levenberg-Marquardt iterations (>= 1)");
 DEFINE_bool(compare, true, "also run calibrate-then-georef and compare in report.md");
+DEFINE_string(schur_step, "batched",
+              "the dense Schur solve: batched (boresight's own Levenberg-Marquardt, the "
+              "reduced system by batched products) | ceres (Ceres' DENSE_SCHUR, the "
+              "reference; one thread)");
 
 DECLARE_string(theta_model);  // apps/calibration_flags.cc: the same model, as calibrate's
 
@@ -86,6 +90,10 @@ int RunAdjustCommand() {
                                : FLAGS_objects_height_sigma_m;
   options.estimate_focal = FLAGS_adjust_focal;
   options.solver.max_iterations = FLAGS_adjust_max_iterations;
+  if (FLAGS_schur_step != "batched" && FLAGS_schur_step != "ceres")
+    return UsageError(
+        kName, "--schur_step: expected batched|ceres, found '" + FLAGS_schur_step + "'");
+  options.solver.batched_schur = FLAGS_schur_step == "batched";
   // The batched Schur step's threads (the bits do not depend on them); Ceres' own solver
   // (a reduced system over dense_schur_max_columns) stays on one.
   options.solver.schur_threads =
@@ -230,7 +238,7 @@ const Registrar kRegistrar({
         "terrain:FILE|dem:FILE] [--noadjust_focal] [--robust=none|huber|cauchy] "
         "[--robust_scale_px=PX] [--reject_sigma=K] [--output_crs=wgs84|dataset] "
         "[--rpc_height_margin_m=M] [--theta_model=constant|drift|orbital:K|"
-        "drift+orbital:K] [--threads=N]",
+        "drift+orbital:K] [--threads=N] [--schur_step=batched|ceres]",
     .flag_files = {"apps/cmd_adjust.cc", "apps/telemetry_flags.cc",
                    "apps/robust_flags.cc", "apps/interior_flags.cc",
                    "apps/convergence_flags.cc", "apps/terrain_flags.cc",

@@ -49,9 +49,15 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
   const CalibrationResult& cal = r.calibration;
   std::ostringstream md;
   md << "# boresight adjust\n\n- dataset: `" << dataset << "`\n"
-     << "- one Ceres problem (Levenberg-Marquardt, " << r.linear_solver
-     << " on a reduced system of " << r.reduced_columns << " columns, eliminator "
-     << (r.schur_structure.empty() ? std::string("-") : r.schur_structure)
+     << "- one Ceres problem ("
+     << (r.schur_structure == "batched"
+             ? std::string("boresight's Levenberg-Marquardt with the batched Schur step")
+             : "Levenberg-Marquardt, " + r.linear_solver)
+     << " on a reduced system of " << r.reduced_columns << " columns, "
+     << (r.schur_structure == "batched"
+             ? std::string("formed 64 points at a time")
+             : "eliminator " +
+                   (r.schur_structure.empty() ? std::string("-") : r.schur_structure))
      << ", points eliminated first by the Schur complement) over: boresight angles per "
         "camera, "
      << (options.estimate_points ? "control points with their catalogue priors, "
