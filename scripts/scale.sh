@@ -5,8 +5,10 @@
 # Each size is adjusted under /usr/bin/time -v (wall time, peak memory); the time per
 # Levenberg-Marquardt iteration, the linear solver's and the covariance's time come from
 # adjust's own "timing:" line (Ceres' clocks). REPS=k (default 1) repeats each adjustment
-# and takes the median wall time (peak memory: the largest). THREADS=n (default 1) is
-# adjust's --threads; SCHUR=ceres runs Ceres' DENSE_SCHUR instead of the batched step.
+# and takes the median wall time (peak memory: the largest). THREADS=n is adjust's
+# --threads (unset: adjust's default, all cores); SCHUR=ceres runs Ceres' DENSE_SCHUR
+# instead of the batched step (unset: adjust's default, batched). Unset, neither flag is
+# passed, so the script also runs an older build (a baseline) that has neither.
 # Usage: [REPS=k] [THREADS=n] [SCHUR=batched|ceres] scripts/scale.sh [BUILD_DIR] [OUT_DIR] [GRIDS...]
 set -euo pipefail
 build=${1:-build}
@@ -44,7 +46,7 @@ for n in "${grids[@]}"; do
   for rep in $(seq 1 "${REPS:-1}"); do
     rm -rf "$dir/adjust"
     /usr/bin/time -v "$bin" adjust --dataset="$dir/set" --out="$dir/adjust" \
-      --compare=false --threads="${THREADS:-1}" --schur_step="${SCHUR:-batched}" \
+      --compare=false ${THREADS:+--threads="$THREADS"} ${SCHUR:+--schur_step="$SCHUR"} \
       >"$dir/adjust.out.$rep" 2>"$dir/adjust.time.$rep"
   done
   wall="Elapsed (wall clock) time (h:mm:ss or m:ss)"

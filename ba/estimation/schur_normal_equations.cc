@@ -426,38 +426,6 @@ bool SchurNormalEquations::Linearize(double* cost) {
   return true;
 }
 
-void SchurNormalEquations::SubtractGram(Eigen::MatrixXd* target,
-                                        const Eigen::Ref<const Eigen::MatrixXd>& g) {
-  const Eigen::Index n = target->rows();
-  // Two tiles of equal area of the lower triangle: columns [0, c) (a triangle over a
-  // rectangle) and [c, n) (a triangle), c = n (1 - 1/sqrt 2).
-  const Eigen::Index c =
-      static_cast<Eigen::Index>(static_cast<double>(n) * (1.0 - M_SQRT1_2));
-  if (n < 64 || c < 1) {
-    target->selfadjointView<Eigen::Lower>().rankUpdate(g, -1.0);
-    return;
-  }
-  const auto left = [&]() {
-    target->topLeftCorner(c, c).selfadjointView<Eigen::Lower>().rankUpdate(g.topRows(c),
-                                                                           -1.0);
-    target->bottomLeftCorner(n - c, c).noalias() -=
-        g.bottomRows(n - c) * g.topRows(c).transpose();
-  };
-  const auto right = [&]() {
-    target->bottomRightCorner(n - c, n - c)
-        .selfadjointView<Eigen::Lower>()
-        .rankUpdate(g.bottomRows(n - c), -1.0);
-  };
-  if (threads_ < 2) {
-    left();
-    right();
-    return;
-  }
-  std::thread other(right);
-  left();
-  other.join();
-}
-
 bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
   const Eigen::VectorXd sf = scale_.head(nf_);
   s_.resize(nf_, nf_);
@@ -483,7 +451,9 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
     const auto flush = [&]() {
       if (filled == 0) return;
       const auto gb = batch.leftCols(static_cast<Eigen::Index>(e) * filled);
-      SubtractGram(&target, gb);
+      // One thread: cut into two column tiles on two threads, the product ran slower
+      // (9.9 against 7.6 s at 1M observations, docs/performance.md).
+      target.selfadjointView<Eigen::Lower>().rankUpdate(gb, -1.0);
       bg.noalias() += gb * h_batch.head(static_cast<Eigen::Index>(e) * filled);
       filled = 0;
     };

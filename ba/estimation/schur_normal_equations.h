@@ -36,9 +36,9 @@ class SchurNormalEquations {
   // a free block of the problem.
   bool Init(ceres::Problem* problem, const std::vector<double*>& eliminated,
             std::string* why);
-  // Threads for Linearize, Cost and Solve: 1 or 2 (more are taken as 2). The work is cut
-  // into the same fixed pieces, summed in the same order, whatever the count, so the
-  // bits do not depend on it.
+  // Threads for Linearize and Cost: 1 or 2 (more are taken as 2). The work is cut into
+  // the same fixed pieces, summed in the same order, whatever the count, so the bits do
+  // not depend on it. Solve runs on one.
   void set_threads(int threads) { threads_ = threads > 1 ? 2 : 1; }
 
   int reduced_columns() const { return nf_; }
@@ -133,8 +133,6 @@ class SchurNormalEquations {
   // The residuals of piece `piece`: its points', then (last piece) the free ones.
   template <typename F>
   bool ForEachResidualOf(int piece, F f) const;
-  // target's lower triangle -= g g^T, cut into two fixed column tiles (one per thread).
-  void SubtractGram(Eigen::MatrixXd* target, const Eigen::Ref<const Eigen::MatrixXd>& g);
 
   ceres::Problem* problem_ = nullptr;
   int threads_ = 1;

@@ -83,8 +83,7 @@ TEST(AdjustBatchedTest, ReachesCeresMinimumUnderAHuberLossWithGrossErrors) {
 }
 
 // And the same on two threads as on one: the work is cut into the same fixed pieces.
-// Twelve images (Table 2's pitches) make a reduced system of over 64 columns, which the
-// symmetric product cuts into two tiles.
+// Twelve images (Table 2's pitches): a reduced system of over 64 columns.
 TEST(AdjustBatchedTest, GivesTheSameBitsInEveryRunOnOneOrTwoThreads) {
   ScenarioOptions o = JointScenario();
   o.pitches_rad.clear();
