@@ -65,6 +65,7 @@ endif()
 configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/boresight/version.h @ONLY)
 
 include(BoresightLibrary)
+include(BoresightPrecompiledHeaders)
 add_subdirectory(ba)
 add_subdirectory(residuals)
 add_subdirectory(io)

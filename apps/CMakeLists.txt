@@ -20,3 +20,5 @@ target_link_libraries(boresight PRIVATE boresight_app_checks ba_model gflags glo
 target_sources(boresight PRIVATE geodata_flags.cc theta_model_flags.cc)
 set_target_properties(boresight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS boresight RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+boresight_precompile_headers(boresight_app_checks ceres)
+boresight_precompile_headers(boresight ceres)

@@ -15,3 +15,4 @@ target_link_libraries(boresight_bench PRIVATE
 # It reuses the autodiff twin of tests/residuals ("tests/residuals/collinearity_twin.h").
 target_include_directories(boresight_bench PRIVATE ${PROJECT_SOURCE_DIR})
 set_target_properties(boresight_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+boresight_precompile_headers(boresight_bench ceres)

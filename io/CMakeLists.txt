@@ -33,3 +33,4 @@ target_sources(boresight_io PRIVATE telemetry_summary.cc)
 # OpenCV FileStorage camera files (boresight camera): YAML and JSON parsers, private.
 target_sources(boresight_io PRIVATE opencv_camera.cc)
 target_link_libraries(boresight_io PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+boresight_precompile_headers(boresight_io ceres)

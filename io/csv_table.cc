@@ -71,7 +71,12 @@ NumberStatus ParseDouble(std::string_view s, double* value) {
   return NumberStatus::kOk;
 }
 
-std::string RuleText(NumberRule rule) {
+// The rule's suffix of an expected-number message, appended to its noun as in
+// std::string("a number") + RuleText(rule). Not "a number" + std::string: GCC 12 at -O3
+// in C++20 may flag that operator+'s inlined insert with a false -Warray-bounds (it did
+// with the precompiled headers, cmake/BoresightPrecompiledHeaders.cmake; the same known
+// false positive as googletest issue #4108), and -Werror makes it an error.
+const char* RuleText(NumberRule rule) {
   switch (rule) {
     case NumberRule::kAny: return "";
     case NumberRule::kPositive: return " > 0";
@@ -191,7 +196,7 @@ bool CsvRow::Id(const std::string& column, std::string* id, std::string* error) 
 bool CsvRow::Number(const std::string& column, NumberRule rule, double* value,
                     std::string* error) const {
   const std::string_view text = Text(column);
-  const std::string what = "a number" + RuleText(rule);
+  const std::string what = std::string("a number") + RuleText(rule);
   if (text.empty()) {
     *error = ColumnError(column, what, "an empty field");
     return false;
@@ -203,7 +208,8 @@ bool CsvRow::Number(const std::string& column, NumberRule rule, double* value,
       *error = ColumnError(column, what, Quote(text));
       return false;
     case NumberStatus::kNonFinite:
-      *error = ColumnError(column, "a finite number" + RuleText(rule), Quote(text));
+      *error = ColumnError(column, std::string("a finite number") + RuleText(rule),
+                           Quote(text));
       return false;
     case NumberStatus::kOutOfRange:
       *error = ColumnError(column, what + " within double range", Quote(text));

@@ -15,3 +15,4 @@ target_link_libraries(residuals PUBLIC ba_geometry Ceres::ceres Eigen3::Eigen
                       PRIVATE glog::glog)
 # Gaussian prior on a 3-vector (calibrated theta with its covariance, for georef).
 target_sources(residuals PRIVATE gaussian_prior_residual.cc)
+boresight_precompile_headers(residuals ceres)

@@ -12,6 +12,13 @@ function(boresight_add_test)
   target_compile_definitions(${T_NAME} PRIVATE
     BORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BORESIGHT_BINARY="$<TARGET_FILE:boresight>")
+  # Ceres brings glog's definitions, which its precompiled header must see the same.
+  boresight_links(links_ceres Ceres::ceres ${T_LIBS})
+  if(links_ceres)
+    boresight_precompile_headers(${T_NAME} test_ceres)
+  else()
+    boresight_precompile_headers(${T_NAME} test)
+  endif()
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "GLOG_minloglevel=1")
 endfunction()

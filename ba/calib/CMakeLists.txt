@@ -8,3 +8,4 @@ boresight_add_library(ba_calib SOURCES sightings.cc direction_equations.cc probl
             observability.cc clock_observability.cc calibrate.cc
             theta_model_observability.cc theta_model_choice.cc pass_estimates.cc)
 target_link_libraries(ba_calib PUBLIC ba_estimation ba_model residuals ba_stats Ceres::ceres)
+boresight_precompile_headers(ba_calib ceres)

@@ -5,3 +5,4 @@
 boresight_add_library(ba_estimation SOURCES problem_spec.cc estimation_problem.cc solve.cc
             covariance.cc schur_covariance.cc fit_statistics.cc outlier_rejection.cc)
 target_link_libraries(ba_estimation PUBLIC ba_model residuals ba_stats Ceres::ceres)
+boresight_precompile_headers(ba_estimation ceres)

@@ -8,3 +8,4 @@ boresight_add_library(ba_experiment SOURCES series.cc error_source.cc calibratio
   experiment_rows.cc cramer_rao.cc cramer_rao_objects.cc cramer_rao_adjustment.cc planner.cc
   theta_model_series.cc)
 target_link_libraries(ba_experiment PUBLIC ba_sim ba_calib ba_georef ba_stats Threads::Threads)
+boresight_precompile_headers(ba_experiment ceres)

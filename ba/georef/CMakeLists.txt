@@ -10,3 +10,4 @@ target_link_libraries(ba_georef PUBLIC ba_estimation ba_model ba_calib ba_stats 
                       Ceres::ceres)
 # --scale_covariance_by_sigma0 of adjust (the calibration part is ba_calib's).
 target_sources(ba_georef PRIVATE adjust_sigma0_scaling.cc)
+boresight_precompile_headers(ba_georef ceres)

@@ -3,3 +3,4 @@
 boresight_add_library(ba_telemetry SOURCES position_interpolation.cc
                       attitude_interpolation.cc stream_coverage.cc)
 target_link_libraries(ba_telemetry PUBLIC ba_geometry Eigen3::Eigen)
+boresight_precompile_headers(ba_telemetry eigen)
