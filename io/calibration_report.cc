@@ -262,7 +262,9 @@ std::string CalibrationReportMarkdown(const std::string& dataset,
   }
 
   std::vector<std::string> warnings = CalibrationWarnings(run);
-  if (set.eop.empty()) warnings.push_back("no eop.csv: UT1-UTC and polar motion taken as zero");
+  // emplace_back, not push_back of a temporary: GCC 12 flags that std::string's move with a
+  // false -Warray-bounds (with the precompiled header; io/csv_table.cc, RuleText).
+  if (set.eop.empty()) warnings.emplace_back("no eop.csv: UT1-UTC and polar motion taken as zero");
   md << "\n## Warnings\n\n";
   if (warnings.empty()) md << "None.\n";
   for (const std::string& w : warnings) md << "- " << w << "\n";

@@ -65,7 +65,8 @@ std::vector<CameraCorrelation> AnalyseInteriorCorrelations(
     for (int i = 0; i < 3; ++i) {
       if (h[i]) continue;
       column.push_back(i);
-      r.names.push_back("t" + std::to_string(i + 1));
+      // Not "t" + std::string&&: GCC 12 false -Wstringop-overflow (io/csv_table.cc, RuleText).
+      r.names.push_back(std::string("t") + std::to_string(i + 1));
       r.units.push_back("arcsec");
       scale.push_back(kRadToArcsec);
       prior.push_back(0.0);
