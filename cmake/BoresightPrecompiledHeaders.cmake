@@ -1,6 +1,8 @@
 # boresight_precompile_headers(target GROUP): compile target with GROUP's precompiled
-# header. Parsing Eigen, Ceres and GoogleTest took 1-2 s of every translation unit's 2-4
-# (Release, GCC 12), most of the clean build's CPU; a precompiled header loads in ~0.3 s.
+# header. Parsing Eigen, Ceres and GoogleTest takes 1-2 s of most translation units
+# (Release, GCC 12) and a precompiled header loads in ~0.3 s: a clean build's CPU time fell
+# by a fifth (README.md). The heaviest units (Eigen's decompositions) spend their time in
+# the optimiser, which this does not change.
 # Each group's header is compiled once, by its own target boresight_pch_<GROUP>, which
 # every target of the group reuses (REUSE_FROM). A precompiled header is valid only with
 # the same macros as where it was made, so the groups follow the usage requirements:
@@ -12,6 +14,9 @@
 # -DBORESIGHT_WERROR=ON (and is only slower without it): GCC falls back to the text
 # header. ccache caches both the headers' and the users' compiles (it needs
 # sloppiness=pch_defines,time_macros, as in the development machine's ccache.conf).
+# GCC 12 inlines std::string's operators differently with the header and then flagged
+# three false -Warray-bounds / -Wstringop-overflow (see io/csv_table.cc, RuleText); the
+# sanitizers' build (-O2) may differ from Release's (-O3) in which.
 # -DBORESIGHT_PCH=OFF builds without, e.g. to check that every file includes what it
 # uses (the precompiled header hides a missing #include of the headers below).
 include_guard(GLOBAL)
