@@ -6,3 +6,4 @@ boresight_add_library(ba_estimation SOURCES problem_spec.cc estimation_problem.c
             covariance.cc schur_covariance.cc schur_normal_equations.cc
             levenberg_marquardt.cc fit_statistics.cc outlier_rejection.cc)
 target_link_libraries(ba_estimation PUBLIC ba_model residuals ba_stats Ceres::ceres)
+boresight_precompile_headers(ba_estimation ceres)
