@@ -14,8 +14,9 @@
 // Cholesky and back-substitutes each point. Everything is in the column-scaled space of
 // the Jacobian (scale 1 / (1 + |J column|), as Ceres' jacobian_scaling).
 //
-// Every sum runs in a fixed order (points in the caller's order, residuals in the
-// problem's order, one thread), so a solve gives the same bits in every run.
+// Every sum runs in a fixed order (points in the caller's order, cut into two fixed
+// pieces whose sums are added in order; residuals in the problem's order), so a solve
+// gives the same bits in every run, on one thread or two.
 #ifndef BORESIGHT_BA_ESTIMATION_SCHUR_NORMAL_EQUATIONS_H_
 #define BORESIGHT_BA_ESTIMATION_SCHUR_NORMAL_EQUATIONS_H_
 

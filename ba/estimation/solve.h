@@ -3,7 +3,9 @@
 // of the reduced system that is left once the points are eliminated:
 //   every free column <= dense_qr_max_columns  -> DENSE_QR (a problem factorised whole:
 //                                                 one point's location; off by default);
-//   reduced columns   <= dense_schur_max_columns -> DENSE_SCHUR (points eliminated);
+//   reduced columns   <= dense_schur_max_columns -> DENSE_SCHUR (points eliminated;
+//                                                 by the batched Schur step unless
+//                                                 batched_schur is off);
 //   else                                         -> SPARSE_SCHUR (SuiteSparse).
 // Without free points (markers held) Ceres chooses what to eliminate, and the free
 // columns take the place of the reduced ones in the test.
@@ -40,9 +42,9 @@ struct SolverSettings {
   // The batched Schur step's threads (it uses up to 2): the same bits with any count.
   int schur_threads = 1;
   // DENSE_SCHUR with points eliminated: boresight's own Levenberg-Marquardt with the
-  // batched Schur step (levenberg_marquardt.h), about an order of magnitude faster per
-  // iteration at campaign scale; false: Ceres' own DENSE_SCHUR (the reference the
-  // batched step is tested against).
+  // batched Schur step (levenberg_marquardt.h; at 1M observations 5.7x faster per
+  // iteration than Ceres' DENSE_SCHUR, docs/performance.md); false: Ceres' own
+  // DENSE_SCHUR (the reference the batched step is tested against).
   bool batched_schur = true;
   bool IsValid(std::string* why) const;
 };

@@ -37,7 +37,8 @@ struct AdjustResult {
   // (an image the adjustment did not use keeps the measured one); epochs unchanged.
   std::vector<Exposure> exposures;
   std::string linear_solver;    // "DENSE_SCHUR" or "SPARSE_SCHUR"
-  std::string schur_structure;  // Ceres' eliminator, e.g. "2,3,3" or "d,d,d" (generic)
+  // Ceres' eliminator, e.g. "2,3,3" or "d,d,d" (generic); "batched": the batched step.
+  std::string schur_structure;
   int reduced_columns = 0;      // tangent size of the reduced camera system
   AdjustTimings timings;
   int parameter_blocks = 0;
