@@ -271,7 +271,8 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
       continue;
     }
     const int t = static_cast<int>(p.touched.size());
-    if (t == nf) {
+    if (t == nf &&
+        nf > 0) {  // (an empty product would reach Eigen's kernel with null data)
       if (filled + p.w.rows() > batch.cols()) flush();
       batch.middleCols(filled, p.w.rows()).noalias() = p.b * root;
       filled += p.w.rows();
@@ -362,7 +363,7 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
     worker.Build(k, &p);
     InvertPoint(p.w, INFINITY, &w_inv, &root, &condition);  // succeeded in the first pass
     const int t = static_cast<int>(p.touched.size());
-    if (t == nf) {
+    if (t == nf && nf > 0) {
       if (filled + p.w.rows() > batch.cols()) flush_marginals();
       batch.middleCols(filled, p.w.rows()).noalias() = p.b * w_inv;
       filled += p.w.rows();

@@ -449,7 +449,12 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
     h_batch.resize(static_cast<Eigen::Index>(e) * kBatchPoints);
     int filled = 0;
     const auto flush = [&]() {
-      if (filled == 0) return;
+      // A group touching no reduced column (m = 0) has no product: an empty one would
+      // reach Eigen's kernel with null data.
+      if (filled == 0 || m == 0) {
+        filled = 0;
+        return;
+      }
       const auto gb = batch.leftCols(static_cast<Eigen::Index>(e) * filled);
       // One thread: cut into two column tiles on two threads, the product ran slower
       // (9.9 against 7.6 s at 1M observations, docs/performance.md).
@@ -469,9 +474,12 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
       l = llt.matrixL();
       Eigen::Map<const Eigen::MatrixXd> c(c_.data() + p.c_offset, m, e);
       auto slot = batch.middleCols(static_cast<Eigen::Index>(e) * filled, e);
-      slot = sg.asDiagonal() * c * se.asDiagonal();
       // G_k = C_s L^-T, h_k = L^-1 g_s.
-      l.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(slot);
+      if (m > 0) {
+        slot = sg.asDiagonal() * c * se.asDiagonal();
+        l.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(
+            slot);
+      }
       auto h = h_batch.segment(static_cast<Eigen::Index>(e) * filled, e);
       h = se.cwiseProduct(
           Eigen::Map<const Eigen::VectorXd>(g_e_.data() + (p.block.column - nf_), e));
@@ -505,9 +513,10 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
       const Eigen::VectorXd se = scale_.segment(p.block.column, e);
       Eigen::Map<const Eigen::MatrixXd> c(c_.data() + p.c_offset, m, e);
       Eigen::Map<const Eigen::MatrixXd> l(l_.data() + p.w_offset, e, e);
-      SmallVector v = se.cwiseProduct(
-          Eigen::Map<const Eigen::VectorXd>(g_e_.data() + (p.block.column - nf_), e) +
-          c.transpose() * zg);
+      SmallVector v =
+          Eigen::Map<const Eigen::VectorXd>(g_e_.data() + (p.block.column - nf_), e);
+      if (m > 0) v.noalias() += c.transpose() * zg;
+      v = se.cwiseProduct(v);
       l.triangularView<Eigen::Lower>().solveInPlace(v);
       l.transpose().triangularView<Eigen::Upper>().solveInPlace(v);
       y->segment(p.block.column, e) = -v;
@@ -531,7 +540,8 @@ double SchurNormalEquations::ModelCostChange(const Eigen::VectorXd& y) const {
       Eigen::Map<const Eigen::MatrixXd> c(c_.data() + p.c_offset, m, e);
       Eigen::Map<const Eigen::MatrixXd> w(w_.data() + p.w_offset, e, e);
       const auto dk = delta.segment(p.block.column, e);
-      quadratic += 2.0 * dk.dot(c.transpose() * dg) + dk.dot(w * dk);
+      if (m > 0) quadratic += 2.0 * dk.dot(c.transpose() * dg);
+      quadratic += dk.dot(w * dk);
     }
   }
   return -(gradient_.dot(delta) + 0.5 * quadratic);

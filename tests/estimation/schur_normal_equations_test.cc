@@ -86,23 +86,21 @@ void MakeToy(Toy* toy) {
                      toy->cameras[3].data());
 }
 
-// The reduced blocks (cameras, problem order) and then the points: the batched step's
-// column order.
+// The free reduced blocks (cameras, problem order) and then the points: the batched
+// step's column order.
 std::vector<double*> ColumnOrder(Toy* toy) {
   std::vector<double*> blocks;
-  for (Eigen::Vector3d& c : toy->cameras) blocks.push_back(c.data());
+  for (Eigen::Vector3d& c : toy->cameras)
+    if (!toy->problem.IsParameterBlockConstant(c.data())) blocks.push_back(c.data());
   blocks.insert(blocks.end(), toy->eliminated.begin(), toy->eliminated.end());
   return blocks;
 }
 
-TEST(SchurNormalEquationsTest, CostGradientAndStepMatchADenseSolveOfCeresJacobian) {
-  Toy toy;
-  MakeToy(&toy);
+// Linearize and Solve against Ceres' Jacobian and a dense solve (the whole comparison).
+void ExpectMatchesDense(Toy& toy) {
   SchurNormalEquations normal;
   std::string why;
   ASSERT_TRUE(normal.Init(&toy.problem, toy.eliminated, &why)) << why;
-  EXPECT_EQ(normal.reduced_columns(), 3 + 2 + 3 + 3);
-  EXPECT_EQ(normal.columns(), 11 + 3 * 79 - 1);
   double cost = 0.0;
   ASSERT_TRUE(normal.Linearize(&cost));
 
@@ -144,6 +142,36 @@ TEST(SchurNormalEquationsTest, CostGradientAndStepMatchADenseSolveOfCeresJacobia
     const double model = 0.5 * r.squaredNorm() - 0.5 * (r + js * y).squaredNorm();
     EXPECT_NEAR(normal.ModelCostChange(y), model, 1e-9 * std::abs(model)) << radius;
   }
+}
+
+TEST(SchurNormalEquationsTest, CostGradientAndStepMatchADenseSolveOfCeresJacobian) {
+  Toy toy;
+  MakeToy(&toy);
+  SchurNormalEquations normal;
+  std::string why;
+  ASSERT_TRUE(normal.Init(&toy.problem, toy.eliminated, &why)) << why;
+  EXPECT_EQ(normal.reduced_columns(), 3 + 2 + 3 + 3);
+  EXPECT_EQ(normal.columns(), 11 + 3 * 79 - 1);
+  ExpectMatchesDense(toy);
+}
+
+// Points whose residuals touch no free reduced column: every camera held (no reduced
+// system at all), and a point with its prior only (a group of zero columns).
+TEST(SchurNormalEquationsTest, PointsWithoutReducedColumnsAndNoReducedSystem) {
+  Toy toy;
+  MakeToy(&toy);
+  Eigen::Vector3d lone(0.5, -0.5, 1.0);
+  toy.problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Prior, 3, 3>(
+                                   new Prior{Eigen::Vector3d(0.4, -0.6, 1.2)}),
+                               nullptr, lone.data());
+  toy.eliminated.push_back(lone.data());
+  ExpectMatchesDense(toy);
+  for (Eigen::Vector3d& c : toy.cameras) toy.problem.SetParameterBlockConstant(c.data());
+  SchurNormalEquations normal;
+  std::string why;
+  ASSERT_TRUE(normal.Init(&toy.problem, toy.eliminated, &why)) << why;
+  EXPECT_EQ(normal.reduced_columns(), 0);
+  ExpectMatchesDense(toy);
 }
 
 TEST(SchurNormalEquationsTest, SaveRestoreAndPlusMoveOnlyTheFreeComponents) {
