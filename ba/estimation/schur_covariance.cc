@@ -1,20 +1,22 @@
 // Two passes over the Jacobian rows grouped by eliminated block: the first forms the
 // reduced information S = C - sum_k B_k W_k^-1 B_k^T, the second each point's marginal
 // from S^-1. Nothing is kept per point between the passes (a point's rows are re-read),
-// so memory is the Jacobian plus two dense reduced-size matrices at a time (S and its
-// factor, then the factor and S^-1). Each point works on the compact list of
-// the reduced columns its rows touch; when that is every column (every point in every
-// image, as in a campaign), S is updated without index look-ups.
+// so memory is the Jacobian plus two dense matrices of each part at a time (S's part and
+// its factor, then the factor and S^-1 there). Each point works on the compact list of
+// the reduced columns its rows touch; when that is every column of its part (every point
+// in every image of a pass), its part of S is updated by batched products.
 #include "ba/estimation/schur_covariance.h"
 
+#include <ceres/crs_matrix.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <unordered_map>
 
-#include <ceres/crs_matrix.h>
-#include <Eigen/Cholesky>
-#include <Eigen/Dense>
+#include "ba/estimation/partitioned_reduced_system.h"
 
 namespace boresight {
 namespace {
@@ -69,51 +71,61 @@ class SchurWorker {
     for (int k = 0; k < nb; ++k) count[k + 1] += count[k];
     row_start_ = count;
     rows_.assign(row_start_[nb], 0);
-    for (int r = 0; r < j_.num_rows; ++r)
-      if (block_of_row[r] >= 0) rows_[count[block_of_row[r]]++] = r;
+    for (int r = 0; r < j_.num_rows; ++r) {
+      if (block_of_row[r] >= 0)
+        rows_[count[block_of_row[r]]++] = r;
+      else
+        free_rows_.push_back(r);
+    }
     return true;
   }
 
-  // Adds every row's reduced-column outer product (scaled) to s.
-  void AddReducedInformation(Eigen::MatrixXd* s) const {
-    std::vector<std::pair<int, double>> f;
-    for (int r = 0; r < j_.num_rows; ++r) {
-      f.clear();
+  // The reduced columns of each eliminated block's rows, and of each row on no
+  // eliminated block: what couples the reduced columns (PartitionReducedColumns).
+  void Couplings(std::vector<std::vector<int>>* points,
+                 std::vector<std::vector<int>>* rows) {
+    points->assign(first_.size(), {});
+    for (size_t k = 0; k < first_.size(); ++k)
+      Touched(static_cast<int>(k), &(*points)[k]);
+    rows->clear();
+    for (int r : free_rows_) {
+      rows->emplace_back();
       for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i)
-        if (j_.cols[i] >= ne_) f.emplace_back(j_.cols[i] - ne_, j_.values[i] * scale_[j_.cols[i]]);
-      for (const auto& [a, va] : f)
-        for (const auto& [b, vb] : f) (*s)(a, b) += va * vb;
+        if (j_.cols[i] >= ne_) rows->back().push_back(j_.cols[i] - ne_);
     }
+  }
+
+  // Adds every row's reduced-column outer product (scaled) to s.
+  void AddReducedInformation(PartitionedReducedSystem* s) const {
+    for (int r = 0; r < j_.num_rows; ++r) AddRow(r, 1.0, s);
   }
 
   // Takes the reduced-column outer products of block k's rows out of s again (the rows
   // of a dropped block).
-  void RemoveRowsInformation(int k, Eigen::MatrixXd* s) const {
-    std::vector<std::pair<int, double>> f;
-    for (int q = row_start_[k]; q < row_start_[k + 1]; ++q) {
-      const int r = rows_[q];
-      f.clear();
-      for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i)
-        if (j_.cols[i] >= ne_) f.emplace_back(j_.cols[i] - ne_, j_.values[i] * scale_[j_.cols[i]]);
-      for (const auto& [a, va] : f)
-        for (const auto& [b, vb] : f) (*s)(a, b) -= va * vb;
-    }
+  void RemoveRowsInformation(int k, PartitionedReducedSystem* s) const {
+    for (int q = row_start_[k]; q < row_start_[k + 1]; ++q) AddRow(rows_[q], -1.0, s);
   }
 
-  void Build(int k, PointSystem* p) {
-    const int e = size_[k], first = first_[k];
-    p->touched.clear();
+  // The reduced columns block k's rows touch, ascending.
+  void Touched(int k, std::vector<int>* touched) {
+    touched->clear();
     for (int q = row_start_[k]; q < row_start_[k + 1]; ++q) {
       const int r = rows_[q];
       for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i) {
         const int c = j_.cols[i] - ne_;
         if (c >= 0 && local_[c] < 0) {
           local_[c] = 0;
-          p->touched.push_back(c);
+          touched->push_back(c);
         }
       }
     }
-    std::sort(p->touched.begin(), p->touched.end());
+    std::sort(touched->begin(), touched->end());
+    for (int c : *touched) local_[c] = -1;
+  }
+
+  void Build(int k, PointSystem* p) {
+    const int e = size_[k], first = first_[k];
+    Touched(k, &p->touched);
     for (size_t t = 0; t < p->touched.size(); ++t) local_[p->touched[t]] = static_cast<int>(t);
     p->w = SmallMatrix::Zero(e, e);
     p->b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p->touched.size()), e);
@@ -138,6 +150,25 @@ class SchurWorker {
   int blocks() const { return static_cast<int>(first_.size()); }
 
  private:
+  // sign * the row's reduced-column outer product (scaled) into s's lower triangle.
+  void AddRow(int r, double sign, PartitionedReducedSystem* s) const {
+    f_.clear();
+    for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i)
+      if (j_.cols[i] >= ne_)
+        f_.emplace_back(j_.cols[i] - ne_, j_.values[i] * scale_[j_.cols[i]]);
+    int part = 0;
+    for (const auto& entry : f_) {
+      const int p = s->partition().part_of_column[entry.first];
+      if (p >= 0) {
+        part = p;
+        break;
+      }
+    }
+    for (const auto& [a, va] : f_)
+      for (const auto& [b, vb] : f_)
+        if (b <= a) s->Cell(part, a, b) += sign * va * vb;
+  }
+
   const ceres::CRSMatrix& j_;
   const int ne_;
   const std::vector<int>& block_of_column_;
@@ -146,6 +177,8 @@ class SchurWorker {
   const Eigen::VectorXd& scale_;
   std::vector<int> local_;  // reduced column -> index in the current point's list
   std::vector<int> row_start_, rows_;  // rows of block k: rows_[row_start_[k]...]
+  std::vector<int> free_rows_;         // rows on no eliminated block
+  mutable std::vector<std::pair<int, double>> f_;
 };
 
 // W^-1 of a scaled point block and a root R of it (W^-1 = R R^T), or false with its
@@ -161,7 +194,7 @@ bool InvertPoint(const SmallMatrix& w, double max_condition, SmallMatrix* inv,
   return true;
 }
 
-// Points whose rows touch every reduced column, a batch at a time: one symmetric
+// Points whose rows touch every column of their part, a batch at a time: one symmetric
 // product (S -= X X^T, X = [B_k R_k ...]) or one matrix product (S^-1 [G_k ...]) per
 // batch instead of one per point, at the machine's product rate (docs/performance.md).
 constexpr int kBatchPoints = 64;
@@ -208,11 +241,6 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
     eval.parameter_blocks.push_back(b);
   }
   out->reduced_columns = nf;
-  if (nf > options.max_dense_columns) {
-    *error = "covariance: the reduced system has " + std::to_string(nf) +
-             " columns (dense limit " + std::to_string(options.max_dense_columns) + ")";
-    return false;
-  }
   ceres::CRSMatrix j;
   if (!problem->Evaluate(eval, nullptr, nullptr, nullptr, &j)) {
     *error = "covariance: the problem cannot be evaluated at the solution";
@@ -243,16 +271,51 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
              " couples two eliminated blocks (no Schur elimination)";
     return false;
   }
-  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(nf, nf);
+  // The reduced system by parts: one dense part, unless the points split the reduced
+  // columns into groups that share only a few (the passes of a campaign).
+  PartitionedReducedSystem s([&]() {
+    std::vector<std::vector<int>> point_columns, couplings;
+    worker.Couplings(&point_columns, &couplings);
+    return PartitionReducedColumns(nf, point_columns, couplings);
+  }());
+  const ReducedPartition& parts = s.partition();
+  int largest = 0;
+  for (int part = 0; part < parts.parts(); ++part)
+    largest = std::max(largest, s.PartColumns(part));
+  out->reduced_parts = parts.parts();
+  out->reduced_shared = parts.shared;
+  out->largest_part = largest;
+  if (largest > options.max_dense_columns) {
+    *error = "covariance: the reduced system has " + std::to_string(nf) + " columns" +
+             (parts.parts() > 1 ? ", its largest part " + std::to_string(largest) : "") +
+             " (dense limit " + std::to_string(options.max_dense_columns) + ")";
+    return false;
+  }
   worker.AddReducedInformation(&s);
   PointSystem p;
   SmallMatrix w_inv, root;
-  Eigen::MatrixXd g, m, batch(nf, kMaxBlock * kBatchPoints);
+  Eigen::MatrixXd g, m, x, batch(largest, kMaxBlock * kBatchPoints);
   Eigen::Index filled = 0;    // columns of `batch` in use
-  const auto flush = [&]() {  // S's lower triangle only; the upper is copied below
+  int batch_part = 0;         // the part they belong to
+  const auto flush = [&]() {  // the part's lower triangle only; the upper is copied later
     if (filled > 0)
-      s.selfadjointView<Eigen::Lower>().rankUpdate(batch.leftCols(filled), -1.0);
+      s.Matrix(batch_part)
+          .selfadjointView<Eigen::Lower>()
+          .rankUpdate(batch.topLeftCorner(s.PartColumns(batch_part), filled), -1.0);
     filled = 0;
+  };
+  // Appends rows_in_touched_order (a point's B_k times a 3x3 factor) to the batch,
+  // its rows in the part's order.
+  const auto append = [&](const Eigen::MatrixXd& product, int part,
+                          const std::vector<int>& touched) {
+    const Eigen::Index e = product.cols();
+    if (parts.shared == 0) {  // the one dense part: the natural order
+      batch.block(0, filled, product.rows(), e) = product;
+    } else {
+      for (size_t t = 0; t < touched.size(); ++t)
+        batch.block(s.PartIndex(part, touched[t]), filled, 1, e) = product.row(t);
+    }
+    filled += e;
   };
   double condition = 0.0;
   std::vector<bool> dropped(input.eliminated.size(), false);
@@ -270,38 +333,43 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
       worker.RemoveRowsInformation(k, &s);
       continue;
     }
-    const int t = static_cast<int>(p.touched.size());
-    if (t == nf &&
-        nf > 0) {  // (an empty product would reach Eigen's kernel with null data)
-      if (filled + p.w.rows() > batch.cols()) flush();
-      batch.middleCols(filled, p.w.rows()).noalias() = p.b * root;
-      filled += p.w.rows();
+    const int t = static_cast<int>(p.touched.size()), part = s.PartOf(p.touched);
+    if (t == s.PartColumns(part) &&
+        t > 0) {  // (an empty product would reach Eigen's kernel with null data)
+      if (part != batch_part || filled + p.w.rows() > batch.cols()) flush();
+      batch_part = part;
+      x.noalias() = p.b * root;
+      append(x, part, p.touched);
     } else {
       g.noalias() = p.b * w_inv;
       m.noalias() = g * p.b.transpose();
       for (int a = 0; a < t; ++a)
-        for (int b = 0; b <= a; ++b) s(p.touched[a], p.touched[b]) -= m(a, b);
+        for (int b = 0; b <= a; ++b) s.Cell(part, p.touched[a], p.touched[b]) -= m(a, b);
     }
   }
   flush();
   m.resize(0, 0);
 
-  Eigen::MatrixXd s_inv = Eigen::MatrixXd::Identity(nf, nf);
-  if (nf > 0) {
-    s.triangularView<Eigen::StrictlyUpper>() = s.transpose();
-    const Eigen::LLT<Eigen::MatrixXd> llt(s);
-    s.resize(0, 0);  // the factor holds its own copy
-    const double rcond = llt.info() == Eigen::Success ? llt.rcond() : 0.0;
-    out->reduced_condition = rcond > 0.0 ? 1.0 / rcond : INFINITY;
-    if (!(rcond > 0.0) || out->reduced_condition > options.max_condition) {
-      *error = "covariance: rank-deficient reduced system of " + std::to_string(nf) +
-               Figure(" parameters (estimated condition number %.3g after scaling, ",
-                      out->reduced_condition) +
-               Figure("limit %.3g)", options.max_condition);
-      return false;
-    }
-    llt.solveInPlace(s_inv);
+  int failed_columns = 0;
+  if (nf > 0 &&
+      !s.Invert(options.max_condition, &out->reduced_condition, &failed_columns)) {
+    *error = "covariance: rank-deficient reduced system of " +
+             (parts.parts() > 1 ? "a part of " + std::to_string(failed_columns) +
+                                      " of its " + std::to_string(nf) + " parameters"
+                                : std::to_string(nf) + " parameters") +
+             Figure(" (estimated condition number %.3g after scaling, ",
+                    out->reduced_condition) +
+             Figure("limit %.3g)", options.max_condition);
+    return false;
   }
+  // (S^-1) over columns [fa, fa + ta) x [fb, fb + tb), unscaled.
+  const auto inverse_block = [&](int fa, int ta, int fb, int tb) {
+    Eigen::MatrixXd c(ta, tb);
+    for (int a = 0; a < ta; ++a)
+      for (int b = 0; b < tb; ++b) c(a, b) = s.Inverse(fa + a, fb + b);
+    return Eigen::MatrixXd(scale.segment(ne + fa, ta).asDiagonal() * c *
+                           scale.segment(ne + fb, tb).asDiagonal());
+  };
 
   for (const double* b : input.wanted) {
     if (!problem->HasParameterBlock(const_cast<double*>(b)) || eliminated_index.count(b)) {
@@ -315,10 +383,8 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
       continue;
     }
     const auto [f0, tangent] = it->second;
-    const Eigen::VectorXd d = scale.segment(ne + f0, tangent);
-    const Eigen::MatrixXd c = d.asDiagonal() * s_inv.block(f0, f0, tangent, tangent) *
-                              d.asDiagonal();
-    out->wanted.push_back(TangentToAmbientCovariance(problem, b, c));
+    out->wanted.push_back(
+        TangentToAmbientCovariance(problem, b, inverse_block(f0, tangent, f0, tangent)));
   }
   if (input.joint) {
     // The wanted blocks across each other, from the same inverse of S (a block outside
@@ -329,8 +395,7 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
           if (ia == reduced_column.end() || ib == reduced_column.end()) return false;
           const auto [fa, ta] = ia->second;
           const auto [fb, tb] = ib->second;
-          *c = scale.segment(ne + fa, ta).asDiagonal() * s_inv.block(fa, fb, ta, tb) *
-               scale.segment(ne + fb, tb).asDiagonal();
+          *c = inverse_block(fa, ta, fb, tb);
           return true;
         });
   }
@@ -347,11 +412,12 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
   Eigen::MatrixXd y;
   const auto flush_marginals = [&]() {
     if (pending.empty()) return;
-    y.noalias() = s_inv * batch.leftCols(filled);
+    const int n = s.PartColumns(batch_part);
+    y.noalias() = s.PartInverse(batch_part) * batch.topLeftCorner(n, filled);
     Eigen::Index at = 0;
     for (const auto& [k, inv] : pending) {
       const Eigen::Index e = inv.rows();
-      finish(k, inv + batch.middleCols(at, e).transpose() * y.middleCols(at, e));
+      finish(k, inv + batch.block(0, at, n, e).transpose() * y.middleCols(at, e));
       at += e;
     }
     pending.clear();
@@ -362,18 +428,16 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
     if (dropped[k]) continue;
     worker.Build(k, &p);
     InvertPoint(p.w, INFINITY, &w_inv, &root, &condition);  // succeeded in the first pass
-    const int t = static_cast<int>(p.touched.size());
-    if (t == nf && nf > 0) {
-      if (filled + p.w.rows() > batch.cols()) flush_marginals();
-      batch.middleCols(filled, p.w.rows()).noalias() = p.b * w_inv;
-      filled += p.w.rows();
+    const int t = static_cast<int>(p.touched.size()), part = s.PartOf(p.touched);
+    g.noalias() = p.b * w_inv;
+    if (t == s.PartColumns(part) && t > 0) {
+      if (part != batch_part || filled + p.w.rows() > batch.cols()) flush_marginals();
+      batch_part = part;
+      append(g, part, p.touched);
       pending.emplace_back(k, w_inv);
       continue;
     }
-    g.noalias() = p.b * w_inv;
-    s_tt.resize(t, t);
-    for (int a = 0; a < t; ++a)
-      for (int b = 0; b < t; ++b) s_tt(a, b) = s_inv(p.touched[a], p.touched[b]);
+    s.Gather(part, p.touched, &s_tt);
     finish(k, w_inv + g.transpose() * (s_tt * g));
   }
   flush_marginals();

@@ -269,5 +269,157 @@ TEST(SchurCovarianceTest, RefusesAResidualCouplingTwoEliminatedBlocks) {
   EXPECT_NE(error.find("couples two eliminated blocks"), std::string::npos) << error;
 }
 
+// r = A theta + B x_camera + C x_point - y (2 rows): every observation of a campaign
+// touches the shared theta.
+class Shared final : public ceres::SizedCostFunction<2, 3, 3, 3> {
+ public:
+  explicit Shared(std::mt19937_64* rng) {
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (auto* m : {&a_, &b_, &c_})
+      for (int i = 0; i < 6; ++i) (*m)(i / 3, i % 3) = n(*rng);
+    y_ = Eigen::Vector2d(n(*rng), n(*rng));
+  }
+  bool Evaluate(double const* const* x, double* r, double** j) const override {
+    const Eigen::Map<const Eigen::Vector3d> theta(x[0]), camera(x[1]), point(x[2]);
+    Eigen::Map<Eigen::Vector2d>{r} = a_ * theta + b_ * camera + c_ * point - y_;
+    using Row2x3 = Eigen::Matrix<double, 2, 3, Eigen::RowMajor>;
+    for (int b = 0; b < 3; ++b)
+      if (j && j[b]) Eigen::Map<Row2x3>{j[b]} = b == 0 ? a_ : b == 1 ? b_ : c_;
+    return true;
+  }
+
+ private:
+  Eigen::Matrix<double, 2, 3> a_, b_, c_;
+  Eigen::Vector2d y_;
+};
+
+struct Difference3 {
+  template <typename T>
+  bool operator()(const T* x, const T* y, T* r) const {
+    for (int i = 0; i < 3; ++i) r[i] = x[i] - y[i];
+    return true;
+  }
+};
+
+// A campaign of `passes` passes of three cameras each (with priors) and a theta block
+// every observation touches. Pass p's points are seen by two of its cameras (the
+// scattered path), and its last point by all three (every column of its part: the
+// batched path). With `linked`, a relative prior couples pass 0's first two cameras
+// (a residual on reduced blocks only) and pass 1's camera 2 to pass 2's camera 0 (so
+// passes 1 and 2 are one part).
+struct Campaign {
+  static constexpr int kPoints = 5;  // per pass
+  double theta[3] = {};
+  double cameras[4][3][3] = {};
+  double points[4][kPoints][3] = {};
+  ceres::Problem problem;
+  Campaign(int passes, bool linked) {
+    std::mt19937_64 rng(11);
+    problem.AddResidualBlock(new Prior(1.0), nullptr, theta);
+    for (int p = 0; p < passes; ++p) {
+      for (auto& c : cameras[p]) problem.AddResidualBlock(new Prior(0.5), nullptr, c);
+      for (int k = 0; k < kPoints; ++k) {
+        const int seen = k == kPoints - 1 ? 3 : 2;
+        for (int v = 0; v < 2 * seen; ++v)
+          problem.AddResidualBlock(new Shared(&rng), nullptr, theta,
+                                   cameras[p][(k + v / 2) % 3], points[p][k]);
+      }
+    }
+    if (linked) {
+      using Link = ceres::AutoDiffCostFunction<Difference3, 3, 3, 3>;
+      problem.AddResidualBlock(new Link(new Difference3), nullptr, cameras[0][0],
+                               cameras[0][1]);
+      problem.AddResidualBlock(new Link(new Difference3), nullptr, cameras[1][2],
+                               cameras[2][0]);
+    }
+  }
+  SchurCovarianceInput Input(int passes) {
+    SchurCovarianceInput input;
+    for (int p = 0; p < passes; ++p)
+      for (auto& x : points[p]) input.eliminated.push_back(x);
+    // theta and one camera of every pass: their joint covariance crosses the parts.
+    input.wanted.push_back(theta);
+    for (int p = 0; p < passes; ++p) input.wanted.push_back(cameras[p][1]);
+    return input;
+  }
+};
+
+TEST(SchurCovarianceTest, HoldsACampaignInPartsAndEqualsTheDenseInverse) {
+  Campaign net(4, false);
+  SchurCovariances parts;
+  std::string error;
+  ASSERT_TRUE(SchurMarginalCovariances(&net.problem, net.Input(4), CovarianceOptions{},
+                                       &parts, &error))
+      << error;
+  EXPECT_EQ(parts.reduced_columns, 3 + 4 * 9);
+  EXPECT_EQ(parts.reduced_parts, 4);   // one a pass
+  EXPECT_EQ(parts.reduced_shared, 3);  // theta, touched by every point
+  EXPECT_EQ(parts.largest_part, 9 + 3);
+  // A well-conditioned 39-parameter system: the parts and one dense inverse agree to
+  // 1e-10 (marginals of theta, of a camera of each pass across passes, of every point).
+  ExpectEqualsDenseInverse(&net.problem, net.Input(4), 1e-10);
+}
+
+TEST(SchurCovarianceTest, JoinsPartsCoupledByAResidualOnTheReducedBlocks) {
+  Campaign net(4, true);
+  SchurCovariances parts;
+  std::string error;
+  ASSERT_TRUE(SchurMarginalCovariances(&net.problem, net.Input(4), CovarianceOptions{},
+                                       &parts, &error))
+      << error;
+  EXPECT_EQ(parts.reduced_parts, 3);  // passes 1 and 2 are joined by their residual
+  EXPECT_EQ(parts.largest_part, 18 + 3);
+  ExpectEqualsDenseInverse(&net.problem, net.Input(4), 1e-10);
+}
+
+TEST(SchurCovarianceTest, OnePassIsOneDensePart) {
+  Campaign net(1, false);
+  SchurCovariances parts;
+  std::string error;
+  ASSERT_TRUE(SchurMarginalCovariances(&net.problem, net.Input(1), CovarianceOptions{},
+                                       &parts, &error))
+      << error;
+  EXPECT_EQ(parts.reduced_parts, 1);
+  EXPECT_EQ(parts.reduced_shared, 0);
+  EXPECT_EQ(parts.largest_part, 12);
+  ExpectEqualsDenseInverse(&net.problem, net.Input(1), 1e-10);
+}
+
+TEST(SchurCovarianceTest, NamesTheLargestPartOverTheDenseLimit) {
+  Campaign net(4, false);
+  CovarianceOptions options;
+  options.max_dense_columns = 11;  // the parts have 12 columns, the system 39
+  SchurCovariances parts;
+  std::string error;
+  EXPECT_FALSE(
+      SchurMarginalCovariances(&net.problem, net.Input(4), options, &parts, &error));
+  EXPECT_NE(error.find("the reduced system has 39 columns, its largest part 12 (dense "
+                       "limit 11)"),
+            std::string::npos)
+      << error;
+}
+
+// A fourth camera in pass 3, seen by one pair of rows only (rank 2 of its 3 columns),
+// with a point that pass 3's camera 0 also sees: pass 3's part is rank-deficient, and
+// the message names its size.
+TEST(SchurCovarianceTest, NamesARankDeficientPart) {
+  Campaign net(4, false);
+  double lonely[3] = {}, point[3] = {};
+  std::mt19937_64 rng(3);
+  net.problem.AddResidualBlock(new Linear(&rng), nullptr, lonely, point);
+  for (int v = 0; v < 2; ++v)
+    net.problem.AddResidualBlock(new Linear(&rng), nullptr, net.cameras[3][0], point);
+  SchurCovarianceInput input = net.Input(4);
+  input.eliminated.push_back(point);
+  SchurCovariances parts;
+  std::string error;
+  EXPECT_FALSE(
+      SchurMarginalCovariances(&net.problem, input, CovarianceOptions{}, &parts, &error));
+  EXPECT_NE(error.find("rank-deficient reduced system of a part of 15 of its 42 "
+                       "parameters"),
+            std::string::npos)
+      << error;
+}
+
 }  // namespace
 }  // namespace boresight
