@@ -307,13 +307,14 @@ bool CsvTable::Read(const std::string& path, const CsvSchema& schema, std::strin
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (IsBlank(line) || line.front() == '#') continue;
 
-    const std::string where = path + ":" + std::to_string(line_number) + ": ";
+    // Built only for a message: a million-row file would otherwise make a million.
+    const auto where = [&]() { return path + ":" + std::to_string(line_number) + ": "; };
     if (header_line_ == 0) {
       header_line_ = line_number;
       if (line.find(',') == std::string_view::npos) {
         for (const auto& [sep, name] : {std::pair{';', "';'"}, std::pair{'\t', "tab"}}) {
           if (line.find(sep) != std::string_view::npos) {
-            *error = where + "expected comma-separated columns, found " + name +
+            *error = where() + "expected comma-separated columns, found " + name +
                      " separators";
             return false;
           }
@@ -324,11 +325,11 @@ bool CsvTable::Read(const std::string& path, const CsvSchema& schema, std::strin
         const std::string& name = header[i];
         std::string why;
         if (!CheckText(name, &why)) {
-          *error = where + "header field " + std::to_string(i + 1) + ": " + why;
+          *error = where() + "header field " + std::to_string(i + 1) + ": " + why;
           return false;
         }
         if (name.empty()) {
-          *error = where + "expected a column name in header field " +
+          *error = where() + "expected a column name in header field " +
                    std::to_string(i + 1) + ", found an empty field";
           return false;
         }
@@ -342,20 +343,22 @@ bool CsvTable::Read(const std::string& path, const CsvSchema& schema, std::strin
           std::string columns;
           for (const auto* list : {&schema.required, &schema.optional})
             for (const std::string& c : *list) columns += (columns.empty() ? "" : ", ") + c;
-          *error = where + "column " + name + ": expected a column of " +
+          *error = where() + "column " + name + ": expected a column of " +
                    schema.file_label + " (" + columns + ") or one named extra_*, found " +
                    Quote(name);
           return false;
         }
         if (!index_.emplace(name, static_cast<int>(i)).second) {
-          *error = where + "column " + name + ": expected each column once, found it "
-                   "again in header field " + std::to_string(i + 1);
+          *error = where() + "column " + name +
+                   ": expected each column once, found it "
+                   "again in header field " +
+                   std::to_string(i + 1);
           return false;
         }
       }
       for (const std::string& c : schema.required) {
         if (!index_.count(c)) {
-          *error = where + "expected column " + c + ", found no such column";
+          *error = where() + "expected column " + c + ", found no such column";
           return false;
         }
       }
@@ -370,14 +373,14 @@ bool CsvTable::Read(const std::string& path, const CsvSchema& schema, std::strin
       std::string found = std::to_string(row.fields_.size());
       if (row.fields_.size() < header.size() && line.find(';') != std::string_view::npos)
         found += " (';' is not a separator)";
-      *error = where + "expected " + std::to_string(header.size()) +
+      *error = where() + "expected " + std::to_string(header.size()) +
                " comma-separated fields as in the header, found " + found;
       return false;
     }
     for (size_t i = 0; i < header.size(); ++i) {
       std::string why;
       if (!CheckText(row.fields_[i], &why)) {
-        *error = where + "column " + header[i] + ": " + why;
+        *error = where() + "column " + header[i] + ": " + why;
         return false;
       }
     }

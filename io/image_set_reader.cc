@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -433,7 +434,10 @@ bool ReadObservations(const std::string& path, const IdIndex& image_ids,
                          {"image_id", "point_id", "col_px", "row_px", "sigma_px"}, {}};
   CsvTable csv;
   if (!csv.Read(path, schema, error)) return false;
-  std::map<std::pair<int, int>, int> seen;  // (image, point) -> line
+  // (image, point) of each row, checked for pairs seen twice once all rows are read: a
+  // sort of a million keys, where a map would allocate a node for each.
+  std::vector<std::pair<uint64_t, size_t>> pairs;
+  pairs.reserve(csv.rows().size());
   for (const CsvRow& row : csv.rows()) {
     Observation o;
     if (!row.Id("image_id", &o.image_id, error) ||
@@ -443,14 +447,9 @@ bool ReadObservations(const std::string& path, const IdIndex& image_ids,
         !Resolve(row, "point_id", o.point_id, point_ids, "a point of points.csv", &o.point,
                  error))
       return false;
-    const auto [it, inserted] = seen.emplace(std::make_pair(o.image, o.point), row.line());
-    if (!inserted) {
-      *error = row.RowError("one observation of point " + Quote(o.point_id) +
-                                " in image " + Quote(o.image_id),
-                            "a second one (first on line " + std::to_string(it->second) +
-                                ")");
-      return false;
-    }
+    pairs.emplace_back(
+        static_cast<uint64_t>(o.image) << 32 | static_cast<uint32_t>(o.point),
+        pairs.size());
     // A measured pixel lies on its camera's sensor, [-0.5, cols - 0.5] x [-0.5, rows -
     // 0.5]; one within a margin of a tenth of the larger side outside is kept (calibrate
     // warns of it, it may be a principal-point or size mistake to look at); one beyond
@@ -476,6 +475,26 @@ bool ReadObservations(const std::string& path, const IdIndex& image_ids,
                    &o.sigma_px, error))
       return false;
     set->observations.push_back(std::move(o));
+  }
+  // The first row (in file order) that repeats an earlier row's pair.
+  std::sort(pairs.begin(), pairs.end());
+  size_t repeat = pairs.size(), first = 0;
+  for (size_t i = 1; i < pairs.size(); ++i)
+    if (pairs[i].first == pairs[i - 1].first && pairs[i].second < repeat) {
+      repeat = pairs[i].second;
+      size_t j = i;
+      while (j > 0 && pairs[j - 1].first == pairs[i].first) --j;
+      first = pairs[j].second;
+    }
+  if (repeat < pairs.size()) {
+    const CsvRow& row = csv.rows()[repeat];
+    const Observation& o = set->observations[repeat];
+    *error = row.RowError(
+        "one observation of point " + Quote(o.point_id) + " in image " +
+            Quote(o.image_id),
+        "a second one (first on line " + std::to_string(csv.rows()[first].line()) + ")");
+    set->observations.clear();
+    return false;
   }
   return true;
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "io/csv_table.h"
@@ -15,6 +16,25 @@
 
 namespace boresight::io {
 namespace {
+
+// The index of each item of the set by its id, built once per file: a linear search
+// per row made reading a 200,000-point campaign's truth quadratic (minutes).
+template <typename T>
+class IdLookup {
+ public:
+  explicit IdLookup(const std::vector<T>& items) {
+    index_.reserve(items.size());
+    for (size_t i = 0; i < items.size(); ++i)
+      index_.emplace(items[i].id, static_cast<int>(i));  // the first of a repeated id
+  }
+  int operator()(const std::string& id) const {
+    const auto it = index_.find(id);
+    return it == index_.end() ? -1 : it->second;
+  }
+
+ private:
+  std::unordered_map<std::string, int> index_;
+};
 
 // Checks that the id in `column` is known (index >= 0) and not seen before in this file.
 bool CheckReference(const CsvRow& row, const std::string& column, const std::string& id,
@@ -82,10 +102,11 @@ bool ReadPoints(const std::string& path, const ImageSet& set, Truth* truth,
   CsvTable csv;
   if (!csv.Read(path, schema, error)) return false;
   std::map<std::string, int> seen;
+  const IdLookup point_index(set.points);
   for (const CsvRow& row : csv.rows()) {
     Truth::PointTruth p;
     if (!row.Id("point_id", &p.point_id, error) ||
-        !CheckReference(row, "point_id", p.point_id, set.PointIndex(p.point_id),
+        !CheckReference(row, "point_id", p.point_id, point_index(p.point_id),
                         "a point of points.csv", &seen, error) ||
         !ReadLatitudeDeg(row, "lat_deg", &p.lat_deg, error) ||
         !ReadLongitudeDeg(row, "lon_deg", &p.lon_deg, error) ||
@@ -104,10 +125,11 @@ bool ReadImages(const std::string& path, const ImageSet& set, Truth* truth,
   CsvTable csv;
   if (!csv.Read(path, schema, error)) return false;
   std::map<std::string, int> seen;
+  const IdLookup image_index(set.images);
   for (const CsvRow& row : csv.rows()) {
     Truth::ImageTruth t;
     if (!row.Id("image_id", &t.image_id, error) ||
-        !CheckReference(row, "image_id", t.image_id, set.ImageIndex(t.image_id),
+        !CheckReference(row, "image_id", t.image_id, image_index(t.image_id),
                         "an image of images.csv", &seen, error) ||
         !row.Number("x_m", NumberRule::kAny, &t.position_m.x(), error) ||
         !row.Number("y_m", NumberRule::kAny, &t.position_m.y(), error) ||
