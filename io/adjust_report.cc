@@ -186,12 +186,16 @@ std::string AdjustTimingLine(const AdjustResult& r) {
                                     : 0.5 * (per[per.size() / 2 - 1] + per[per.size() / 2]));
   std::ostringstream line;
   line << "timing: solve " << F("%.3f", t.solve_seconds) << " s in " << per.size()
-       << " iterations (median " << F("%.4f", median) << " s per iteration; linear solver "
-       << F("%.3f", t.linear_solver_seconds) << " s, Jacobians "
-       << F("%.3f", t.jacobian_seconds) << " s, residuals " << F("%.3f", t.residual_seconds)
-       << " s), covariance " << F("%.3f", t.covariance_seconds) << " s; " << r.linear_solver
-       << " on " << r.reduced_columns << " reduced columns, eliminator "
-       << (r.schur_structure.empty() ? std::string("-") : r.schur_structure);
+       << " iterations (median " << F("%.4f", median)
+       << " s per iteration; linear solver " << F("%.3f", t.linear_solver_seconds)
+       << " s, Jacobians " << F("%.3f", t.jacobian_seconds) << " s, residuals "
+       << F("%.3f", t.residual_seconds) << " s), covariance "
+       << F("%.3f", t.covariance_seconds) << " s; " << r.linear_solver << " on "
+       << r.reduced_columns << " reduced columns, eliminator "
+       << (r.schur_structure.empty() ? std::string("-") : r.schur_structure)
+       << "; covariance in " << r.covariance_parts << " part"
+       << (r.covariance_parts == 1 ? "" : "s") << " (" << r.covariance_shared
+       << " shared columns)";
   return line.str();
 }
 

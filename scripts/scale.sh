@@ -33,8 +33,8 @@ timing() {  # timing FILE REGEX: the number captured by REGEX in adjust's timing
   sed -n "s/^timing: .*$2.*/\1/p" "$1"
 }
 
-printf "| grid | observations | simulate s | adjust wall s | CPU s | iterations | s / iteration (median) | linear solver s | covariance s | solver | eliminator | peak RSS GiB |\n"
-printf "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+printf "| grid | observations | simulate s | adjust wall s | CPU s | iterations | s / iteration (median) | linear solver s | covariance s | solver | eliminator | covariance parts | peak RSS GiB |\n"
+printf "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
 for n in "${grids[@]}"; do
   dir="$out/grid$n"
   rm -rf "$dir"
@@ -62,8 +62,9 @@ for n in "${grids[@]}"; do
   lin=$(timing "$o" 'linear solver \([0-9.]*\) s')
   cov=$(timing "$o" 'covariance \([0-9.]*\) s')
   solver=$(timing "$o" '; \([A-Z_]*\) on ')
-  elim=$(timing "$o" 'eliminator \([^ ]*\)')
-  printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.2f |\n" "$n" "$obs" \
-    "$sim_s" "$full_s" "$cpu_s" "$iters" "$per" "$lin" "$cov" "$solver" "$elim" \
+  elim=$(timing "$o" 'eliminator \([^ ;]*\)')
+  parts=$(timing "$o" 'covariance in \([0-9]*\) part')
+  printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.2f |\n" "$n" \
+    "$obs" "$sim_s" "$full_s" "$cpu_s" "$iters" "$per" "$lin" "$cov" "$solver" "$elim" "$parts" \
     "$(echo "$kb / 1048576" | bc -l)"
 done

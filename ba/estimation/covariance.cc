@@ -332,6 +332,8 @@ bool ComputeCovariances(ceres::Problem* problem, const CovarianceRequest& reques
       result->joint = std::move(schur.joint);
       result->eliminated = std::move(schur.eliminated);
       result->dropped = std::move(schur.dropped);
+      result->reduced_parts = schur.reduced_parts;
+      result->reduced_shared = schur.reduced_shared;
       return true;
     }
     if (request.method == CovarianceMethod::kSchur) {

@@ -31,6 +31,9 @@ struct CovarianceOptions {
   // refuses (with the figure) rather than run for an hour. A Schur-complement marginal
   // (points eliminated once) is the way to many point covariances at scale.
   int max_sparse_wanted_columns = 200;
+  // Threads for the Schur method's evaluation of the Jacobian (jacobian_crs.h: each
+  // residual block's rows are written in place, so the result does not depend on them).
+  int threads = 1;
 };
 
 // A tangent-space covariance of block b mapped back through its manifold (a selection
@@ -90,6 +93,10 @@ struct CovarianceResult {
   // kAuto only: why the eliminated blocks have no covariance when the Schur method
   // failed and `blocks` came from the dense or sparse method instead.
   std::string eliminated_failure;
+  // kSchur only: the parts the reduced system was held in (schur_covariance.h) and the
+  // columns they share.
+  int reduced_parts = 0;
+  int reduced_shared = 0;
 };
 
 // The one entry point: every estimator and every bound of the core asks here. False

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "ba/estimation/schur_normal_equations.h"
 
@@ -59,6 +60,17 @@ bool SolveBatchedSchur(ceres::Problem* problem, const std::vector<double*>& elim
     t.solve_seconds = Since(start);
   };
 
+  // The cost of N residuals is resolved to about sqrt(N) ulps (its terms' rounding, in
+  // the evaluation and the sum): a cost change below that is noise, and a function
+  // tolerance below it would let noise decide the stop (at 1M observations the last
+  // three iterations moved the cost by +-4e-14 of itself, 1,000 times what the model
+  // predicted, docs/performance.md). So a positive tolerance is raised to that floor.
+  const double function_tolerance =
+      settings.function_tolerance > 0.0
+          ? std::max(settings.function_tolerance,
+                     std::sqrt(static_cast<double>(normal.residual_rows())) *
+                         std::numeric_limits<double>::epsilon())
+          : 0.0;
   double cost = 0.0;
   auto clock = Clock::now();
   if (!normal.Linearize(&cost)) {
@@ -140,11 +152,16 @@ bool SolveBatchedSchur(ceres::Problem* problem, const std::vector<double*>& elim
       if (!normal.Plus(x, delta) || !normal.Cost(&candidate)) candidate = INFINITY;
       t.residual_seconds += Since(clock);
       const double change = cost - candidate;
-      if (std::fabs(change) <= settings.function_tolerance * cost) {
+      if (std::fabs(change) <= function_tolerance * cost) {
         normal.Restore(x);
         finish("CONVERGENCE",
                Message("Function tolerance reached. |cost_change|/cost: %e <= %e",
-                       std::fabs(change) / cost, settings.function_tolerance),
+                       std::fabs(change) / cost, function_tolerance) +
+                   (function_tolerance > settings.function_tolerance
+                        ? Message(" (the cost's rounding, sqrt(%.0f) ulps; asked: %g)",
+                                  static_cast<double>(normal.residual_rows()),
+                                  settings.function_tolerance)
+                        : std::string()),
                cost);
         t.iteration_seconds.push_back(Since(iteration_start));
         return true;

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <unordered_map>
 
+#include "ba/estimation/jacobian_crs.h"
 #include "ba/estimation/partitioned_reduced_system.h"
 
 namespace boresight {
@@ -210,7 +211,7 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
                                              : "block #" + std::to_string(k);
   };
   std::unordered_map<const double*, int> eliminated_index;
-  ceres::Problem::EvaluateOptions eval;
+  std::vector<double*> columns;  // the Jacobian's blocks: eliminated, then reduced
   std::vector<int> first, size, block_of_column;
   for (size_t k = 0; k < input.eliminated.size(); ++k) {
     double* b = const_cast<double*>(input.eliminated[k]);
@@ -226,7 +227,7 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
     first.push_back(static_cast<int>(block_of_column.size()));
     size.push_back(tangent);
     block_of_column.insert(block_of_column.end(), tangent, static_cast<int>(k));
-    eval.parameter_blocks.push_back(b);
+    columns.push_back(b);
   }
   const int ne = static_cast<int>(block_of_column.size());
   std::unordered_map<const double*, std::pair<int, int>> reduced_column;  // first, size
@@ -238,11 +239,11 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
     const int tangent = problem->ParameterBlockTangentSize(b);
     reduced_column[b] = {nf, tangent};
     nf += tangent;
-    eval.parameter_blocks.push_back(b);
+    columns.push_back(b);
   }
   out->reduced_columns = nf;
   ceres::CRSMatrix j;
-  if (!problem->Evaluate(eval, nullptr, nullptr, nullptr, &j)) {
+  if (!EvaluateJacobianCrs(problem, columns, options.threads, &j)) {
     *error = "covariance: the problem cannot be evaluated at the solution";
     return false;
   }

@@ -13,6 +13,8 @@
 #include <thread>
 #include <unordered_map>
 
+#include "ba/estimation/loss_correction.h"
+
 namespace boresight {
 namespace {
 
@@ -99,6 +101,7 @@ bool SchurNormalEquations::Init(ceres::Problem* problem,
     r.cost = problem->GetCostFunctionForResidualBlock(ids[i]);
     r.loss = problem->GetLossFunctionForResidualBlock(ids[i]);
     max_residuals = std::max(max_residuals, static_cast<size_t>(r.cost->num_residuals()));
+    residual_rows_ += r.cost->num_residuals();
     problem->GetParameterBlocksForResidualBlock(ids[i], &blocks);
     max_params = std::max(max_params, blocks.size());
     r.first = static_cast<uint32_t>(params_.size());
@@ -266,27 +269,15 @@ bool SchurNormalEquations::EvaluateResidual(const Residual& r, int point, bool j
   }
   if (r.loss) {
     // Triggs' correction: the robustified problem's Gauss-Newton model at this residual.
-    const double sqrt_rho1 = std::sqrt(rho[1]);
-    double residual_scaling = sqrt_rho1, alpha_sq_norm = 0.0;
-    if (sq > 0.0 && rho[2] > 0.0) {
-      const double alpha = 1.0 - std::sqrt(1.0 + 2.0 * sq * rho[2] / rho[1]);
-      residual_scaling = sqrt_rho1 / (1.0 - alpha);
-      alpha_sq_norm = alpha / sq;
-    }
-    Eigen::Map<Eigen::VectorXd> rv(res, nr);
+    const LossCorrection correction(sq, rho);
     for (uint32_t i = 0; i < r.count; ++i) {
       const Param& q = params[i];
       if (q.block == -1) continue;
       const int t =
           q.block >= 0 ? reduced_[q.block].tangent : points_[point].block.tangent;
-      Eigen::Map<RowMajor> jt(ws->jacobian[i], nr, t);
-      if (alpha_sq_norm != 0.0) {
-        const Eigen::RowVectorXd rj = rv.transpose() * jt;
-        jt -= alpha_sq_norm * rv * rj;
-      }
-      jt *= sqrt_rho1;
+      correction.CorrectJacobian(res, nr, t, ws->jacobian[i]);
     }
-    rv *= residual_scaling;
+    for (int a = 0; a < nr; ++a) res[a] *= correction.residual_scaling;
   }
   return true;
 }
@@ -434,65 +425,77 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
   s_.diagonal() += d.head(nf_);
   Eigen::VectorXd b = -(sf.array() * g_f_.array()).matrix();
 
-  Eigen::MatrixXd batch, partial;
-  Eigen::VectorXd h_batch;
-  SmallMatrix ws;
+  // Each group's points in the fixed pieces (as Linearize): piece 0 updates S itself,
+  // the other its own copy, added in a fixed order, so the bits do not depend on the
+  // threads.
+  s_other_.setZero(nf_, nf_);
   for (const Group& g : groups_) {
     const int m = static_cast<int>(g.columns.size());
     const bool all = m == nf_;  // columns ascending and distinct: 0 .. nf - 1
-    if (!all) partial.setZero(m, m);
-    Eigen::MatrixXd& target = all ? s_ : partial;
-    Eigen::VectorXd sg(m), bg = Eigen::VectorXd::Zero(m);
+    Eigen::VectorXd sg(m);
     for (int a = 0; a < m; ++a) sg[a] = sf[g.columns[a]];
     const int e = points_[g.points.front()].block.tangent;
-    batch.resize(m, static_cast<Eigen::Index>(e) * kBatchPoints);
-    h_batch.resize(static_cast<Eigen::Index>(e) * kBatchPoints);
-    int filled = 0;
-    const auto flush = [&]() {
-      // A group touching no reduced column (m = 0) has no product: an empty one would
-      // reach Eigen's kernel with null data.
-      if (filled == 0 || m == 0) {
+    ForEachPiece([&](int piece) {
+      SolveSpace& sp = solve_pieces_[piece];
+      sp.ok = true;
+      if (!all) sp.partial.setZero(m, m);
+      Eigen::MatrixXd& target = all ? (piece == 0 ? s_ : s_other_) : sp.partial;
+      sp.bg.setZero(m);
+      sp.batch.resize(m, static_cast<Eigen::Index>(e) * kBatchPoints);
+      sp.h_batch.resize(static_cast<Eigen::Index>(e) * kBatchPoints);
+      int filled = 0;
+      const auto flush = [&]() {
+        // A group touching no reduced column (m = 0) has no product: an empty one would
+        // reach Eigen's kernel with null data.
+        if (filled == 0 || m == 0) {
+          filled = 0;
+          return;
+        }
+        const auto gb = sp.batch.leftCols(static_cast<Eigen::Index>(e) * filled);
+        target.selfadjointView<Eigen::Lower>().rankUpdate(gb, -1.0);
+        sp.bg.noalias() += gb * sp.h_batch.head(static_cast<Eigen::Index>(e) * filled);
         filled = 0;
-        return;
+      };
+      const size_t n = g.points.size();
+      for (size_t q = n * piece / kPieces; q < n * (piece + 1) / kPieces; ++q) {
+        const Point& p = points_[g.points[q]];
+        const Eigen::VectorXd se = scale_.segment(p.block.column, e);
+        Eigen::Map<const Eigen::MatrixXd> w(w_.data() + p.w_offset, e, e);
+        SmallMatrix ws = se.asDiagonal() * w * se.asDiagonal();
+        ws.diagonal() += d.segment(p.block.column, e);
+        Eigen::LLT<SmallMatrix> llt(ws);
+        if (llt.info() != Eigen::Success) {
+          sp.ok = false;
+          return;
+        }
+        Eigen::Map<Eigen::MatrixXd> l(l_.data() + p.w_offset, e, e);
+        l = llt.matrixL();
+        Eigen::Map<const Eigen::MatrixXd> c(c_.data() + p.c_offset, m, e);
+        auto slot = sp.batch.middleCols(static_cast<Eigen::Index>(e) * filled, e);
+        // G_k = C_s L^-T, h_k = L^-1 g_s.
+        if (m > 0) {
+          slot = sg.asDiagonal() * c * se.asDiagonal();
+          l.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(
+              slot);
+        }
+        auto h = sp.h_batch.segment(static_cast<Eigen::Index>(e) * filled, e);
+        h = se.cwiseProduct(
+            Eigen::Map<const Eigen::VectorXd>(g_e_.data() + (p.block.column - nf_), e));
+        l.triangularView<Eigen::Lower>().solveInPlace(h);
+        if (++filled == kBatchPoints) flush();
       }
-      const auto gb = batch.leftCols(static_cast<Eigen::Index>(e) * filled);
-      // One thread: cut into two column tiles on two threads, the product ran slower
-      // (9.9 against 7.6 s at 1M observations, docs/performance.md).
-      target.selfadjointView<Eigen::Lower>().rankUpdate(gb, -1.0);
-      bg.noalias() += gb * h_batch.head(static_cast<Eigen::Index>(e) * filled);
-      filled = 0;
-    };
-    for (int k : g.points) {
-      const Point& p = points_[k];
-      const Eigen::VectorXd se = scale_.segment(p.block.column, e);
-      Eigen::Map<const Eigen::MatrixXd> w(w_.data() + p.w_offset, e, e);
-      ws = se.asDiagonal() * w * se.asDiagonal();
-      ws.diagonal() += d.segment(p.block.column, e);
-      Eigen::LLT<SmallMatrix> llt(ws);
-      if (llt.info() != Eigen::Success) return false;
-      Eigen::Map<Eigen::MatrixXd> l(l_.data() + p.w_offset, e, e);
-      l = llt.matrixL();
-      Eigen::Map<const Eigen::MatrixXd> c(c_.data() + p.c_offset, m, e);
-      auto slot = batch.middleCols(static_cast<Eigen::Index>(e) * filled, e);
-      // G_k = C_s L^-T, h_k = L^-1 g_s.
-      if (m > 0) {
-        slot = sg.asDiagonal() * c * se.asDiagonal();
-        l.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(
-            slot);
-      }
-      auto h = h_batch.segment(static_cast<Eigen::Index>(e) * filled, e);
-      h = se.cwiseProduct(
-          Eigen::Map<const Eigen::VectorXd>(g_e_.data() + (p.block.column - nf_), e));
-      l.triangularView<Eigen::Lower>().solveInPlace(h);
-      if (++filled == kBatchPoints) flush();
+      flush();
+    });
+    for (const SolveSpace& sp : solve_pieces_) {
+      if (!sp.ok) return false;
+      for (int a = 0; a < m; ++a) b[g.columns[a]] += sp.bg[a];
+      if (!all)
+        for (int bcol = 0; bcol < m; ++bcol)
+          for (int a = bcol; a < m; ++a)
+            s_(g.columns[a], g.columns[bcol]) += sp.partial(a, bcol);
     }
-    flush();
-    for (int a = 0; a < m; ++a) b[g.columns[a]] += bg[a];
-    if (!all)
-      for (int bcol = 0; bcol < m; ++bcol)
-        for (int a = bcol; a < m; ++a)
-          s_(g.columns[a], g.columns[bcol]) += partial(a, bcol);
   }
+  s_.triangularView<Eigen::Lower>() += s_other_;
 
   y->resize(nf_ + ne_);
   if (nf_ > 0) {

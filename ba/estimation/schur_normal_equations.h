@@ -37,12 +37,14 @@ class SchurNormalEquations {
   // a free block of the problem.
   bool Init(ceres::Problem* problem, const std::vector<double*>& eliminated,
             std::string* why);
-  // Threads for Linearize and Cost: 1 or 2 (more are taken as 2). The work is cut into
-  // the same fixed pieces, summed in the same order, whatever the count, so the bits do
-  // not depend on it. Solve runs on one.
+  // Threads for Linearize, Cost and the forming of S in Solve: 1 or 2 (more are taken
+  // as 2). The work is cut into the same fixed pieces, summed in the same order,
+  // whatever the count, so the bits do not depend on it.
   void set_threads(int threads) { threads_ = threads > 1 ? 2 : 1; }
 
   int reduced_columns() const { return nf_; }
+  // Residual rows of the problem (the terms of the cost).
+  int64_t residual_rows() const { return residual_rows_; }
   // Tangent columns of all free blocks: the reduced ones, then the points'.
   int columns() const { return nf_ + ne_; }
 
@@ -144,6 +146,7 @@ class SchurNormalEquations {
   std::vector<int> free_residuals_;  // touching no point
   std::vector<Group> groups_;
   int nf_ = 0, ne_ = 0;
+  int64_t residual_rows_ = 0;
   bool scaled_ = false;
 
   // Normal equations at the last linearization (unscaled tangent space).
@@ -153,8 +156,14 @@ class SchurNormalEquations {
   Eigen::VectorXd gradient_, diagonal_, scale_;
   std::vector<Eigen::MatrixXd> plus_jacobian_;  // per reduced block with a manifold
   Workspace pieces_[kPieces];
-  // Work space of Solve.
-  Eigen::MatrixXd s_;
+  // Work space of Solve: S, the other piece's share of it, and each piece's batch.
+  struct SolveSpace {
+    Eigen::MatrixXd batch, partial;
+    Eigen::VectorXd h_batch, bg;
+    bool ok = true;
+  };
+  Eigen::MatrixXd s_, s_other_;
+  SolveSpace solve_pieces_[kPieces];
   std::vector<double> l_;  // per point: Cholesky factor of W_k + D_k
 };
 

@@ -111,8 +111,9 @@ void RecordSolve(const EstimationProblem& p, const SolveReport& report,
 // system inverted once, then a 3x3 back-substitution per point. A point seen along one
 // line loses only its own; when the Schur method fails, the angles' covariance still
 // comes from the dense/sparse method.
-bool AdjustCovariances(const ImageSet& set, EstimationProblem* p, AdjustResult* result,
-                       CovarianceResult* covariance, std::vector<int>* point_slot) {
+bool AdjustCovariances(const ImageSet& set, EstimationProblem* p, int threads,
+                       AdjustResult* result, CovarianceResult* covariance,
+                       std::vector<int>* point_slot) {
   const auto start = std::chrono::steady_clock::now();
   CovarianceRequest request;
   for (size_t c = 0; c < set.cameras.size(); ++c)
@@ -126,8 +127,9 @@ bool AdjustCovariances(const ImageSet& set, EstimationProblem* p, AdjustResult* 
     }
   request.drop_singular = true;
   std::string why;
-  const bool ok =
-      ComputeCovariances(p->problem(), request, CovarianceOptions{}, covariance, &why);
+  CovarianceOptions limits;
+  limits.threads = threads;
+  const bool ok = ComputeCovariances(p->problem(), request, limits, covariance, &why);
   if (!covariance->eliminated_failure.empty())
     result->warnings.push_back("no point covariances: " + covariance->eliminated_failure);
   if (!ok) result->warnings.push_back("no covariance of the angles: " + why);
@@ -141,6 +143,8 @@ bool AdjustCovariances(const ImageSet& set, EstimationProblem* p, AdjustResult* 
         ", condition number " + figure + ")");
   }
   result->timings.covariance_seconds = SecondsSince(start);
+  result->covariance_parts = covariance->reduced_parts;
+  result->covariance_shared = covariance->reduced_shared;
   return ok;
 }
 
@@ -233,7 +237,8 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
 
   CovarianceResult covariance;
   std::vector<int> point_slot;
-  const bool have_cov = AdjustCovariances(set, &p, result, &covariance, &point_slot);
+  const bool have_cov = AdjustCovariances(set, &p, options.solver.schur_threads, result,
+                                          &covariance, &point_slot);
   RecordCameras(set, options, p, have_cov ? &covariance : nullptr, &result->calibration);
   RecordThetaModel(options.theta_model, exposures, &result->calibration);
   result->phases = start.phases;

@@ -40,6 +40,10 @@ struct AdjustResult {
   // Ceres' eliminator, e.g. "2,3,3" or "d,d,d" (generic); "batched": the batched step.
   std::string schur_structure;
   int reduced_columns = 0;      // tangent size of the reduced camera system
+  // The parts the covariance held that system in (0: no Schur covariance), and the
+  // columns they share (schur_covariance.h).
+  int covariance_parts = 0;
+  int covariance_shared = 0;
   AdjustTimings timings;
   int parameter_blocks = 0;
   int residual_blocks = 0;

@@ -1,0 +1,153 @@
+// Two passes: the structure (rows and columns of every residual block, from the block
+// sizes alone), then the values, each half of the residual blocks on its own thread with
+// its own scratch.
+#include "ba/estimation/jacobian_crs.h"
+
+#include <ceres/cost_function.h>
+#include <ceres/loss_function.h>
+#include <ceres/manifold.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <thread>
+#include <unordered_map>
+
+#include "ba/estimation/loss_correction.h"
+
+namespace boresight {
+namespace {
+
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct Column {  // of a wanted block
+  int first = 0, tangent = 0, ambient = 0;
+  const ceres::Manifold* manifold = nullptr;
+};
+
+struct Scratch {
+  std::vector<double> residual;
+  std::vector<std::vector<double>> ambient;
+  std::vector<double*> jacobians;
+  RowMajor plus, tangent;
+};
+
+}  // namespace
+
+bool EvaluateJacobianCrs(ceres::Problem* problem, const std::vector<double*>& blocks,
+                         int threads, ceres::CRSMatrix* jacobian) {
+  std::unordered_map<const double*, int> wanted;
+  std::vector<Column> columns;
+  int n = 0;
+  for (double* b : blocks) {
+    Column c;
+    c.first = n;
+    c.ambient = problem->ParameterBlockSize(b);
+    c.tangent = problem->ParameterBlockTangentSize(b);
+    c.manifold = problem->GetManifold(b);
+    wanted.emplace(b, static_cast<int>(columns.size()));
+    columns.push_back(c);
+    n += c.tangent;
+  }
+  std::vector<ceres::ResidualBlockId> ids;
+  problem->GetResidualBlocks(&ids);
+  // Structure, from the block sizes alone: each residual block's cost and loss, its
+  // parameter blocks (flat, from param_of[i]) with their column block (-1: held), its
+  // first row and its first value.
+  const size_t nblocks = ids.size();
+  std::vector<const ceres::CostFunction*> costs(nblocks);
+  std::vector<const ceres::LossFunction*> losses(nblocks);
+  std::vector<double*> param, scratch_params;
+  std::vector<int> column_of_param;
+  std::vector<size_t> param_of(nblocks + 1, 0), value_of(nblocks + 1, 0);
+  std::vector<int> row_of(nblocks + 1, 0), width_of(nblocks, 0);
+  for (size_t i = 0; i < nblocks; ++i) {
+    costs[i] = problem->GetCostFunctionForResidualBlock(ids[i]);
+    losses[i] = problem->GetLossFunctionForResidualBlock(ids[i]);
+    problem->GetParameterBlocksForResidualBlock(ids[i], &scratch_params);
+    for (double* b : scratch_params) {
+      const auto it = wanted.find(b);
+      param.push_back(b);
+      column_of_param.push_back(it == wanted.end() ? -1 : it->second);
+      if (it != wanted.end()) width_of[i] += columns[it->second].tangent;
+    }
+    param_of[i + 1] = param.size();
+    const int nr = costs[i]->num_residuals();
+    row_of[i + 1] = row_of[i] + nr;
+    value_of[i + 1] = value_of[i] + static_cast<size_t>(nr) * width_of[i];
+  }
+  jacobian->num_rows = row_of.back();
+  jacobian->num_cols = n;
+  jacobian->rows.assign(jacobian->num_rows + 1, 0);
+  jacobian->cols.assign(value_of.back(), 0);
+  jacobian->values.assign(value_of.back(), 0.0);
+
+  const auto evaluate = [&](size_t from, size_t to, Scratch* s) {
+    for (size_t i = from; i < to; ++i) {
+      const ceres::CostFunction* cost = costs[i];
+      const int nr = cost->num_residuals();
+      const std::vector<int32_t>& sizes = cost->parameter_block_sizes();
+      double* const* params = param.data() + param_of[i];
+      const int* column = column_of_param.data() + param_of[i];
+      const size_t nb = param_of[i + 1] - param_of[i];
+      s->residual.resize(nr);
+      s->ambient.resize(std::max(s->ambient.size(), nb));
+      s->jacobians.assign(nb, nullptr);
+      for (size_t k = 0; k < nb; ++k)
+        if (column[k] >= 0) {
+          s->ambient[k].resize(static_cast<size_t>(nr) * sizes[k]);
+          s->jacobians[k] = s->ambient[k].data();
+        }
+      if (!cost->Evaluate(params, s->residual.data(), s->jacobians.data())) return false;
+      double sq = 0.0;
+      for (double r : s->residual) {
+        if (!std::isfinite(r)) return false;
+        sq += r * r;
+      }
+      double rho[3] = {sq, 1.0, 0.0};
+      if (losses[i]) losses[i]->Evaluate(sq, rho);
+      const LossCorrection correction(sq, rho);
+      // Row a of block i: its values at value_of[i] + a * width, blocks in order.
+      const int width = width_of[i];
+      int offset = 0;
+      for (size_t k = 0; k < nb; ++k) {
+        if (column[k] < 0) continue;
+        const Column& c = columns[column[k]];
+        double* j = s->ambient[k].data();
+        if (c.manifold) {
+          s->plus.resize(c.ambient, c.tangent);
+          if (!c.manifold->PlusJacobian(params[k], s->plus.data())) return false;
+          s->tangent.noalias() = Eigen::Map<const RowMajor>(j, nr, c.ambient) * s->plus;
+          j = s->tangent.data();
+        }
+        if (losses[i]) correction.CorrectJacobian(s->residual.data(), nr, c.tangent, j);
+        for (int a = 0; a < nr; ++a) {
+          const size_t at = value_of[i] + static_cast<size_t>(a) * width + offset;
+          for (int t = 0; t < c.tangent; ++t) {
+            const double v = j[a * c.tangent + t];
+            if (!std::isfinite(v)) return false;
+            jacobian->values[at + t] = v;
+            jacobian->cols[at + t] = c.first + t;
+          }
+        }
+        offset += c.tangent;
+      }
+      for (int a = 0; a < nr; ++a)
+        jacobian->rows[row_of[i] + a + 1] =
+            static_cast<int>(value_of[i] + static_cast<size_t>(a + 1) * width);
+    }
+    return true;
+  };
+  Scratch scratch[2];
+  const size_t half = nblocks / 2;
+  bool ok[2] = {true, true};
+  if (threads > 1) {
+    std::thread other([&]() { ok[1] = evaluate(half, nblocks, &scratch[1]); });
+    ok[0] = evaluate(0, half, &scratch[0]);
+    other.join();
+  } else {
+    ok[0] = evaluate(0, half, &scratch[0]) && evaluate(half, nblocks, &scratch[1]);
+  }
+  return ok[0] && ok[1];
+}
+
+}  // namespace boresight
