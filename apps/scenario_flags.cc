@@ -45,6 +45,11 @@ DEFINE_string(rolls_deg, "",
               "empty = none");
 DEFINE_string(aim, "markers",
               "aim point: markers (their midpoint)|target|object:K (K 1-based)");
+DEFINE_double(aim_step_m, 0.0,
+              "> 0: a strip: image k of n aimed at the aim point moved along track by "
+              "(k - (n-1)/2) * this, m, its time solved from its pitch toward that point "
+              "(pitch 0: a nadir strip); needs --sensor_cols/--sensor_rows; 0 = one aim "
+              "point");
 DEFINE_double(
     pointing_error_m, 1200.0,
     "uniform pointing error on the ground, +-m per east/north axis (0 = exact)");
@@ -92,6 +97,13 @@ DEFINE_int32(marker_grid, 0,
              "N > 0: an N x N grid of markers (a calibration field) centred on the target, "
              "replacing --n_markers");
 DEFINE_double(marker_grid_side_m, 5000.0, "side of the square the marker grid fills, m");
+DEFINE_int32(marker_grid_rows, 0,
+             "> 0: the marker grid has this many rows across track (--marker_grid "
+             "columns along), numbered column by column; 0 = --marker_grid rows");
+DEFINE_double(
+    marker_grid_cross_m, 0.0,
+    "> 0: the marker grid fills --marker_grid_side_m along track by this across, "
+    "m; 0 = --marker_grid_side_m (a square)");
 DEFINE_double(marker_relief_m, 0.0,
               "marker-grid heights spread over --marker_h_m +- this/2 (a fixed pattern), m");
 DEFINE_int32(n_markers, 2,
@@ -103,6 +115,13 @@ DEFINE_string(markers_llh, "",
 DEFINE_int32(object_grid, 0,
              "N: an N x N grid of objects O1..O(N*N), Fortran order; 0 = none");
 DEFINE_double(object_grid_side_m, 2000.0, "side of the square the grid fills, m");
+DEFINE_int32(object_grid_rows, 0,
+             "> 0: the object grid has this many rows across track (--object_grid "
+             "columns along, up to 10000), O(column * rows + row + 1); 0 = --object_grid "
+             "rows (a square)");
+DEFINE_double(object_grid_cross_m, 0.0,
+              "> 0: the object grid fills --object_grid_side_m along track by this "
+              "across, m; 0 = --object_grid_side_m (a square)");
 DEFINE_double(object_h_m, 0.0, "true object height above the ellipsoid, m");
 DEFINE_double(object_offset_along_m, 0.0,
               "grid centre ahead of the target along track, m");
@@ -264,6 +283,7 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
     *why = "--aim: expected markers|target|object:K, found '" + FLAGS_aim + "'";
     return false;
   }
+  o->aim_step_m = FLAGS_aim_step_m;
   o->pointing_error_m = FLAGS_pointing_error_m;
   if (FLAGS_attitude_frame == "inertial") {
     o->attitude_frame = AttitudeFrame::kInertial;
@@ -325,6 +345,8 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
   o->marker_grid_n = FLAGS_marker_grid;
   o->marker_grid_side_m = FLAGS_marker_grid_side_m;
   o->marker_relief_m = FLAGS_marker_relief_m;
+  o->marker_grid_rows = FLAGS_marker_grid_rows;
+  o->marker_grid_cross_m = FLAGS_marker_grid_cross_m;
   o->marker_separation_m = FLAGS_marker_separation_m;
   o->marker_h_m = FLAGS_marker_h_m;
   std::vector<Eigen::Vector3d> triples;
@@ -334,6 +356,8 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
     o->marker_list.push_back({t[0] * kDegToRad, t[1] * kDegToRad, t[2]});
   o->object_grid_n = FLAGS_object_grid;
   o->object_grid_side_m = FLAGS_object_grid_side_m;
+  o->object_grid_rows = FLAGS_object_grid_rows;
+  o->object_grid_cross_m = FLAGS_object_grid_cross_m;
   o->object_h_m = FLAGS_object_h_m;
   o->object_offset_along_m = FLAGS_object_offset_along_m;
   o->object_offset_cross_m = FLAGS_object_offset_cross_m;

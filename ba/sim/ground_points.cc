@@ -43,31 +43,37 @@ std::vector<ScenePoint> LayOutScene(const ScenarioOptions& o, const TrackFrame& 
                         frame.PointAt({along, 0.0, o.marker_h_m})});
     }
   } else if (o.marker_list.empty()) {
-    const int m = o.marker_grid_n;
+    const int m = o.marker_grid_n, rows = o.MarkerGridRows();
     const double step = m > 1 ? o.marker_grid_side_m / (m - 1) : 0.0;
     const double half = m > 1 ? 0.5 * o.marker_grid_side_m : 0.0;
+    const double cross_step = rows > 1 ? o.MarkerGridCrossM() / (rows - 1) : 0.0;
+    const double cross_half = rows > 1 ? 0.5 * o.MarkerGridCrossM() : 0.0;
     for (int c = 0; c < m; ++c)
-      for (int r = 0; r < m; ++r) {
+      for (int r = 0; r < rows; ++r) {
         const double level = ((c + 2 * r) % 5) / 4.0 - 0.5;
-        const TrackOffset offset{-half + c * step, -half + r * step,
+        const TrackOffset offset{-half + c * step, -cross_half + r * cross_step,
                                  o.marker_h_m + o.marker_relief_m * level};
         points.push_back(
-            {PointId('M', c * m + r + 1), PointRole::kControl, frame.PointAt(offset)});
+            {PointId('M', c * rows + r + 1), PointRole::kControl, frame.PointAt(offset)});
       }
   } else {
     for (size_t i = 0; i < o.marker_list.size(); ++i)
       points.push_back(
           {PointId('M', static_cast<int>(i) + 1), PointRole::kControl, o.marker_list[i]});
   }
-  const int n = o.object_grid_n;
+  const int n = o.object_grid_n, rows = n > 0 ? o.ObjectGridRows() : 0;
   const double step = n > 1 ? o.object_grid_side_m / (n - 1) : 0.0;
   const double half = n > 1 ? 0.5 * o.object_grid_side_m : 0.0;
+  const double cross_step = rows > 1 ? o.ObjectGridCrossM() / (rows - 1) : 0.0;
+  const double cross_half = rows > 1 ? 0.5 * o.ObjectGridCrossM() : 0.0;
+  points.reserve(points.size() + static_cast<size_t>(n) * rows + o.check_points.size());
   for (int c = 0; c < n; ++c) {
-    for (int r = 0; r < n; ++r) {  // Fortran order: the row index runs fastest
+    for (int r = 0; r < rows; ++r) {  // Fortran order: the row index runs fastest
       const TrackOffset offset{o.object_offset_along_m - half + c * step,
-                               o.object_offset_cross_m - half + r * step, o.object_h_m};
+                               o.object_offset_cross_m - cross_half + r * cross_step,
+                               o.object_h_m};
       points.push_back(
-          {PointId('O', c * n + r + 1), PointRole::kObject, frame.PointAt(offset)});
+          {PointId('O', c * rows + r + 1), PointRole::kObject, frame.PointAt(offset)});
     }
   }
   for (size_t i = 0; i < o.check_points.size(); ++i)

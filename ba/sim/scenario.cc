@@ -79,6 +79,21 @@ bool ScenarioOptions::IsValid(std::string* why) const {
   if (spacing_s > 0.0 && pitches_rad.size() < 2)
     return Fail(why, "spacing_s", "at least two images when a spacing is given",
                 static_cast<double>(pitches_rad.size()));
+  if (!(aim_step_m >= 0.0 && aim_step_m <= 100e3))
+    return Fail(why, "aim_step_m", "0 (one aim point) to 100 km", aim_step_m);
+  // The strip's ends within +-1000 km of its centre: the pitch solve's +-300 s window
+  // of flight (about +-2000 km of ground track) then reaches every one.
+  const double strip_half_m =
+      0.5 * (static_cast<double>(pitches_rad.size()) - 1.0) * aim_step_m;
+  if (!(strip_half_m <= 1000e3))
+    return Fail(why, "aim_step_m",
+                "a strip within +-1000 km ((images - 1) * aim_step_m / 2, m)",
+                strip_half_m);
+  // The automatic sensor holds every point in every image: a strip would have each
+  // image hold the whole strip, every point seen everywhere.
+  if (aim_step_m > 0.0 && sensor_cols == 0)
+    return Fail(why, "aim_step_m/sensor_cols",
+                "a given sensor (sensor_cols/sensor_rows > 0) with a strip", sensor_cols);
   if (!(pointing_error_m >= 0.0 && pointing_error_m <= 20e3))
     return Fail(why, "pointing_error_m", "0 to 20000 m", pointing_error_m);
   if (!(ground_resolution_m > 0.0 && ground_resolution_m <= 1000.0))
@@ -121,8 +136,21 @@ bool ScenarioOptions::IsValid(std::string* why) const {
     return Fail(why, "marker_separation_m", "in (0, 200 km]", marker_separation_m);
   if (!(std::abs(marker_h_m) <= 10e3))
     return Fail(why, "marker_h_m", "|h| <= 10 km", marker_h_m);
-  if (object_grid_n < 0 || object_grid_n > 100)
+  if (object_grid_rows < 0 || object_grid_rows > 1000)
+    return Fail(why, "object_grid_rows", "0 (a square grid) to 1000 rows",
+                object_grid_rows);
+  if (object_grid_rows == 0 && (object_grid_n < 0 || object_grid_n > 100))
     return Fail(why, "object_grid", "0 to 100 objects per side", object_grid_n);
+  if (object_grid_rows > 0 && (object_grid_n < 0 || object_grid_n > 10000))
+    return Fail(why, "object_grid", "0 to 10000 columns with object_grid_rows",
+                object_grid_n);
+  if (static_cast<double>(object_grid_n) * object_grid_rows > 1e6)
+    return Fail(why, "object_grid/object_grid_rows", "at most 1000000 objects",
+                static_cast<double>(object_grid_n) * object_grid_rows);
+  if (!(object_grid_cross_m == 0.0 ||
+        (object_grid_cross_m > 0.0 && object_grid_cross_m <= 200e3)))
+    return Fail(why, "object_grid_cross_m", "0 (object_grid_side_m) or in (0, 200 km]",
+                object_grid_cross_m);
   if (object_grid_n > 1 && !(object_grid_side_m > 0.0 && object_grid_side_m <= 200e3))
     return Fail(why, "object_grid_side_m", "in (0, 200 km]", object_grid_side_m);
   if (!(std::abs(object_h_m) <= 10e3))
@@ -135,10 +163,17 @@ bool ScenarioOptions::IsValid(std::string* why) const {
     return Fail(why, "marker_grid_side_m", "in (0, 200 km]", marker_grid_side_m);
   if (!(std::abs(marker_relief_m) <= 5e3))
     return Fail(why, "marker_relief_m", "within +-5000 m", marker_relief_m);
+  if (marker_grid_rows < 0 || marker_grid_rows > 40)
+    return Fail(why, "marker_grid_rows", "0 (a square grid) to 40 rows",
+                marker_grid_rows);
+  if (!(marker_grid_cross_m == 0.0 ||
+        (marker_grid_cross_m > 0.0 && marker_grid_cross_m <= 200e3)))
+    return Fail(why, "marker_grid_cross_m", "0 (marker_grid_side_m) or in (0, 200 km]",
+                marker_grid_cross_m);
   const int n_markers_total = !marker_list.empty() ? static_cast<int>(marker_list.size())
-                              : marker_grid_n > 0  ? marker_grid_n * marker_grid_n
+                              : marker_grid_n > 0  ? marker_grid_n * MarkerGridRows()
                                                    : n_markers;
-  const int n_objects = object_grid_n * object_grid_n;
+  const int n_objects = object_grid_n * (object_grid_n > 0 ? ObjectGridRows() : 0);
   if (n_markers_total + n_objects + static_cast<int>(check_points.size()) == 0)
     return Fail(why, "n_markers/object_grid/check_points", "at least one point", 0);
   if (aim == AimMode::kMarkers && n_markers_total == 0)
@@ -227,6 +262,10 @@ bool ScenarioOptions::IsValidTelemetry(std::string* why) const {
       return Fail(why, "telemetry/rolls_deg",
                   "no rolls with --telemetry (a per-image roll cannot be smooth)",
                   static_cast<double>(rolls_rad.size()));
+    if (aim_step_m != 0.0)
+      return Fail(why, "telemetry/aim_step_m",
+                  "0 with --telemetry (a strip's aim jumps between exposures)",
+                  aim_step_m);
     return true;
   }
   // Without streams a pose is given per image: a clock offset would need the motion the
@@ -267,6 +306,9 @@ std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
       (o.aim == AimMode::kMarkers  ? std::string("markers' midpoint")
        : o.aim == AimMode::kObject ? "object O" + std::to_string(o.aim_object)
                                    : std::string("target")) +
+      (o.aim_step_m > 0.0
+           ? ", a strip: moved " + Num(o.aim_step_m) + " m along track per image, centred"
+           : std::string()) +
       ", pointing error uniform +-" + Num(o.pointing_error_m) + " m per axis");
   add("camera: " + Num(o.ground_resolution_m) + " m/px at nadir, pixel " +
       Num(o.pixel_m * 1e6) + " um, focal " + Num(o.ModelFocalM()) + " m, sensor " +
@@ -291,18 +333,25 @@ std::vector<std::string> DescribeScenario(const ScenarioOptions& o) {
   add("points: " +
       (!o.marker_list.empty() ? std::to_string(o.marker_list.size()) + " listed markers"
        : o.marker_grid_n > 0
-           ? std::to_string(o.marker_grid_n) + "x" + std::to_string(o.marker_grid_n) +
-                 " marker grid in " + Num(o.marker_grid_side_m) + " m, relief " +
-                 Num(o.marker_relief_m) + " m"
-       : o.n_markers == 0     ? std::string("no markers")
+           ? std::to_string(o.marker_grid_n) + "x" + std::to_string(o.MarkerGridRows()) +
+                 " marker grid in " + Num(o.marker_grid_side_m) + " m" +
+                 (o.MarkerGridCrossM() != o.marker_grid_side_m
+                      ? " along x " + Num(o.MarkerGridCrossM()) + " m across"
+                      : std::string()) +
+                 ", relief " + Num(o.marker_relief_m) + " m"
+       : o.n_markers == 0 ? std::string("no markers")
        : o.n_markers == 1
            ? std::string("1 marker at the target")
            : std::to_string(o.n_markers) + " markers " + Num(o.marker_separation_m) +
                  " m apart on the ground track") +
       (o.object_grid_n > 0
            ? ", " + std::to_string(o.object_grid_n) + "x" +
-                 std::to_string(o.object_grid_n) + " objects in " +
-                 Num(o.object_grid_side_m) + " m at h " + Num(o.object_h_m) + " m"
+                 std::to_string(o.ObjectGridRows()) + " objects in " +
+                 Num(o.object_grid_side_m) + " m" +
+                 (o.ObjectGridCrossM() != o.object_grid_side_m
+                      ? " along x " + Num(o.ObjectGridCrossM()) + " m across"
+                      : std::string()) +
+                 " at h " + Num(o.object_h_m) + " m"
            : std::string()) +
       (o.check_points.empty()
            ? std::string()

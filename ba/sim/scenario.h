@@ -63,6 +63,14 @@ struct ScenarioOptions {
   std::vector<double> rolls_rad;
   AimMode aim = AimMode::kMarkers;
   int aim_object = 7;  // 1-based object number for AimMode::kObject
+  // A strip (> 0, m): exposure k of n is aimed at the aim point above moved along track
+  // by (k - (n - 1) / 2) * aim_step_m (set back on the ground at the aim point's
+  // height), its time solved from its pitch toward that point: with pitch 0 a nadir
+  // strip whose footprint (sensor_cols * ground_resolution_m along track) sees each
+  // ground point in about footprint / aim_step_m images. 0 = every exposure aimed at
+  // the one aim point. Needs a given sensor (sensor_cols/sensor_rows; the automatic one
+  // would hold the whole strip in every image) and no telemetry.
+  double aim_step_m = 0.0;
   // Uniform pointing error on the ground, +-pointing_error_m per east/north axis of the
   // aim point (m; 0 = exact aiming). It stands for all aiming errors of the platform.
   double pointing_error_m = 1200.0;
@@ -108,12 +116,25 @@ struct ScenarioOptions {
   int marker_grid_n = 0;
   double marker_grid_side_m = 5000.0;
   double marker_relief_m = 0.0;
+  // A rectangular marker grid: marker_grid_n columns along track by marker_grid_rows
+  // rows across (0 = marker_grid_n rows), filling marker_grid_side_m along track by
+  // marker_grid_cross_m across (m; 0 = marker_grid_side_m), numbered column by column
+  // (M(column * rows + row + 1)): a field spread over a strip.
+  int marker_grid_rows = 0;
+  double marker_grid_cross_m = 0.0;
   // Objects (role object), ids O1..: an object_grid_n x object_grid_n grid whose corners
   // are the corners of a square of side object_grid_side_m centred object_offset_* from
   // the target. Grid columns step along track (forward), rows across track (to the
   // right), numbered column by column (Fortran order): O7 of 4x4 = column 2, row 3.
   int object_grid_n = 0;
   double object_grid_side_m = 2000.0;
+  // A rectangular object grid: object_grid_n columns along track by object_grid_rows
+  // rows across (0 = object_grid_n rows, the square), filling object_grid_side_m along
+  // track by object_grid_cross_m across (m; 0 = object_grid_side_m), numbered column by
+  // column: O(column * rows + row + 1). A square grid has at most 100 columns, a
+  // rectangular one 10000 columns, 1000 rows and 1000000 objects.
+  int object_grid_rows = 0;
+  double object_grid_cross_m = 0.0;
   double object_h_m = 0.0;  // true height above the ellipsoid
   double object_offset_along_m = 0.0;
   double object_offset_cross_m = 0.0;
@@ -189,6 +210,21 @@ struct ScenarioOptions {
   bool IsValidTelemetry(std::string* why) const;
   // The theta model's part of IsValid.
   bool IsValidThetaModel(std::string* why) const;
+
+  // Rows of the object and marker grids (the given rows, else the square's), and the
+  // grids' across-track sides (m).
+  int ObjectGridRows() const {
+    return object_grid_rows > 0 ? object_grid_rows : object_grid_n;
+  }
+  int MarkerGridRows() const {
+    return marker_grid_rows > 0 ? marker_grid_rows : marker_grid_n;
+  }
+  double ObjectGridCrossM() const {
+    return object_grid_cross_m > 0.0 ? object_grid_cross_m : object_grid_side_m;
+  }
+  double MarkerGridCrossM() const {
+    return marker_grid_cross_m > 0.0 ? marker_grid_cross_m : marker_grid_side_m;
+  }
 
   // Model focal length (m) implied by the resolution.
   double ModelFocalM() const { return pixel_m * altitude_m / ground_resolution_m; }

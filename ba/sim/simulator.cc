@@ -125,9 +125,10 @@ class Simulation {
     bool eop_ok = true;
     auto state_at = [this, &eop_ok](double dt) { return StateAtOffset(dt, &eop_ok); };
     const int n = static_cast<int>(o_.pitches_rad.size());
-    for (double pitch : o_.pitches_rad) {
+    for (int k = 0; k < n; ++k) {
       double dt;
-      if (!SolveTimeForPitch(state_at, r_->aim_point_j, pitch, kPitchWindowS, &dt, error))
+      if (!SolveTimeForPitch(state_at, StripAimPoint(k), o_.pitches_rad[k], kPitchWindowS,
+                             &dt, error))
         return false;
       r_->pitch_solved_offset_s.push_back(dt);
     }
@@ -168,7 +169,7 @@ class Simulation {
       states_.push_back(StateAt(r_->orbit, epoch, eop));
       epochs_.push_back(epoch);
       r_->time_offset_s.push_back(SecondsBetween(t0_, epoch));
-      r_->pitch_rad.push_back(PitchTo(states_.back(), r_->aim_point_j));
+      r_->pitch_rad.push_back(PitchTo(states_.back(), StripAimPoint(k)));
       out_->images.push_back(image);
     }
     return true;
@@ -280,12 +281,27 @@ class Simulation {
     return true;
   }
 
-  // The aim point of exposure k: the scenario's, moved across track by altitude *
+  // The aim point of exposure k before its roll: the scenario's, or on a strip
+  // (ScenarioOptions::aim_step_m) that point moved along track by the image's step
+  // from the strip's centre, dropped back to the aim point's height (100 km along the
+  // tangent plane would rise 0.8 km above the ground).
+  Eigen::Vector3d StripAimPoint(size_t k) const {
+    if (o_.aim_step_m == 0.0) return r_->aim_point_j;
+    const double n = static_cast<double>(o_.pitches_rad.size());
+    const double along_m = (static_cast<double>(k) - 0.5 * (n - 1.0)) * o_.aim_step_m;
+    const double h_m = GeodeticFromEcef(r_->aim_point_j).h_m;
+    Geodetic g = GeodeticFromEcef(r_->aim_point_j + along_m * r_->track.along_j);
+    g.h_m = h_m;
+    return EcefFromGeodetic(g);
+  }
+
+  // The aim point of exposure k: StripAimPoint's, moved across track by altitude *
   // tan(roll_k) when the exposures have rolls (the field then falls elsewhere in the
   // frame).
   Eigen::Vector3d RolledAimPoint(size_t k) const {
-    if (o_.rolls_rad.empty()) return r_->aim_point_j;
-    return r_->aim_point_j + o_.altitude_m * std::tan(o_.rolls_rad.at(k)) * r_->track.cross_j;
+    if (o_.rolls_rad.empty()) return StripAimPoint(k);
+    return StripAimPoint(k) +
+           o_.altitude_m * std::tan(o_.rolls_rad.at(k)) * r_->track.cross_j;
   }
 
   // The true total clock offset (s): camera.csv's model value (0) plus the error.
