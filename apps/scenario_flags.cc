@@ -400,6 +400,19 @@ bool OptionsFromFlags(ScenarioOptions* o, std::string* why) {
     // IsValid names fields; the telemetry refusals name the flags that clash.
     if (why->rfind("telemetry/", 0) == 0)
       *why = "--telemetry with --" + why->substr(std::string("telemetry/").size());
+    // The strip's and the grids' rules, said in flags (their ranges alone pass).
+    static const char* const kFlagOf[][2] = {
+        {"aim_step_m/sensor_cols:", "--aim_step_m with --sensor_cols=0:"},
+        {"aim_step_m:", "--aim_step_m:"},
+        {"object_grid/object_grid_rows:", "--object_grid with --object_grid_rows:"},
+        {"object_grid:", "--object_grid:"},
+    };
+    for (const auto& [field, flag] : kFlagOf) {
+      if (why->rfind(field, 0) == 0) {
+        *why = flag + why->substr(std::string(field).size());
+        break;
+      }
+    }
     return false;
   }
   return true;

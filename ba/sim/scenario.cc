@@ -93,7 +93,8 @@ bool ScenarioOptions::IsValid(std::string* why) const {
   // image hold the whole strip, every point seen everywhere.
   if (aim_step_m > 0.0 && sensor_cols == 0)
     return Fail(why, "aim_step_m/sensor_cols",
-                "a given sensor (sensor_cols/sensor_rows > 0) with a strip", sensor_cols);
+                "a given sensor (sensor_cols and sensor_rows > 0) with a strip",
+                sensor_cols);
   if (!(pointing_error_m >= 0.0 && pointing_error_m <= 20e3))
     return Fail(why, "pointing_error_m", "0 to 20000 m", pointing_error_m);
   if (!(ground_resolution_m > 0.0 && ground_resolution_m <= 1000.0))
@@ -140,7 +141,9 @@ bool ScenarioOptions::IsValid(std::string* why) const {
     return Fail(why, "object_grid_rows", "0 (a square grid) to 1000 rows",
                 object_grid_rows);
   if (object_grid_rows == 0 && (object_grid_n < 0 || object_grid_n > 100))
-    return Fail(why, "object_grid", "0 to 100 objects per side", object_grid_n);
+    return Fail(why, "object_grid",
+                "0 to 100 objects per side of a square grid (object_grid_rows 0)",
+                object_grid_n);
   if (object_grid_rows > 0 && (object_grid_n < 0 || object_grid_n > 10000))
     return Fail(why, "object_grid", "0 to 10000 columns with object_grid_rows",
                 object_grid_n);
