@@ -93,9 +93,10 @@ DEFINE_string(interior_error_true, "",
               "true minus model interior 'cx_px,cy_px,k1,k2,k3,p1,p2' instead of a draw "
               "(empty: draw)");
 // Points.
-DEFINE_int32(marker_grid, 0,
-             "N > 0: an N x N grid of markers (a calibration field) centred on the target, "
-             "replacing --n_markers");
+DEFINE_int32(
+    marker_grid, 0,
+    "N > 0: an N x N grid of markers (a calibration field) centred on the target, "
+    "replacing --n_markers (with --marker_grid_rows: N columns along track)");
 DEFINE_double(marker_grid_side_m, 5000.0, "side of the square the marker grid fills, m");
 DEFINE_int32(marker_grid_rows, 0,
              "> 0: the marker grid has this many rows across track (--marker_grid "
@@ -113,7 +114,8 @@ DEFINE_double(marker_h_m, 0.0, "marker height above the ellipsoid, m");
 DEFINE_string(markers_llh, "",
               "explicit markers 'lat_deg,lon_deg,h_m;...' (replaces --n_markers)");
 DEFINE_int32(object_grid, 0,
-             "N: an N x N grid of objects O1..O(N*N), Fortran order; 0 = none");
+             "N: an N x N grid of objects O1..O(N*N), Fortran order (with "
+             "--object_grid_rows: N columns along track, up to 10000); 0 = none");
 DEFINE_double(object_grid_side_m, 2000.0, "side of the square the grid fills, m");
 DEFINE_int32(object_grid_rows, 0,
              "> 0: the object grid has this many rows across track (--object_grid "
