@@ -8,8 +8,12 @@
 # control points) over 62.4 km along x 5.4 km across, whose along-track ends lie half a
 # step inside the place where coverage falls below 3: sightings run from 3 at the ends
 # through 10 inside. Per pass 10,100 points and ~96,100 observations: P = 2 gives
-# ~192,000, P = 20 ~1.92M (200,000 tie points, 2,000 control points), the issue's
+# 192,249, P = 20 1,922,510 (200,000 tie points, 2,000 control points), the issue's
 # 200k -> 2M family. A set of P passes is the first P passes of a larger one.
+# Centroid noise of 0.3 px before the rounding: in a straight nadir strip a point's
+# row is nearly the same in all its images, so without it their rounding errors are one
+# error, which the point's position absorbs (adjust's sigma0 at 2 passes: 0.92 without
+# it, 0.98 with it).
 # Columns: the set (images, points, control points, observations, sightings per point
 # min / median / max over every point, its size on disk), simulate's wall time and peak
 # memory (/usr/bin/time -v), then as scale.sh adjust's wall time, CPU, iterations, time
@@ -59,7 +63,7 @@ for p in "${passes[@]}"; do
     --sensor_rows=2000 --object_grid=400 --object_grid_rows=25 \
     --object_grid_side_m=62400 --object_grid_cross_m=5400 --marker_grid=20 \
     --marker_grid_rows=5 --marker_grid_side_m=62400 --marker_grid_cross_m=5400 \
-    --out="$dir/set" >"$dir/simulate.out" 2>"$dir/simulate.time"
+    --centroid_sigma_px=0.3 --out="$dir/set" >"$dir/simulate.out" 2>"$dir/simulate.time"
   set_dir="$dir/set"
   images=$(($(wc -l <"$set_dir/images.csv") - 1))
   points=$(($(wc -l <"$set_dir/points.csv") - 1))
