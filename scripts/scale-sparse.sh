@@ -18,7 +18,7 @@
 # min / median / max over every point, its size on disk), simulate's wall time and peak
 # memory (/usr/bin/time -v), then as scale.sh adjust's wall time, CPU, iterations, time
 # per Levenberg-Marquardt iteration, linear solver and covariance seconds from adjust's
-# "timing:" line, and its peak memory. REPS=k (default 1) repeats each adjustment and
+# "timing:" line, the parts the covariance held the reduced system in, and its peak memory. REPS=k (default 1) repeats each adjustment and
 # takes the median wall time (peak memory: the largest); THREADS=n and SCHUR= as in
 # scale.sh; ADJUST=0 simulates and counts only (the adjust columns are then "-").
 # Usage: [REPS=k] [THREADS=n] [SCHUR=batched|ceres] [ADJUST=0] scripts/scale-sparse.sh [BUILD_DIR] [OUT_DIR] [PASSES...]
@@ -51,8 +51,8 @@ gib() { echo "$1 / 1048576" | bc -l; }
 wall="Elapsed (wall clock) time (h:mm:ss or m:ss)"
 rss="Maximum resident set size (kbytes)"
 
-printf "| passes | images | points | control points | observations | sightings min / median / max | set MiB | simulate s | simulate peak RSS GiB | adjust wall s | CPU s | iterations | s / iteration (median) | linear solver s | covariance s | solver | eliminator | peak RSS GiB |\n"
-printf "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+printf "| passes | images | points | control points | observations | sightings min / median / max | set MiB | simulate s | simulate peak RSS GiB | adjust wall s | CPU s | iterations | s / iteration (median) | linear solver s | covariance s | solver | eliminator | covariance parts | peak RSS GiB |\n"
+printf "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
 for p in "${passes[@]}"; do
   dir="$out/passes$p"
   rm -rf "$dir"
@@ -81,7 +81,7 @@ for p in "${passes[@]}"; do
   set_mib=$(du -sm "$set_dir" | cut -f1)
   sim_s=$(field "$dir/simulate.time" "$wall" | seconds)
   sim_gib=$(gib "$(field "$dir/simulate.time" "$rss")")
-  row_adjust="- | - | - | - | - | - | - | - | -"
+  row_adjust="- | - | - | - | - | - | - | - | - | -"
   if [ "${ADJUST:-1}" != 0 ]; then
     for rep in $(seq 1 "${REPS:-1}"); do
       rm -rf "$dir/adjust"
@@ -99,9 +99,10 @@ for p in "${passes[@]}"; do
     lin=$(timing "$o" 'linear solver \([0-9.]*\) s')
     cov=$(timing "$o" 'covariance \([0-9.]*\) s')
     solver=$(timing "$o" '; \([A-Z_]*\) on ')
-    elim=$(timing "$o" 'eliminator \([^ ]*\)')
-    row_adjust=$(printf "%s | %s | %s | %s | %s | %s | %s | %s | %.2f" "$full_s" "$cpu_s" \
-      "$iters" "$per" "$lin" "$cov" "$solver" "$elim" "$(gib "$kb")")
+    elim=$(timing "$o" 'eliminator \([^ ;]*\)')
+    parts=$(timing "$o" 'covariance in \([0-9]*\) part')
+    row_adjust=$(printf "%s | %s | %s | %s | %s | %s | %s | %s | %s | %.2f" "$full_s" \
+      "$cpu_s" "$iters" "$per" "$lin" "$cov" "$solver" "$elim" "$parts" "$(gib "$kb")")
   fi
   printf "| %s | %s | %s | %s | %s | %s | %s | %s | %.2f | %s |\n" "$p" "$images" "$points" \
     "$control" "$obs" "$sightings" "$set_mib" "$sim_s" "$sim_gib" "$row_adjust"
