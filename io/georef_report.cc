@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string>
+#include <unordered_map>
 
 #include "ba/geometry/wgs84.h"
 #include "io/fit_warnings.h"
@@ -93,17 +95,22 @@ std::string TruthSection(const ImageSet& set, const std::vector<LocatedPoint>& p
   if (!set.truth) return "";
   double worst = 0.0, sum = 0.0;
   int n = 0;
+  // The truth rows by id, once (a scan per point made a 200,000-point report quadratic:
+  // 75 s). A repeated id is refused when truth/points.csv is read.
+  std::unordered_map<std::string, const Truth::PointTruth*> truth_of;
+  truth_of.reserve(set.truth->points.size());
+  for (const Truth::PointTruth& t : set.truth->points) truth_of.emplace(t.point_id, &t);
   for (const LocatedPoint& p : points) {
     if (!p.located || set.points[p.point].role == PointRole::kControl) continue;
-    for (const Truth::PointTruth& t : set.truth->points)
-      if (t.point_id == set.points[p.point].id) {
-        const Eigen::Vector3d x = EcefFromGeodetic(
-            Geodetic{t.lat_deg * kDegToRad, t.lon_deg * kDegToRad, t.h_m});
-        const double e = (p.position_m - x).norm();
-        worst = std::max(worst, e);
-        sum += e * e;
-        ++n;
-      }
+    const auto it = truth_of.find(set.points[p.point].id);
+    if (it == truth_of.end()) continue;
+    const Truth::PointTruth& t = *it->second;
+    const Eigen::Vector3d x =
+        EcefFromGeodetic(Geodetic{t.lat_deg * kDegToRad, t.lon_deg * kDegToRad, t.h_m});
+    const double e = (p.position_m - x).norm();
+    worst = std::max(worst, e);
+    sum += e * e;
+    ++n;
   }
   if (n == 0) return "";
   return "\n## Against the simulator's truth (truth/; not used by the solve)\n\n3-D "

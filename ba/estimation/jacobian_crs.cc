@@ -24,7 +24,7 @@ struct Column {  // of a wanted block
   const ceres::Manifold* manifold = nullptr;
 };
 
-struct Scratch {
+struct alignas(64) Scratch {  // one per thread, on its own cache lines
   std::vector<double> residual;
   std::vector<std::vector<double>> ambient;
   std::vector<double*> jacobians;

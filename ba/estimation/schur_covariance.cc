@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 #include <unordered_map>
 
 #include "ba/estimation/jacobian_crs.h"
@@ -37,6 +38,7 @@ struct PointSystem {
   SmallMatrix w;
   Eigen::MatrixXd b;  // touched x e
   std::vector<int> touched;
+  std::vector<int> local;  // Build's scratch: reduced column -> index in `touched`
 };
 
 class SchurWorker {
@@ -87,7 +89,7 @@ class SchurWorker {
                  std::vector<std::vector<int>>* rows) {
     points->assign(first_.size(), {});
     for (size_t k = 0; k < first_.size(); ++k)
-      Touched(static_cast<int>(k), &(*points)[k]);
+      Touched(static_cast<int>(k), &(*points)[k], &local_);
     rows->clear();
     for (int r : free_rows_) {
       rows->emplace_back();
@@ -107,8 +109,10 @@ class SchurWorker {
     for (int q = row_start_[k]; q < row_start_[k + 1]; ++q) AddRow(rows_[q], -1.0, s);
   }
 
-  // The reduced columns block k's rows touch, ascending.
-  void Touched(int k, std::vector<int>* touched) {
+  // The reduced columns block k's rows touch, ascending. `local` (reduced columns, all
+  // -1) is scratch, left as it was found.
+  void Touched(int k, std::vector<int>* touched, std::vector<int>* local) const {
+    std::vector<int>& local_ = *local;
     touched->clear();
     for (int q = row_start_[k]; q < row_start_[k + 1]; ++q) {
       const int r = rows_[q];
@@ -124,9 +128,12 @@ class SchurWorker {
     for (int c : *touched) local_[c] = -1;
   }
 
-  void Build(int k, PointSystem* p) {
+  // Const, with its scratch in *p: the marginals' threads each build their own points.
+  void Build(int k, PointSystem* p) const {
     const int e = size_[k], first = first_[k];
-    Touched(k, &p->touched);
+    if (p->local.empty()) p->local.assign(j_.num_cols - ne_, -1);
+    std::vector<int>& local_ = p->local;
+    Touched(k, &p->touched, &local_);
     for (size_t t = 0; t < p->touched.size(); ++t) local_[p->touched[t]] = static_cast<int>(t);
     p->w = SmallMatrix::Zero(e, e);
     p->b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p->touched.size()), e);
@@ -307,16 +314,21 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
   };
   // Appends rows_in_touched_order (a point's B_k times a 3x3 factor) to the batch,
   // its rows in the part's order.
-  const auto append = [&](const Eigen::MatrixXd& product, int part,
-                          const std::vector<int>& touched) {
+  const auto append_to = [&](const Eigen::MatrixXd& product, int part,
+                             const std::vector<int>& touched, Eigen::MatrixXd* to,
+                             Eigen::Index* at) {
     const Eigen::Index e = product.cols();
     if (parts.shared == 0) {  // the one dense part: the natural order
-      batch.block(0, filled, product.rows(), e) = product;
+      to->block(0, *at, product.rows(), e) = product;
     } else {
       for (size_t t = 0; t < touched.size(); ++t)
-        batch.block(s.PartIndex(part, touched[t]), filled, 1, e) = product.row(t);
+        to->block(s.PartIndex(part, touched[t]), *at, 1, e) = product.row(t);
     }
-    filled += e;
+    *at += e;
+  };
+  const auto append = [&](const Eigen::MatrixXd& product, int part,
+                          const std::vector<int>& touched) {
+    append_to(product, part, touched, &batch, &filled);
   };
   double condition = 0.0;
   std::vector<bool> dropped(input.eliminated.size(), false);
@@ -409,39 +421,58 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
     out->eliminated[k] = TangentToAmbientCovariance(
         problem, input.eliminated[k], d.asDiagonal() * symmetric * d.asDiagonal());
   };
-  std::vector<std::pair<int, SmallMatrix>> pending;  // the batch's points and W^-1
-  Eigen::MatrixXd y;
-  const auto flush_marginals = [&]() {
-    if (pending.empty()) return;
-    const int n = s.PartColumns(batch_part);
-    y.noalias() = s.PartInverse(batch_part) * batch.topLeftCorner(n, filled);
-    Eigen::Index at = 0;
-    for (const auto& [k, inv] : pending) {
-      const Eigen::Index e = inv.rows();
-      finish(k, inv + batch.block(0, at, n, e).transpose() * y.middleCols(at, e));
-      at += e;
+  const Eigen::Index batch_rows = batch.rows(), batch_cols = batch.cols();
+  batch.resize(0, 0);
+  // The points in two fixed halves, one per thread: each point's marginal is its own
+  // (nothing is summed across points), so the bits do not depend on the threads.
+  const auto marginals = [&](int from, int to) {
+    PointSystem q;
+    SmallMatrix inv, r;
+    double c = 0.0;
+    Eigen::MatrixXd gk, y, s_tt, own(batch_rows, batch_cols);
+    Eigen::Index used = 0;
+    int own_part = 0;
+    std::vector<std::pair<int, SmallMatrix>> pending;  // the batch's points and W^-1
+    const auto flush_marginals = [&]() {
+      if (pending.empty()) return;
+      const int n = s.PartColumns(own_part);
+      y.noalias() = s.PartInverse(own_part) * own.topLeftCorner(n, used);
+      Eigen::Index at = 0;
+      for (const auto& [k, w] : pending) {
+        const Eigen::Index e = w.rows();
+        finish(k, w + own.block(0, at, n, e).transpose() * y.middleCols(at, e));
+        at += e;
+      }
+      pending.clear();
+      used = 0;
+    };
+    for (int k = from; k < to; ++k) {
+      if (dropped[k]) continue;
+      worker.Build(k, &q);
+      InvertPoint(q.w, INFINITY, &inv, &r, &c);  // succeeded in the first pass
+      const int t = static_cast<int>(q.touched.size()), part = s.PartOf(q.touched);
+      gk.noalias() = q.b * inv;
+      if (t == s.PartColumns(part) && t > 0) {
+        if (part != own_part || used + q.w.rows() > own.cols()) flush_marginals();
+        own_part = part;
+        append_to(gk, part, q.touched, &own, &used);
+        pending.emplace_back(k, inv);
+        continue;
+      }
+      s.Gather(part, q.touched, &s_tt);
+      finish(k, inv + gk.transpose() * (s_tt * gk));
     }
-    pending.clear();
-    filled = 0;
+    flush_marginals();
   };
-  Eigen::MatrixXd s_tt;
-  for (int k = 0; k < worker.blocks(); ++k) {
-    if (dropped[k]) continue;
-    worker.Build(k, &p);
-    InvertPoint(p.w, INFINITY, &w_inv, &root, &condition);  // succeeded in the first pass
-    const int t = static_cast<int>(p.touched.size()), part = s.PartOf(p.touched);
-    g.noalias() = p.b * w_inv;
-    if (t == s.PartColumns(part) && t > 0) {
-      if (part != batch_part || filled + p.w.rows() > batch.cols()) flush_marginals();
-      batch_part = part;
-      append(g, part, p.touched);
-      pending.emplace_back(k, w_inv);
-      continue;
-    }
-    s.Gather(part, p.touched, &s_tt);
-    finish(k, w_inv + g.transpose() * (s_tt * g));
+  const int half = worker.blocks() / 2;
+  if (options.threads > 1) {
+    std::thread other([&]() { marginals(half, worker.blocks()); });
+    marginals(0, half);
+    other.join();
+  } else {
+    marginals(0, half);
+    marginals(half, worker.blocks());
   }
-  flush_marginals();
   return true;
 }
 

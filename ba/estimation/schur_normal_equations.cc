@@ -345,20 +345,19 @@ void SchurNormalEquations::AccumulateResidual(const Residual& r, int k, Workspac
 
 bool SchurNormalEquations::Cost(double* cost) {
   // The same pieces and order as Linearize, so equal states give equal bits.
-  double sums[kPieces];
   ForEachPiece([&](int piece) {
     Workspace& ws = pieces_[piece];
-    sums[piece] = 0.0;
+    ws.sum = 0.0;
     ws.ok = ForEachResidualOf(piece, [&](const Residual& r, int k) {
       if (!EvaluateResidual(r, k, false, &ws)) return false;
-      sums[piece] += ws.cost;
+      ws.sum += ws.cost;
       return true;
     });
   });
   double sum = 0.0;
   for (int piece = 0; piece < kPieces; ++piece) {
     if (!pieces_[piece].ok) return false;
-    sum += sums[piece];
+    sum += pieces_[piece].sum;
   }
   *cost = sum;
   return true;
@@ -375,15 +374,14 @@ bool SchurNormalEquations::Linearize(double* cost) {
     if (!r.manifold->PlusJacobian(r.values, plus.data())) return false;
     plus_jacobian_[b] = plus;
   }
-  double sums[kPieces];
   ForEachPiece([&](int piece) {
     Workspace& ws = pieces_[piece];
     ws.u.setZero();
     ws.g_f.setZero();
-    sums[piece] = 0.0;
+    ws.sum = 0.0;
     ws.ok = ForEachResidualOf(piece, [&](const Residual& r, int k) {
       if (!EvaluateResidual(r, k, true, &ws)) return false;
-      sums[piece] += ws.cost;
+      ws.sum += ws.cost;
       AccumulateResidual(r, k, &ws);
       return true;
     });
@@ -393,7 +391,7 @@ bool SchurNormalEquations::Linearize(double* cost) {
   g_f_.setZero();
   for (int piece = 0; piece < kPieces; ++piece) {
     if (!pieces_[piece].ok) return false;
-    sum += sums[piece];
+    sum += pieces_[piece].sum;
     u_ += pieces_[piece].u;
     g_f_ += pieces_[piece].g_f;
   }

@@ -113,7 +113,10 @@ class SchurNormalEquations {
   };
   // One piece's work space: one residual's values and Jacobians, and the piece's share
   // of the reduced information and gradient.
-  struct Workspace {
+  // One per piece, each on its own cache lines: its cost is written per residual, and a
+  // line shared by the two threads' workspaces would be passed between the cores at
+  // every write (the second thread then gave no gain).
+  struct alignas(64) Workspace {
     std::vector<double> residual;
     std::vector<std::vector<double>> ambient, tangent;
     std::vector<double*> jacobian;  // per parameter: its tangent Jacobian (nr x tangent)
@@ -122,6 +125,7 @@ class SchurNormalEquations {
     Eigen::MatrixXd u;    // nf x nf, lower triangle
     Eigen::VectorXd g_f;  // nf
     double cost = 0.0;
+    double sum = 0.0;  // the piece's cost so far
     bool ok = true;
   };
 
@@ -157,7 +161,7 @@ class SchurNormalEquations {
   std::vector<Eigen::MatrixXd> plus_jacobian_;  // per reduced block with a manifold
   Workspace pieces_[kPieces];
   // Work space of Solve: S, the other piece's share of it, and each piece's batch.
-  struct SolveSpace {
+  struct alignas(64) SolveSpace {  // (own cache lines, as Workspace)
     Eigen::MatrixXd batch, partial;
     Eigen::VectorXd h_batch, bg;
     bool ok = true;
