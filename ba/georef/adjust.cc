@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <thread>
 
 #include "ba/calib/camera_record.h"
 #include "ba/calib/ceres_calibration.h"
@@ -162,13 +163,19 @@ void RecordCameras(const ImageSet& set, const AdjustOptions& options,
 
 // Every point of the set in set order: the adjusted objects and estimated markers, the
 // check points located with the adjusted calibration (`checks`), the rest with a note.
+// Each point on its own (its lines of sight, convergence angle, CE90 and LE90), the
+// points in two fixed halves on up to two threads; the results and warnings are then
+// recorded in point order, so nothing depends on the threads.
 void RecordPoints(const ImageSet& set, const std::vector<Exposure>& exposures,
                   const std::vector<CameraCalibrationInput>& adjusted,
                   const AdjustmentStart& start, EstimationProblem& p,
                   const CovarianceResult* covariance, const std::vector<int>& point_slot,
-                  const GeorefResult& checks, AdjustResult* result) {
-  for (size_t k = 0; k < set.points.size(); ++k) {
-    LocatedPoint lp;
+                  const GeorefResult& checks, int threads, AdjustResult* result) {
+  const size_t n = set.points.size();
+  std::vector<LocatedPoint> points(n);
+  std::vector<std::string> warnings(n);
+  const auto record = [&](size_t k) {
+    LocatedPoint& lp = points[k];
     lp.point = static_cast<int>(k);
     lp.n_images = start.n_images[k];
     lp.n_observations = static_cast<int>(start.observations[k].size());
@@ -192,14 +199,27 @@ void RecordPoints(const ImageSet& set, const std::vector<Exposure>& exposures,
       if (MakeLinesOfSight(set, exposures, adjusted, start.observations[k], &lines, &no_line))
         lp.convergence_rad = LargestConvergenceAngle(lines);
       else
-        result->warnings.push_back("point '" + set.points[k].id +
-                                   "': no convergence angle: " + no_line);
+        warnings[k] =
+            "point '" + set.points[k].id + "': no convergence angle: " + no_line;
       lp.iterations = result->calibration.iterations;
       FinishLocatedPoint(set, &lp);
     } else {
       lp.note = p.point_used(k) ? "held at the catalogue" : "not observed";
     }
-    result->points.push_back(lp);
+  };
+  const auto range = [&](size_t from, size_t to) {
+    for (size_t k = from; k < to; ++k) record(k);
+  };
+  if (threads > 1) {
+    std::thread other([&]() { range(n / 2, n); });
+    range(0, n / 2);
+    other.join();
+  } else {
+    range(0, n);
+  }
+  for (size_t k = 0; k < n; ++k) {
+    if (!warnings[k].empty()) result->warnings.push_back(warnings[k]);
+    result->points.push_back(std::move(points[k]));
   }
 }
 
@@ -275,7 +295,8 @@ bool RunAdjustment(const ImageSet& set, const AdjustOptions& options,
   for (const std::string& w : checks.warnings) result->warnings.push_back(w);
   result->checks = checks.checks;
   RecordPoints(set, exposures, context.calibration, start, p,
-               have_cov ? &covariance : nullptr, point_slot, checks, result);
+               have_cov ? &covariance : nullptr, point_slot, checks,
+               options.solver.schur_threads, result);
   result->calibration.seconds = SecondsSince(start_time);
   return true;
 }
