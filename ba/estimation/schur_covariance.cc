@@ -112,29 +112,29 @@ class SchurWorker {
   // The reduced columns block k's rows touch, ascending. `local` (reduced columns, all
   // -1) is scratch, left as it was found.
   void Touched(int k, std::vector<int>* touched, std::vector<int>* local) const {
-    std::vector<int>& local_ = *local;
+    std::vector<int>& slot = *local;
     touched->clear();
     for (int q = row_start_[k]; q < row_start_[k + 1]; ++q) {
       const int r = rows_[q];
       for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i) {
         const int c = j_.cols[i] - ne_;
-        if (c >= 0 && local_[c] < 0) {
-          local_[c] = 0;
+        if (c >= 0 && slot[c] < 0) {
+          slot[c] = 0;
           touched->push_back(c);
         }
       }
     }
     std::sort(touched->begin(), touched->end());
-    for (int c : *touched) local_[c] = -1;
+    for (int c : *touched) slot[c] = -1;
   }
 
   // Const, with its scratch in *p: the marginals' threads each build their own points.
   void Build(int k, PointSystem* p) const {
     const int e = size_[k], first = first_[k];
     if (p->local.empty()) p->local.assign(j_.num_cols - ne_, -1);
-    std::vector<int>& local_ = p->local;
-    Touched(k, &p->touched, &local_);
-    for (size_t t = 0; t < p->touched.size(); ++t) local_[p->touched[t]] = static_cast<int>(t);
+    std::vector<int>& slot = p->local;
+    Touched(k, &p->touched, &slot);
+    for (size_t t = 0; t < p->touched.size(); ++t) slot[p->touched[t]] = static_cast<int>(t);
     p->w = SmallMatrix::Zero(e, e);
     p->b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p->touched.size()), e);
     double ev[kMaxBlock];
@@ -148,11 +148,11 @@ class SchurWorker {
       for (int i = j_.rows[r]; i < j_.rows[r + 1]; ++i) {
         if (j_.cols[i] < ne_) continue;
         const double v = j_.values[i] * scale_[j_.cols[i]];
-        const int t = local_[j_.cols[i] - ne_];
+        const int t = slot[j_.cols[i] - ne_];
         for (int a = 0; a < e; ++a) p->b(t, a) += v * ev[a];
       }
     }
-    for (int c : p->touched) local_[c] = -1;
+    for (int c : p->touched) slot[c] = -1;
   }
 
   int blocks() const { return static_cast<int>(first_.size()); }
