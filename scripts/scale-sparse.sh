@@ -18,9 +18,9 @@
 # min / median / max over every point, its size on disk), simulate's wall time and peak
 # memory (/usr/bin/time -v), then as scale.sh adjust's wall time, CPU, iterations, time
 # per Levenberg-Marquardt iteration, linear solver and covariance seconds from adjust's
-# "timing:" line, the parts the covariance held the reduced system in, and its peak memory. REPS=k (default 1) repeats each adjustment and
-# takes the median wall time (peak memory: the largest); THREADS=n and SCHUR= as in
-# scale.sh; ADJUST=0 simulates and counts only (the adjust columns are then "-").
+# "timing:" line, the parts the covariance held the reduced system in, and its peak
+# memory. REPS=k (default 1) repeats each adjustment and takes the median wall time
+# (peak memory: the largest); THREADS=n and SCHUR= as in scale.sh; ADJUST=0 simulates and counts only (the adjust columns are then "-").
 # Usage: [REPS=k] [THREADS=n] [SCHUR=batched|ceres] [ADJUST=0] scripts/scale-sparse.sh [BUILD_DIR] [OUT_DIR] [PASSES...]
 set -euo pipefail
 build=${1:-build}
@@ -35,18 +35,8 @@ for p in "${passes[@]}"; do
 done
 mkdir -p "$out"
 
-field() {  # field FILE "label": the value after "label: " in /usr/bin/time -v output
-  sed -n "s/^[[:space:]]*$2: //p" "$1"
-}
-seconds() {  # h:mm:ss or m:ss.ss -> seconds
-  awk -F: '{ s = 0; for (i = 1; i <= NF; ++i) s = s * 60 + $i; print s }'
-}
-median() {
-  sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
-}
-timing() {  # timing FILE REGEX: the number captured by REGEX in adjust's timing line
-  sed -n "s/^timing: .*$2.*/\1/p" "$1"
-}
+# field, seconds, median, timing
+source "$(dirname "$0")/scale-lib.sh"
 gib() { echo "$1 / 1048576" | bc -l; }
 wall="Elapsed (wall clock) time (h:mm:ss or m:ss)"
 rss="Maximum resident set size (kbytes)"
