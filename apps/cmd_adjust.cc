@@ -94,8 +94,9 @@ int RunAdjustCommand() {
     return UsageError(
         kName, "--schur_step: expected batched|ceres, found '" + FLAGS_schur_step + "'");
   options.solver.batched_schur = FLAGS_schur_step == "batched";
-  // The batched Schur step's threads (the bits do not depend on them); Ceres' own solver
-  // (a reduced system over dense_schur_max_columns) stays on one.
+  // The threads of the batched Schur step, the Schur covariance and the points' record
+  // (the bits do not depend on them); Ceres' own solver (a reduced system over
+  // dense_schur_max_columns) stays on one.
   options.solver.schur_threads =
       FLAGS_threads > 0
           ? FLAGS_threads

@@ -20,7 +20,8 @@
 # per Levenberg-Marquardt iteration, linear solver and covariance seconds from adjust's
 # "timing:" line, the parts the covariance held the reduced system in, and its peak
 # memory. REPS=k (default 1) repeats each adjustment and takes the median wall time
-# (peak memory: the largest); THREADS=n and SCHUR= as in scale.sh; ADJUST=0 simulates and counts only (the adjust columns are then "-").
+# (peak memory: the largest); THREADS=n and SCHUR= as in scale.sh; ADJUST=0 simulates
+# and counts only (the adjust columns are then "-").
 # Usage: [REPS=k] [THREADS=n] [SCHUR=batched|ceres] [ADJUST=0] scripts/scale-sparse.sh [BUILD_DIR] [OUT_DIR] [PASSES...]
 set -euo pipefail
 build=${1:-build}

@@ -39,11 +39,13 @@ struct SolverSettings {
   // Ceres' threads. Ceres sums residual blocks and Schur cells in a thread-dependent
   // order, so more than one thread makes the last digits differ from run to run.
   int num_threads = 1;
-  // The batched Schur step's threads (it uses up to 2): the same bits with any count.
+  // The batched Schur step's threads (it uses up to 2), also those of adjust's Schur
+  // covariance and points' record: the same bits with any count.
   int schur_threads = 1;
   // DENSE_SCHUR with points eliminated: boresight's own Levenberg-Marquardt with the
-  // batched Schur step (levenberg_marquardt.h; at 1M observations 5.7x faster per
-  // iteration than Ceres' DENSE_SCHUR, docs/performance.md); false: Ceres' own
+  // batched Schur step (levenberg_marquardt.h; at 1M observations 5.6x faster per
+  // iteration than Ceres' DENSE_SCHUR on one thread, 10.2x on two, docs/performance.md);
+  // false: Ceres' own
   // DENSE_SCHUR (the reference the batched step is tested against).
   bool batched_schur = true;
   bool IsValid(std::string* why) const;
