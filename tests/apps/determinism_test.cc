@@ -1,6 +1,6 @@
 // Determinism: the same flags and seed give byte-identical files, run after run (DESIGN
 // rule 7: run k uses the stream (seed, k); no wall times in files). Thread-count
-// invariance of series is tested in tests/experiments; adjust has no --threads.
+// invariance of series is tested in tests/experiments, adjust's here.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,15 +49,18 @@ TEST(DeterminismTest, SimulateAndCalibrateAreByteIdenticalRunAfterRun) {
   fs::remove_all(dir);
 }
 
-// adjust solves on one thread, so its files do not depend on scheduling (Ceres'
-// multi-threaded sums do); timings go to stdout only.
-TEST(DeterminismTest, AdjustIsByteIdenticalRunAfterRun) {
+// adjust's threads (the batched step, the Schur covariance, the points' record) cut the
+// work into fixed pieces summed in a fixed order, so its files depend neither on
+// scheduling nor on --threads (Ceres' multi-threaded sums would); timings go to stdout
+// only. Three runs on all cores, then one on one thread.
+TEST(DeterminismTest, AdjustIsByteIdenticalRunAfterRunAndOnOneThread) {
   const std::string dir = MakeTempDir("det-adjust");
   std::vector<std::vector<std::pair<std::string, std::string>>> outputs;
-  for (int repeat = 0; repeat < 3; ++repeat) {
+  for (int repeat = 0; repeat < 4; ++repeat) {
     const std::string out = dir + "/adj" + std::to_string(repeat);
-    const CommandResult r = RunBoresight("adjust --dataset=" + kSource +
-                                         "/data/examples/campaign --out=" + out);
+    const CommandResult r = RunBoresight(
+        "adjust --dataset=" + kSource + "/data/examples/campaign --out=" + out +
+        (repeat == 3 ? " --threads=1" : " --threads=2"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     outputs.push_back(Files(out));
   }
