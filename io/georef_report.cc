@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <sstream>
 #include <string>
-#include <unordered_map>
 
 #include "ba/geometry/wgs84.h"
+#include "ba/model/id_lookup.h"
 #include "io/fit_warnings.h"
 #include "io/number_format.h"
 
@@ -95,16 +95,13 @@ std::string TruthSection(const ImageSet& set, const std::vector<LocatedPoint>& p
   if (!set.truth) return "";
   double worst = 0.0, sum = 0.0;
   int n = 0;
-  // The truth rows by id, once (a scan per point made a 200,000-point report quadratic:
-  // 75 s). A repeated id is refused when truth/points.csv is read.
-  std::unordered_map<std::string, const Truth::PointTruth*> truth_of;
-  truth_of.reserve(set.truth->points.size());
-  for (const Truth::PointTruth& t : set.truth->points) truth_of.emplace(t.point_id, &t);
+  // (A repeated truth id is refused when truth/points.csv is read.)
+  const IdLookup truth_of(set.truth->points, &Truth::PointTruth::point_id);
   for (const LocatedPoint& p : points) {
     if (!p.located || set.points[p.point].role == PointRole::kControl) continue;
-    const auto it = truth_of.find(set.points[p.point].id);
-    if (it == truth_of.end()) continue;
-    const Truth::PointTruth& t = *it->second;
+    const int i = truth_of(set.points[p.point].id);
+    if (i < 0) continue;
+    const Truth::PointTruth& t = set.truth->points[i];
     const Eigen::Vector3d x =
         EcefFromGeodetic(Geodetic{t.lat_deg * kDegToRad, t.lon_deg * kDegToRad, t.h_m});
     const double e = (p.position_m - x).norm();

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <map>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
+#include "ba/model/id_lookup.h"
 #include "io/csv_table.h"
 #include "io/csv_writer.h"
 #include "io/field_readers.h"
@@ -16,25 +16,6 @@
 
 namespace boresight::io {
 namespace {
-
-// The index of each item of the set by its id, built once per file: a linear search
-// per row made reading a 200,000-point campaign's truth quadratic (minutes).
-template <typename T>
-class IdLookup {
- public:
-  explicit IdLookup(const std::vector<T>& items) {
-    index_.reserve(items.size());
-    for (size_t i = 0; i < items.size(); ++i)
-      index_.emplace(items[i].id, static_cast<int>(i));  // the first of a repeated id
-  }
-  int operator()(const std::string& id) const {
-    const auto it = index_.find(id);
-    return it == index_.end() ? -1 : it->second;
-  }
-
- private:
-  std::unordered_map<std::string, int> index_;
-};
 
 // Checks that the id in `column` is known (index >= 0) and not seen before in this file.
 bool CheckReference(const CsvRow& row, const std::string& column, const std::string& id,

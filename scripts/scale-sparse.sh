@@ -36,9 +36,8 @@ for p in "${passes[@]}"; do
 done
 mkdir -p "$out"
 
-# field, seconds, median, timing
+# field, seconds, median, gib, timing, adjust_runs, adjust_columns
 source "$(dirname "$0")/scale-lib.sh"
-gib() { echo "$1 / 1048576" | bc -l; }
 wall="Elapsed (wall clock) time (h:mm:ss or m:ss)"
 rss="Maximum resident set size (kbytes)"
 
@@ -74,26 +73,8 @@ for p in "${passes[@]}"; do
   sim_gib=$(gib "$(field "$dir/simulate.time" "$rss")")
   row_adjust="- | - | - | - | - | - | - | - | - | -"
   if [ "${ADJUST:-1}" != 0 ]; then
-    for rep in $(seq 1 "${REPS:-1}"); do
-      rm -rf "$dir/adjust"
-      /usr/bin/time -v "$bin" adjust --dataset="$set_dir" --out="$dir/adjust" \
-        --compare=false ${THREADS:+--threads="$THREADS"} ${SCHUR:+--schur_step="$SCHUR"} \
-        >"$dir/adjust.out.$rep" 2>"$dir/adjust.time.$rep"
-    done
-    full_s=$(for f in "$dir"/adjust.time.*; do field "$f" "$wall" | seconds; done | median)
-    cpu_s=$(for f in "$dir"/adjust.time.*; do
-      awk -F': ' '/User time|System time/ { s += $2 } END { print s }' "$f"; done | median)
-    kb=$(for f in "$dir"/adjust.time.*; do field "$f" "$rss"; done | sort -g | tail -1)
-    o="$dir/adjust.out.1"
-    iters=$(timing "$o" ' in \([0-9]*\) iterations')
-    per=$(for f in "$dir"/adjust.out.*; do timing "$f" '(median \([0-9.]*\) s per'; done | median)
-    lin=$(timing "$o" 'linear solver \([0-9.]*\) s')
-    cov=$(timing "$o" 'covariance \([0-9.]*\) s')
-    solver=$(timing "$o" '; \([A-Z_]*\) on ')
-    elim=$(timing "$o" 'eliminator \([^ ;]*\)')
-    parts=$(timing "$o" 'covariance in \([0-9]*\) part')
-    row_adjust=$(printf "%s | %s | %s | %s | %s | %s | %s | %s | %s | %.2f" "$full_s" \
-      "$cpu_s" "$iters" "$per" "$lin" "$cov" "$solver" "$elim" "$parts" "$(gib "$kb")")
+    adjust_runs "$bin" "$set_dir" "$dir"
+    row_adjust=$(adjust_columns "$dir")
   fi
   printf "| %s | %s | %s | %s | %s | %s | %s | %s | %.2f | %s |\n" "$p" "$images" "$points" \
     "$control" "$obs" "$sightings" "$set_mib" "$sim_s" "$sim_gib" "$row_adjust"

@@ -20,7 +20,7 @@ bin="$build/boresight"
 [ -x "$bin" ] || { echo "scale.sh: no $bin (build the boresight target)" >&2; exit 2; }
 mkdir -p "$out"
 
-# field, seconds, median, timing
+# field, seconds, median, timing, adjust_runs, adjust_columns
 source "$(dirname "$0")/scale-lib.sh"
 
 printf "| grid | observations | simulate s | adjust wall s | CPU s | iterations | s / iteration (median) | linear solver s | covariance s | solver | eliminator | covariance parts | peak RSS GiB |\n"
@@ -33,28 +33,8 @@ for n in "${grids[@]}"; do
     --pitch_to_deg=-25 --n_markers=20 --marker_separation_m=300 --object_grid="$n" \
     --object_grid_side_m=6000 --out="$dir/set" >"$dir/simulate.out" 2>"$dir/simulate.time"
   obs=$(($(wc -l <"$dir/set/observations.csv") - 1))
-  for rep in $(seq 1 "${REPS:-1}"); do
-    rm -rf "$dir/adjust"
-    /usr/bin/time -v "$bin" adjust --dataset="$dir/set" --out="$dir/adjust" \
-      --compare=false ${THREADS:+--threads="$THREADS"} ${SCHUR:+--schur_step="$SCHUR"} \
-      >"$dir/adjust.out.$rep" 2>"$dir/adjust.time.$rep"
-  done
+  adjust_runs "$bin" "$dir/set" "$dir"
   wall="Elapsed (wall clock) time (h:mm:ss or m:ss)"
   sim_s=$(field "$dir/simulate.time" "$wall" | seconds)
-  full_s=$(for f in "$dir"/adjust.time.*; do field "$f" "$wall" | seconds; done | median)
-  cpu_s=$(for f in "$dir"/adjust.time.*; do
-    awk -F': ' '/User time|System time/ { s += $2 } END { print s }' "$f"; done | median)
-  kb=$(for f in "$dir"/adjust.time.*; do field "$f" "Maximum resident set size (kbytes)"; done |
-    sort -g | tail -1)
-  o="$dir/adjust.out.1"
-  iters=$(timing "$o" ' in \([0-9]*\) iterations')
-  per=$(for f in "$dir"/adjust.out.*; do timing "$f" '(median \([0-9.]*\) s per'; done | median)
-  lin=$(timing "$o" 'linear solver \([0-9.]*\) s')
-  cov=$(timing "$o" 'covariance \([0-9.]*\) s')
-  solver=$(timing "$o" '; \([A-Z_]*\) on ')
-  elim=$(timing "$o" 'eliminator \([^ ;]*\)')
-  parts=$(timing "$o" 'covariance in \([0-9]*\) part')
-  printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.2f |\n" "$n" \
-    "$obs" "$sim_s" "$full_s" "$cpu_s" "$iters" "$per" "$lin" "$cov" "$solver" "$elim" "$parts" \
-    "$(echo "$kb / 1048576" | bc -l)"
+  printf "| %s | %s | %s | %s |\n" "$n" "$obs" "$sim_s" "$(adjust_columns "$dir")"
 done

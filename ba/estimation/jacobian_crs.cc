@@ -1,6 +1,6 @@
 // Two passes: the structure (rows and columns of every residual block, from the block
-// sizes alone), then the values, each half of the residual blocks on its own thread with
-// its own scratch.
+// sizes alone), then the values, each fixed piece of the residual blocks on its own
+// thread with its own scratch.
 #include "ba/estimation/jacobian_crs.h"
 
 #include <ceres/cost_function.h>
@@ -9,9 +9,9 @@
 
 #include <Eigen/Core>
 #include <cmath>
-#include <thread>
 #include <unordered_map>
 
+#include "ba/estimation/fixed_pieces.h"
 #include "ba/estimation/loss_correction.h"
 
 namespace boresight {
@@ -137,17 +137,15 @@ bool EvaluateJacobianCrs(ceres::Problem* problem, const std::vector<double*>& bl
     }
     return true;
   };
-  Scratch scratch[2];
-  const size_t half = nblocks / 2;
-  bool ok[2] = {true, true};
-  if (threads > 1) {
-    std::thread other([&]() { ok[1] = evaluate(half, nblocks, &scratch[1]); });
-    ok[0] = evaluate(0, half, &scratch[0]);
-    other.join();
-  } else {
-    ok[0] = evaluate(0, half, &scratch[0]) && evaluate(half, nblocks, &scratch[1]);
-  }
-  return ok[0] && ok[1];
+  Scratch scratch[kFixedPieces];
+  bool ok[kFixedPieces];
+  ForEachFixedPiece(threads, [&](int piece) {
+    const auto [from, to] = PieceRange(nblocks, piece);
+    ok[piece] = evaluate(from, to, &scratch[piece]);
+  });
+  for (bool piece_ok : ok)
+    if (!piece_ok) return false;
+  return true;
 }
 
 }  // namespace boresight

@@ -14,9 +14,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <thread>
 #include <unordered_map>
 
+#include "ba/estimation/fixed_pieces.h"
 #include "ba/estimation/jacobian_crs.h"
 #include "ba/estimation/partitioned_reduced_system.h"
 
@@ -312,23 +312,19 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
           .rankUpdate(batch.topLeftCorner(s.PartColumns(batch_part), filled), -1.0);
     filled = 0;
   };
-  // Appends rows_in_touched_order (a point's B_k times a 3x3 factor) to the batch,
-  // its rows in the part's order.
+  // Appends `product` (a point's B_k times a 3x3 factor, rows in `touched` order) to a
+  // batch at column *at, its rows in the part's order.
   const auto append_to = [&](const Eigen::MatrixXd& product, int part,
                              const std::vector<int>& touched, Eigen::MatrixXd* to,
                              Eigen::Index* at) {
     const Eigen::Index e = product.cols();
-    if (parts.shared == 0) {  // the one dense part: the natural order
+    if (parts.shared == 0) {  // no shared columns: a part's own order is ascending
       to->block(0, *at, product.rows(), e) = product;
     } else {
       for (size_t t = 0; t < touched.size(); ++t)
         to->block(s.PartIndex(part, touched[t]), *at, 1, e) = product.row(t);
     }
     *at += e;
-  };
-  const auto append = [&](const Eigen::MatrixXd& product, int part,
-                          const std::vector<int>& touched) {
-    append_to(product, part, touched, &batch, &filled);
   };
   double condition = 0.0;
   std::vector<bool> dropped(input.eliminated.size(), false);
@@ -352,7 +348,7 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
       if (part != batch_part || filled + p.w.rows() > batch.cols()) flush();
       batch_part = part;
       x.noalias() = p.b * root;
-      append(x, part, p.touched);
+      append_to(x, part, p.touched, &batch, &filled);
     } else {
       g.noalias() = p.b * w_inv;
       m.noalias() = g * p.b.transpose();
@@ -423,7 +419,7 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
   };
   const Eigen::Index batch_rows = batch.rows(), batch_cols = batch.cols();
   batch.resize(0, 0);
-  // The points in two fixed halves, one per thread: each point's marginal is its own
+  // The points in the fixed pieces, one per thread: each point's marginal is its own
   // (nothing is summed across points), so the bits do not depend on the threads.
   const auto marginals = [&](int from, int to) {
     PointSystem q;
@@ -464,15 +460,10 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
     }
     flush_marginals();
   };
-  const int half = worker.blocks() / 2;
-  if (options.threads > 1) {
-    std::thread other([&]() { marginals(half, worker.blocks()); });
-    marginals(0, half);
-    other.join();
-  } else {
-    marginals(0, half);
-    marginals(half, worker.blocks());
-  }
+  ForEachFixedPiece(options.threads, [&](int piece) {
+    const auto [from, to] = PieceRange(worker.blocks(), piece);
+    marginals(static_cast<int>(from), static_cast<int>(to));
+  });
   return true;
 }
 

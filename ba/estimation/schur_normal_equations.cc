@@ -10,7 +10,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <thread>
 #include <unordered_map>
 
 #include "ba/estimation/loss_correction.h"
@@ -189,22 +188,8 @@ bool SchurNormalEquations::Init(ceres::Problem* problem,
 }
 
 template <typename F>
-void SchurNormalEquations::ForEachPiece(F f) {
-  if (threads_ < 2) {
-    for (int piece = 0; piece < kPieces; ++piece) f(piece);
-    return;
-  }
-  std::thread other([&]() {
-    for (int piece = 1; piece < kPieces; ++piece) f(piece);
-  });
-  f(0);
-  other.join();
-}
-
-template <typename F>
 bool SchurNormalEquations::ForEachResidualOf(int piece, F f) const {
-  const size_t n = points_.size();
-  const size_t from = n * piece / kPieces, to = n * (piece + 1) / kPieces;
+  const auto [from, to] = PieceRange(points_.size(), piece);
   for (size_t k = from; k < to; ++k)
     for (int i : points_[k].residuals)
       if (!f(residuals_[i], static_cast<int>(k))) return false;
@@ -345,7 +330,7 @@ void SchurNormalEquations::AccumulateResidual(const Residual& r, int k, Workspac
 
 bool SchurNormalEquations::Cost(double* cost) {
   // The same pieces and order as Linearize, so equal states give equal bits.
-  ForEachPiece([&](int piece) {
+  ForEachFixedPiece(threads_, [&](int piece) {
     Workspace& ws = pieces_[piece];
     ws.sum = 0.0;
     ws.ok = ForEachResidualOf(piece, [&](const Residual& r, int k) {
@@ -374,7 +359,7 @@ bool SchurNormalEquations::Linearize(double* cost) {
     if (!r.manifold->PlusJacobian(r.values, plus.data())) return false;
     plus_jacobian_[b] = plus;
   }
-  ForEachPiece([&](int piece) {
+  ForEachFixedPiece(threads_, [&](int piece) {
     Workspace& ws = pieces_[piece];
     ws.u.setZero();
     ws.g_f.setZero();
@@ -433,7 +418,7 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
     Eigen::VectorXd sg(m);
     for (int a = 0; a < m; ++a) sg[a] = sf[g.columns[a]];
     const int e = points_[g.points.front()].block.tangent;
-    ForEachPiece([&](int piece) {
+    ForEachFixedPiece(threads_, [&](int piece) {
       SolveSpace& sp = solve_pieces_[piece];
       sp.ok = true;
       if (!all) sp.partial.setZero(m, m);
@@ -454,8 +439,8 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
         sp.bg.noalias() += gb * sp.h_batch.head(static_cast<Eigen::Index>(e) * filled);
         filled = 0;
       };
-      const size_t n = g.points.size();
-      for (size_t q = n * piece / kPieces; q < n * (piece + 1) / kPieces; ++q) {
+      const auto [from, to] = PieceRange(g.points.size(), piece);
+      for (size_t q = from; q < to; ++q) {
         const Point& p = points_[g.points[q]];
         const Eigen::VectorXd se = scale_.segment(p.block.column, e);
         Eigen::Map<const Eigen::MatrixXd> w(w_.data() + p.w_offset, e, e);

@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "ba/estimation/fixed_pieces.h"
+
 namespace boresight {
 
 class SchurNormalEquations {
@@ -78,9 +80,9 @@ class SchurNormalEquations {
 
  private:
   static constexpr int kPoint = -2;  // Param::block of the residual's point
-  // The pieces Linearize and Cost cut the points into (the last also takes the residuals
-  // without a point), one per thread at most; fixed, so sums do not depend on threads.
-  static constexpr int kPieces = 2;
+  // The pieces Linearize, Cost and Solve cut the points into (fixed_pieces.h; the last
+  // also takes the residuals without a point).
+  static constexpr int kPieces = kFixedPieces;
 
   struct Block {
     double* values = nullptr;
@@ -112,10 +114,9 @@ class SchurNormalEquations {
     std::vector<int> points;
   };
   // One piece's work space: one residual's values and Jacobians, and the piece's share
-  // of the reduced information and gradient.
-  // One per piece, each on its own cache lines: its cost is written per residual, and a
-  // line shared by the two threads' workspaces would be passed between the cores at
-  // every write (the second thread then gave no gain).
+  // of the reduced information, gradient and cost. Each on its own cache lines: its cost
+  // is written per residual, and a line shared by the two threads' workspaces would be
+  // passed between the cores at every write (the second thread then gave no gain).
   struct alignas(64) Workspace {
     std::vector<double> residual;
     std::vector<std::vector<double>> ambient, tangent;
@@ -134,9 +135,6 @@ class SchurNormalEquations {
   bool EvaluateResidual(const Residual& r, int point, bool jacobians,
                         Workspace* ws) const;
   void AccumulateResidual(const Residual& r, int point, Workspace* ws);
-  // Runs f(piece) for every piece, on up to threads_ threads.
-  template <typename F>
-  void ForEachPiece(F f);
   // The residuals of piece `piece`: its points', then (last piece) the free ones.
   template <typename F>
   bool ForEachResidualOf(int piece, F f) const;

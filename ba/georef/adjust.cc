@@ -5,7 +5,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <thread>
 
 #include "ba/calib/camera_record.h"
 #include "ba/calib/ceres_calibration.h"
@@ -15,6 +14,7 @@
 #include "ba/calib/theta_model_observability.h"
 #include "ba/estimation/covariance.h"
 #include "ba/estimation/fit_statistics.h"
+#include "ba/estimation/fixed_pieces.h"
 #include "ba/estimation/outlier_rejection.h"
 #include "ba/geometry/rotation.h"
 
@@ -164,7 +164,7 @@ void RecordCameras(const ImageSet& set, const AdjustOptions& options,
 // Every point of the set in set order: the adjusted objects and estimated markers, the
 // check points located with the adjusted calibration (`checks`), the rest with a note.
 // Each point on its own (its lines of sight, convergence angle, CE90 and LE90), the
-// points in two fixed halves on up to two threads; the results and warnings are then
+// points in the fixed pieces on up to two threads; the results and warnings are then
 // recorded in point order, so nothing depends on the threads.
 void RecordPoints(const ImageSet& set, const std::vector<Exposure>& exposures,
                   const std::vector<CameraCalibrationInput>& adjusted,
@@ -207,16 +207,10 @@ void RecordPoints(const ImageSet& set, const std::vector<Exposure>& exposures,
       lp.note = p.point_used(k) ? "held at the catalogue" : "not observed";
     }
   };
-  const auto range = [&](size_t from, size_t to) {
+  ForEachFixedPiece(threads, [&](int piece) {
+    const auto [from, to] = PieceRange(n, piece);
     for (size_t k = from; k < to; ++k) record(k);
-  };
-  if (threads > 1) {
-    std::thread other([&]() { range(n / 2, n); });
-    range(0, n / 2);
-    other.join();
-  } else {
-    range(0, n);
-  }
+  });
   for (size_t k = 0; k < n; ++k) {
     if (!warnings[k].empty()) result->warnings.push_back(warnings[k]);
     result->points.push_back(std::move(points[k]));

@@ -3,6 +3,7 @@ boresight_add_test(NAME test_io
           output_dir_name_test.cc calibration_read_test.cc
           summary_test.cc validate_app_test.cc test_dirs.cc
           interrupt_cleanup_test.cc ellipse_plot_test.cc opencv_camera_test.cc
+          id_lookup_test.cc
           interior_plot_test.cc telemetry_io_test.cc telemetry_summary_test.cc
           telemetry_exposure_test.cc crs_test.cc dem_io_test.cc gis_tools.cc
           iers_eop_io_test.cc fit_warnings_test.cc convention_diagnosis_test.cc
