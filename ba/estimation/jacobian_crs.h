@@ -1,9 +1,9 @@
 // The Jacobian Problem::Evaluate gives (residual blocks in the problem's order, the loss
 // applied by Triggs' correction, each block's tangent columns through its manifold, the
 // columns of `blocks` in that order, every other block held), evaluated by calling each
-// cost function directly, on up to two threads. Ceres' own CRS evaluation of a 2M-row
-// Jacobian took 2.0 s of the 1M-observation covariance's 4.3 s (docs/performance.md);
-// this writes each row once into its place, so the result does not depend on threads.
+// cost function directly, on up to two threads (it replaced Ceres' evaluation in the
+// Schur covariance, docs/performance.md). Each row is written once into its place, so
+// the result does not depend on threads.
 #ifndef BORESIGHT_BA_ESTIMATION_JACOBIAN_CRS_H_
 #define BORESIGHT_BA_ESTIMATION_JACOBIAN_CRS_H_
 

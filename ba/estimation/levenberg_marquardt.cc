@@ -63,9 +63,9 @@ bool SolveBatchedSchur(ceres::Problem* problem, const std::vector<double*>& elim
   // The cost of N residuals is resolved to about sqrt(N) ulps (its terms' rounding, in
   // the evaluation and the sum): a cost change below that is noise, and a function
   // tolerance below it would let noise decide the stop (at 1M observations the last
-  // three iterations moved the cost by +-4e-14 of itself, thousands of times what the
-  // model predicted, docs/performance.md). So a positive tolerance is raised to that
-  // floor.
+  // three of 13 iterations moved the cost by a few 1e-14 of itself, up and down,
+  // thousands of times what the model predicted, docs/performance.md). So a positive
+  // tolerance is raised to that floor.
   const double function_tolerance =
       settings.function_tolerance > 0.0
           ? std::max(settings.function_tolerance,

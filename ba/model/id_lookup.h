@@ -1,7 +1,7 @@
 // Items of a vector found by their id through a hash index built once. ImageSet's
 // CameraIndex / ImageIndex / PointIndex search linearly: right for one look-up, quadratic
-// for one per row of a file or per point of a report (reading a 200,000-point
-// campaign's truth took minutes, its report's truth section 75 s).
+// for one per row of a file or per point of a report (at 200,000 points the report's
+// truth section was 41 % of an adjustment's profile, docs/performance.md).
 #ifndef BORESIGHT_BA_MODEL_ID_LOOKUP_H_
 #define BORESIGHT_BA_MODEL_ID_LOOKUP_H_
 
