@@ -41,6 +41,15 @@ std::string Angles(const CameraCalibration& c) {
   return s;
 }
 
+// " in 20 parts of at most 604 columns (4 shared)" for a reduced system the batched step
+// held by parts, else "".
+std::string StepParts(const AdjustResult& r) {
+  if (r.reduced_parts < 2) return "";
+  return " in " + std::to_string(r.reduced_parts) + " parts of at most " +
+         std::to_string(r.largest_part_columns) + " columns (" +
+         std::to_string(r.reduced_shared) + " shared)";
+}
+
 }  // namespace
 
 std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set,
@@ -53,7 +62,8 @@ std::string AdjustReportMarkdown(const std::string& dataset, const ImageSet& set
      << (r.schur_structure == "batched"
              ? std::string("boresight's Levenberg-Marquardt with the batched Schur step")
              : "Levenberg-Marquardt, " + r.linear_solver)
-     << " on a reduced system of " << r.reduced_columns << " columns, "
+     << " on a reduced system of " << r.reduced_columns << " columns" << StepParts(r)
+     << ", "
      << (r.schur_structure == "batched"
              ? std::string("formed 64 points at a time")
              : "eliminator " +
@@ -191,7 +201,7 @@ std::string AdjustTimingLine(const AdjustResult& r) {
        << " s, Jacobians " << F("%.3f", t.jacobian_seconds) << " s, residuals "
        << F("%.3f", t.residual_seconds) << " s), covariance "
        << F("%.3f", t.covariance_seconds) << " s; " << r.linear_solver << " on "
-       << r.reduced_columns << " reduced columns, eliminator "
+       << r.reduced_columns << " reduced columns" << StepParts(r) << ", eliminator "
        << (r.schur_structure.empty() ? std::string("-") : r.schur_structure)
        << "; covariance in " << r.covariance_parts << " part"
        << (r.covariance_parts == 1 ? "" : "s") << " (" << r.covariance_shared

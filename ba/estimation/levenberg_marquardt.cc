@@ -46,12 +46,15 @@ bool SolveBatchedSchur(ceres::Problem* problem, const std::vector<double*>& elim
   const auto start = Clock::now();
   SchurNormalEquations normal;
   std::string why;
-  *applies = normal.Init(problem, eliminated, &why);
+  *applies = normal.Init(problem, eliminated, &why, settings.dense_schur_max_columns);
   if (!*applies) {
     *error = why;
     return false;
   }
   normal.set_threads(settings.schur_threads);
+  report->reduced_parts = normal.reduced_parts();
+  report->shared_columns = normal.shared_columns();
+  report->largest_part_columns = normal.largest_part_columns();
   SolveTimings& t = report->timings;
   const auto finish = [&](const char* type, const std::string& message, double cost) {
     report->termination = std::string(type) + ": " + message;

@@ -7,6 +7,8 @@
 #include <numeric>
 #include <utility>
 
+#include "ba/estimation/fixed_pieces.h"
+
 namespace boresight {
 namespace {
 
@@ -80,8 +82,121 @@ ReducedPartition PartitionReducedColumns(int nf,
 
 PartitionedReducedSystem::PartitionedReducedSystem(ReducedPartition partition)
     : p_(std::move(partition)) {
-  for (int part = 0; part < p_.parts(); ++part)
+  columns_.resize(p_.parts());
+  for (int part = 0; part < p_.parts(); ++part) {
     m_.push_back(Eigen::MatrixXd::Zero(PartColumns(part), PartColumns(part)));
+    columns_[part].resize(PartColumns(part));
+  }
+  const int nf = static_cast<int>(p_.index.size());
+  for (int c = 0; c < nf; ++c) {
+    if (p_.part_of_column[c] >= 0) {
+      columns_[p_.part_of_column[c]][p_.index[c]] = c;
+    } else {
+      for (int part = 0; part < p_.parts(); ++part)
+        columns_[part][PartIndex(part, c)] = c;
+    }
+  }
+}
+
+int PartitionedReducedSystem::LargestPart() const {
+  int largest = 0;
+  for (int part = 0; part < p_.parts(); ++part)
+    largest = std::max(largest, PartColumns(part));
+  return largest;
+}
+
+void PartitionedReducedSystem::SetZero() {
+  for (Eigen::MatrixXd& m : m_) m.setZero();
+}
+
+void PartitionedReducedSystem::AddLower(const PartitionedReducedSystem& other) {
+  for (size_t part = 0; part < m_.size(); ++part)
+    m_[part].triangularView<Eigen::Lower>() += other.m_[part];
+}
+
+Eigen::VectorXd PartitionedReducedSystem::Diagonal() const {
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p_.index.size()));
+  for (size_t part = 0; part < m_.size(); ++part)
+    for (size_t i = 0; i < columns_[part].size(); ++i)
+      d[columns_[part][i]] += m_[part](i, i);
+  return d;
+}
+
+double PartitionedReducedSystem::Quadratic(const Eigen::VectorXd& x) const {
+  double sum = 0.0;
+  Eigen::VectorXd xc;
+  for (size_t part = 0; part < m_.size(); ++part) {
+    const std::vector<int>& columns = columns_[part];
+    xc.resize(static_cast<Eigen::Index>(columns.size()));
+    for (size_t i = 0; i < columns.size(); ++i) xc[i] = x[columns[i]];
+    if (xc.size() > 0) sum += xc.dot(m_[part].selfadjointView<Eigen::Lower>() * xc);
+  }
+  return sum;
+}
+
+bool PartitionedReducedSystem::Solve(const Eigen::VectorXd& b, int threads,
+                                     Eigen::VectorXd* y) const {
+  y->resize(b.size());
+  if (b.size() == 0) return true;
+  if (p_.parts() == 1 && p_.shared == 0) {  // the whole S, natural order
+    const Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt(m_[0]);
+    if (llt.info() != Eigen::Success) return false;
+    *y = llt.solve(b);
+    return true;
+  }
+  // Per part: A_c^-1 b_c, X_c = A_c^-1 E_c, and what they take from the shared rows.
+  const int ns = p_.shared, parts = p_.parts();
+  struct alignas(64) PartSolve {  // (own cache lines: the two pieces write them)
+    Eigen::VectorXd w, eb;
+    Eigen::MatrixXd x, q;
+    bool ok = true;
+  };
+  std::vector<PartSolve> solves(parts);
+  ForEachFixedPiece(threads, [&](int piece) {
+    const auto [from, to] = PieceRange(static_cast<size_t>(parts), piece);
+    for (size_t part = from; part < to; ++part) {
+      PartSolve& s = solves[part];
+      const Eigen::MatrixXd& m = m_[part];
+      const int own = p_.part_size[part];
+      const Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> a(m.topLeftCorner(own, own));
+      if (a.info() != Eigen::Success) {
+        s.ok = false;
+        continue;
+      }
+      s.w.resize(own);
+      for (int i = 0; i < own; ++i) s.w[i] = b[columns_[part][i]];
+      a.solveInPlace(s.w);
+      if (ns == 0) continue;
+      // E_c^T: the shared rows of the part's own columns (in the lower triangle).
+      const auto et = m.bottomLeftCorner(ns, own);
+      s.x = a.solve(et.transpose());
+      s.q.noalias() = et * s.x;
+      s.eb.noalias() = et * s.w;
+    }
+  });
+  for (const PartSolve& s : solves)
+    if (!s.ok) return false;
+  Eigen::VectorXd ys;
+  if (ns > 0) {
+    Eigen::MatrixXd z = Eigen::MatrixXd::Zero(ns, ns);
+    ys.resize(ns);
+    for (int k = 0; k < ns; ++k) ys[k] = b[columns_[0][p_.part_size[0] + k]];
+    for (int part = 0; part < parts; ++part) {
+      z.triangularView<Eigen::Lower>() += m_[part].bottomRightCorner(ns, ns);
+      z -= solves[part].q;
+      ys -= solves[part].eb;
+    }
+    const Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt(z);
+    if (llt.info() != Eigen::Success) return false;
+    llt.solveInPlace(ys);
+    for (int k = 0; k < ns; ++k) (*y)[columns_[0][p_.part_size[0] + k]] = ys[k];
+  }
+  for (int part = 0; part < parts; ++part) {
+    PartSolve& s = solves[part];
+    if (ns > 0) s.w.noalias() -= s.x * ys;
+    for (int i = 0; i < p_.part_size[part]; ++i) (*y)[columns_[part][i]] = s.w[i];
+  }
+  return true;
 }
 
 int PartitionedReducedSystem::PartOf(const std::vector<int>& columns) const {

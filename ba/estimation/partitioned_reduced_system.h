@@ -10,6 +10,9 @@
 // all instead of O(n^3) for the whole S, and the memory is sum_c (n_c + n_s)^2 instead
 // of n^2: linear in the passes (docs/performance.md, "The sparse campaign"). With one
 // part (every point in every image) it is the whole S, held and inverted densely.
+// The same storage holds the batched Schur step's reduced information U and its S,
+// solved by the same elimination: the shared columns' Schur complement Z, then each
+// part (Solve).
 #ifndef BORESIGHT_BA_ESTIMATION_PARTITIONED_REDUCED_SYSTEM_H_
 #define BORESIGHT_BA_ESTIMATION_PARTITIONED_REDUCED_SYSTEM_H_
 
@@ -42,6 +45,7 @@ ReducedPartition PartitionReducedColumns(int nf,
 
 class PartitionedReducedSystem {
  public:
+  PartitionedReducedSystem() = default;
   explicit PartitionedReducedSystem(ReducedPartition partition);
 
   const ReducedPartition& partition() const { return p_; }
@@ -49,6 +53,10 @@ class PartitionedReducedSystem {
   // shared).
   int PartOf(const std::vector<int>& columns) const;
   int PartColumns(int part) const { return p_.part_size[part] + p_.shared; }
+  // The columns of a part's matrix, in its order (its own, then the shared).
+  const std::vector<int>& ColumnsOf(int part) const { return columns_[part]; }
+  // The largest part's matrix size (own and shared columns).
+  int LargestPart() const;
   // A column's row in the part's matrix (the part's own columns, then the shared).
   int PartIndex(int part, int column) const {
     const int i = p_.index[column];
@@ -58,8 +66,25 @@ class PartitionedReducedSystem {
   // triangle accumulated (the shared block: the part's own contributions). Before
   // Invert.
   Eigen::MatrixXd& Matrix(int part) { return m_[part]; }
+  const Eigen::MatrixXd& Matrix(int part) const { return m_[part]; }
   // S(a, b) of two columns of one part (or shared), lower triangle of the part's matrix.
   double& Cell(int part, int a, int b);
+
+  // Every part's matrix set to zero, for a new sum.
+  void SetZero();
+  // Adds another system's lower triangles (the same partition) to this one's.
+  void AddLower(const PartitionedReducedSystem& other);
+  // diag(S) by column (a shared column's entry: the sum over the parts).
+  Eigen::VectorXd Diagonal() const;
+  // x^T S x for x by column, from the lower triangles.
+  double Quadratic(const Eigen::VectorXd& x) const;
+  // Solves S y = b (b and y by column) from the lower triangles, leaving them as they
+  // were: each part's own block A_c factorised (the parts in two fixed pieces on
+  // `threads` threads, summed in part order: the same bits on one thread or two), then
+  // Z = F - sum_c E_c^T A_c^-1 E_c over the shared columns, then each part's columns
+  // back-substituted. One part without shared columns is one Cholesky of the whole S.
+  // False when an A_c or Z is not positive definite.
+  bool Solve(const Eigen::VectorXd& b, int threads, Eigen::VectorXd* y) const;
 
   // Inverts every part (false: a part is not positive definite, or its estimated
   // condition after scaling exceeds max_condition; *columns then its size).
@@ -75,8 +100,9 @@ class PartitionedReducedSystem {
 
  private:
   ReducedPartition p_;
+  std::vector<std::vector<int>> columns_;  // per part: its matrix's columns (ColumnsOf)
   std::vector<Eigen::MatrixXd> m_;  // per part: S's lower triangle, then S^-1 there
-  Eigen::MatrixXd shared_;          // S over shared columns from couplings, then Z
+  Eigen::MatrixXd shared_;          // after Invert: Z over the shared columns
 };
 
 }  // namespace boresight

@@ -40,8 +40,8 @@ bool HasBounds(const ceres::Problem& problem, double* b, int size) {
 }  // namespace
 
 bool SchurNormalEquations::Init(ceres::Problem* problem,
-                                const std::vector<double*>& eliminated,
-                                std::string* why) {
+                                const std::vector<double*>& eliminated, std::string* why,
+                                int max_part_columns) {
   problem_ = problem;
   std::unordered_map<const double*, int> point_of, block_of;
   point_of.reserve(eliminated.size());
@@ -127,29 +127,78 @@ bool SchurNormalEquations::Init(ceres::Problem* problem,
       free_residuals_.push_back(static_cast<int>(i));
   }
 
-  // Groups: the reduced blocks each point's residuals touch, ascending by column.
+  // The reduced blocks each point's residuals touch (ascending), and the reduced
+  // columns they and the point-free residuals couple: the partition of U and S.
+  std::vector<std::vector<int>> touched(points_.size());
+  std::vector<std::vector<int>> point_columns(points_.size()), couplings;
+  const auto columns_of = [&](const std::vector<int>& blocks, std::vector<int>* out) {
+    for (int b : blocks)
+      for (int c = 0; c < reduced_[b].tangent; ++c)
+        out->push_back(reduced_[b].column + c);
+  };
+  for (size_t k = 0; k < points_.size(); ++k) {
+    std::vector<int>& t = touched[k];
+    for (int i : points_[k].residuals)
+      for (uint32_t j = 0; j < residuals_[i].count; ++j)
+        if (const Param& q = params_[residuals_[i].first + j]; q.block >= 0)
+          t.push_back(q.block);
+    std::sort(t.begin(), t.end());
+    t.erase(std::unique(t.begin(), t.end()), t.end());
+    columns_of(t, &point_columns[k]);
+  }
+  for (int i : free_residuals_) {
+    std::vector<int> blocks;
+    for (uint32_t j = 0; j < residuals_[i].count; ++j)
+      if (const Param& q = params_[residuals_[i].first + j]; q.block >= 0)
+        blocks.push_back(q.block);
+    couplings.emplace_back();
+    columns_of(blocks, &couplings.back());
+  }
+  u_ = PartitionedReducedSystem(PartitionReducedColumns(nf_, point_columns, couplings));
+  point_columns.clear();
+  point_columns.shrink_to_fit();
+  couplings.clear();
+  if (u_.LargestPart() > max_part_columns) {
+    *why = "the reduced system's largest part has " + std::to_string(u_.LargestPart()) +
+           " columns (of " + std::to_string(nf_) + " in " +
+           std::to_string(u_.partition().parts()) + " parts), over the dense limit of " +
+           std::to_string(max_part_columns);
+    return false;
+  }
+  const ReducedPartition& partition = u_.partition();
+  for (Block& b : reduced_) {
+    b.part = partition.part_of_column[b.column];
+    const int i = partition.index[b.column];
+    b.row = i >= 0 ? i : -1 - i;
+  }
+
+  // Groups: points of one tangent size touching the same reduced blocks, the blocks in
+  // the order of their rows in the part (the column order when there is one part).
   std::map<std::pair<int, std::vector<int>>, int> group_of;
   std::vector<int> local(reduced_.size(), -1);
   size_t c_size = 0, w_size = 0;
   for (size_t k = 0; k < points_.size(); ++k) {
     Point& p = points_[k];
-    std::vector<int> touched;
-    for (int i : p.residuals)
-      for (uint32_t j = 0; j < residuals_[i].count; ++j)
-        if (const Param& q = params_[residuals_[i].first + j]; q.block >= 0)
-          touched.push_back(q.block);
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-    auto [it, added] = group_of.emplace(std::make_pair(p.block.tangent, touched),
+    auto [it, added] = group_of.emplace(std::make_pair(p.block.tangent, touched[k]),
                                         static_cast<int>(groups_.size()));
     if (added) {
       Group g;
-      g.blocks = touched;
-      for (int b : touched)
-        for (int c = 0; c < reduced_[b].tangent; ++c)
+      g.blocks = touched[k];
+      std::vector<int> columns;
+      columns_of(g.blocks, &columns);
+      g.part = u_.PartOf(columns);
+      std::sort(g.blocks.begin(), g.blocks.end(), [&](int a, int b) {
+        return Row(reduced_[a], g.part) < Row(reduced_[b], g.part);
+      });
+      for (int b : g.blocks)
+        for (int c = 0; c < reduced_[b].tangent; ++c) {
           g.columns.push_back(reduced_[b].column + c);
+          g.rows.push_back(Row(reduced_[b], g.part) + c);
+        }
       groups_.push_back(std::move(g));
     }
+    touched[k].clear();
+    touched[k].shrink_to_fit();
     p.group = it->second;
     Group& g = groups_[p.group];
     g.points.push_back(static_cast<int>(k));
@@ -171,8 +220,9 @@ bool SchurNormalEquations::Init(ceres::Problem* problem,
   w_.assign(w_size, 0.0);
   g_e_.assign(ne_, 0.0);
   l_.assign(w_size, 0.0);
-  u_.resize(nf_, nf_);
   g_f_.resize(nf_);
+  s_ = u_;
+  s_other_ = u_;
   for (Workspace& ws : pieces_) {
     ws.residual.resize(max_residuals);
     ws.ambient.resize(max_params);
@@ -180,7 +230,7 @@ bool SchurNormalEquations::Init(ceres::Problem* problem,
     ws.jacobian.resize(max_params);
     ws.jacobian_ptrs.resize(max_params);
     ws.param_ptrs.resize(max_params);
-    ws.u.resize(nf_, nf_);
+    ws.u = u_;
     ws.g_f.resize(nf_);
   }
   plus_jacobian_.resize(reduced_.size());
@@ -303,11 +353,23 @@ void SchurNormalEquations::AccumulateResidual(const Residual& r, int k, Workspac
         }
     }
   }
-  double* u = ws->u.data();
+  // U's entries go to the residual's part: its point's, else that of a block it
+  // touches outside the shared columns (the partition puts all of them in one part).
+  int part = k >= 0 ? groups_[points_[k].group].part : 0;
+  if (k < 0)
+    for (uint32_t i = 0; i < r.count; ++i)
+      if (params[i].block >= 0 && reduced_[params[i].block].part >= 0) {
+        part = reduced_[params[i].block].part;
+        break;
+      }
+  Eigen::MatrixXd& um = ws->u.Matrix(part);
+  double* u = um.data();
+  const size_t stride = static_cast<size_t>(um.rows());
   for (uint32_t i = 0; i < r.count; ++i) {
     const Param& qa = params[i];
     if (qa.block < 0) continue;
     const Block& ba = reduced_[qa.block];
+    const int ra = Row(ba, part);
     const double* fa = ws->jacobian[i];
     for (int row = 0; row < nr; ++row)
       for (int a = 0; a < ba.tangent; ++a)
@@ -316,12 +378,13 @@ void SchurNormalEquations::AccumulateResidual(const Residual& r, int k, Workspac
       const Param& qb = params[j];
       if (qb.block < 0) continue;
       const Block& bb = reduced_[qb.block];
-      if (bb.column > ba.column) continue;  // the lower triangle only
+      const int rb = Row(bb, part);
+      if (rb > ra) continue;  // the lower triangle only
       const double* fb = ws->jacobian[j];
       for (int row = 0; row < nr; ++row)
         for (int b = 0; b < bb.tangent; ++b) {
           const double fbv = fb[row * bb.tangent + b];
-          double* col = u + static_cast<size_t>(bb.column + b) * nf_ + ba.column;
+          double* col = u + static_cast<size_t>(rb + b) * stride + ra;
           for (int a = 0; a < ba.tangent; ++a) col[a] += fa[row * ba.tangent + a] * fbv;
         }
     }
@@ -361,7 +424,7 @@ bool SchurNormalEquations::Linearize(double* cost) {
   }
   ForEachFixedPiece(threads_, [&](int piece) {
     Workspace& ws = pieces_[piece];
-    ws.u.setZero();
+    ws.u.SetZero();
     ws.g_f.setZero();
     ws.sum = 0.0;
     ws.ok = ForEachResidualOf(piece, [&](const Residual& r, int k) {
@@ -372,19 +435,19 @@ bool SchurNormalEquations::Linearize(double* cost) {
     });
   });
   double sum = 0.0;
-  u_.setZero();
+  u_.SetZero();
   g_f_.setZero();
   for (int piece = 0; piece < kPieces; ++piece) {
     if (!pieces_[piece].ok) return false;
     sum += pieces_[piece].sum;
-    u_ += pieces_[piece].u;
+    u_.AddLower(pieces_[piece].u);
     g_f_ += pieces_[piece].g_f;
   }
   *cost = sum;
   gradient_.resize(nf_ + ne_);
   Eigen::VectorXd h(nf_ + ne_);  // diag(J^T J), unscaled
   gradient_.head(nf_) = g_f_;
-  h.head(nf_) = u_.diagonal();
+  h.head(nf_) = u_.Diagonal();
   for (const Point& p : points_) {
     const int e = p.block.tangent;
     Eigen::Map<const Eigen::MatrixXd> w(w_.data() + p.w_offset, e, e);
@@ -402,19 +465,28 @@ bool SchurNormalEquations::Linearize(double* cost) {
 
 bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
   const Eigen::VectorXd sf = scale_.head(nf_);
-  s_.resize(nf_, nf_);
-  for (int j = 0; j < nf_; ++j)
-    for (int i = j; i < nf_; ++i) s_(i, j) = sf[i] * u_(i, j) * sf[j];
-  s_.diagonal() += d.head(nf_);
+  // S = scaled U + D, part by part; a shared column's D once (in part 0).
+  const ReducedPartition& partition = u_.partition();
+  for (int part = 0; part < partition.parts(); ++part) {
+    const std::vector<int>& columns = u_.ColumnsOf(part);
+    const Eigen::MatrixXd& u = u_.Matrix(part);
+    Eigen::MatrixXd& s = s_.Matrix(part);
+    const int n = static_cast<int>(columns.size());
+    for (int j = 0; j < n; ++j)
+      for (int i = j; i < n; ++i) s(i, j) = sf[columns[i]] * u(i, j) * sf[columns[j]];
+    const int own = part == 0 ? n : partition.part_size[part];
+    for (int i = 0; i < own; ++i) s(i, i) += d[columns[i]];
+  }
   Eigen::VectorXd b = -(sf.array() * g_f_.array()).matrix();
 
   // Each group's points in the fixed pieces (as Linearize): piece 0 updates S itself,
   // the other its own copy, added in a fixed order, so the bits do not depend on the
   // threads.
-  s_other_.setZero(nf_, nf_);
+  s_other_.SetZero();
   for (const Group& g : groups_) {
     const int m = static_cast<int>(g.columns.size());
-    const bool all = m == nf_;  // columns ascending and distinct: 0 .. nf - 1
+    // Rows ascending and distinct: every row of the part's matrix, in order.
+    const bool all = m == u_.PartColumns(g.part);
     Eigen::VectorXd sg(m);
     for (int a = 0; a < m; ++a) sg[a] = sf[g.columns[a]];
     const int e = points_[g.points.front()].block.tangent;
@@ -422,7 +494,8 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
       SolveSpace& sp = solve_pieces_[piece];
       sp.ok = true;
       if (!all) sp.partial.setZero(m, m);
-      Eigen::MatrixXd& target = all ? (piece == 0 ? s_ : s_other_) : sp.partial;
+      Eigen::MatrixXd& target =
+          all ? (piece == 0 ? s_ : s_other_).Matrix(g.part) : sp.partial;
       sp.bg.setZero(m);
       sp.batch.resize(m, static_cast<Eigen::Index>(e) * kBatchPoints);
       sp.h_batch.resize(static_cast<Eigen::Index>(e) * kBatchPoints);
@@ -469,23 +542,22 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
       }
       flush();
     });
+    Eigen::MatrixXd& s = s_.Matrix(g.part);
     for (const SolveSpace& sp : solve_pieces_) {
       if (!sp.ok) return false;
       for (int a = 0; a < m; ++a) b[g.columns[a]] += sp.bg[a];
       if (!all)
         for (int bcol = 0; bcol < m; ++bcol)
           for (int a = bcol; a < m; ++a)
-            s_(g.columns[a], g.columns[bcol]) += sp.partial(a, bcol);
+            s(g.rows[a], g.rows[bcol]) += sp.partial(a, bcol);
     }
   }
-  s_.triangularView<Eigen::Lower>() += s_other_;
+  s_.AddLower(s_other_);
 
   y->resize(nf_ + ne_);
-  if (nf_ > 0) {
-    Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt(s_);
-    if (llt.info() != Eigen::Success) return false;
-    y->head(nf_) = llt.solve(b);
-  }
+  Eigen::VectorXd yf;
+  if (!s_.Solve(b, threads_, &yf)) return false;
+  y->head(nf_) = yf;
   // Each point: y_k = -(W_k + D_k)^-1 (g_s,k + C_s,k^T y_f).
   const Eigen::VectorXd z = sf.cwiseProduct(y->head(nf_));
   Eigen::VectorXd zg;
@@ -514,7 +586,7 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
 double SchurNormalEquations::ModelCostChange(const Eigen::VectorXd& y) const {
   const Eigen::VectorXd delta = scale_.cwiseProduct(y);
   const Eigen::VectorXd df = delta.head(nf_);
-  double quadratic = df.dot(u_.selfadjointView<Eigen::Lower>() * df);
+  double quadratic = u_.Quadratic(df);
   Eigen::VectorXd dg;
   for (const Group& g : groups_) {
     const int m = static_cast<int>(g.columns.size());

@@ -13,6 +13,10 @@
 // one m x 3B matrix G, one symmetric rank-3B product per batch), factorises S by
 // Cholesky and back-substitutes each point. Everything is in the column-scaled space of
 // the Jacobian (scale 1 / (1 + |J column|), as Ceres' jacobian_scaling).
+// U and S are held by parts (partitioned_reduced_system.h): in a multi-pass campaign
+// one part a pass plus the columns every pass shares, so the memory and the
+// factorisation grow with the passes, not with their square and cube; with every point
+// in every image, one dense part, the whole S.
 //
 // Every sum runs in a fixed order (points in the caller's order, cut into two fixed
 // pieces whose sums are added in order; residuals in the problem's order), so a solve
@@ -23,11 +27,13 @@
 #include <ceres/problem.h>
 
 #include <Eigen/Core>
+#include <climits>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "ba/estimation/fixed_pieces.h"
+#include "ba/estimation/partitioned_reduced_system.h"
 
 namespace boresight {
 
@@ -36,15 +42,20 @@ class SchurNormalEquations {
   // The structure of `problem` with `eliminated` (free blocks of at most 6 tangent
   // parameters) eliminated. False with *why when the problem does not have it: a residual
   // touching two eliminated blocks, a block with bounds, an eliminated block that is not
-  // a free block of the problem.
+  // a free block of the problem, a part of the reduced system (own and shared columns)
+  // over max_part_columns.
   bool Init(ceres::Problem* problem, const std::vector<double*>& eliminated,
-            std::string* why);
+            std::string* why, int max_part_columns = INT_MAX);
   // Threads for Linearize, Cost and the forming of S in Solve: 1 or 2 (more are taken
   // as 2). The work is cut into the same fixed pieces, summed in the same order,
   // whatever the count, so the bits do not depend on it.
   void set_threads(int threads) { threads_ = threads > 1 ? 2 : 1; }
 
   int reduced_columns() const { return nf_; }
+  // The parts U and S are held in, the columns they share, the largest part's columns.
+  int reduced_parts() const { return u_.partition().parts(); }
+  int shared_columns() const { return u_.partition().shared; }
+  int largest_part_columns() const { return u_.LargestPart(); }
   // Residual rows of the problem (the terms of the cost).
   int64_t residual_rows() const { return residual_rows_; }
   // Tangent columns of all free blocks: the reduced ones, then the points'.
@@ -89,6 +100,9 @@ class SchurNormalEquations {
     int ambient = 0, tangent = 0;
     int column = 0;  // first tangent column (reduced: in S; points: after nf_)
     const ceres::Manifold* manifold = nullptr;
+    // Reduced blocks: the part (-1: shared) and the first row in the part's matrix (a
+    // shared block: among the shared rows; Row() gives it in a part).
+    int part = 0, row = 0;
   };
   struct Param {
     double* values = nullptr;  // as the cost function takes it
@@ -109,8 +123,10 @@ class SchurNormalEquations {
   };
   // Points that touch the same reduced blocks share one batched product.
   struct Group {
-    std::vector<int> blocks;   // reduced blocks, ascending column
-    std::vector<int> columns;  // their reduced columns, ascending
+    std::vector<int> blocks;   // reduced blocks, ascending row in the part
+    std::vector<int> columns;  // their reduced columns, in that order
+    std::vector<int> rows;     // the columns' rows in the part's matrix, ascending
+    int part = 0;
     std::vector<int> points;
   };
   // One piece's work space: one residual's values and Jacobians, and the piece's share
@@ -123,13 +139,17 @@ class SchurNormalEquations {
     std::vector<double*> jacobian;  // per parameter: its tangent Jacobian (nr x tangent)
     std::vector<double*> jacobian_ptrs;
     std::vector<const double*> param_ptrs;
-    Eigen::MatrixXd u;    // nf x nf, lower triangle
-    Eigen::VectorXd g_f;  // nf
+    PartitionedReducedSystem u;  // lower triangles
+    Eigen::VectorXd g_f;         // nf
     double cost = 0.0;
     double sum = 0.0;  // the piece's cost so far
     bool ok = true;
   };
 
+  // A reduced block's first row in part `part`'s matrix.
+  int Row(const Block& b, int part) const {
+    return b.part >= 0 ? b.row : u_.partition().part_size[part] + b.row;
+  }
   // Residual r (of point `point`, or -1) into ws: its values, cost and (on request)
   // tangent Jacobians, loss corrected.
   bool EvaluateResidual(const Residual& r, int point, bool jacobians,
@@ -152,7 +172,7 @@ class SchurNormalEquations {
   bool scaled_ = false;
 
   // Normal equations at the last linearization (unscaled tangent space).
-  Eigen::MatrixXd u_;                // nf x nf, lower triangle
+  PartitionedReducedSystem u_;       // lower triangles
   Eigen::VectorXd g_f_;              // nf
   std::vector<double> w_, g_e_, c_;  // per point: e x e, e, m x e
   Eigen::VectorXd gradient_, diagonal_, scale_;
@@ -164,7 +184,7 @@ class SchurNormalEquations {
     Eigen::VectorXd h_batch, bg;
     bool ok = true;
   };
-  Eigen::MatrixXd s_, s_other_;
+  PartitionedReducedSystem s_, s_other_;
   SolveSpace solve_pieces_[kPieces];
   std::vector<double> l_;  // per point: Cholesky factor of W_k + D_k
 };

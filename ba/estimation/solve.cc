@@ -116,13 +116,18 @@ bool SolveProblem(EstimationProblem* p, const SolverSettings& settings,
   }
   report->linear_solver = ceres::LinearSolverTypeToString(so.linear_solver_type);
   report->reduced_columns = p->ReducedColumns();
-  if (settings.batched_schur && so.linear_solver_type == ceres::DENSE_SCHUR) {
+  // A reduced system over the dense limit may still be a few dense parts (a multi-pass
+  // campaign: one a pass): the batched step takes it when its largest part is within
+  // the limit.
+  if (settings.batched_schur && (so.linear_solver_type == ceres::DENSE_SCHUR ||
+                                 so.linear_solver_type == ceres::SPARSE_SCHUR)) {
     const std::vector<double*> eliminated = p->EliminatedBlocks();
     bool applies = false;
     std::string why;
     if (!eliminated.empty()) {
       if (SolveBatchedSchur(p->problem(), eliminated, settings, after_iteration, report,
                             &applies, &why)) {
+        report->linear_solver = "DENSE_SCHUR";  // each part dense
         report->schur_structure = "batched";
         return FiniteCost(report->final_cost, error);
       }
@@ -131,7 +136,7 @@ bool SolveProblem(EstimationProblem* p, const SolverSettings& settings,
         return false;
       }
     }
-    // Not the structure the batched step needs (it says why): Ceres' DENSE_SCHUR.
+    // Not the structure the batched step needs (it says why): Ceres' solver.
   }
   ceres::Solver::Summary summary;
   ceres::Solve(so, p->problem(), &summary);

@@ -6,7 +6,12 @@
 //   reduced columns   <= dense_schur_max_columns -> DENSE_SCHUR (points eliminated;
 //                                                 by the batched Schur step unless
 //                                                 batched_schur is off);
-//   else                                         -> SPARSE_SCHUR (SuiteSparse).
+//   else                                         -> SPARSE_SCHUR (SuiteSparse),
+//                                                 unless the reduced system falls
+//                                                 into parts (a multi-pass campaign:
+//                                                 one a pass, and the shared columns)
+//                                                 each within dense_schur_max_columns:
+//                                                 then the batched step, part by part.
 // Without free points (markers held) Ceres chooses what to eliminate, and the free
 // columns take the place of the reduced ones in the test.
 // The reduced system is dense when points are seen in many images, so its size, not the
@@ -69,6 +74,9 @@ struct SolveReport {
   // Ceres' eliminator, e.g. "2,3,3" or "d,d,d"; "batched" for the batched Schur step.
   std::string schur_structure;
   int reduced_columns = 0;
+  // The batched step's parts of the reduced system (0: Ceres' solver), the columns
+  // they share, and the largest part's columns (schur_normal_equations.h).
+  int reduced_parts = 0, shared_columns = 0, largest_part_columns = 0;
   SolveTimings timings;
 };
 

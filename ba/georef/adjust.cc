@@ -100,6 +100,9 @@ void RecordSolve(const EstimationProblem& p, const SolveReport& report,
   result->linear_solver = report.linear_solver;
   result->schur_structure = report.schur_structure;
   result->reduced_columns = report.reduced_columns;
+  result->reduced_parts = report.reduced_parts;
+  result->reduced_shared = report.shared_columns;
+  result->largest_part_columns = report.largest_part_columns;
   AdjustTimings& t = result->timings;
   t.iteration_seconds = report.timings.iteration_seconds;
   t.solve_seconds = report.timings.solve_seconds;

@@ -40,6 +40,9 @@ struct AdjustResult {
   // Ceres' eliminator, e.g. "2,3,3" or "d,d,d" (generic); "batched": the batched step.
   std::string schur_structure;
   int reduced_columns = 0;      // tangent size of the reduced camera system
+  // The batched step's parts of that system (0: Ceres' solver), the columns they
+  // share and the largest part's columns (solve.h's SolveReport).
+  int reduced_parts = 0, reduced_shared = 0, largest_part_columns = 0;
   // The parts the covariance held that system in (0: no Schur covariance), and the
   // columns they share (schur_covariance.h).
   int covariance_parts = 0;

@@ -45,6 +45,27 @@ struct Baseline {
   }
 };
 
+// A measurement through a shared block theta (the boresight angles' place): the
+// camera's values moved by theta before the Sighting.
+struct ThetaSighting {
+  Eigen::Vector2d measured;
+  template <typename T>
+  bool operator()(const T* theta, const T* c, const T* x, T* r) const {
+    const T moved[3] = {c[0] + T(0.3) * theta[0], c[1] + T(0.2) * theta[1] * x[0],
+                        c[2] + T(0.1) * theta[2]};
+    return Sighting{measured}(moved, x, r);
+  }
+};
+// A point tied to theta alone.
+struct Tie {
+  Eigen::Vector3d value;
+  template <typename T>
+  bool operator()(const T* theta, const T* x, T* r) const {
+    for (int i = 0; i < 3; ++i) r[i] = x[i] + T(0.5) * theta[i] - T(value[i]);
+    return true;
+  }
+};
+
 struct Toy {
   std::vector<Eigen::Vector3d> cameras, points;
   ceres::Problem problem;
@@ -84,6 +105,62 @@ void MakeToy(Toy* toy) {
   p.AddResidualBlock(new ceres::AutoDiffCostFunction<Baseline, 1, 3, 3>(new Baseline),
                      new ceres::CauchyLoss(0.5), toy->cameras[2].data(),
                      toy->cameras[3].data());
+}
+
+// Three passes of three cameras and a shared theta (the first reduced block, as the
+// boresight angles are): a reduced system of three parts and three shared columns. In
+// pass 0, 12 points see theta and all three cameras (a group on every column of its
+// part: the direct path) and 6 two of them; in passes 1 and 2, 15 points each see two
+// (the scattered path); one point is tied to theta alone (a group on shared columns
+// only). A Cauchy baseline between two cameras of pass 1 (a point-free residual inside
+// a part), a prior on theta (one on shared columns only), a held component of a camera
+// of pass 2, Huber losses on some sightings. No camera is seen by more than half of the
+// points, so only theta is shared. toy->cameras[0] is theta.
+void MakePassesToy(Toy* toy) {
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> n(0.0, 1.0);
+  ceres::Problem& p = toy->problem;
+  toy->cameras.emplace_back(0.01, -0.02, 0.03);  // theta
+  for (int c = 0; c < 9; ++c) toy->cameras.emplace_back(2.0 * c, 0.3 * c, 0.1 * n(rng));
+  for (Eigen::Vector3d& c : toy->cameras) p.AddParameterBlock(c.data(), 3);
+  double* theta = toy->cameras[0].data();
+  p.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<Prior, 3, 3>(new Prior{Eigen::Vector3d::Zero()}),
+      nullptr, theta);
+  const std::vector<std::pair<int, int>> pass_points = {{12, 6}, {0, 15}, {0, 15}};
+  toy->points.reserve(64);
+  for (int pass = 0; pass < 3; ++pass) {
+    const auto [all_seeing, pair_seeing] = pass_points[pass];
+    for (int k = 0; k < all_seeing + pair_seeing; ++k) {
+      toy->points.emplace_back(n(rng), n(rng), n(rng));
+      double* x = toy->points.back().data();
+      for (int c = 0; c < 3; ++c) {
+        if (k >= all_seeing && c != k % 3 && c != (k + 1) % 3) continue;
+        auto* cost = new ceres::AutoDiffCostFunction<ThetaSighting, 2, 3, 3, 3>(
+            new ThetaSighting{Eigen::Vector2d(0.1 * n(rng), 0.1 * n(rng))});
+        p.AddResidualBlock(cost, k % 4 == 0 ? new ceres::HuberLoss(0.05) : nullptr, theta,
+                           toy->cameras[1 + 3 * pass + c].data(), x);
+      }
+      p.AddResidualBlock(new ceres::AutoDiffCostFunction<Prior, 3, 3>(new Prior{
+                             toy->points.back() + 0.2 * Eigen::Vector3d::Ones()}),
+                         nullptr, x);
+      toy->eliminated.push_back(x);
+    }
+  }
+  toy->points.emplace_back(0.5, -0.5, 1.0);
+  p.AddResidualBlock(new ceres::AutoDiffCostFunction<Tie, 3, 3, 3>(
+                         new Tie{Eigen::Vector3d(0.4, -0.6, 1.2)}),
+                     nullptr, theta, toy->points.back().data());
+  toy->eliminated.push_back(toy->points.back().data());
+  p.AddResidualBlock(new ceres::AutoDiffCostFunction<Baseline, 1, 3, 3>(new Baseline),
+                     new ceres::CauchyLoss(0.5), toy->cameras[5].data(),
+                     toy->cameras[6].data());
+  p.SetManifold(toy->cameras[8].data(), new ceres::SubsetManifold(3, {1}));
+  // Pass 0's first camera pinned: the passes' cameras are otherwise free to slide.
+  for (int pass = 0; pass < 3; ++pass)
+    p.AddResidualBlock(new ceres::AutoDiffCostFunction<Prior, 3, 3>(
+                           new Prior{toy->cameras[1 + 3 * pass]}),
+                       nullptr, toy->cameras[1 + 3 * pass].data());
 }
 
 // The free reduced blocks (cameras, problem order) and then the points: the batched
@@ -172,6 +249,50 @@ TEST(SchurNormalEquationsTest, PointsWithoutReducedColumnsAndNoReducedSystem) {
   ASSERT_TRUE(normal.Init(&toy.problem, toy.eliminated, &why)) << why;
   EXPECT_EQ(normal.reduced_columns(), 0);
   ExpectMatchesDense(toy);
+}
+
+TEST(SchurNormalEquationsTest, ByPartsMatchesADenseSolveOfCeresJacobian) {
+  Toy toy;
+  MakePassesToy(&toy);
+  SchurNormalEquations normal;
+  std::string why;
+  ASSERT_TRUE(normal.Init(&toy.problem, toy.eliminated, &why)) << why;
+  EXPECT_EQ(normal.reduced_columns(), 3 + 9 * 3 - 1);
+  EXPECT_EQ(normal.reduced_parts(), 3);
+  EXPECT_EQ(normal.shared_columns(), 3);
+  EXPECT_EQ(normal.largest_part_columns(), 9 + 3);
+  ExpectMatchesDense(toy);
+}
+
+TEST(SchurNormalEquationsTest, ByPartsGivesTheSameBitsOnOneThreadOrTwo) {
+  Toy toy;
+  MakePassesToy(&toy);
+  Eigen::VectorXd steps[2];
+  for (int threads : {1, 2}) {
+    SchurNormalEquations normal;
+    std::string why;
+    ASSERT_TRUE(normal.Init(&toy.problem, toy.eliminated, &why)) << why;
+    normal.set_threads(threads);
+    double cost = 0.0;
+    ASSERT_TRUE(normal.Linearize(&cost));
+    const Eigen::VectorXd d = (normal.ScaledDiagonal().array().max(1e-6) / 10.0).matrix();
+    ASSERT_TRUE(normal.Solve(d, &steps[threads - 1]));
+  }
+  EXPECT_EQ(steps[0], steps[1]);
+}
+
+TEST(SchurNormalEquationsTest, RefusesAPartOverTheDenseLimit) {
+  Toy toy;
+  MakePassesToy(&toy);
+  SchurNormalEquations normal;
+  std::string why;
+  EXPECT_FALSE(normal.Init(&toy.problem, toy.eliminated, &why, 11));
+  EXPECT_NE(why.find("largest part has 12 columns (of 29 in 3 parts), over the dense "
+                     "limit of 11"),
+            std::string::npos)
+      << why;
+  SchurNormalEquations at_limit;
+  EXPECT_TRUE(at_limit.Init(&toy.problem, toy.eliminated, &why, 12)) << why;
 }
 
 TEST(SchurNormalEquationsTest, SaveRestoreAndPlusMoveOnlyTheFreeComponents) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "ba/georef/adjust.h"
+#include "ba/sim/campaign.h"
 #include "tests/georef/georef_test_util.h"
 
 namespace boresight::testing {
@@ -20,8 +21,12 @@ AdjustOptions Tight(bool batched) {
   return o;
 }
 
-void ExpectSameMinimum(const ImageSet& set, AdjustOptions batched, AdjustOptions ceres) {
-  AdjustResult a, b;
+void ExpectSameMinimum(const ImageSet& set, AdjustOptions batched, AdjustOptions ceres,
+                       AdjustResult* batched_result = nullptr,
+                       AdjustResult* ceres_result = nullptr) {
+  AdjustResult own_a, own_b;
+  AdjustResult& a = batched_result ? *batched_result : own_a;
+  AdjustResult& b = ceres_result ? *ceres_result : own_b;
   std::string error;
   ASSERT_TRUE(RunAdjustment(set, batched, &a, &error)) << error;
   ASSERT_TRUE(RunAdjustment(set, ceres, &b, &error)) << error;
@@ -80,6 +85,61 @@ TEST(AdjustBatchedTest, ReachesCeresMinimumUnderAHuberLossWithGrossErrors) {
   AdjustOptions batched = Tight(true), ceres = Tight(false);
   batched.robust = ceres.robust = RobustLoss::kHuber;
   ExpectSameMinimum(set, batched, ceres);
+}
+
+// Three passes of a nadir strip (scripts/scale-sparse.sh's shape made small: 12 images
+// a pass 600 m apart with a 6000 m footprint, 120 objects and 30 markers a pass, each
+// point seen in 3 to 11 images of its own pass): a reduced system of 3 x 12 x 6 image
+// columns and theta's and the focal length's 4 shared columns, in one part a pass.
+ImageSet ThreePassStrip(uint64_t seed) {
+  constexpr int kImages = 12;
+  constexpr double kStepM = 600.0, kFootprintM = 6000.0;
+  // The object field's ends half a step inside where coverage falls below 3.
+  const double half_field =
+      0.5 * (kImages - 1) * kStepM + 0.5 * kFootprintM - 2.5 * kStepM;
+  ScenarioOptions o;
+  o.pitches_rad.assign(kImages, 0.0);
+  o.aim = AimMode::kTarget;
+  o.aim_step_m = kStepM;
+  o.pointing_error_m = 0.0;
+  o.sensor_cols = o.sensor_rows = 2000;
+  o.n_markers = 0;
+  o.marker_grid_n = 10;
+  o.marker_grid_rows = 3;
+  o.marker_grid_side_m = o.object_grid_side_m = 2.0 * half_field;
+  o.marker_grid_cross_m = o.object_grid_cross_m = 5400.0;
+  o.object_grid_n = 40;
+  o.object_grid_rows = 3;
+  CampaignOptions c;
+  c.passes = 3;
+  c.span_days = 2.0;
+  ImageSet set;
+  std::string error;
+  EXPECT_TRUE(SimulateCampaign(o, c, seed, 0, &set, &error)) << error;
+  return set;
+}
+
+// With the dense limit between a part's size and the whole system's, Ceres solves it
+// by SPARSE_SCHUR and the batched step part by part: the same minimum and covariances.
+TEST(AdjustBatchedTest, ByPartsReachesCeresSparseSchurMinimum) {
+  const ImageSet set = ThreePassStrip(35);
+  AdjustOptions batched = Tight(true), ceres = Tight(false);
+  batched.solver.dense_schur_max_columns = ceres.solver.dense_schur_max_columns = 100;
+  AdjustResult a, b;
+  ExpectSameMinimum(set, batched, ceres, &a, &b);
+  EXPECT_EQ(b.linear_solver, "SPARSE_SCHUR");
+  EXPECT_EQ(a.reduced_columns, 3 * 12 * 6 + 4);
+  EXPECT_EQ(a.reduced_parts, 3);
+  EXPECT_EQ(a.reduced_shared, 4);
+  EXPECT_EQ(a.largest_part_columns, 12 * 6 + 4);
+  // A part over the limit: Ceres' SPARSE_SCHUR for the batched setting too.
+  batched.solver.dense_schur_max_columns = 75;
+  AdjustResult over;
+  std::string error;
+  ASSERT_TRUE(RunAdjustment(set, batched, &over, &error)) << error;
+  EXPECT_EQ(over.linear_solver, "SPARSE_SCHUR");
+  EXPECT_NE(over.schur_structure, "batched");
+  EXPECT_EQ(over.reduced_parts, 0);
 }
 
 // And the same on two threads as on one: the work is cut into the same fixed pieces.
