@@ -171,7 +171,8 @@ int RunAdjustCommand() {
                           &adjusted.warnings, &error) ||
       !dir.Open(FLAGS_out, &error) ||
       !io::WriteRpcDirectory(adjusted, &result.points, FLAGS_rpc_height_margin_m,
-                             "adjusted", false, dir.path(), &rpc, &error) ||
+                             "adjusted", false, options.solver.schur_threads, dir.path(),
+                             &rpc, &error) ||
       !io::WriteGeodata(adjusted, result.points, options.height.terrain, output_crs,
                         dir.path(), &geodata_warnings, &error)) {
     std::cerr << "boresight adjust: " << error << "\n";

@@ -228,7 +228,7 @@ int RunGeorefCommand() {
   std::vector<std::string> geodata_warnings;
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteRpcDirectory(context, &result.points, FLAGS_rpc_height_margin_m,
-                             "measured", false, dir.path(), &rpc, &error) ||
+                             "measured", false, 1, dir.path(), &rpc, &error) ||
       !io::WriteGeodata(context, result.points, options.height.terrain, output_crs,
                         dir.path(), &geodata_warnings, &error)) {
     std::cerr << "boresight georef: " << error << "\n";

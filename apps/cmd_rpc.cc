@@ -63,7 +63,7 @@ int RunRpcCommand() {
   io::RpcExport rpc;
   if (!dir.Open(FLAGS_out, &error) ||
       !io::WriteRpcDirectory(context, nullptr, FLAGS_rpc_height_margin_m, "measured",
-                             true, dir.path(), &rpc, &error)) {
+                             true, 1, dir.path(), &rpc, &error)) {
     std::cerr << "boresight rpc: " << error << "\n";
     return kExitBadData;
   }

@@ -316,8 +316,10 @@ bool WritePointsCsv(const ImageSet& set, const std::vector<PointEstimate>& estim
       out.Empty();
     }
     if (e.position_m && e.covariance_m2) {
-      const Geodetic g = GeodeticFromEcef(*e.position_m);
-      const PointAccuracy a = AccuracyFromEcefCovariance(*e.covariance_m2, g.lat_rad, g.lon_rad);
+      const PointAccuracy a = e.accuracy ? *e.accuracy : [&]() {
+        const Geodetic g = GeodeticFromEcef(*e.position_m);
+        return AccuracyFromEcefCovariance(*e.covariance_m2, g.lat_rad, g.lon_rad);
+      }();
       out.Number(a.sd_enu_m.x());
       out.Number(a.sd_enu_m.y());
       out.Number(a.sd_enu_m.z());

@@ -6,16 +6,16 @@
 #ifndef BORESIGHT_IO_CALIBRATION_IO_H_
 #define BORESIGHT_IO_CALIBRATION_IO_H_
 
+#include <Eigen/Core>
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "ba/calib/calibrate.h"
 #include "ba/model/camera_model.h"
 #include "ba/model/image_set.h"
+#include "ba/stats/accuracy.h"
 
 namespace boresight::io {
 
@@ -30,6 +30,9 @@ bool WriteResidualsCsv(const ImageSet& set, const CalibrationResult& result,
 struct PointEstimate {
   std::optional<Eigen::Vector3d> position_m;
   std::optional<Eigen::Matrix3d> covariance_m2;
+  // The covariance's figures when the estimate's record already holds them (a located
+  // point's, the same function of the same covariance); else WritePointsCsv finds them.
+  std::optional<PointAccuracy> accuracy;
   int n_images = 0;
 };
 

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "ba/estimation/fixed_pieces.h"
 #include "ba/georef/ground_shapes.h"
 #include "io/number_format.h"
 #include "io/objects_gpkg.h"
@@ -14,8 +15,8 @@ namespace boresight::io {
 
 bool WriteRpcDirectory(const GeorefContext& context,
                        const std::vector<LocatedPoint>* located, double margin_m,
-                       const std::string& poses, bool strict, const std::string& dir,
-                       RpcExport* rpc, std::string* error) {
+                       const std::string& poses, bool strict, int threads,
+                       const std::string& dir, RpcExport* rpc, std::string* error) {
   const ImageSet& set = *context.set;
   *rpc = RpcExport{};
   rpc->margin_m = margin_m;
@@ -28,12 +29,20 @@ bool WriteRpcDirectory(const GeorefContext& context,
     return false;
   }
   const std::vector<Eigen::Vector2d> heights = ImageHeightRanges(set, located, margin_m);
+  // The fits first (each reads only the context), in two fixed halves of the images.
+  std::vector<ImageRpc> fits(set.images.size());
+  std::vector<std::string> whys(set.images.size());
+  std::vector<char> fitted(set.images.size(), 0);
+  ForEachFixedPiece(threads, [&](int piece) {
+    const auto [from, to] = PieceRange(set.images.size(), piece);
+    for (size_t i = from; i < to; ++i)
+      fitted[i] = FitImageRpc(context, static_cast<int>(i), heights[i][0], heights[i][1],
+                              ImageRpcOptions{}, &fits[i], &whys[i]);
+  });
   for (size_t i = 0; i < set.images.size(); ++i) {
-    const int image = static_cast<int>(i);
-    const double lo = heights[i][0], hi = heights[i][1];
-    ImageRpc fit;
-    std::string why;
-    if (!FitImageRpc(context, image, lo, hi, ImageRpcOptions{}, &fit, &why)) {
+    const ImageRpc& fit = fits[i];
+    const std::string& why = whys[i];
+    if (!fitted[i]) {
       if (strict) {
         *error = why;
         return false;

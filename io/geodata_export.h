@@ -31,10 +31,12 @@ struct RpcExport {
 // that cannot be fitted (a sensor pixel whose line misses a height's surface: a frame
 // reaching over the horizon) is an error when `strict` (boresight rpc, whose only
 // output it is), else a warning and no file (georef, adjust: their objects stand).
+// The fits run on `threads` threads (1 or 2: two fixed halves of the images, each fit
+// its own), the files, warnings and errors in image order whatever the count.
 bool WriteRpcDirectory(const GeorefContext& context,
                        const std::vector<LocatedPoint>* located, double margin_m,
-                       const std::string& poses, bool strict, const std::string& dir,
-                       RpcExport* rpc, std::string* error);
+                       const std::string& poses, bool strict, int threads,
+                       const std::string& dir, RpcExport* rpc, std::string* error);
 
 // report.md's section on them: the model, the pixel convention, a row per image (height
 // range, file, fit and check-grid error max / RMS px) and the warnings.

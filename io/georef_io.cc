@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <set>
+#include <utility>
 
 #include "io/crs_transform.h"
 #include "io/csv_writer.h"
@@ -274,14 +274,19 @@ bool WriteObjectsCsv(const ImageSet& set, const std::vector<LocatedPoint>& point
 std::vector<PointEstimate> PointEstimatesOf(const ImageSet& set,
                                             const std::vector<LocatedPoint>& points) {
   std::vector<PointEstimate> out(set.points.size());
-  std::vector<std::set<int>> images(set.points.size());
-  for (const Observation& o : set.observations) images[o.point].insert(o.image);
-  for (size_t k = 0; k < set.points.size(); ++k)
-    out[k].n_images = static_cast<int>(images[k].size());
+  // Distinct images per point: one sort of the (point, image) pairs (a std::set a point
+  // cost a node per observation, seconds at 2M observations).
+  std::vector<std::pair<int, int>> seen;
+  seen.reserve(set.observations.size());
+  for (const Observation& o : set.observations) seen.emplace_back(o.point, o.image);
+  std::sort(seen.begin(), seen.end());
+  seen.erase(std::unique(seen.begin(), seen.end()), seen.end());
+  for (const auto& [point, image] : seen) ++out[point].n_images;
   for (const LocatedPoint& p : points) {
     if (!p.located) continue;
     out[p.point].position_m = p.position_m;
     out[p.point].covariance_m2 = p.covariance_m2;
+    out[p.point].accuracy = p.accuracy;
   }
   return out;
 }

@@ -177,12 +177,22 @@ TEST(ImageRpcTest, AFitAboveTheBoundIsAWarning) {
   InteriorOrientation interior = InteriorOf(camera);
   interior.distortion.k2 = 0.06 / std::pow(corner, 4);
   context.calibration[0].interior = interior;
-  const std::string dir = MakeTempDir("rpc_warn");
-  io::RpcExport rpc;
+  const std::string dir = MakeTempDir("rpc_warn"), two = MakeTempDir("rpc_warn_two");
+  io::RpcExport rpc, rpc_two;
   std::string error;
-  ASSERT_TRUE(
-      io::WriteRpcDirectory(context, nullptr, 500.0, "measured", true, dir, &rpc, &error))
+  ASSERT_TRUE(io::WriteRpcDirectory(context, nullptr, 500.0, "measured", true, 1, dir,
+                                    &rpc, &error))
       << error;
+  // On two threads (two fixed halves of the images): the same files and warnings, in
+  // the same order.
+  ASSERT_TRUE(io::WriteRpcDirectory(context, nullptr, 500.0, "measured", true, 2, two,
+                                    &rpc_two, &error))
+      << error;
+  EXPECT_EQ(rpc_two.warnings, rpc.warnings);
+  ASSERT_EQ(rpc_two.files, rpc.files);
+  for (const std::string& file : rpc.files)
+    EXPECT_EQ(ReadFile(two + "/" + file), ReadFile(dir + "/" + file)) << file;
+  std::filesystem::remove_all(two);
   ASSERT_EQ(rpc.images.size(), c->set.images.size());
   EXPECT_GT(rpc.images[0].check.max_px, io::kRpcWarnPx);
   ASSERT_EQ(rpc.warnings.size(), c->set.images.size());  // one camera: every image
