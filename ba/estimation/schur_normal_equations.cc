@@ -479,23 +479,24 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
   }
   Eigen::VectorXd b = -(sf.array() * g_f_.array()).matrix();
 
-  // Each group's points in the fixed pieces (as Linearize): piece 0 updates S itself,
-  // the other its own copy, added in a fixed order, so the bits do not depend on the
-  // threads.
+  // Each group's points in the fixed pieces (as Linearize), one thread a piece over all
+  // groups: piece 0 updates S itself, the other its own copy, and each its own share of
+  // b; the copies are added in a fixed order, so the bits do not depend on the threads.
   s_other_.SetZero();
-  for (const Group& g : groups_) {
-    const int m = static_cast<int>(g.columns.size());
-    // Rows ascending and distinct: every row of the part's matrix, in order.
-    const bool all = m == u_.PartColumns(g.part);
-    Eigen::VectorXd sg(m);
-    for (int a = 0; a < m; ++a) sg[a] = sf[g.columns[a]];
-    const int e = points_[g.points.front()].block.tangent;
-    ForEachFixedPiece(threads_, [&](int piece) {
-      SolveSpace& sp = solve_pieces_[piece];
-      sp.ok = true;
+  ForEachFixedPiece(threads_, [&](int piece) {
+    SolveSpace& sp = solve_pieces_[piece];
+    PartitionedReducedSystem& mine = piece == 0 ? s_ : s_other_;
+    sp.ok = true;
+    sp.b.setZero(nf_);
+    for (const Group& g : groups_) {
+      const int m = static_cast<int>(g.columns.size());
+      // Rows ascending and distinct: every row of the part's matrix, in order.
+      const bool all = m == u_.PartColumns(g.part);
+      sp.sg.resize(m);
+      for (int a = 0; a < m; ++a) sp.sg[a] = sf[g.columns[a]];
+      const int e = points_[g.points.front()].block.tangent;
       if (!all) sp.partial.setZero(m, m);
-      Eigen::MatrixXd& target =
-          all ? (piece == 0 ? s_ : s_other_).Matrix(g.part) : sp.partial;
+      Eigen::MatrixXd& target = all ? mine.Matrix(g.part) : sp.partial;
       sp.bg.setZero(m);
       sp.batch.resize(m, static_cast<Eigen::Index>(e) * kBatchPoints);
       sp.h_batch.resize(static_cast<Eigen::Index>(e) * kBatchPoints);
@@ -515,7 +516,7 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
       const auto [from, to] = PieceRange(g.points.size(), piece);
       for (size_t q = from; q < to; ++q) {
         const Point& p = points_[g.points[q]];
-        const Eigen::VectorXd se = scale_.segment(p.block.column, e);
+        const SmallVector se = scale_.segment(p.block.column, e);
         Eigen::Map<const Eigen::MatrixXd> w(w_.data() + p.w_offset, e, e);
         SmallMatrix ws = se.asDiagonal() * w * se.asDiagonal();
         ws.diagonal() += d.segment(p.block.column, e);
@@ -530,7 +531,7 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
         auto slot = sp.batch.middleCols(static_cast<Eigen::Index>(e) * filled, e);
         // G_k = C_s L^-T, h_k = L^-1 g_s.
         if (m > 0) {
-          slot = sg.asDiagonal() * c * se.asDiagonal();
+          slot = sp.sg.asDiagonal() * c * se.asDiagonal();
           l.transpose().triangularView<Eigen::Upper>().solveInPlace<Eigen::OnTheRight>(
               slot);
         }
@@ -541,16 +542,18 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
         if (++filled == kBatchPoints) flush();
       }
       flush();
-    });
-    Eigen::MatrixXd& s = s_.Matrix(g.part);
-    for (const SolveSpace& sp : solve_pieces_) {
-      if (!sp.ok) return false;
-      for (int a = 0; a < m; ++a) b[g.columns[a]] += sp.bg[a];
-      if (!all)
+      for (int a = 0; a < m; ++a) sp.b[g.columns[a]] += sp.bg[a];
+      if (!all) {
+        Eigen::MatrixXd& s = mine.Matrix(g.part);
         for (int bcol = 0; bcol < m; ++bcol)
           for (int a = bcol; a < m; ++a)
             s(g.rows[a], g.rows[bcol]) += sp.partial(a, bcol);
+      }
     }
+  });
+  for (const SolveSpace& sp : solve_pieces_) {
+    if (!sp.ok) return false;
+    b += sp.b;
   }
   s_.AddLower(s_other_);
 
@@ -568,7 +571,7 @@ bool SchurNormalEquations::Solve(const Eigen::VectorXd& d, Eigen::VectorXd* y) {
     for (int k : g.points) {
       const Point& p = points_[k];
       const int e = p.block.tangent;
-      const Eigen::VectorXd se = scale_.segment(p.block.column, e);
+      const SmallVector se = scale_.segment(p.block.column, e);
       Eigen::Map<const Eigen::MatrixXd> c(c_.data() + p.c_offset, m, e);
       Eigen::Map<const Eigen::MatrixXd> l(l_.data() + p.w_offset, e, e);
       SmallVector v =

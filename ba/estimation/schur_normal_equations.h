@@ -181,7 +181,8 @@ class SchurNormalEquations {
   // Work space of Solve: S, the other piece's share of it, and each piece's batch.
   struct alignas(64) SolveSpace {  // (own cache lines, as Workspace)
     Eigen::MatrixXd batch, partial;
-    Eigen::VectorXd h_batch, bg;
+    Eigen::VectorXd h_batch, bg, sg;
+    Eigen::VectorXd b;  // the piece's share of the reduced right-hand side
     bool ok = true;
   };
   PartitionedReducedSystem s_, s_other_;
