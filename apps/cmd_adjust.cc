@@ -49,9 +49,9 @@ DEFINE_bool(adjust_focal, true,
 DEFINE_int32(adjust_max_iterations, 100, "maximum Levenberg-Marquardt iterations (>= 1)");
 DEFINE_bool(compare, true, "also run calibrate-then-georef and compare in report.md");
 DEFINE_string(schur_step, "batched",
-              "the dense Schur solve: batched (boresight's own Levenberg-Marquardt, the "
-              "reduced system by batched products) | ceres (Ceres' DENSE_SCHUR, the "
-              "reference; one thread)");
+              "the Schur solve: batched (boresight's own Levenberg-Marquardt, the "
+              "reduced system by parts, each by batched products) | ceres (Ceres' "
+              "DENSE_SCHUR or SPARSE_SCHUR, the reference; one thread)");
 
 DECLARE_string(theta_model);  // apps/calibration_flags.cc: the same model, as calibrate's
 
@@ -94,9 +94,9 @@ int RunAdjustCommand() {
     return UsageError(
         kName, "--schur_step: expected batched|ceres, found '" + FLAGS_schur_step + "'");
   options.solver.batched_schur = FLAGS_schur_step == "batched";
-  // The threads of the batched Schur step, the Schur covariance and the points' record
-  // (the bits do not depend on them); Ceres' own solver (a reduced system over
-  // dense_schur_max_columns) stays on one.
+  // The threads of the batched Schur step, the Schur covariance, the points' record and
+  // the RPC fits (the bits do not depend on them); Ceres' own solver (a part of the
+  // reduced system over dense_schur_max_columns) stays on one.
   options.solver.schur_threads =
       FLAGS_threads > 0
           ? FLAGS_threads
