@@ -7,17 +7,13 @@
 #include <ceres/loss_function.h>
 #include <ceres/manifold.h>
 
-#include <Eigen/Core>
-#include <cmath>
 #include <unordered_map>
 
 #include "ba/estimation/fixed_pieces.h"
-#include "ba/estimation/loss_correction.h"
+#include "ba/estimation/tangent_residual.h"
 
 namespace boresight {
 namespace {
-
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct Column {  // of a wanted block
   int first = 0, tangent = 0, ambient = 0;
@@ -25,10 +21,8 @@ struct Column {  // of a wanted block
 };
 
 struct alignas(64) Scratch {  // one per thread, on its own cache lines
-  std::vector<double> residual;
-  std::vector<std::vector<double>> ambient;
-  std::vector<double*> jacobians;
-  RowMajor plus, tangent;
+  TangentResidual eval;
+  std::vector<TangentParameter> params;
 };
 
 }  // namespace
@@ -83,49 +77,35 @@ bool EvaluateJacobianCrs(ceres::Problem* problem, const std::vector<double*>& bl
 
   const auto evaluate = [&](size_t from, size_t to, Scratch* s) {
     for (size_t i = from; i < to; ++i) {
-      const ceres::CostFunction* cost = costs[i];
-      const int nr = cost->num_residuals();
-      const std::vector<int32_t>& sizes = cost->parameter_block_sizes();
       double* const* params = param.data() + param_of[i];
       const int* column = column_of_param.data() + param_of[i];
       const size_t nb = param_of[i + 1] - param_of[i];
-      s->residual.resize(nr);
-      s->ambient.resize(std::max(s->ambient.size(), nb));
-      s->jacobians.assign(nb, nullptr);
-      for (size_t k = 0; k < nb; ++k)
-        if (column[k] >= 0) {
-          s->ambient[k].resize(static_cast<size_t>(nr) * sizes[k]);
-          s->jacobians[k] = s->ambient[k].data();
-        }
-      if (!cost->Evaluate(params, s->residual.data(), s->jacobians.data())) return false;
-      double sq = 0.0;
-      for (double r : s->residual) {
-        if (!std::isfinite(r)) return false;
-        sq += r * r;
+      s->params.resize(nb);
+      for (size_t k = 0; k < nb; ++k) {
+        TangentParameter& t = s->params[k];
+        t.values = params[k];
+        t.wanted = column[k] >= 0;
+        if (!t.wanted) continue;
+        const Column& c = columns[column[k]];
+        t.ambient = c.ambient;
+        t.tangent = c.tangent;
+        t.manifold = c.manifold;
       }
-      double rho[3] = {sq, 1.0, 0.0};
-      if (losses[i]) losses[i]->Evaluate(sq, rho);
-      const LossCorrection correction(sq, rho);
+      if (!s->eval.Evaluate(*costs[i], losses[i], s->params.data(), static_cast<int>(nb),
+                            true))
+        return false;
+      const int nr = s->eval.rows();
       // Row a of block i: its values at value_of[i] + a * width, blocks in order.
       const int width = width_of[i];
       int offset = 0;
       for (size_t k = 0; k < nb; ++k) {
         if (column[k] < 0) continue;
         const Column& c = columns[column[k]];
-        double* j = s->ambient[k].data();
-        if (c.manifold) {
-          s->plus.resize(c.ambient, c.tangent);
-          if (!c.manifold->PlusJacobian(params[k], s->plus.data())) return false;
-          s->tangent.noalias() = Eigen::Map<const RowMajor>(j, nr, c.ambient) * s->plus;
-          j = s->tangent.data();
-        }
-        if (losses[i]) correction.CorrectJacobian(s->residual.data(), nr, c.tangent, j);
+        const double* j = s->eval.jacobian(static_cast<int>(k));
         for (int a = 0; a < nr; ++a) {
           const size_t at = value_of[i] + static_cast<size_t>(a) * width + offset;
           for (int t = 0; t < c.tangent; ++t) {
-            const double v = j[a * c.tangent + t];
-            if (!std::isfinite(v)) return false;
-            jacobian->values[at + t] = v;
+            jacobian->values[at + t] = j[a * c.tangent + t];
             jacobian->cols[at + t] = c.first + t;
           }
         }

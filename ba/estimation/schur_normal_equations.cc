@@ -12,8 +12,6 @@
 #include <map>
 #include <unordered_map>
 
-#include "ba/estimation/loss_correction.h"
-
 namespace boresight {
 namespace {
 
@@ -22,7 +20,6 @@ namespace {
 constexpr int kBatchPoints = 64;
 constexpr int kMaxPointSize = 6;
 
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
                                   kMaxPointSize, kMaxPointSize>;
 using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxPointSize, 1>;
@@ -94,12 +91,11 @@ bool SchurNormalEquations::Init(ceres::Problem* problem,
   problem->GetResidualBlocks(&ids);
   residuals_.resize(ids.size());
   std::vector<double*> blocks;
-  size_t max_residuals = 0, max_params = 0;
+  size_t max_params = 0;
   for (size_t i = 0; i < ids.size(); ++i) {
     Residual& r = residuals_[i];
     r.cost = problem->GetCostFunctionForResidualBlock(ids[i]);
     r.loss = problem->GetLossFunctionForResidualBlock(ids[i]);
-    max_residuals = std::max(max_residuals, static_cast<size_t>(r.cost->num_residuals()));
     residual_rows_ += r.cost->num_residuals();
     problem->GetParameterBlocksForResidualBlock(ids[i], &blocks);
     max_params = std::max(max_params, blocks.size());
@@ -224,12 +220,7 @@ bool SchurNormalEquations::Init(ceres::Problem* problem,
   s_ = u_;
   s_other_ = u_;
   for (Workspace& ws : pieces_) {
-    ws.residual.resize(max_residuals);
-    ws.ambient.resize(max_params);
-    ws.tangent.resize(max_params);
-    ws.jacobian.resize(max_params);
-    ws.jacobian_ptrs.resize(max_params);
-    ws.param_ptrs.resize(max_params);
+    ws.params.resize(max_params);
     ws.u = u_;
     ws.g_f.resize(nf_);
   }
@@ -251,69 +242,24 @@ bool SchurNormalEquations::ForEachResidualOf(int piece, F f) const {
 
 bool SchurNormalEquations::EvaluateResidual(const Residual& r, int point, bool jacobians,
                                             Workspace* ws) const {
-  const int nr = r.cost->num_residuals();
   const Param* params = params_.data() + r.first;
-  const std::vector<int32_t>& sizes = r.cost->parameter_block_sizes();
-  for (uint32_t i = 0; i < r.count; ++i) {
-    ws->param_ptrs[i] = params[i].values;
-    if (jacobians && params[i].block != -1) {
-      ws->ambient[i].resize(static_cast<size_t>(nr) * sizes[i]);
-      ws->jacobian_ptrs[i] = ws->ambient[i].data();
-    } else {
-      ws->jacobian_ptrs[i] = nullptr;
-    }
-  }
-  double* res = ws->residual.data();
-  if (!r.cost->Evaluate(ws->param_ptrs.data(), res,
-                        jacobians ? ws->jacobian_ptrs.data() : nullptr))
-    return false;
-  double sq = 0.0;
-  for (int a = 0; a < nr; ++a) {
-    if (!std::isfinite(res[a])) return false;
-    sq += res[a] * res[a];
-  }
-  double rho[3] = {sq, 1.0, 0.0};
-  if (r.loss) r.loss->Evaluate(sq, rho);
-  // A cost beyond double range (a robust scale of 1e-300) is the caller's to report: it
-  // is not an evaluation failure.
-  ws->cost = 0.5 * rho[0];
-  if (!jacobians) return true;
-
-  // Tangent Jacobians (row-major nr x tangent), then the loss correction.
   for (uint32_t i = 0; i < r.count; ++i) {
     const Param& q = params[i];
-    if (q.block == -1) continue;
+    TangentParameter& t = ws->params[i];
+    t.values = q.values;
+    t.wanted = q.block != -1;
+    if (!t.wanted) continue;
     const Block& b = q.block >= 0 ? reduced_[q.block] : points_[point].block;
-    if (!b.manifold) {
-      ws->jacobian[i] = ws->ambient[i].data();  // the ambient Jacobian is the tangent one
-    } else {
-      Eigen::Map<const RowMajor> ja(ws->ambient[i].data(), nr, b.ambient);
-      ws->tangent[i].resize(static_cast<size_t>(nr) * b.tangent);
-      Eigen::Map<RowMajor> jt(ws->tangent[i].data(), nr, b.tangent);
-      if (q.block >= 0) {
-        jt.noalias() = ja * plus_jacobian_[q.block];
-      } else {
-        RowMajor plus(b.ambient, b.tangent);
-        if (!b.manifold->PlusJacobian(b.values, plus.data())) return false;
-        jt.noalias() = ja * plus;
-      }
-      ws->jacobian[i] = ws->tangent[i].data();
-    }
-    for (int v = 0; v < nr * b.tangent; ++v)
-      if (!std::isfinite(ws->jacobian[i][v])) return false;
+    t.ambient = b.ambient;
+    t.tangent = b.tangent;
+    t.manifold = b.manifold;
+    // A reduced block's PlusJacobian once a linearization; a point's here.
+    t.plus = q.block >= 0 && b.manifold ? &plus_jacobian_[q.block] : nullptr;
   }
-  if (r.loss) {
-    // Triggs' correction: the robustified problem's Gauss-Newton model at this residual.
-    const LossCorrection correction(sq, rho);
-    for (uint32_t i = 0; i < r.count; ++i) {
-      const Param& q = params[i];
-      if (q.block == -1) continue;
-      const int t =
-          q.block >= 0 ? reduced_[q.block].tangent : points_[point].block.tangent;
-      correction.CorrectJacobian(res, nr, t, ws->jacobian[i]);
-    }
-    for (int a = 0; a < nr; ++a) res[a] *= correction.residual_scaling;
-  }
+  if (!ws->eval.Evaluate(*r.cost, r.loss, ws->params.data(), static_cast<int>(r.count),
+                         jacobians))
+    return false;
+  ws->cost = ws->eval.half_rho();
   return true;
 }
 
@@ -321,7 +267,7 @@ bool SchurNormalEquations::EvaluateResidual(const Residual& r, int point, bool j
 // dynamic-size products cost more in dispatch than in arithmetic.
 void SchurNormalEquations::AccumulateResidual(const Residual& r, int k, Workspace* ws) {
   const int nr = r.cost->num_residuals();
-  const double* res = ws->residual.data();
+  const double* res = ws->eval.residual();
   const Param* params = params_.data() + r.first;
   if (k >= 0) {
     const Point& p = points_[k];
@@ -329,7 +275,7 @@ void SchurNormalEquations::AccumulateResidual(const Residual& r, int k, Workspac
     const int m = static_cast<int>(groups_[p.group].columns.size());
     const double* je = nullptr;
     for (uint32_t i = 0; i < r.count; ++i)
-      if (params[i].block == kPoint) je = ws->jacobian[i];
+      if (params[i].block == kPoint) je = ws->eval.jacobian(i);
     double* w = w_.data() + p.w_offset;
     double* ge = g_e_.data() + (p.block.column - nf_);
     double* c = c_.data() + p.c_offset;
@@ -344,7 +290,7 @@ void SchurNormalEquations::AccumulateResidual(const Residual& r, int k, Workspac
       const Param& q = params[i];
       if (q.block < 0) continue;
       const int t = reduced_[q.block].tangent;
-      const double* f = ws->jacobian[i];
+      const double* f = ws->eval.jacobian(i);
       for (int row = 0; row < nr; ++row)
         for (int j = 0; j < e; ++j) {
           const double ej = je[row * e + j];
@@ -370,7 +316,7 @@ void SchurNormalEquations::AccumulateResidual(const Residual& r, int k, Workspac
     if (qa.block < 0) continue;
     const Block& ba = reduced_[qa.block];
     const int ra = Row(ba, part);
-    const double* fa = ws->jacobian[i];
+    const double* fa = ws->eval.jacobian(i);
     for (int row = 0; row < nr; ++row)
       for (int a = 0; a < ba.tangent; ++a)
         ws->g_f[ba.column + a] += fa[row * ba.tangent + a] * res[row];
@@ -380,7 +326,7 @@ void SchurNormalEquations::AccumulateResidual(const Residual& r, int k, Workspac
       const Block& bb = reduced_[qb.block];
       const int rb = Row(bb, part);
       if (rb > ra) continue;  // the lower triangle only
-      const double* fb = ws->jacobian[j];
+      const double* fb = ws->eval.jacobian(j);
       for (int row = 0; row < nr; ++row)
         for (int b = 0; b < bb.tangent; ++b) {
           const double fbv = fb[row * bb.tangent + b];
@@ -418,9 +364,8 @@ bool SchurNormalEquations::Linearize(double* cost) {
   for (size_t b = 0; b < reduced_.size(); ++b) {
     const Block& r = reduced_[b];
     if (!r.manifold) continue;
-    RowMajor plus(r.ambient, r.tangent);
-    if (!r.manifold->PlusJacobian(r.values, plus.data())) return false;
-    plus_jacobian_[b] = plus;
+    plus_jacobian_[b].resize(r.ambient, r.tangent);
+    if (!r.manifold->PlusJacobian(r.values, plus_jacobian_[b].data())) return false;
   }
   ForEachFixedPiece(threads_, [&](int piece) {
     Workspace& ws = pieces_[piece];

@@ -5,9 +5,10 @@
 //
 // Linearize() evaluates every residual block through its CostFunction (loss corrected as
 // Ceres does, Triggs et al. 1999; Jacobians moved to tangent space by each block's
-// manifold) and keeps, per point k: its information W_k, its gradient g_k and its
-// coupling C_k = F^T E to the reduced columns it touches; and the reduced information U
-// and gradient g_f. Solve() then forms, for a Levenberg-Marquardt diagonal D,
+// manifold: tangent_residual.h, shared with the covariance's Jacobian) and keeps, per
+// point k: its information W_k, its gradient g_k and its coupling C_k = F^T E to the
+// reduced columns it touches; and the reduced information U and gradient g_f. Solve()
+// then forms, for a Levenberg-Marquardt diagonal D,
 //   S = U + D_f - sum_k C_k (W_k + D_k)^-1 C_k^T
 // a batch of points at a time (points that touch the same reduced columns stacked into
 // one m x 3B matrix G, one symmetric rank-3B product per batch), factorises S by
@@ -34,6 +35,7 @@
 
 #include "ba/estimation/fixed_pieces.h"
 #include "ba/estimation/partitioned_reduced_system.h"
+#include "ba/estimation/tangent_residual.h"
 
 namespace boresight {
 
@@ -134,11 +136,8 @@ class SchurNormalEquations {
   // is written per residual, and a line shared by the two threads' workspaces would be
   // passed between the cores at every write (the second thread then gave no gain).
   struct alignas(64) Workspace {
-    std::vector<double> residual;
-    std::vector<std::vector<double>> ambient, tangent;
-    std::vector<double*> jacobian;  // per parameter: its tangent Jacobian (nr x tangent)
-    std::vector<double*> jacobian_ptrs;
-    std::vector<const double*> param_ptrs;
+    TangentResidual eval;                  // the residual, its tangent Jacobians
+    std::vector<TangentParameter> params;  // the residual's blocks, for eval
     PartitionedReducedSystem u;  // lower triangles
     Eigen::VectorXd g_f;         // nf
     double cost = 0.0;
@@ -150,8 +149,8 @@ class SchurNormalEquations {
   int Row(const Block& b, int part) const {
     return b.part >= 0 ? b.row : u_.partition().part_size[part] + b.row;
   }
-  // Residual r (of point `point`, or -1) into ws: its values, cost and (on request)
-  // tangent Jacobians, loss corrected.
+  // Residual r (of point `point`, or -1) into ws->eval (tangent_residual.h): its values,
+  // cost and (on request) tangent Jacobians, loss corrected.
   bool EvaluateResidual(const Residual& r, int point, bool jacobians,
                         Workspace* ws) const;
   void AccumulateResidual(const Residual& r, int point, Workspace* ws);
@@ -176,7 +175,7 @@ class SchurNormalEquations {
   Eigen::VectorXd g_f_;              // nf
   std::vector<double> w_, g_e_, c_;  // per point: e x e, e, m x e
   Eigen::VectorXd gradient_, diagonal_, scale_;
-  std::vector<Eigen::MatrixXd> plus_jacobian_;  // per reduced block with a manifold
+  std::vector<RowMajorMatrix> plus_jacobian_;  // per reduced block with a manifold
   Workspace pieces_[kPieces];
   // Work space of Solve: S, the other piece's share of it, and each piece's batch.
   struct alignas(64) SolveSpace {  // (own cache lines, as Workspace)
