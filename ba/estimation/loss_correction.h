@@ -1,9 +1,9 @@
 // Triggs' correction of a residual block under a robust loss rho (Ceres' Corrector): the
 // Gauss-Newton model of 1/2 rho(|r|^2) is that of 1/2 |r~|^2 with
 //   r~ = residual_scaling r,   J~ = sqrt(rho') (J - alpha_sq_norm r r^T J),
-// alpha the root of 1/2 alpha^2 - alpha - rho'' |r|^2 / rho' = 0 below 1. Both the
-// batched Schur step and the covariance's Jacobian apply it, as Ceres does, so the three
-// see one model.
+// alpha the root of 1/2 alpha^2 - alpha - rho'' |r|^2 / rho' = 0 below 1. Applied by
+// tangent_residual.h for the batched Schur step and the covariance's Jacobian, as Ceres
+// does, so the three see one model.
 #ifndef BORESIGHT_BA_ESTIMATION_LOSS_CORRECTION_H_
 #define BORESIGHT_BA_ESTIMATION_LOSS_CORRECTION_H_
 
