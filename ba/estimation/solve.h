@@ -47,11 +47,11 @@ struct SolverSettings {
   // The batched Schur step's threads (it uses up to 2), also those of adjust's Schur
   // covariance and points' record: the same bits with any count.
   int schur_threads = 1;
-  // DENSE_SCHUR with points eliminated: boresight's own Levenberg-Marquardt with the
-  // batched Schur step (levenberg_marquardt.h; at 1M observations 5.6x faster per
-  // iteration than Ceres' DENSE_SCHUR on one thread, 10.2x on two, docs/performance.md);
-  // false: Ceres' own
-  // DENSE_SCHUR (the reference the batched step is tested against).
+  // Points eliminated and every part of the reduced system within
+  // dense_schur_max_columns: boresight's own Levenberg-Marquardt with the batched Schur
+  // step (levenberg_marquardt.h; at 1M observations 5.8x faster per iteration than
+  // Ceres' DENSE_SCHUR on one thread, 10.8x on two, docs/performance.md); false: Ceres'
+  // own DENSE_SCHUR or SPARSE_SCHUR (the references the batched step is tested against).
   bool batched_schur = true;
   bool IsValid(std::string* why) const;
 };
