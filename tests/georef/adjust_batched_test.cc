@@ -7,6 +7,7 @@
 
 #include "ba/georef/adjust.h"
 #include "ba/sim/campaign.h"
+#include "io/adjust_report.h"
 #include "tests/georef/georef_test_util.h"
 
 namespace boresight::testing {
@@ -132,6 +133,13 @@ TEST(AdjustBatchedTest, ByPartsReachesCeresSparseSchurMinimum) {
   EXPECT_EQ(a.reduced_parts, 3);
   EXPECT_EQ(a.reduced_shared, 4);
   EXPECT_EQ(a.largest_part_columns, 12 * 6 + 4);
+  // The timing line and the report name the parts.
+  EXPECT_NE(io::AdjustTimingLine(a).find(
+                "DENSE_SCHUR on 220 reduced columns in 3 parts of at most 76 columns (4 "
+                "shared), eliminator batched"),
+            std::string::npos)
+      << io::AdjustTimingLine(a);
+  EXPECT_EQ(io::AdjustTimingLine(b).find(" parts of at most "), std::string::npos);
   // A part over the limit: Ceres' SPARSE_SCHUR for the batched setting too.
   batched.solver.dense_schur_max_columns = 75;
   AdjustResult over;
