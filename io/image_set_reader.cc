@@ -476,16 +476,18 @@ bool ReadObservations(const std::string& path, const IdIndex& image_ids,
       return false;
     set->observations.push_back(std::move(o));
   }
-  // The first row (in file order) that repeats an earlier row's pair.
+  // The first row (in file order) that repeats an earlier row's pair: sorted by (pair,
+  // row), each run of one pair starts with its first row and goes on with its repeats.
   std::sort(pairs.begin(), pairs.end());
   size_t repeat = pairs.size(), first = 0;
-  for (size_t i = 1; i < pairs.size(); ++i)
-    if (pairs[i].first == pairs[i - 1].first && pairs[i].second < repeat) {
+  for (size_t i = 1, start = 0; i < pairs.size(); ++i) {
+    if (pairs[i].first != pairs[i - 1].first) {
+      start = i;
+    } else if (i == start + 1 && pairs[i].second < repeat) {
       repeat = pairs[i].second;
-      size_t j = i;
-      while (j > 0 && pairs[j - 1].first == pairs[i].first) --j;
-      first = pairs[j].second;
+      first = pairs[start].second;
     }
+  }
   if (repeat < pairs.size()) {
     const CsvRow& row = csv.rows()[repeat];
     const Observation& o = set->observations[repeat];

@@ -287,9 +287,7 @@ bool SchurMarginalCovariances(ceres::Problem* problem, const SchurCovarianceInpu
     return PartitionReducedColumns(nf, point_columns, couplings);
   }());
   const ReducedPartition& parts = s.partition();
-  int largest = 0;
-  for (int part = 0; part < parts.parts(); ++part)
-    largest = std::max(largest, s.PartColumns(part));
+  const int largest = s.LargestPart();
   out->reduced_parts = parts.parts();
   out->reduced_shared = parts.shared;
   out->largest_part = largest;

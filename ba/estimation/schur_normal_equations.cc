@@ -7,7 +7,6 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <map>
 #include <unordered_map>
@@ -39,7 +38,6 @@ bool HasBounds(const ceres::Problem& problem, double* b, int size) {
 bool SchurNormalEquations::Init(ceres::Problem* problem,
                                 const std::vector<double*>& eliminated, std::string* why,
                                 int max_part_columns) {
-  problem_ = problem;
   std::unordered_map<const double*, int> point_of, block_of;
   point_of.reserve(eliminated.size());
   for (double* b : eliminated) {

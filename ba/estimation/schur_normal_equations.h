@@ -158,7 +158,6 @@ class SchurNormalEquations {
   template <typename F>
   bool ForEachResidualOf(int piece, F f) const;
 
-  ceres::Problem* problem_ = nullptr;
   int threads_ = 1;
   std::vector<Block> reduced_;
   std::vector<Point> points_;
