@@ -12,8 +12,8 @@
 # 200k -> 2M family. A set of P passes is the first P passes of a larger one.
 # Centroid noise of 0.3 px before the rounding: in a straight nadir strip a point's
 # row is nearly the same in all its images, so without it their rounding errors are one
-# error, which the point's position absorbs (adjust's sigma0 at 2 passes: 0.92 without
-# it, 0.98 with it).
+# error, which the point's position absorbs (adjust's sigma0 on this script's 2-pass
+# set: 0.92 with --centroid_sigma_px=0, 0.98 as here).
 # Columns: the set (images, points, control points, observations, sightings per point
 # min / median / max over every point, its size on disk), simulate's wall time and peak
 # memory (/usr/bin/time -v), then as scale.sh adjust's wall time, CPU, iterations, time
